@@ -1,0 +1,127 @@
+"""The ``kmfbench`` command line (typer).
+
+Bad input of any kind exits with code 2 and one line on stderr naming the file and the
+field; a traceback means a bug in kmfbench.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from typer.core import TyperGroup
+
+from kmfbench.errors import KmfbenchError
+
+
+class _Group(TyperGroup):
+    """Turns a :class:`KmfbenchError` anywhere below into one line and exit code 2."""
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except KmfbenchError as e:
+            typer.echo(f"error: {e}", err=True)
+            raise typer.Exit(2) from None
+
+
+app = typer.Typer(cls=_Group, no_args_is_help=True, add_completion=False,
+                  help="Benchmark kinematic-model-free reaching controllers on robots from DH "
+                       "tables or URDFs.")
+robots_app = typer.Typer(cls=_Group, no_args_is_help=True, help="The robot registry and kinematics.")
+app.add_typer(robots_app, name="robots")
+
+
+def _parse_joints(text: str) -> list[float]:
+    try:
+        values = [float(v) for v in text.replace(" ", "").split(",") if v != ""]
+    except ValueError:
+        raise KmfbenchError(f"expected comma-separated numbers, got '{text}'", field="--joints") from None
+    return values
+
+
+# ------------------------------------------------------------------------- robots
+
+
+@robots_app.command("list")
+def robots_list() -> None:
+    """List the robots in the registry."""
+    from kmfbench.robots import registry
+
+    for name, path in registry.robot_files().items():
+        table = path.with_name(f"{name}.dh.yaml")
+        typer.echo(f"{name:12s} {path}" + (f"  (from {table.name})" if table.exists() else ""))
+
+
+@robots_app.command("show")
+def robots_show(name: Annotated[str, typer.Argument(help="registry name or URDF path")]) -> None:
+    """Show a robot's joints, limits and links."""
+    from kmfbench.robots import registry
+
+    robot = registry.load(name)
+    typer.echo(f"robot: {robot.name}\nurdf: {robot.path}\njoints ({robot.n_joints}):")
+    for j, jn in enumerate(robot.joint_names):
+        lo, hi = float(robot.lower[j]), float(robot.upper[j])
+        typer.echo(f"  {jn:14s} [{lo:+.4f}, {hi:+.4f}]")
+    typer.echo(f"links: {robot.describe_links()}\nend effector: {robot.end_link}")
+
+
+@robots_app.command("from-dh")
+def robots_from_dh(
+    table: Annotated[Path, typer.Argument(help="DH table (YAML)")],
+    out: Annotated[Path, typer.Option("-o", "--out", help="URDF file to write")],
+) -> None:
+    """Write the URDF of a DH table."""
+    from kmfbench.robots import dh
+    from kmfbench.robots.model import Robot
+
+    t = dh.load_table(table)
+    dh.write_urdf(t, out, source=str(table))
+    robot = Robot(out)
+    typer.echo(f"wrote {out}: {robot.n_joints} joints, links {robot.describe_links()}")
+
+
+@robots_app.command("add")
+def robots_add(
+    urdf: Annotated[Path, typer.Argument(help="URDF file")],
+    name: Annotated[str | None, typer.Option(help="registry name (default: file name)")] = None,
+    force: Annotated[bool, typer.Option(help="replace a robot of the same name")] = False,
+) -> None:
+    """Check a URDF (it loads, it has movable joints) and copy it into the registry."""
+    from kmfbench.robots import registry
+
+    dest = registry.add(urdf, name=name, force=force)
+    typer.echo(f"added {dest.stem}: {dest}")
+
+
+@robots_app.command("fk")
+def robots_fk(
+    name: Annotated[str, typer.Argument(help="registry name or URDF path")],
+    joints: Annotated[str, typer.Option(help="joint values, comma-separated (rad or m)")],
+    link: Annotated[list[str] | None,
+                    typer.Option(help="link to report (repeatable; default: the end effector)")] = None,
+) -> None:
+    """Print, as JSON, each link's position (m), quaternion (w, x, y, z) and ZYX Euler angles (rad)."""
+    import torch
+
+    from kmfbench import dq
+    from kmfbench.robots import registry
+
+    robot = registry.load(name)
+    q = robot.check_joints(torch.tensor([_parse_joints(joints)], dtype=torch.float64), source="--joints")
+    links = link or [robot.end_link]
+    for i, ln in enumerate(links):
+        robot.link_index(ln, field=f"--link[{i}]")
+    T = robot.fk_matrices(q, links)[0]
+    out = {}
+    for ln, Ti in zip(links, T):
+        quat = dq.matrix_to_quat(Ti[:3, :3])
+        out[ln] = {"position": Ti[:3, 3].tolist(), "quaternion": quat.tolist(),
+                   "euler_zyx": dq.quat_to_euler_zyx(quat).tolist()}
+    typer.echo(json.dumps({"robot": robot.name, "joints": q[0].tolist(), "links": out}, indent=2))
+
+
+def main() -> None:  # pragma: no cover - the console script
+    app()

@@ -1,0 +1,206 @@
+"""Robots: DH tables to URDF to FK, each against an independent reference."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import yaml
+import yourdfpy
+
+from kmfbench import dq
+from kmfbench.robots import dh, registry
+from kmfbench.robots.model import Robot
+
+ROBOTS = Path(__file__).resolve().parents[1] / "robots"
+F64 = torch.float64
+
+
+# ------------------------------------------------ reference: plain float64 DH products
+
+def _rx(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def _rz(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def _tx(x):
+    T = np.eye(4)
+    T[0, 3] = x
+    return T
+
+
+def _tz(z):
+    T = np.eye(4)
+    T[2, 3] = z
+    return T
+
+
+def _rpy_xyz(xyz, rpy):
+    T = _rz(rpy[2]) @ _ry(rpy[1]) @ _rx(rpy[0])
+    T[:3, 3] = xyz
+    return T
+
+
+def _ry(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
+
+
+def dh_reference(rows, convention, q, base=None, tool=None):
+    """World transform of every DH frame 0..N (and the tool), by textbook formulas."""
+    T = np.eye(4) if base is None else _rpy_xyz(base["xyz"], base["rpy"])
+    frames = [T]
+    for row, qi in zip(rows, q):
+        theta = row["theta"] + (qi if row["type"] == "revolute" else 0.0)
+        d = row["d"] + (qi if row["type"] == "prismatic" else 0.0)
+        if convention == "standard":  # Denavit-Hartenberg: Rz(theta) Tz(d) Tx(a) Rx(alpha)
+            A = _rz(theta) @ _tz(d) @ _tx(row["a"]) @ _rx(row["alpha"])
+        else:  # Craig: Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)
+            A = _rx(row["alpha"]) @ _tx(row["a"]) @ _rz(theta) @ _tz(d)
+        T = T @ A
+        frames.append(T)
+    if tool is not None:
+        frames.append(T @ _rpy_xyz(tool["xyz"], tool["rpy"]))
+    return frames
+
+
+def random_table(rng, convention, n):
+    rows = []
+    for _ in range(n):
+        prismatic = rng.random() < 0.3
+        row = {"type": "prismatic" if prismatic else "revolute",
+               "d": float(rng.uniform(-0.3, 0.3)), "theta": float(rng.uniform(-3, 3)),
+               "a": float(rng.uniform(-0.3, 0.3)), "alpha": float(rng.uniform(-3, 3))}
+        if prismatic or rng.random() < 0.5:
+            row.update(lower=-1.0, upper=1.0)
+        rows.append(row)
+    base = {"xyz": rng.uniform(-1, 1, 3).tolist(), "rpy": rng.uniform(-3, 3, 3).tolist()}
+    tool = {"xyz": rng.uniform(-1, 1, 3).tolist(), "rpy": rng.uniform(-3, 3, 3).tolist()}
+    return {"name": "rand", "convention": convention, "base": base, "tool": tool, "joints": rows}
+
+
+@pytest.mark.parametrize("convention", ["standard", "modified"])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_urdf_fk_matches_dh_product(tmp_path, convention, seed):
+    rng = np.random.default_rng(seed)
+    spec = random_table(rng, convention, n=int(rng.integers(2, 8)))
+    path = tmp_path / "t.dh.yaml"
+    path.write_text(yaml.safe_dump(spec))
+    urdf = dh.write_urdf(dh.load_table(path), tmp_path / "t.urdf")
+    robot = Robot(urdf)
+    n = len(spec["joints"])
+    assert robot.joint_names == [f"joint_{i}" for i in range(1, n + 1)]
+    q = rng.uniform(-1, 1, (16, n))
+    links = [f"link_{i}" for i in range(n + 1)] + ["tool"]
+    T = robot.fk_matrices(torch.tensor(q, dtype=F64), links).numpy()
+    for b in range(len(q)):
+        ref = dh_reference(spec["joints"], convention, q[b], spec["base"], spec["tool"])
+        np.testing.assert_allclose(T[b], np.stack(ref), atol=1e-12)
+
+
+def test_kmf9_is_the_papers_table_1():
+    table = dh.load_table(ROBOTS / "kmf9.dh.yaml")
+    assert table.convention == "standard" and len(table.joints) == 9
+    assert [j.a for j in table.joints] == [0.05] * 9 and {j.d for j in table.joints} == {0.0}
+    signs = [round(j.alpha / 1.5708) for j in table.joints]
+    assert signs == [1, 1, -1, 1, -1, 1, -1, 1, 0]
+
+
+def test_paper_target_is_reached_from_home_with_the_identity_base():
+    """The paper prints home (0, 0, 0.45); standard DH at q = 0 gives (0.45, 0, 0).
+
+    Only the identity-base reading makes the paper's target reachable with the last two
+    joints from home (its 2-DoF experiment): at q8 = 0.7, q9 = -0.5 rad up to the
+    4-digit rounding of the printed target.
+    """
+    robot = registry.load("kmf9")
+    home = dq.to_matrix(robot.fk(torch.zeros(1, 9, dtype=F64), ["link_9"]))[0, 0]
+    np.testing.assert_allclose(home[:3, 3], [0.45, 0, 0], atol=1e-12)
+    roll = dq.quat_to_euler_zyx(dq.matrix_to_quat(home[:3, :3]))[2]
+    assert float(roll.abs()) == pytest.approx(math.pi, abs=1e-4)
+    target = dq.from_pose(torch.tensor([0.4218, 0.0240, 0.0605], dtype=F64),
+                          dq.euler_zyx_to_quat(torch.tensor([0.6202, -0.6009, 2.7578], dtype=F64)))
+    q = torch.zeros(1, 9, dtype=F64)
+    q[0, 7:] = torch.tensor([0.7, -0.5])
+    pos_mm, rot_deg = dq.pose_error(robot.fk(q, ["link_9"])[0, 0], target)
+    assert float(pos_mm) < 0.06 and float(rot_deg) < 0.01
+    # the other reading: a base turned so that home is at (0, 0, 0.45) (x -> z)
+    g = torch.linspace(-math.pi, math.pi, 181, dtype=F64)
+    qq = torch.zeros(181 * 181, 9, dtype=F64)
+    qq[:, 7], qq[:, 8] = [a.flatten() for a in torch.meshgrid(g, g, indexing="ij")]
+    T = robot.fk_matrices(qq, ["link_9"])[:, 0]
+    base = torch.tensor(_ry(-math.pi / 2), dtype=F64)
+    assert torch.allclose((base @ home)[:3, 3], torch.tensor([0, 0, 0.45], dtype=F64), atol=1e-12)
+    turned = dq.from_matrix(base @ T)
+    assert float(dq.dist(turned, target.expand_as(turned)).min()) > 0.1
+
+
+def _yourdfpy_fk(path, robot, q, links):
+    urdf = yourdfpy.URDF.load(str(path), load_meshes=False)
+    cfg = {name: float(v) for name, v in zip(robot.joint_names, q)}
+    urdf.update_cfg(np.array([cfg[n] for n in urdf.actuated_joint_names]))
+    return np.stack([urdf.get_transform(link, urdf.base_link) for link in links])
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in ROBOTS.glob("*.urdf")))
+def test_every_shipped_robot_loads_and_matches_yourdfpy(name):
+    robot = registry.load(name)
+    assert robot.n_joints >= 2
+    rng = np.random.default_rng(7)
+    lo = np.maximum(robot.lower.numpy(), -math.pi)
+    hi = np.minimum(robot.upper.numpy(), math.pi)
+    q = rng.uniform(lo, hi, (4, robot.n_joints))
+    links = robot.link_names
+    T = robot.fk_matrices(torch.tensor(q, dtype=F64), links).numpy()
+    for b in range(len(q)):
+        np.testing.assert_allclose(T[b], _yourdfpy_fk(robot.path, robot, q[b], links), atol=1e-12)
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in ROBOTS.glob("*.dh.yaml")))
+def test_shipped_urdf_is_generated_from_its_dh_table(tmp_path, name):
+    stem = name.removesuffix(".dh")
+    table = dh.load_table(ROBOTS / f"{stem}.dh.yaml")
+    out = dh.write_urdf(table, tmp_path / f"{stem}.urdf", source=f"robots/{stem}.dh.yaml")
+    assert out.read_text() == (ROBOTS / f"{stem}.urdf").read_text()
+    assert table.source, "each shipped DH table cites where it comes from"
+
+
+def test_batched_fk_equals_one_by_one():
+    robot = registry.load("panda")
+    q = torch.tensor(np.random.default_rng(3).uniform(-1, 1, (50, 7)), dtype=F64)
+    links = ["link_3", "link_5", "tool"]
+    batched = robot.fk(q, links)
+    single = torch.cat([robot.fk(q[i:i + 1], links) for i in range(50)])
+    assert batched.shape == (50, 3, 8)
+    assert torch.equal(batched, single)
+
+
+@pytest.mark.parametrize("name", ["kmf9", "panda", "ur5"])
+def test_jacobian_matches_finite_differences_and_pytorch_kinematics(name):
+    robot = registry.load(name)
+    rng = np.random.default_rng(5)
+    q = torch.tensor(rng.uniform(-1, 1, (3, robot.n_joints)), dtype=F64)
+    if name == "panda":
+        q = robot.clamp(q + torch.tensor([0, 0, 0, -1.5, 0, 1.5, 0], dtype=F64))
+    links = [robot.end_link, robot.link_names[len(robot.link_names) // 2]]
+    J = robot.jacobian(q, links)
+    eps = 1e-6
+    for j in range(robot.n_joints):
+        dqv = torch.zeros_like(q)
+        dqv[:, j] = eps
+        Tp, Tm = robot.fk_matrices(q + dqv, links), robot.fk_matrices(q - dqv, links)
+        v = (Tp[..., :3, 3] - Tm[..., :3, 3]) / (2 * eps)
+        R = robot.fk_matrices(q, links)[..., :3, :3]
+        dR = (Tp[..., :3, :3] - Tm[..., :3, :3]) / (2 * eps) @ R.transpose(-1, -2)
+        w = torch.stack([dR[..., 2, 1], dR[..., 0, 2], dR[..., 1, 0]], dim=-1)
+        assert torch.allclose(J[..., :3, j], v, atol=1e-8)
+        assert torch.allclose(J[..., 3:, j], w, atol=1e-8)
+    import pytorch_kinematics as pk
+    serial = pk.SerialChain(robot.chain, robot.end_link, dtype=F64)
+    assert torch.allclose(J[:, 0], serial.jacobian(q), atol=1e-12)
