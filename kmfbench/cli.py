@@ -42,6 +42,68 @@ def _parse_joints(text: str) -> list[float]:
     return values
 
 
+# ------------------------------------------------------------------------ studies
+
+
+@app.command("validate")
+def validate(study: Annotated[Path, typer.Argument(help="study file (YAML)")]) -> None:
+    """Check a study file (and every robot, link, controller and parameter it names) without running it."""
+    from kmfbench.studies.plan import plan
+
+    p = plan(study)
+    typer.echo(f"{study}: ok: {len(p.cells)} cells, {p.n_episodes} episodes")
+
+
+@app.command("run")
+def run(
+    study: Annotated[Path, typer.Argument(help="study file (YAML)")],
+    out: Annotated[Path | None, typer.Option(help="output folder (default: reports/<study name>)")] = None,
+    executor: Annotated[str, typer.Option(help="local (in this process) or ray")] = "local",
+    address: Annotated[str | None, typer.Option(help="Ray cluster address (with --executor ray)")] = None,
+    resume: Annotated[bool, typer.Option(help="skip the cells already finished in the output folder")] = False,
+) -> None:
+    """Run a study: results.csv, steps.csv, study.yaml, meta.json, report.md and figures."""
+    import sys
+
+    from kmfbench import report
+    from kmfbench.studies.plan import plan
+    from kmfbench.studies.run import execute
+
+    if executor not in ("local", "ray"):
+        raise KmfbenchError(f"unknown executor '{executor}' (local or ray)", field="--executor")
+    p = plan(study)
+    out = out or Path("reports") / p.study.name
+    progress = None
+    bar = None
+    if sys.stdout.isatty():
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+        bar = Progress("[progress.description]{task.description}", BarColumn(), MofNCompleteColumn(),
+                       TimeElapsedColumn())
+        task = bar.add_task(p.study.name, total=len(p.cells))
+        bar.start()
+
+        def progress(done: int, total: int) -> None:
+            bar.update(task, completed=done)
+    try:
+        meta = execute(p, out, executor=executor, resume=resume, argv=sys.argv[1:], progress=progress,
+                       address=address)
+    finally:
+        if bar is not None:
+            bar.stop()
+    path = report.write_report(out)
+    typer.echo(f"{p.study.name}: {len(p.cells)} cells, {p.n_episodes} episodes in {meta['run_s']:.1f} s; "
+               f"wrote {path}")
+
+
+@app.command("report")
+def report_cmd(out: Annotated[Path, typer.Argument(help="output folder of `kmfbench run`")]) -> None:
+    """Rebuild report.md and its figures from the files of a run."""
+    from kmfbench import report
+
+    typer.echo(f"wrote {report.write_report(out)}")
+
+
 # ------------------------------------------------------------------------- robots
 
 

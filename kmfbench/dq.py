@@ -214,20 +214,28 @@ def apply_rel(a: Tensor, x: Tensor) -> Tensor:
 
 def dist_sq(a: Tensor, b: Tensor) -> Tensor:
     """Square of :func:`dist`; smooth where the distance is zero."""
-    ra = qnormalize(a[..., :4])
-    rb = qnormalize(b[..., :4])
-    cos_half = (ra * rb).sum(-1).abs().clamp(max=1.0)
-    dt = translation(b) - translation(a)
-    return 2.0 * (1.0 - cos_half) + 0.25 * (dt * dt).sum(-1)
+    return rel_dist_sq(qmul(qconj(qnormalize(a[..., :4])), qnormalize(b[..., :4])),
+                       translation(b) - translation(a))
+
+
+def rel_dist_sq(r: Tensor, dt: Tensor) -> Tensor:
+    """``dist^2`` of a displacement given as rotation ``r`` (..., 4, unit) and translation
+    ``dt`` (..., 3): ``(1 - c)^2 + |v|^2 + |dt|^2 / 4`` with ``c = |r_w|``, ``v = r_xyz``.
+
+    ``1 - c`` is computed as ``|v|^2 / (1 + c)``, exact to rounding also for tiny angles.
+    """
+    v2 = (r[..., 1:] ** 2).sum(-1)
+    one_minus_c = v2 / (1.0 + r[..., 0].abs())
+    return one_minus_c ** 2 + v2 + 0.25 * (dt * dt).sum(-1)
 
 
 def dist(a: Tensor, b: Tensor) -> Tensor:
     """DQdist (eq. 12): ``|| vec8(1) - vec8(canon(DQrel(a, b))) ||`` (dimensionless).
 
-    With ``c = |ra . rb|`` the cosine of the half rotation angle, the canonical DQrel has
-    real part ``(c, v)`` with ``|v|^2 = 1 - c^2`` and dual part of norm ``|tb - ta| / 2``,
-    so the distance is ``sqrt(2 (1 - c) + |tb - ta|^2 / 4)``: about
-    ``sqrt((angle/2)^2 + (|dt|/2)^2)`` for small errors. Symmetric; zero on equal poses.
+    The canonical DQrel has real part ``(c, v)``, ``c = |ra* rb|_w`` the cosine of half the
+    rotation angle, and a dual part of norm ``|tb - ta| / 2``, so the distance is
+    ``sqrt((1 - c)^2 + |v|^2 + |tb - ta|^2 / 4)``: about ``sqrt((angle/2)^2 + (|dt|/2)^2)``
+    for small errors, at most ``sqrt(2 + |dt|^2/4)``. Symmetric; zero on equal poses.
     """
     sq = dist_sq(a, b)
     pos = sq > 0
@@ -278,23 +286,34 @@ def sclerp(a: Tensor, b: Tensor, s: Tensor | float, mode: str = "decoupled") -> 
 
 
 def step_toward(a: Tensor, b: Tensor, step: Tensor | float, mode: str = "decoupled",
-                iters: int = 30) -> Tensor:
+                iters: int = 40) -> Tensor:
     """The pose on the ScLERP path from ``a`` to ``b`` at DQdist ``step`` from ``a``.
 
     Returns ``b`` itself where it is within ``step``; otherwise bisects the interpolation
-    parameter (``iters`` halvings) so that the result is at most ``step`` away.
+    parameter ``s`` (``iters`` halvings) so that the result is at most ``step`` away. On the
+    decoupled path the distance has the closed form
+    ``dist(s)^2 = 2 - 2 cos(s phi) + s^2 |dt|^2 / 4`` (phi: half the rotation angle).
     """
     step = torch.as_tensor(step, dtype=a.dtype, device=a.device)
-    total = dist(a, b)
-    lo = torch.zeros_like(total)
-    hi = torch.ones_like(total)
+    x = rel(a, b)
+    t, r = to_pose(x)
+    total_sq = rel_dist_sq(r, t)
+    lo = torch.zeros_like(total_sq)
+    hi = torch.ones_like(total_sq)
     with torch.no_grad():
+        if mode == "decoupled":
+            phi = qangle(r) / 2
+            c2 = 0.25 * (t * t).sum(-1)
         for _ in range(iters):
             mid = 0.5 * (lo + hi)
-            far = dist(a, sclerp(a, b, mid, mode)) > step
+            if mode == "decoupled":
+                d2 = 2.0 - 2.0 * torch.cos(mid * phi) + mid * mid * c2
+            else:
+                d2 = dist_sq(a, sclerp(a, b, mid, mode))
+            far = d2 > step * step
             hi = torch.where(far, mid, hi)
             lo = torch.where(far, lo, mid)
-    s = torch.where(total <= step, torch.ones_like(total), lo)
+    s = torch.where(total_sq <= step * step, torch.ones_like(lo), lo)
     return sclerp(a, b, s, mode)
 
 

@@ -8,6 +8,7 @@ float64 FK agree with a float64 product of the transforms to about 1e-15 m.
 
 from __future__ import annotations
 
+import copy
 from collections import defaultdict
 from pathlib import Path
 
@@ -103,12 +104,13 @@ class Robot:
     none), ``link_names``, ``end_link`` (the deepest link, the default control point).
     """
 
-    def __init__(self, path: str | Path, name: str | None = None, dtype: torch.dtype = torch.float64):
+    def __init__(self, path: str | Path, name: str | None = None, dtype: torch.dtype = torch.float64,
+                 description: yourdfpy.Robot | None = None):
         self.path = Path(path)
         self.dtype = dtype
-        urdf = parse_urdf(self.path)
-        self.name = name or urdf.robot.name or self.path.stem
-        self.chain = _build_chain(urdf.robot, str(self.path), dtype)
+        self.description = description or parse_urdf(self.path).robot
+        self.name = name or self.description.name or self.path.stem
+        self.chain = _build_chain(self.description, str(self.path), dtype)
         self.joint_names: list[str] = list(self.chain.get_joint_parameter_names())
         if not self.joint_names:
             raise KmfbenchError("has no movable joint (revolute, continuous or prismatic)",
@@ -176,6 +178,38 @@ class Robot:
     def zero_config(self) -> torch.Tensor:
         """The zero configuration, clamped into the limits: (m,)."""
         return self.clamp(torch.zeros(self.n_joints, dtype=self.dtype))
+
+    def modified(self, scale: dict[str, float] | None = None,
+                 offset: dict[str, float] | None = None) -> Robot:
+        """A copy with changed geometry (the same joints, so the same joint vector).
+
+        ``scale[link]`` multiplies the translation of the origin of the joint whose child
+        is ``link`` (in a DH robot: the length ``a`` and offset ``d`` that lead to it);
+        ``offset[joint]`` turns that joint's origin by the angle (rad) about its axis, a
+        fixed offset of its zero.
+        """
+        desc = copy.deepcopy(self.description)
+        by_child = {j.child: j for j in desc.joints}
+        by_name = {j.name: j for j in desc.joints}
+        for link, factor in (scale or {}).items():
+            if link not in by_child:
+                raise KmfbenchError(f"unknown link '{link}' ({self.name} has {self.describe_links()})"
+                                    + did_you_mean(link, list(by_child)))
+            j = by_child[link]
+            j.origin = np.array(j.origin if j.origin is not None else np.eye(4), dtype=float)
+            j.origin[:3, 3] *= factor
+        for name, angle in (offset or {}).items():
+            if name not in by_name or by_name[name].type == "fixed":
+                raise KmfbenchError(f"unknown joint '{name}' ({self.name} has {', '.join(self.joint_names)})"
+                                    + did_you_mean(name, self.joint_names))
+            j = by_name[name]
+            origin = np.array(j.origin if j.origin is not None else np.eye(4), dtype=float)
+            axis = np.asarray(j.axis if j.axis is not None else [1.0, 0, 0], dtype=float)
+            turn = torch.tensor(np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * axis / np.linalg.norm(axis)]))
+            R = np.eye(4)
+            R[:3, :3] = dq.quat_to_matrix(turn).numpy()
+            j.origin = origin @ R
+        return Robot(self.path, name=self.name, dtype=self.dtype, description=desc)
 
     # --------------------------------------------------------------------- FK
 

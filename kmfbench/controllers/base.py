@@ -1,0 +1,97 @@
+"""The controller interface: one small, batched protocol for every reaching controller.
+
+The episode runner (:mod:`kmfbench.episode`) drives B episodes in lockstep. Per step it
+calls ``act`` with the observed poses of the control points and gets joint-position
+increments; it moves the robot, observes again and calls ``observe``. A model-free
+controller sees only poses (as a tracking camera would), its targets and the increments
+the robot actually made (a joint at its limit moves less than commanded). A model-based
+controller declares ``needs_model = True`` and is handed a :class:`Model` in its context.
+"""
+
+from __future__ import annotations
+
+import enum
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from typing import Any, ClassVar, Protocol
+
+import torch
+from pydantic import BaseModel, ConfigDict
+
+Tensor = torch.Tensor
+
+
+class Phase(enum.IntEnum):
+    """What an actuation was for; every phase counts as a step."""
+
+    DISCOVERY = 0  #: moving one actuator to learn which points it moves (eq. 17)
+    EXPLORE = 1  #: a pseudo-random primitive (eq. 18)
+    CONTROL = 2  #: an actuation computed toward the target
+
+
+PHASE_NAMES = {int(p): p.name.lower() for p in Phase}
+
+
+class Model(Protocol):
+    """What a model-based controller may ask: the true joint values and the Jacobians
+    of its own kinematic model (which may be stale: see the adaptation study)."""
+
+    def joints(self) -> Tensor:
+        """(B, m) the current values of the enabled joints."""
+
+    def jacobian(self) -> Tensor:
+        """(B, n, 6, m) world-frame geometric Jacobians ``(v, omega)`` of the points."""
+
+
+@dataclass
+class Context:
+    """What ``reset`` tells a controller about the episodes.
+
+    ``n_actuators`` (m) enabled actuators; ``n_points`` (n) control points, in the order of
+    the study; ``seeds`` (B,) one per episode, from which all of its random choices flow;
+    ``budget`` steps; ``sigma`` the success radius (DQdist); ``structure`` (n, m) bool,
+    which actuator moves which point, as a simulator reports it
+    (the paper's ``given`` discovery); ``model`` only for ``needs_model`` controllers.
+    """
+
+    n_actuators: int
+    n_points: int
+    seeds: list[int]
+    budget: int
+    sigma: float
+    dtype: torch.dtype
+    structure: Tensor
+    model: Model | None = None
+
+    @property
+    def batch(self) -> int:
+        return len(self.seeds)
+
+
+class Params(BaseModel):
+    """Base of every controller's parameters: unknown keys are errors."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+class Controller(ABC):
+    """A batched reaching controller. Subclasses set ``name`` and ``Params``."""
+
+    name: ClassVar[str]
+    Params: ClassVar[type[Params]]
+    needs_model: ClassVar[bool] = False
+
+    def __init__(self, params: Params | dict[str, Any] | None = None):
+        self.params = params if isinstance(params, self.Params) else self.Params(**(params or {}))
+
+    @abstractmethod
+    def reset(self, obs: Tensor, targets: Tensor, ctx: Context) -> None:
+        """Start B episodes: ``obs`` and ``targets`` (B, n, 8) unit dual quaternions."""
+
+    @abstractmethod
+    def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
+        """Joint increments (B, m) and their phases (B,) long, for the ``active`` (B,) rows."""
+
+    @abstractmethod
+    def observe(self, obs: Tensor, applied: Tensor, active: Tensor) -> None:
+        """The poses (B, n, 8) after the step and the increments (B, m) the robot made."""

@@ -1,0 +1,228 @@
+"""The kinematic-model-free (KMF) multi-point controller (AlAttar et al. 2021, Section 4).
+
+Per episode, in lockstep over a batch:
+
+1. **Actuator discovery** (eq. 17): each actuator moves once by ``discovery_delta``, one
+   after another; a control point "moves" if its DQdist to its pose before exceeds
+   ``discovery_threshold``. This gives S (n x m) and ``a_i = s_i . s_i``. It costs m
+   steps. ``discovery: given`` takes S from the simulator instead (as the paper did).
+2. **Exploration** (eq. 18): ``explore_steps`` pseudo-random primitives, uniform in
+   ``[-delta, delta]`` per actuator (joint-position increments, as in the paper).
+3. **Control**: every actuation, of any phase, is stored as an observation: each point's
+   pose before, its DQrel displacement (eq. 11) and the primitive. For each point i the
+   intermediate target is the pose on the ScLERP path toward its target at DQdist
+   ``step``; the k observations nearest to the point's current pose (by DQdist of the
+   pose before) form psi_i (eq. 22) and A_i (eq. 23); DQreg (eq. 25) gives w_i; and
+   ``b_i = A_i w_i`` (eq. 24) over the a_i actuators that move point i.
+   ``combine: averaged`` applies ``b = sum_r eta_r Z(b_r) / sum_r eta_r`` (eqs. 26 to 28,
+   the last row of H, points ordered by a_i); ``combine: fused`` fits one w to the sum of
+   all points' DQdist on the neighbours of the whole arrangement (eq. 29) and applies
+   ``b = A_n w``. ``b`` is scaled down to at most ``max_action`` per actuator.
+4. **Re-exploration**: after a control step, if the observed displacement of some point
+   differs from the predicted one by more than ``reexplore_threshold`` (DQdist), the next
+   ``reexplore_steps`` steps explore. The prediction is the DQLC of the point's neighbours
+   with the weights that give the applied actuation: ``w`` itself in the fused mode (times
+   the ``max_action`` scaling); in the averaged mode, where the applied ``b`` mixes the
+   points' actuations, the least-squares ``w`` with ``A_i w = b`` on the point's a_i
+   actuators (the local model's prediction for what was actually done).
+
+The episode runner applies the stopping test (every point within sigma of its target).
+The controller sees only poses, its targets and the increments the robot made.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import torch
+from pydantic import Field
+
+from kmfbench import dq, dqreg, seeding
+from kmfbench.controllers.base import Context, Controller, Params, Phase
+
+Tensor = torch.Tensor
+
+
+class KMFParams(Params):
+    """Parameters of the KMF controller. Angles in rad (joint increments in rad or m)."""
+
+    k: int = Field(4, ge=1, description="neighbours in each local model (the paper: 4)")
+    combine: Literal["averaged", "fused"] = Field(
+        "averaged", description="averaged: eqs. 26-28, one fit per point; fused: eq. 29, one fit")
+    delta: float = Field(0.05, gt=0, description="exploration primitive half-range (rad or m)")
+    explore_steps: int = Field(4, ge=0, description="exploration steps after discovery")
+    reexplore_steps: int = Field(2, ge=0, description="exploration steps on a failed prediction")
+    reexplore_threshold: float = Field(
+        0.01, gt=0, description="DQdist between predicted and observed displacement that re-explores")
+    step: float = Field(0.05, gt=0, description="DQdist from the current pose to the intermediate target")
+    interpolation: Literal["decoupled", "screw"] = Field(
+        "decoupled", description="ScLERP of the intermediate targets")
+    max_action: float = Field(0.2, gt=0, description="largest increment of one actuator per step (rad or m)")
+    neighbours: Literal["pose", "recent"] = Field(
+        "pose", description="nearest by the point's pose before (pose) or the latest observations (recent)")
+    discovery: Literal["move", "given"] = Field("move", description="actuator discovery (eq. 17)")
+    discovery_delta: float | None = Field(None, gt=0, description="discovery move (default: delta)")
+    discovery_threshold: float | None = Field(
+        None, gt=0, description="DQdist that counts as moved (default: discovery_delta / 4, half of "
+                                "what a revolute or prismatic joint's move gives every point it moves)")
+    eta: list[float] | None = Field(None, description="averaging weights of the points, ordered by a_i "
+                                                      "(the last row of H; default: equal)")
+    ridge: float = Field(1e-6, ge=0, description="ridge term on the weights w: makes the fit unique when "
+                                               "neighbours are degenerate (a point's unmoved observations)")
+    fused_loss: Literal["distances", "squares"] = Field(
+        "distances", description="fused mode: sum of DQdist (eq. 29) or of its squares")
+    lbfgs_iters: int = Field(20, ge=1, description="L-BFGS iterations per DQreg solve")
+    lbfgs_tol: float = Field(1e-10, gt=0, description="L-BFGS gradient tolerance")
+    solver: Literal["batched", "torch"] = Field(
+        "batched", description="batched: one L-BFGS history per problem; torch: torch.optim.LBFGS alone")
+
+
+class KMF(Controller):
+    """The KMF multi-point controller (see the module docstring)."""
+
+    name = "kmf"
+    Params = KMFParams
+
+    # ------------------------------------------------------------------ reset
+
+    def reset(self, obs: Tensor, targets: Tensor, ctx: Context) -> None:
+        p: KMFParams = self.params
+        B, n, _ = obs.shape
+        m = ctx.n_actuators
+        self.B, self.n, self.m, self.dtype = B, n, m, obs.dtype
+        self.targets = targets
+        cap = ctx.budget + 1
+        self.mem_pose = torch.zeros(B, cap, n, 8, dtype=obs.dtype)
+        self.mem_disp = dq.identity((B, cap, n), obs.dtype)
+        self.mem_prim = torch.zeros(B, cap, m, dtype=obs.dtype)
+        self.count = torch.zeros(B, dtype=torch.long)
+        # every exploratory primitive of episode b is drawn from its own seed
+        self.randoms = torch.stack([torch.rand(cap, m, generator=seeding.generator(s, "kmf-explore"),
+                                               dtype=obs.dtype) for s in ctx.seeds]) * 2 - 1
+        self.draws = torch.zeros(B, dtype=torch.long)
+        self.disc_delta = p.discovery_delta or p.delta
+        self.disc_threshold = p.discovery_threshold or self.disc_delta / 4
+        if p.discovery == "given":
+            self.S = ctx.structure.unsqueeze(0).expand(B, n, m).clone()
+            self.disc_next = torch.full((B,), m, dtype=torch.long)
+            self.explore_left = torch.full((B,), p.explore_steps, dtype=torch.long)
+        else:
+            self.S = torch.zeros(B, n, m, dtype=torch.bool)
+            self.disc_next = torch.zeros(B, dtype=torch.long)
+            self.explore_left = torch.zeros(B, dtype=torch.long)
+        if p.eta is not None and len(p.eta) != n:
+            raise ValueError(f"eta has {len(p.eta)} weights for {n} control points")
+        self.before = obs
+        self.phase = torch.full((B,), -1, dtype=torch.long)
+        self.pred = dq.identity((B, n), obs.dtype)
+
+    # -------------------------------------------------------------------- act
+
+    def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
+        p: KMFParams = self.params
+        B, m = self.B, self.m
+        discovering = self.disc_next < m
+        exploring = ~discovering & ((self.explore_left > 0) | (self.count < p.k))
+        phase = torch.full((B,), int(Phase.CONTROL), dtype=torch.long)
+        phase[exploring] = int(Phase.EXPLORE)
+        phase[discovering] = int(Phase.DISCOVERY)
+        cmd = torch.zeros(B, m, dtype=self.dtype)
+
+        rows = torch.nonzero(discovering & active).squeeze(-1)
+        cmd[rows, self.disc_next[rows]] = self.disc_delta
+
+        rows = torch.nonzero(exploring & active).squeeze(-1)
+        cmd[rows] = p.delta * self.randoms[rows, self.draws[rows]]
+        self.draws[rows] += 1
+        self.explore_left[rows] = (self.explore_left[rows] - 1).clamp(min=0)
+
+        rows = torch.nonzero((phase == Phase.CONTROL) & active).squeeze(-1)
+        if len(rows):
+            cmd[rows], self.pred[rows] = self._control(obs[rows], rows)
+        self.before = obs
+        self.phase = phase
+        return cmd, phase
+
+    def _neighbours(self, obs: Tensor, rows: Tensor) -> Tensor:
+        """Indices (R, n, k) of each point's k nearest observations (R rows)."""
+        p: KMFParams = self.params
+        cap = self.mem_pose.shape[1]
+        valid = torch.arange(cap).unsqueeze(0) < self.count[rows].unsqueeze(1)  # (R, cap)
+        if p.neighbours == "recent":
+            score = -torch.arange(cap, dtype=self.dtype).expand(len(rows), cap).clone()
+            score = score.unsqueeze(-1).expand(-1, -1, self.n)
+        else:
+            score = dq.dist_sq(self.mem_pose[rows], obs.unsqueeze(1))  # (R, cap, n)
+        if p.combine == "fused":
+            score = score.sum(-1, keepdim=True).expand(-1, -1, self.n)
+        score = torch.where(valid.unsqueeze(-1), score, torch.inf)
+        return score.topk(p.k, dim=1, largest=False).indices.transpose(1, 2)  # (R, n, k)
+
+    def _control(self, obs: Tensor, rows: Tensor) -> tuple[Tensor, Tensor]:
+        """Actuations (R, m) and predicted displacements (R, n, 8) for the control rows."""
+        p: KMFParams = self.params
+        R, n, k = len(rows), self.n, p.k
+        inter = dq.step_toward(obs, self.targets[rows], p.step, p.interpolation)
+        want = dq.rel(obs, inter)  # (R, n, 8) desired displacements
+        idx = self._neighbours(obs, rows)  # (R, n, k)
+        r_ = rows.view(R, 1, 1)
+        D = self.mem_disp[r_, idx, torch.arange(n).view(1, n, 1)]  # (R, n, k, 8)
+        A = self.mem_prim[r_, idx]  # (R, n, k, m)
+        S = self.S[rows].to(self.dtype)  # (R, n, m)
+        if p.combine == "fused":
+            w = dqreg.solve(D, want, ridge=p.ridge, sum_of=p.fused_loss, solver=p.solver,
+                            max_iter=p.lbfgs_iters, tol=p.lbfgs_tol)  # (R, k)
+            distal = S.sum(-1).argmax(-1)  # the point moved by the most actuators: n in eq. 29
+            b = (w.unsqueeze(-1) * A[:, 0]).sum(1) * S[torch.arange(R), distal]
+            W = w.unsqueeze(1).expand(R, n, k)
+        else:
+            W = dqreg.solve(D.reshape(R * n, 1, k, 8), want.reshape(R * n, 1, 8), ridge=p.ridge,
+                            solver=p.solver, max_iter=p.lbfgs_iters, tol=p.lbfgs_tol).view(R, n, k)
+            b_i = (W.unsqueeze(-1) * A).sum(2) * S  # (R, n, m): Z(A_i w_i)
+            eta = self._eta(S)  # (R, n)
+            b = (eta.unsqueeze(-1) * b_i).sum(1) / eta.sum(1, keepdim=True)
+        scale = (p.max_action / b.abs().amax(-1).clamp(min=1e-300)).clamp(max=1.0)  # (R,)
+        b = b * scale.unsqueeze(-1)
+        if p.combine == "fused":
+            W = W * scale.view(R, 1, 1)
+        else:  # the applied b in each point's own basis: A_i^T w = b over the a_i actuators
+            M = (A * S.unsqueeze(2)).transpose(-1, -2)  # (R, n, m, k)
+            rhs = (b.unsqueeze(1) * S).unsqueeze(-1)  # (R, n, m, 1)
+            W = torch.linalg.lstsq(M, rhs, driver="gelsd").solution.squeeze(-1)
+        return b, dq.dqlc(D, W)
+
+    def _eta(self, S: Tensor) -> Tensor:
+        """(R, n) averaging weight of each point: eta by rank of a_i (the last row of H)."""
+        p: KMFParams = self.params
+        if p.eta is None:
+            return torch.ones(S.shape[:2], dtype=self.dtype)
+        rank = S.sum(-1).argsort(dim=-1, stable=True).argsort(dim=-1)  # (R, n) rank by a_i
+        return torch.tensor(p.eta, dtype=self.dtype)[rank]
+
+    # ---------------------------------------------------------------- observe
+
+    def observe(self, obs: Tensor, applied: Tensor, active: Tensor) -> None:
+        p: KMFParams = self.params
+        rows = torch.nonzero(active).squeeze(-1)
+        disp = dq.rel(self.before[rows], obs[rows])  # (R, n, 8)
+        slot = self.count[rows]
+        self.mem_pose[rows, slot] = self.before[rows]
+        self.mem_disp[rows, slot] = disp
+        self.mem_prim[rows, slot] = applied[rows]
+        self.count[rows] += 1
+        ph = self.phase[rows]
+
+        d = rows[ph == Phase.DISCOVERY]
+        if len(d):
+            moved = dq.dist(self.before[d], obs[d]) > self.disc_threshold  # (Rd, n)
+            self.S[d, :, self.disc_next[d]] = moved
+            self.disc_next[d] += 1
+            finished = d[self.disc_next[d] == self.m]
+            self.explore_left[finished] = p.explore_steps
+
+        c = ph == Phase.CONTROL
+        if c.any():
+            cr = rows[c]
+            err = dq.dist(self.pred[cr], disp[c]).amax(-1)
+            bad = cr[err > p.reexplore_threshold]
+            self.explore_left[bad] = p.reexplore_steps

@@ -1,0 +1,166 @@
+"""DQreg (eqs. 13 to 16, 25 and 29): the weights of a dual-quaternion linear combination.
+
+A problem has n >= 1 control points; point i has k observed displacements ``D[i]`` (k, 8)
+and a desired displacement ``g[i]`` (8,). The weights ``w`` (k,) are shared by the points
+of one problem and minimise
+
+- one point (eq. 25): ``DQdist(g, DQLC(D, w))^2``: the square has the same minimiser as
+  the distance and is smooth where the fit is exact;
+- several points, ``fused`` (eq. 29): ``sum_i DQdist(g_i, DQLC(D_i, w))``, the paper's sum
+  of distances (``sum_of="squares"`` sums squares instead),
+
+plus ``ridge * |w|^2``. The start is the least-squares solution of the linearised problem
+(rotation vectors and translations combine linearly for small displacements: the first
+order of DQLC), refined by L-BFGS on the exact loss.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+import torch
+
+from kmfbench import dq, lbfgs
+
+Tensor = torch.Tensor
+
+
+def rotvec(q: Tensor) -> Tensor:
+    """Rotation vector ``angle * axis`` (..., 3) of unit quaternions (log map), short path."""
+    q = dq.qcanon(q)
+    phi = torch.atan2(dq.safe_norm(q[..., 1:]), q[..., 0])
+    return 2.0 * q[..., 1:] / torch.sinc(phi / math.pi).unsqueeze(-1)
+
+
+def _linear_parts(x: Tensor) -> Tensor:
+    """(..., 8) displacements -> (..., 6): half rotation vector and half translation."""
+    return 0.5 * torch.cat((rotvec(x[..., :4]), dq.translation(x)), dim=-1)
+
+
+def linear_model(D: Tensor, g: Tensor, ridge: float = 0.0, weights: Tensor | None = None
+                 ) -> tuple[Tensor, Tensor]:
+    """The linearised problem ``min_w sum_i c_i |M_i w - y_i|^2 + ridge |w|^2``.
+
+    D (P, n, k, 8), g (P, n, 8), point weights ``c`` (P, n) (default 1). Returns its
+    least-squares solution w (P, k) and the inverse of its Hessian (P, k, k), a
+    preconditioner for the exact problem.
+    """
+    P, n, k, _ = D.shape
+    c = torch.ones(P, n, dtype=D.dtype) if weights is None else weights
+    sc = c.sqrt().view(P, n, 1, 1)
+    M = (sc * _linear_parts(D).transpose(-1, -2)).reshape(P, 6 * n, k)
+    y = (sc.squeeze(-1) * _linear_parts(g)).reshape(P, 6 * n, 1)
+    if ridge > 0:
+        M = torch.cat((M, math.sqrt(ridge) * torch.eye(k, dtype=D.dtype).expand(P, k, k)), dim=1)
+        y = torch.cat((y, torch.zeros(P, k, 1, dtype=D.dtype)), dim=1)
+    w = torch.linalg.lstsq(M, y, driver="gelsd").solution.squeeze(-1)
+    H = 2.0 * M.transpose(-1, -2) @ M
+    scale = H.diagonal(dim1=-2, dim2=-1).mean(-1).clamp(min=1e-300).view(P, 1, 1)
+    h0 = torch.linalg.inv(H + 1e-9 * scale * torch.eye(k, dtype=D.dtype))
+    return w, h0
+
+
+def linear_init(D: Tensor, g: Tensor, ridge: float = 0.0) -> Tensor:
+    """Least-squares weights of the linearised problem: (P, n, k, 8), (P, n, 8) -> (P, k)."""
+    return linear_model(D, g, ridge)[0]
+
+
+class Problem:
+    """P DQreg problems with their constants precomputed: D (P, n, k, 8), g (P, n, 8).
+
+    ``loss(w)`` evaluates the same function as :func:`loss` with fewer tensor operations:
+    the half angles and axes of the observed rotations and the conjugate desired rotation
+    are computed once, so that an evaluation is ``k`` quaternion powers, ``k`` products
+    and the distance.
+    """
+
+    def __init__(self, D: Tensor, g: Tensor, ridge: float = 0.0, sum_of: str = "distances"):
+        t, r = dq.to_pose(D)
+        r = dq.qcanon(dq.qnormalize(r))
+        vn = dq.safe_norm(r[..., 1:])
+        self.phi = torch.atan2(vn, r[..., 0])  # (P, n, k) half angles
+        self.axis = r[..., 1:] / torch.where(vn > 0, vn, 1).unsqueeze(-1)
+        self.t = t  # (P, n, k, 3)
+        self.g_conj = dq.qconj(dq.qnormalize(g[..., :4]))
+        self.g_t = dq.translation(g)
+        self.ridge = ridge
+        self.squares = D.shape[1] == 1 or sum_of == "squares"
+
+    def fit(self, w: Tensor) -> tuple[Tensor, Tensor]:
+        """Rotation (P, n, 4) and translation (P, n, 3) of DQLC at weights w (P, k)."""
+        a = w.unsqueeze(1) * self.phi
+        rw = torch.cat((torch.cos(a).unsqueeze(-1), torch.sin(a).unsqueeze(-1) * self.axis), dim=-1)
+        prod = rw[..., 0, :]
+        for i in range(1, rw.shape[-2]):
+            prod = dq.qmul(prod, rw[..., i, :])
+        return prod, (w.unsqueeze(1).unsqueeze(-1) * self.t).sum(-2)
+
+    def point_dist_sq(self, w: Tensor) -> Tensor:
+        """(P, n) squared distance of each point's fit to its desired displacement."""
+        r, t = self.fit(w)
+        return dq.rel_dist_sq(dq.qmul(self.g_conj, r), t - self.g_t)
+
+    def point_dist(self, w: Tensor) -> Tensor:
+        return self.point_dist_sq(w).sqrt()
+
+    def loss(self, w: Tensor) -> Tensor:
+        sq = self.point_dist_sq(w)
+        if self.squares:
+            out = sq.sum(-1)
+        else:
+            pos = sq > 0
+            out = torch.where(pos, torch.sqrt(torch.where(pos, sq, torch.ones_like(sq))), 0).sum(-1)
+        return out + self.ridge * (w * w).sum(-1)
+
+
+def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float = 0.0,
+         sum_of: Literal["distances", "squares"] = "distances") -> Tensor:
+    """The DQreg loss of each problem, from the definitions (eqs. 12, 16, 25, 29):
+    w (P, k), D (P, n, k, 8), g (P, n, 8) -> (P,)."""
+    fit = dq.dqlc(D, w.unsqueeze(1).expand(-1, D.shape[1], -1))
+    sq = dq.dist_sq(g, fit)  # (P, n)
+    if D.shape[1] == 1 or sum_of == "squares":
+        out = sq.sum(-1)
+    else:
+        out = dq.dist(g, fit).sum(-1)
+    return out + ridge * (w * w).sum(-1)
+
+
+def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, sum_of: str = "distances",
+          init: Literal["linear", "zeros"] = "linear", solver: Literal["batched", "torch"] = "batched",
+          max_iter: int = 50, tol: float = 1e-12) -> Tensor:
+    """The DQreg weights of P independent problems: D (P, n, k, 8), g (P, n, 8) -> w (P, k).
+
+    ``solver="batched"``: :func:`kmfbench.lbfgs.minimize`, one history and line search
+    per problem. ``solver="torch"``: ``torch.optim.LBFGS`` (strong Wolfe line search) on
+    each problem alone, in a Python loop: the reference, slower by about the batch size.
+    """
+    w_lin, h0 = linear_model(D, g, ridge)
+    w0 = w_lin if init == "linear" else torch.zeros_like(w_lin)
+    problem = Problem(D, g, ridge, sum_of)
+    if solver == "batched":
+        if not problem.squares:  # sum of distances: weigh each point by 1 / (2 dist) at the start
+            d = problem.point_dist(w0).clamp(min=1e-6)
+            h0 = linear_model(D, g, ridge, weights=0.5 / d)[1]
+        return lbfgs.minimize(problem.loss, w0, max_iter=max_iter, tol_grad=tol, tol_change=tol * 1e-3,
+                              h0=h0).x
+    if solver == "torch":
+        out = []
+        for p in range(D.shape[0]):
+            w = w0[p:p + 1].clone().requires_grad_(True)
+            opt = torch.optim.LBFGS([w], max_iter=max_iter, tolerance_grad=tol,
+                                    tolerance_change=tol * 1e-3, history_size=10,
+                                    line_search_fn="strong_wolfe")
+
+            def closure(p=p, w=w, opt=opt):
+                opt.zero_grad()
+                f = loss(w, D[p:p + 1], g[p:p + 1], ridge, sum_of).sum()
+                f.backward()
+                return f
+
+            with torch.enable_grad():
+                opt.step(closure)
+            out.append(w.detach())
+        return torch.cat(out)
+    raise ValueError(f"unknown solver {solver!r} (batched or torch)")

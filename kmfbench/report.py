@@ -1,0 +1,349 @@
+"""Reports: tables (pandas, markdown) and figures (matplotlib) from a run's files alone.
+
+``kmfbench report DIR`` rebuilds ``DIR/report.md`` and its PNG figures from
+``results.csv``, ``steps.csv``, ``joints.csv``, ``study.yaml`` and ``meta.json``.
+Success rates carry a Wilson 95 % interval; steps are medians with the interquartile
+range over all episodes (an episode that fails counts its whole budget).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+import yaml  # noqa: E402
+
+from kmfbench.errors import KmfbenchError  # noqa: E402
+
+IDENTITY = ["robot", "controller", "task", "arrangement", "dof"]
+Z95 = 1.959963984540054
+
+
+@dataclass
+class Run:
+    dir: Path
+    results: pd.DataFrame
+    steps: pd.DataFrame | None
+    joints: pd.DataFrame | None
+    study: dict
+    meta: dict
+
+    @property
+    def sweep_columns(self) -> list[str]:
+        return [k for k in self.study.get("sweep", {}) if k != "arrangement"]
+
+    @property
+    def identity(self) -> list[str]:
+        """The columns that tell cells apart and vary in this run (controller always)."""
+        cols = [c for c in IDENTITY + self.sweep_columns if c in self.results]
+        return [c for c in cols if c == "controller" or self.results[c].nunique() > 1]
+
+
+def load_run(d: str | Path) -> Run:
+    d = Path(d)
+    path = d / "results.csv"
+    if not path.exists():
+        raise KmfbenchError("no results.csv here: not the output folder of `kmfbench run`", source=str(d))
+    results = pd.read_csv(path, keep_default_na=False, na_values=[""])
+    results["success"] = results["success"].astype(str).str.lower() == "true"
+    for c in ("arrangement", "task", "controller", "robot"):
+        if c in results:
+            results[c] = results[c].astype(object).where(results[c].notna(), "").astype(str)
+    steps = pd.read_csv(d / "steps.csv") if (d / "steps.csv").exists() else None
+    joints = pd.read_csv(d / "joints.csv") if (d / "joints.csv").exists() else None
+    study = yaml.safe_load((d / "study.yaml").read_text()) if (d / "study.yaml").exists() else {}
+    meta = json.loads((d / "meta.json").read_text()) if (d / "meta.json").exists() else {}
+    return Run(d, results, steps, joints, study or {}, meta)
+
+
+# ---------------------------------------------------------------------- numbers
+
+
+def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """Wilson score interval of a binomial proportion k / n."""
+    if n == 0:
+        return (math.nan, math.nan)
+    p = k / n
+    den = 1 + z * z / n
+    mid = (p + z * z / (2 * n)) / den
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
+    return (max(0.0, mid - half), min(1.0, mid + half))
+
+
+def _stats(g: pd.DataFrame) -> dict:
+    n, k = len(g), int(g["success"].sum())
+    lo, hi = wilson(k, n)
+    q1, med, q3 = np.percentile(g["steps"], [25, 50, 75])
+    ok = g[g["success"]]
+    return {"episodes": n, "success": k / n, "success_lo": lo, "success_hi": hi,
+            "steps_median": med, "steps_q1": q1, "steps_q3": q3,
+            "steps_median_success": float(ok["steps"].median()) if len(ok) else math.nan,
+            "pos_err_mm": float(g["pos_err_mm"].median()), "rot_err_deg": float(g["rot_err_deg"].median()),
+            "explore_steps": float(g["explore_steps"].mean())}
+
+
+def cell_table(run: Run) -> pd.DataFrame:
+    """One row per cell: its identity columns and statistics over its episodes."""
+    keys = ["cell", *[c for c in IDENTITY + run.sweep_columns if c in run.results]]
+    rows = [{**dict(zip(keys, key)), **_stats(g)} for key, g in run.results.groupby(keys, sort=False)]
+    table = pd.DataFrame(rows).sort_values("cell").reset_index(drop=True)
+    return attach_reference(table, run.study.get("reference", []))
+
+
+def summary_table(run: Run) -> pd.DataFrame:
+    keys = [c for c in ("robot", "controller") if c == "controller" or run.results[c].nunique() > 1]
+    rows = [{**dict(zip(keys, key if isinstance(key, tuple) else (key,))), **_stats(g)}
+            for key, g in run.results.groupby(keys, sort=False)]
+    return pd.DataFrame(rows)
+
+
+def _matches(row: pd.Series, match: dict) -> bool:
+    for col, want in match.items():
+        if col not in row or pd.isna(row[col]):
+            return False
+        have = row[col]
+        try:
+            if float(have) != float(want):
+                return False
+        except (TypeError, ValueError):
+            if str(have) != str(want):
+                return False
+    return True
+
+
+def attach_reference(table: pd.DataFrame, references: list[dict]) -> pd.DataFrame:
+    """Add ``paper`` (and ``paper_metric``) from the study's reference numbers."""
+    table = table.copy()
+    table["paper"] = math.nan
+    table["paper_metric"] = ""
+    for ref in references:
+        for v in ref.get("values", []):
+            for i, row in table.iterrows():
+                if _matches(row, v.get("match", {})):
+                    table.at[i, "paper"] = v["value"]
+                    table.at[i, "paper_metric"] = ref["metric"]
+    return table
+
+
+# ----------------------------------------------------------------------- tables
+
+
+def _pct(x: float) -> str:
+    return "-" if math.isnan(x) else f"{100 * x:.0f}"
+
+
+def _num(x: float, nd: int = 0) -> str:
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
+
+
+def _format(table: pd.DataFrame, ident: list[str], with_paper: bool) -> pd.DataFrame:
+    out = pd.DataFrame()
+    for c in ident:
+        out[c] = table[c].astype(str)
+    out["n"] = table["episodes"]
+    out["success % [95% CI]"] = [f"{_pct(s)} [{_pct(lo)}, {_pct(hi)}]"
+                                 for s, lo, hi in zip(table["success"], table["success_lo"], table["success_hi"])]
+    out["steps median [IQR]"] = [f"{_num(m)} [{_num(a)}, {_num(b)}]"
+                                 for m, a, b in zip(table["steps_median"], table["steps_q1"], table["steps_q3"])]
+    out["steps, successes"] = [_num(x) for x in table["steps_median_success"]]
+    out["pos err mm"] = [_num(x, 1) for x in table["pos_err_mm"]]
+    out["rot err deg"] = [_num(x, 2) for x in table["rot_err_deg"]]
+    if with_paper:
+        out["paper"] = [("-" if math.isnan(p) else (f"{p:.0f} steps" if m == "steps" else f"{100 * p:.0f} %"))
+                        for p, m in zip(table["paper"], table["paper_metric"])]
+    return out
+
+
+def md(df: pd.DataFrame) -> str:
+    return df.to_markdown(index=False, disable_numparse=True)
+
+
+# ---------------------------------------------------------------------- figures
+
+
+def _label(row: dict, cols: list[str]) -> str:
+    return ", ".join(str(row[c]) if c in ("robot", "controller", "task") else f"{c} {row[c]}" for c in cols) or "all"
+
+
+def _facets(run: Run) -> tuple[list[str], list[str]]:
+    """Columns that split figures into panels, and those that make the lines of a panel."""
+    ident = run.identity
+    panel = [c for c in ("robot", "task") if c in ident]
+    return panel, [c for c in ident if c not in panel]
+
+
+def _grid(n: int):
+    cols = min(3, n)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 3.8 * rows), squeeze=False)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    return fig, list(axes.flat[:n])
+
+
+def _ee_curves(run: Run, budget: int) -> dict[int, np.ndarray]:
+    """cell -> (episodes, budget + 1) distance of the last control point, carried forward."""
+    out = {}
+    st = run.steps
+    last_point = run.results.groupby("cell")["control_points"].first().str.split().str[-1]
+    for cell, g in st.groupby("cell"):
+        g = g[g["point"] == last_point.get(cell)]
+        piv = g.pivot_table(index="seed", columns="step", values="dist")
+        piv = piv.reindex(columns=range(budget + 1)).ffill(axis=1)
+        out[int(cell)] = piv.to_numpy()
+    return out
+
+
+def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigma: float) -> None:
+    panel, lines = _facets(run)
+    groups = list(cells.groupby(panel, sort=False)) if panel else [((), cells)]
+    curves = _ee_curves(run, budget)
+    fig, axes = _grid(len(groups))
+    x = np.arange(budget + 1)
+    for ax, (key, g) in zip(axes, groups):
+        for _, row in g.iterrows():
+            c = curves.get(int(row["cell"]))
+            if c is None or not len(c):
+                continue
+            med = np.nanmedian(c, axis=0)
+            q1, q3 = np.nanpercentile(c, [25, 75], axis=0)
+            (ln,) = ax.plot(x, med, lw=1.5, label=_label(row, lines))
+            ax.fill_between(x, q1, q3, color=ln.get_color(), alpha=0.15, lw=0)
+        ax.axhline(sigma, color="k", ls=":", lw=1, label=f"sigma = {sigma}")
+        ax.set_yscale("log")
+        ax.set_xlabel("step")
+        ax.set_ylabel("DQdist of the last control point")
+        ax.set_title(_title(run, panel, key))
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _title(run: Run, panel: list[str], key) -> str:
+    if not panel:
+        return str(run.study.get("name", ""))
+    return ", ".join(map(str, key if isinstance(key, tuple) else (key,)))
+
+
+def figure_success_budget(run: Run, cells: pd.DataFrame, path: Path, budget: int) -> None:
+    panel, lines = _facets(run)
+    groups = list(cells.groupby(panel, sort=False)) if panel else [((), cells)]
+    fig, axes = _grid(len(groups))
+    b = np.arange(budget + 1)
+    for ax, (key, g) in zip(axes, groups):
+        for _, row in g.iterrows():
+            r = run.results[run.results["cell"] == row["cell"]]
+            ok = np.sort(r.loc[r["success"], "steps"].to_numpy())
+            rate = np.searchsorted(ok, b, side="right") / max(len(r), 1)
+            ax.step(b, 100 * rate, where="post", lw=1.5, label=_label(row, lines))
+        ax.set_xlabel("step budget")
+        ax.set_ylabel("success %")
+        ax.set_ylim(-2, 102)
+        ax.set_title(_title(run, panel, key))
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def figure_joints(run: Run, cells: pd.DataFrame, path: Path) -> list[int]:
+    """Joint positions over the first episode of up to three cells (the paper's Figure 7)."""
+    J, st = run.joints, run.steps
+    picks = []
+    for _, g in cells.groupby("task", sort=False):
+        picks.append(int(g.sort_values("cell").iloc[-1]["cell"]))
+    picks = picks[:3]
+    fig, axes = _grid(len(picks))
+    for ax, cell in zip(axes, picks):
+        jc = J[J["cell"] == cell]
+        piv = jc.pivot_table(index="step", columns="joint", values="value", sort=False)
+        for name in piv.columns:
+            ax.plot(piv.index, piv[name], lw=1.2, label=name)
+        ph = st[(st["cell"] == cell) & (st["seed"] == jc["seed"].iloc[0])].drop_duplicates("step")
+        for s in ph.loc[ph["phase"].isin(["explore", "discovery"]), "step"]:
+            ax.axvspan(s - 1, s, color="orange", alpha=0.15, lw=0)
+        row = cells[cells["cell"] == cell].iloc[0]
+        ax.set_title(f"cell {cell}: {row['controller']}, {row['task']}, seed {jc['seed'].iloc[0]}", fontsize=9)
+        ax.set_xlabel("step (shaded: discovery and exploration)")
+        ax.set_ylabel("joint position (rad)")
+        ax.legend(fontsize=6, ncol=2)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return picks
+
+
+# ----------------------------------------------------------------------- report
+
+
+def write_report(d: str | Path) -> Path:
+    """Write ``report.md`` and its figures into ``d`` from the files there."""
+    run = load_run(d)
+    st = run.study
+    budget = int(st.get("budget", int(run.results["steps"].max())))
+    sigma = float(st.get("sigma", 0.03))
+    cells = cell_table(run)
+    ident = run.identity
+    with_paper = cells["paper"].notna().any()
+    meta = run.meta
+    study_file = meta.get("study_file", f"studies/{st.get('name', 'STUDY')}.yaml")
+    rerun = f"kmfbench run {study_file} --out {run.dir}"
+    lines = [f"# {st.get('name', run.dir.name)}", ""]
+    if st.get("description"):
+        lines += [st["description"].strip(), ""]
+    lines += [f"Regenerate the run: `{rerun}`. This report from its files: `kmfbench report {run.dir}`.", ""]
+    lines += [f"{len(cells)} cells, {len(run.results)} episodes; budget {budget} steps, success when every "
+              f"control point is within DQdist {sigma} of its target (about {2000 * sigma:.0f} mm or "
+              f"{math.degrees(4 * math.asin(sigma / 2)):.1f} degrees).",
+              ""]
+    dirty = " (with uncommitted changes)" if meta.get("git_dirty") else ""
+    prov = [f"commit {str(meta.get('git_commit'))[:10]}{dirty}" if meta.get("git_commit") else None,
+            f"torch {meta.get('versions', {}).get('torch')}" if meta.get("versions") else None,
+            f"{meta['machine']['cpus']} CPUs" if meta.get("machine") else None,
+            f"run time {meta['run_s']:.0f} s" if meta.get("run_s") is not None else None,
+            f"finished {meta['end']}" if meta.get("end") else None]
+    if any(prov):
+        lines += ["Provenance (meta.json): " + "; ".join(p for p in prov if p) + ".", ""]
+    lines += ["## Summary", "", f"Per controller, over all its episodes (`{rerun}`):", ""]
+    summary = summary_table(run)
+    lines += [md(_format(summary, [c for c in ("robot", "controller") if c in summary], False)), ""]
+    if with_paper:
+        ref = cells[cells["paper"].notna()]
+        lines += ["Beside the published numbers (each a single run; ours over seeds or targets):", ""]
+        lines += [md(_format(ref, ident, True)), ""]
+        for r in st.get("reference", []):
+            lines += [f"- {r['source']}" + (f": {r['note']}" if r.get("note") else "")]
+        lines += [""]
+    lines += ["## Cells", "", f"One row per cell (`{rerun}`). Steps count every actuation (discovery, "
+              "exploration, control); `steps, successes` is the median over successful episodes only.", ""]
+    lines += [md(_format(cells, ["cell", *ident], with_paper)), ""]
+    lines += ["## Figures", ""]
+    if run.steps is not None:
+        figure_distance(run, cells, run.dir / "distance.png", budget, sigma)
+        lines += ["![distance against steps](distance.png)", "",
+                  "DQdist of the last control point (the end effector) against steps: median over the "
+                  "episodes of each cell, shaded between the quartiles; a finished episode keeps its last "
+                  "distance (the paper's Figures 3 and 6).", ""]
+    figure_success_budget(run, cells, run.dir / "success_budget.png", budget)
+    lines += ["![success against budget](success_budget.png)", "",
+              "Success rate against the step budget: the share of episodes that reached within b steps.", ""]
+    if run.joints is not None and run.steps is not None and len(run.joints):
+        picks = figure_joints(run, cells, run.dir / "joints.png")
+        lines += ["![joint positions](joints.png)", "",
+                  f"Joint positions over the first episode of cells {', '.join(map(str, picks))} "
+                  "(the paper's Figure 7); the larger jumps are exploration.", ""]
+    path = run.dir / "report.md"
+    path.write_text("\n".join(lines))
+    return path

@@ -1,0 +1,231 @@
+"""The study file: pydantic models, unknown keys rejected.
+
+A study names robots, controllers (registry presets with parameter overrides) and tasks;
+a sweep turns any field into a grid axis. Every (robot, controller, task, sweep point)
+is a cell; a cell runs its episodes as one batch. See ``studies/*.yaml`` for examples
+and ``docs`` in the README for every field.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+_STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+class Strict(BaseModel):
+    model_config = _STRICT
+
+
+class Pose(Strict):
+    """A target pose: position (m) and orientation as ZYX Euler angles (rad) or a
+    quaternion (w, x, y, z)."""
+
+    xyz: tuple[float, float, float]
+    euler_zyx: tuple[float, float, float] | None = None
+    quaternion: tuple[float, float, float, float] | None = None
+
+    @model_validator(mode="after")
+    def _one_orientation(self) -> Pose:
+        if (self.euler_zyx is None) == (self.quaternion is None):
+            raise ValueError("give the orientation as euler_zyx or as quaternion (one of them)")
+        if self.quaternion is not None and sum(c * c for c in self.quaternion) < 1e-12:
+            raise ValueError("quaternion must not be zero")
+        return self
+
+
+class RandomTargets(Strict):
+    """``count`` targets: the FK of joint vectors drawn uniformly in ``[low, high]`` (rad or m,
+    within the joint limits) for the enabled joints, the others at the start values."""
+
+    count: int = Field(ge=1)
+    low: float = -1.0
+    high: float = 1.0
+    seed: int = 0
+
+    @model_validator(mode="after")
+    def _range(self) -> RandomTargets:
+        if self.low > self.high:
+            raise ValueError(f"low ({self.low}) is above high ({self.high})")
+        return self
+
+
+class Targets(Strict):
+    """Exactly one of: ``config`` (a joint vector whose FK gives every point's target),
+    ``poses`` (a pose per control point, by link name), ``random``."""
+
+    config: list[float] | None = None
+    poses: dict[str, Pose] | None = None
+    random: RandomTargets | None = None
+
+    @model_validator(mode="after")
+    def _exactly_one(self) -> Targets:
+        given = [k for k in ("config", "poses", "random") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(f"give exactly one of config, poses, random (got {', '.join(given) or 'none'})")
+        return self
+
+
+class Enabled(Strict):
+    """Which joints the controller actuates: the ``last`` n, the ``first`` n, or ``joints``
+    by name. Omitted: all of them."""
+
+    last: int | None = Field(None, ge=1)
+    first: int | None = Field(None, ge=1)
+    joints: list[str] | None = Field(None, min_length=1)
+
+    @model_validator(mode="after")
+    def _one(self) -> Enabled:
+        if sum(v is not None for v in (self.last, self.first, self.joints)) != 1:
+            raise ValueError("give one of last, first, joints")
+        return self
+
+
+class Change(Strict):
+    """The robot changes during each episode: after ``step`` actuations, ``scale`` multiplies
+    the length leading to a link (by link name) and ``offset`` turns a joint's zero (rad)."""
+
+    step: int = Field(ge=1)
+    scale: dict[str, float] = Field(default_factory=dict)
+    offset: dict[str, float] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _something(self) -> Change:
+        if not self.scale and not self.offset:
+            raise ValueError("give scale or offset (or both)")
+        for link, f in self.scale.items():
+            if f <= 0:
+                raise ValueError(f"scale of '{link}' must be positive, got {f}")
+        return self
+
+
+class Task(Strict):
+    """A reaching task: where the robot starts, which points it controls, what they reach."""
+
+    name: str = Field(min_length=1)
+    control_points: list[str] | None = Field(None, min_length=1,
+                                             description="links to control (default: the end effector)")
+    arrangement: str | None = Field(None, description="a label for the control points in reports")
+    start: list[float] | None = Field(None, description="start joint vector (default: zero, clamped)")
+    enabled: Enabled | None = None
+    targets: Targets
+    change: Change | None = None
+
+    @field_validator("control_points")
+    @classmethod
+    def _unique(cls, v):
+        if v is not None and len(set(v)) != len(v):
+            raise ValueError("a control point is listed twice")
+        return v
+
+
+class ControllerSpec(Strict):
+    """A controller by registry name (a preset) with parameter overrides."""
+
+    name: str
+    label: str | None = Field(None, description="name in the results (default: name)")
+    params: dict[str, Any] = Field(default_factory=dict)
+
+    @property
+    def display(self) -> str:
+        return self.label or self.name
+
+
+class Noise(Strict):
+    """Gaussian tracking noise: standard deviation per position axis (mm) and per rotation
+    axis (degrees)."""
+
+    mm: float = Field(0.0, ge=0)
+    deg: float = Field(0.0, ge=0)
+
+
+class SweepAxis(Strict):
+    """A grid axis: the field ``path`` (as in error messages: ``tasks[0].enabled.last``;
+    ``[*]`` for every element) takes each of ``values`` (a list, or a mapping label -> value)."""
+
+    path: str = Field(min_length=1)
+    values: list[Any] | dict[str, Any]
+
+    @field_validator("values")
+    @classmethod
+    def _not_empty(cls, v):
+        if len(v) == 0:
+            raise ValueError("an empty sweep: give at least one value")
+        return v
+
+    def labelled(self) -> list[tuple[str, Any]]:
+        if isinstance(self.values, dict):
+            return list(self.values.items())
+        return [(_label(v), v) for v in self.values]
+
+
+def _label(v: Any) -> str:
+    if isinstance(v, dict) and len(v) == 1:
+        return str(next(iter(v.values())))
+    if isinstance(v, list):
+        return " ".join(map(str, v))
+    return str(v)
+
+
+class ReferenceValue(Strict):
+    """A published number for the cells whose columns equal ``match``."""
+
+    match: dict[str, str | int | float] = Field(default_factory=dict)
+    value: float
+
+
+class Reference(Strict):
+    """Published numbers to stand beside ours (for example the paper's tables)."""
+
+    source: str
+    metric: Literal["steps", "success_rate"]
+    note: str | None = None
+    values: list[ReferenceValue] = Field(min_length=1)
+
+
+class Study(Strict):
+    """A study file."""
+
+    name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
+    description: str = ""
+    seed: int = 0
+    robots: list[str] = Field(min_length=1)
+    controllers: list[ControllerSpec] = Field(min_length=1)
+    tasks: list[Task] = Field(min_length=1)
+    seeds: int | list[int] = Field(1, description="episodes per fixed-target task: a count or the seeds")
+    budget: int = Field(150, ge=1, description="steps (actuations) per episode")
+    sigma: float = Field(0.03, gt=0, description="success radius, DQdist, at every control point")
+    noise: Noise = Field(default_factory=Noise)
+    limits: Literal["auto", "on", "off"] = Field(
+        "auto", description="clamp to joint limits: auto = where the robot has them")
+    sweep: dict[str, SweepAxis] = Field(default_factory=dict)
+    reference: list[Reference] = Field(default_factory=list)
+
+    @field_validator("robots", mode="before")
+    @classmethod
+    def _one_robot(cls, v):
+        return [v] if isinstance(v, str) else v
+
+    @field_validator("seeds")
+    @classmethod
+    def _seeds(cls, v):
+        if isinstance(v, int) and v < 1:
+            raise ValueError("seeds must be at least 1")
+        if isinstance(v, list) and (not v or len(set(v)) != len(v)):
+            raise ValueError("seeds must be a non-empty list without repeats")
+        return v
+
+    @model_validator(mode="after")
+    def _names(self) -> Study:
+        names = [t.name for t in self.tasks]
+        if len(set(names)) != len(names):
+            raise ValueError("two tasks have the same name")
+        labels = [c.display for c in self.controllers]
+        if len(set(labels)) != len(labels):
+            raise ValueError("two controllers have the same label: give each a distinct label")
+        return self
+
+    def seed_list(self) -> list[int]:
+        return list(range(self.seeds)) if isinstance(self.seeds, int) else list(self.seeds)

@@ -1,0 +1,221 @@
+"""The KMF controller, DQreg and the episode runner."""
+
+import math
+
+import pytest
+import torch
+
+from kmfbench import controllers, dq, dqreg, episode, lbfgs
+from kmfbench.controllers.base import Phase
+from kmfbench.controllers.kmf import KMF
+from kmfbench.robots import registry
+
+F64 = torch.float64
+PAPER_TARGET = dq.from_pose(torch.tensor([0.4218, 0.0240, 0.0605], dtype=F64),
+                            dq.euler_zyx_to_quat(torch.tensor([0.6202, -0.6009, 2.7578], dtype=F64)))
+
+
+def random_displacements(P, n, k, seed, rot=0.1, trans=0.05):
+    g = torch.Generator().manual_seed(seed)
+    rv = rot * torch.randn(P, n, k, 3, generator=g, dtype=F64)
+    ang = rv.norm(dim=-1, keepdim=True)
+    r = torch.cat((torch.cos(ang / 2), torch.sin(ang / 2) * rv / ang), -1)
+    return dq.from_pose(trans * torch.randn(P, n, k, 3, generator=g, dtype=F64), r), g
+
+
+@pytest.mark.parametrize("n", [1, 3])
+def test_dqreg_recovers_known_weights(n):
+    D, g = random_displacements(64, n, 4, seed=n)
+    w_true = torch.randn(64, 4, generator=g, dtype=F64)
+    target = dq.dqlc(D, w_true.unsqueeze(1).expand(-1, n, -1))
+    for init in ("linear", "zeros"):
+        w = dqreg.solve(D, target, sum_of="squares", init=init, max_iter=100, tol=1e-14)
+        assert (w - w_true).abs().max() < 1e-6
+
+
+def test_batched_lbfgs_converges_as_well_as_torch_lbfgs_alone():
+    """Each problem of a batch reaches the loss that torch.optim.LBFGS reaches on it alone."""
+    D, g = random_displacements(40, 1, 4, seed=3)
+    w_true = torch.randn(40, 4, generator=g, dtype=F64)
+    # not exactly reachable: a desired displacement off the span of the observations
+    noise = dq.from_pose(0.02 * torch.randn(40, 1, 3, generator=g, dtype=F64), dq.identity((40, 1), F64)[..., :4])
+    target = dq.apply_rel(dq.dqlc(D, w_true.unsqueeze(1)), noise)
+    w_b = dqreg.solve(D, target, solver="batched", max_iter=100, tol=1e-12)
+    w_t = dqreg.solve(D, target, solver="torch", max_iter=100, tol=1e-12)
+    loss = dqreg.Problem(D, target).loss
+    assert torch.allclose(loss(w_b), loss(w_t), atol=1e-12, rtol=1e-8)
+    assert torch.allclose(w_b, w_t, atol=1e-5)
+    # and a problem's answer does not depend on the rest of the batch
+    w_alone = dqreg.solve(D[7:8], target[7:8], solver="batched", max_iter=100, tol=1e-12)
+    assert torch.allclose(w_alone, w_b[7:8], atol=1e-12)
+
+
+def test_fast_dqreg_loss_equals_the_definition():
+    D, g = random_displacements(10, 3, 4, seed=5)
+    w = torch.randn(10, 4, generator=g, dtype=F64)
+    target, _ = random_displacements(10, 3, 1, seed=6)
+    target = target[:, :, 0]
+    for sum_of in ("distances", "squares"):
+        assert torch.allclose(dqreg.Problem(D, target, 1e-3, sum_of).loss(w),
+                              dqreg.loss(w, D, target, 1e-3, sum_of), atol=1e-14)
+
+
+def test_lbfgs_on_a_quadratic_batch():
+    A = torch.randn(20, 5, 5, dtype=F64, generator=torch.Generator().manual_seed(0))
+    H = A @ A.transpose(-1, -2) + 0.1 * torch.eye(5, dtype=F64)
+    b = torch.randn(20, 5, dtype=F64)
+    res = lbfgs.minimize(lambda x: 0.5 * (x.unsqueeze(-2) @ H @ x.unsqueeze(-1)).squeeze() - (b * x).sum(-1),
+                         torch.zeros(20, 5, dtype=F64), max_iter=200, tol_grad=1e-10)
+    assert torch.allclose(res.x, torch.linalg.solve(H, b), atol=1e-7)
+    assert res.converged.all()
+
+
+# ------------------------------------------------------------------- episodes
+
+
+def paper_episodes(n_dof, seeds, budget=150):
+    robot = registry.load("kmf9")
+    B = len(seeds)
+    return episode.Episodes(robot=robot, points=["link_9"], q0=torch.zeros(B, 9, dtype=F64),
+                            targets=PAPER_TARGET.expand(B, 1, 8).clone(), seeds=list(seeds),
+                            enabled=list(range(9 - n_dof, 9)), budget=budget)
+
+
+def config_episodes(robot_name, q_target, points, seeds, budget=150, **kw):
+    robot = registry.load(robot_name)
+    B = len(seeds)
+    q_target = torch.as_tensor(q_target, dtype=F64).expand(B, -1)
+    return episode.Episodes(robot=robot, points=points, q0=torch.zeros(B, robot.n_joints, dtype=F64),
+                            targets=robot.fk(q_target, points), seeds=list(seeds), budget=budget, **kw)
+
+
+def test_kmf_reaches_on_planar2_and_kmf9_with_two_joints():
+    res = episode.run(config_episodes("planar2", [0.9, -0.7], ["link_2"], range(10)), controllers.make("kmf-paper"))
+    assert res.success.all(), res.steps
+    res = episode.run(paper_episodes(2, range(10)), controllers.make("kmf-paper"))
+    assert res.success.all(), res.steps
+    assert (res.final_dist.squeeze(-1) < 0.03).all()
+    # the paper's 2-DoF experiment counts discovery (2 steps) and exploration as steps
+    assert (res.phase_steps.sum(-1) == res.steps).all()
+    assert (res.phase_steps[:, Phase.DISCOVERY] == 2).all()
+
+
+def test_three_points_resolve_what_one_point_leaves_unresolved():
+    """Reaching an arch: with the end effector alone the arm ends elsewhere along its chain."""
+    q_target = [0.0, 0.0, 0.5, 0.0, 0.0, 0.5, 0.0, 0.0, 0.5]
+    pts = ["link_3", "link_6", "link_9"]
+    seeds = range(6)
+    one = episode.run(config_episodes("kmf9", q_target, ["link_9"], seeds), controllers.make("kmf-paper"))
+    three = episode.run(config_episodes("kmf9", q_target, pts, seeds), controllers.make("kmf-paper"))
+    robot = registry.load("kmf9")
+    want = robot.fk(torch.tensor([q_target], dtype=F64), pts)
+    # the final joint values of each run, from the traces
+    def final_q(res):
+        return torch.stack([res.trace_q[b, int(res.steps[b])] for b in range(len(seeds))])
+    mid_one = dq.dist(robot.fk(final_q(one), pts)[:, :2], want[:, :2]).amax(-1)
+    mid_three = dq.dist(robot.fk(final_q(three), pts)[:, :2], want[:, :2]).amax(-1)
+    assert one.success.float().mean() >= 0.5  # the end effector gets there...
+    assert (mid_one[one.success] > 0.03).float().mean() >= 0.5  # ...but the chain does not
+    assert three.success.float().mean() >= 0.5
+    assert (mid_three[three.success] < 0.03).all()  # with three points, every point does
+
+
+def test_batch_equals_one_by_one_and_same_seed_same_result():
+    seeds = [3, 11, 12, 40]
+    ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
+                         seeds, budget=60)
+    for combine in ("averaged", "fused"):
+        batch = episode.run(ep, controllers.make("kmf-paper", {"combine": combine}))
+        again = episode.run(ep, controllers.make("kmf-paper", {"combine": combine}))
+        assert torch.equal(batch.steps, again.steps) and torch.equal(batch.trace_q, again.trace_q, )
+        for i, s in enumerate(seeds):
+            one = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3],
+                                  ["link_3", "link_6", "link_9"], [s], budget=60)
+            alone = episode.run(one, controllers.make("kmf-paper", {"combine": combine}))
+            assert int(alone.steps[0]) == int(batch.steps[i])
+            assert bool(alone.success[0]) == bool(batch.success[i])
+            assert torch.allclose(alone.trace_q[0], batch.trace_q[i], atol=1e-9, equal_nan=True)
+    other = episode.run(config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3],
+                                        ["link_3", "link_6", "link_9"], [s + 1000 for s in seeds], budget=60),
+                        controllers.make("kmf-paper"))
+    assert not torch.equal(other.trace_q, batch.trace_q)  # another seed, other primitives
+
+
+def test_a_link_change_mid_episode_triggers_reexploration_and_kmf_still_reaches():
+    robot = registry.load("kmf9")
+    changed = robot.modified(scale={"link_5": 1.5})
+    seeds = list(range(8))
+    ep = paper_episodes(5, seeds)
+    ep.change = episode.Change(step=12, robot=changed)
+    # from step 12 on, the plant is the changed robot: the target stays reachable
+    kmf = controllers.make("kmf-paper")
+    res = episode.run(ep, kmf)
+    base = episode.run(paper_episodes(5, seeds), controllers.make("kmf-paper"))
+    long_enough = res.steps > 12
+    assert long_enough.any()
+    explore_after = (res.trace_phase[:, 13:] == Phase.EXPLORE).sum(-1)
+    explore_after_base = (base.trace_phase[:, 13:] == Phase.EXPLORE).sum(-1)
+    assert (explore_after[long_enough] >= 1).all()
+    assert explore_after[long_enough].float().mean() > explore_after_base[long_enough].float().mean()
+    assert res.success.float().mean() >= 0.75
+    changed_end = changed.fk(torch.stack([res.trace_q[b, int(res.steps[b])] for b in range(8)]), ["link_9"])
+    assert (dq.dist(changed_end, PAPER_TARGET)[res.success] < 0.03).all()
+
+
+class Spy(KMF):
+    """Records the type and shape of everything KMF is handed."""
+
+    seen: list = []
+
+    def reset(self, obs, targets, ctx):
+        Spy.seen.append(("reset", obs.shape, targets.shape, ctx.model))
+        super().reset(obs, targets, ctx)
+
+    def act(self, obs, active):
+        Spy.seen.append(("act", obs.shape, active.shape))
+        return super().act(obs, active)
+
+    def observe(self, obs, applied, active):
+        Spy.seen.append(("observe", obs.shape, applied.shape, active.shape, obs.clone(), applied.clone()))
+        super().observe(obs, applied, active)
+
+
+def test_kmf_is_handed_only_poses_and_its_own_increments():
+    Spy.seen = []
+    ep = paper_episodes(3, [0, 1], budget=20)
+    res = episode.run(ep, Spy())
+    assert KMF.needs_model is False
+    kinds = {s[0] for s in Spy.seen}
+    assert kinds == {"reset", "act", "observe"}
+    robot = ep.robot
+    for s in Spy.seen:
+        if s[0] == "reset":
+            assert s[1] == (2, 1, 8) and s[3] is None  # no model, no chain
+        if s[0] == "observe":
+            _, obs_shape, app_shape, _, obs, applied = s
+            assert obs_shape == (2, 1, 8) and app_shape == (2, 3)
+            # the observations are unit dual quaternions (poses), not joint values
+            assert torch.allclose(obs[..., :4].norm(dim=-1), torch.ones(2, 1, dtype=F64))
+    # what it observed equals the FK of the plant, which it never saw
+    last = Spy.seen[-1]
+    q_end = torch.stack([res.trace_q[b, int(res.steps[b])] for b in range(2)])
+    assert torch.allclose(last[4], robot.fk(q_end, ["link_9"]), atol=1e-12)
+
+
+def test_tracking_noise_is_seeded_and_has_the_requested_size():
+    ep = paper_episodes(2, [5, 6], budget=5)
+    ep.noise_mm, ep.noise_deg = 1.0, 0.5
+    plant = episode._Plant(ep)
+    obs = torch.stack([(plant.observe(), setattr(plant, "t", t))[0] for t in range(1, 6)])
+    pos, rot = dq.pose_error(obs, plant.true.expand_as(obs))
+    assert 0.3 < float(pos.mean()) < 3.0 and 0.1 < float(rot.mean()) < 1.5  # ~ sqrt(3) sigma
+    assert torch.equal(episode._Plant(ep).noise, plant.noise)
+
+
+def test_joint_limits_are_never_exceeded():
+    ep = config_episodes("panda", [0.0, 0.0, 0.0, -0.1, 0.0, 0.1, 0.0], ["tool"], range(4), budget=40)
+    ep.q0 = ep.robot.clamp(ep.q0)
+    res = episode.run(ep, controllers.make("kmf-paper", {"delta": 0.3, "max_action": 0.5}))
+    q = res.trace_q[~res.trace_q.isnan().any(-1)]
+    assert (q >= ep.robot.lower - 1e-12).all() and (q <= ep.robot.upper + 1e-12).all()
+    assert math.isclose(float(q[:, 3].max()), -0.0698, abs_tol=1e-9)  # it did press against a limit

@@ -1,0 +1,196 @@
+"""Studies through the CLI: the file contract, determinism, reports and bad input."""
+
+import json
+import textwrap
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from kmfbench.cli import app
+from kmfbench.studies import plan as planning
+from kmfbench.studies.run import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS
+
+runner = CliRunner()
+STUDIES = Path(__file__).resolve().parents[1] / "studies"
+
+TINY = textwrap.dedent("""\
+    name: tiny
+    description: Two controllers, a fixed and a random task, a sweep of k.
+    seed: 3
+    robots: [planar2]
+    controllers:
+      - {name: kmf-paper}
+      - {name: kmf-paper, label: fused, params: {combine: fused}}
+    tasks:
+      - name: reach
+        targets: {config: [0.9, -0.7]}
+      - name: random
+        control_points: [link_1, link_2]
+        targets: {random: {count: 3, low: -1, high: 1}}
+    seeds: 2
+    budget: 40
+    sweep:
+      k:
+        path: controllers[*].params.k
+        values: [3, 4]
+    reference:
+      - source: a made-up table
+        metric: steps
+        values:
+          - {match: {task: reach, k: 4}, value: 20}
+    """)
+
+
+def cli(*args):
+    res = runner.invoke(app, [str(a) for a in args])
+    return res.exit_code, res.stdout, res.stderr
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    d = tmp_path_factory.mktemp("tiny")
+    study = d / "tiny.yaml"
+    study.write_text(TINY)
+    code, out, err = cli("run", study, "--out", d / "out")
+    assert code == 0, err
+    return study, d / "out"
+
+
+def test_a_tiny_study_writes_the_contract(tiny_run):
+    study, out = tiny_run
+    for name in ("results.csv", "steps.csv", "joints.csv", "study.yaml", "meta.json", "report.md",
+                 "distance.png", "success_budget.png", "joints.png"):
+        assert (out / name).exists(), name
+    res = pd.read_csv(out / "results.csv")
+    assert list(res.columns) == RESULT_COLUMNS + ["k"]
+    # 2 controllers x 2 tasks x 2 values of k; reach: 2 seeds, random: 3 targets
+    assert res["cell"].nunique() == 8 and len(res) == 4 * 2 + 4 * 3
+    assert set(res["k"]) == {3, 4} and set(res["controller"]) == {"kmf-paper", "fused"}
+    assert set(res.loc[res["task"] == "random", "control_points"]) == {"link_1 link_2"}
+    assert (res["steps"] == res["discovery_steps"] + res["explore_steps"] + res["control_steps"]).all()
+    steps = pd.read_csv(out / "steps.csv")
+    assert list(steps.columns) == STEP_COLUMNS
+    assert set(steps["phase"]) <= {"start", "discovery", "explore", "control"}
+    # every episode has a step row per step (0 = start) and control point
+    ep = res.iloc[0]
+    rows = steps[(steps["cell"] == ep["cell"]) & (steps["seed"] == ep["seed"])]
+    assert len(rows) == (ep["steps"] + 1) * len(ep["control_points"].split())
+    assert list(pd.read_csv(out / "joints.csv").columns) == JOINT_COLUMNS
+    meta = json.loads((out / "meta.json").read_text())
+    for key in ("versions", "git_commit", "command", "seed", "start", "end", "machine", "executor"):
+        assert key in meta, key
+    assert meta["versions"]["torch"].startswith("2.")
+    resolved = yaml.safe_load((out / "study.yaml").read_text())
+    assert resolved["budget"] == 40 and resolved["sigma"] == 0.03  # defaults filled in
+    report = (out / "report.md").read_text()
+    assert "20 steps" in report and "kmfbench run" in report and "[95% CI]" in report
+
+
+def test_report_rebuilds_the_same_report_from_the_files(tiny_run):
+    _, out = tiny_run
+    before = (out / "report.md").read_text()
+    (out / "report.md").unlink()
+    code, _, err = cli("report", out)
+    assert code == 0, err
+    assert (out / "report.md").read_text() == before
+
+
+def test_the_same_study_twice_gives_the_same_results(tiny_run, tmp_path):
+    study, out = tiny_run
+    code, _, err = cli("run", study, "--out", tmp_path / "again")
+    assert code == 0, err
+    a = pd.read_csv(out / "results.csv").drop(columns=["wall_s"])
+    b = pd.read_csv(tmp_path / "again" / "results.csv").drop(columns=["wall_s"])
+    pd.testing.assert_frame_equal(a, b)
+    assert (out / "steps.csv").read_text() == (tmp_path / "again" / "steps.csv").read_text()
+
+
+def test_validate(tmp_path):
+    study = tmp_path / "tiny.yaml"
+    study.write_text(TINY)
+    code, out, _ = cli("validate", study)
+    assert code == 0 and "8 cells" in out and "20 episodes" in out
+
+
+def test_bundled_studies_validate():
+    for path in sorted(STUDIES.glob("*.yaml")):
+        planning.plan(path)
+
+
+def edit(text, old, new):
+    assert old in text
+    return text.replace(old, new)
+
+
+BAD = [
+    ("yaml", lambda t: t + "robots: [\n", "line", "YAML syntax error"),
+    ("unknown key", lambda t: edit(t, "budget: 40", "budgett: 40"), "",
+     "unknown key 'budgett' (did you mean 'budget'?)"),
+    ("nested unknown key", lambda t: edit(t, "name: reach\n", "name: reach\n    control_point: [link_2]\n"),
+     "tasks[0]", "did you mean 'control_points'"),
+    ("wrong type", lambda t: edit(t, "budget: 40", "budget: forty"), "budget", "integer"),
+    ("unknown robot", lambda t: edit(t, "robots: [planar2]", "robots: [planar3]"), "robots[0]",
+     "unknown robot 'planar3'"),
+    ("unknown controller", lambda t: edit(t, "- {name: kmf-paper}", "- {name: kmf-papr}"), "controllers[0].name",
+     "unknown controller 'kmf-papr'"),
+    ("unknown parameter", lambda t: edit(t, "params: {combine: fused}", "params: {combine: fused, kk: 3}"),
+     "controllers[1].params", "unknown parameter 'kk'"),
+    ("bad parameter value", lambda t: edit(t, "params: {combine: fused}", "params: {combine: fusion}"),
+     "controllers[1].params.combine", "fused"),
+    ("unknown link", lambda t: edit(t, "control_points: [link_1, link_2]", "control_points: [link_1, link_12]"),
+     "tasks[1].control_points[1]", "unknown link 'link_12' (planar2 has link_0..link_2)"),
+    ("nan target", lambda t: edit(t, "config: [0.9, -0.7]", "config: [.nan, -0.7]"), "tasks[0].targets.config[0]",
+     "finite"),
+    ("short target", lambda t: edit(t, "config: [0.9, -0.7]", "config: [0.9]"), "tasks[0].targets.config",
+     "planar2 has 2 joints, got 1"),
+    ("empty sweep", lambda t: edit(t, "values: [3, 4]", "values: []"), "sweep.k.values", "empty sweep"),
+    ("bad sweep value", lambda t: edit(t, "values: [3, 4]", "values: [3, 0]"), "controllers", "k = 0"),
+    ("bad sweep path", lambda t: edit(t, "path: controllers[*].params.k", "path: controllers[7].params.k"),
+     "sweep.k.path", "no element [7]"),
+]
+
+
+@pytest.mark.parametrize("name, change, field, words", BAD, ids=[b[0] for b in BAD])
+def test_bad_study_files_give_one_line_and_exit_2_and_lose_nothing(tmp_path, name, change, field, words):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "results.csv").write_text("precious\n")
+    study = tmp_path / "study.yaml"
+    study.write_text(change(TINY))
+    for command in ("validate", "run"):
+        args = (command, study, "--out", out) if command == "run" else (command, study)
+        code, stdout, err = cli(*args)
+        assert code == 2, (stdout, err)
+        line = err.strip()
+        assert len(line.splitlines()) == 1 and "Traceback" not in line
+        assert str(study) in line and field in line and words in line, line
+    assert (out / "results.csv").read_text() == "precious\n"
+    assert sorted(p.name for p in out.iterdir()) == ["results.csv"]
+
+
+def test_missing_study_file(tmp_path):
+    code, _, err = cli("run", tmp_path / "nope.yaml")
+    assert code == 2 and "nope.yaml: no such file" in err
+
+
+def test_a_fresh_run_keeps_the_previous_results(tiny_run, tmp_path):
+    study, out = tiny_run
+    d = tmp_path / "o"
+    assert cli("run", study, "--out", d)[0] == 0
+    first = (d / "results.csv").read_text()
+    assert cli("run", study, "--out", d)[0] == 0
+    assert (d / ".previous" / "results.csv").read_text() == first
+
+
+def test_set_path_wildcards_and_errors():
+    data = {"tasks": [{"name": "a"}, {"name": "b"}], "controllers": [{"name": "x"}]}
+    planning.set_path(data, "tasks[*].enabled.last", 3)
+    planning.set_path(data, "controllers[0].params.k", 8)
+    assert data["tasks"][1]["enabled"] == {"last": 3} and data["controllers"][0]["params"] == {"k": 8}
+    with pytest.raises(ValueError):
+        planning.set_path(data, "tasks[5].name", "c")
+    with pytest.raises(ValueError):
+        planning.set_path(data, "tasks..name", "c")
