@@ -38,7 +38,7 @@ class Run:
 
     @property
     def sweep_columns(self) -> list[str]:
-        return [k for k in self.study.get("sweep", {}) if k != "arrangement"]
+        return [k for k in self.study.get("sweep", {}) if k not in IDENTITY and k in self.results]
 
     @property
     def identity(self) -> list[str]:

@@ -61,11 +61,12 @@ def test_fast_dqreg_loss_equals_the_definition():
 
 
 def test_lbfgs_on_a_quadratic_batch():
-    A = torch.randn(20, 5, 5, dtype=F64, generator=torch.Generator().manual_seed(0))
+    g = torch.Generator().manual_seed(0)
+    A = torch.randn(20, 5, 5, dtype=F64, generator=g)
     H = A @ A.transpose(-1, -2) + 0.1 * torch.eye(5, dtype=F64)
-    b = torch.randn(20, 5, dtype=F64)
+    b = torch.randn(20, 5, dtype=F64, generator=g)
     res = lbfgs.minimize(lambda x: 0.5 * (x.unsqueeze(-2) @ H @ x.unsqueeze(-1)).squeeze() - (b * x).sum(-1),
-                         torch.zeros(20, 5, dtype=F64), max_iter=200, tol_grad=1e-10)
+                         torch.zeros(20, 5, dtype=F64), max_iter=300, tol_grad=1e-10, tol_change=0)
     assert torch.allclose(res.x, torch.linalg.solve(H, b), atol=1e-7)
     assert res.converged.all()
 

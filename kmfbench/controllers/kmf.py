@@ -44,17 +44,22 @@ Tensor = torch.Tensor
 
 
 class KMFParams(Params):
-    """Parameters of the KMF controller. Angles in rad (joint increments in rad or m)."""
+    """Parameters of the KMF controller. Angles in rad (joint increments in rad or m).
+
+    The paper gives k = 4 and sigma; the other defaults were chosen by a coordinate search
+    on the paper's robustness setting and its 9-DoF single-point task (other targets than
+    the studies use), see the README.
+    """
 
     k: int = Field(4, ge=1, description="neighbours in each local model (the paper: 4)")
     combine: Literal["averaged", "fused"] = Field(
         "averaged", description="averaged: eqs. 26-28, one fit per point; fused: eq. 29, one fit")
-    delta: float = Field(0.05, gt=0, description="exploration primitive half-range (rad or m)")
-    explore_steps: int = Field(4, ge=0, description="exploration steps after discovery")
+    delta: float = Field(0.02, gt=0, description="exploration primitive half-range (rad or m)")
+    explore_steps: int = Field(2, ge=0, description="exploration steps after discovery")
     reexplore_steps: int = Field(2, ge=0, description="exploration steps on a failed prediction")
     reexplore_threshold: float = Field(
-        0.01, gt=0, description="DQdist between predicted and observed displacement that re-explores")
-    step: float = Field(0.05, gt=0, description="DQdist from the current pose to the intermediate target")
+        0.005, gt=0, description="DQdist between predicted and observed displacement that re-explores")
+    step: float = Field(0.1, gt=0, description="DQdist from the current pose to the intermediate target")
     interpolation: Literal["decoupled", "screw"] = Field(
         "decoupled", description="ScLERP of the intermediate targets")
     max_action: float = Field(0.2, gt=0, description="largest increment of one actuator per step (rad or m)")

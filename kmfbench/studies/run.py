@@ -62,13 +62,13 @@ def run_cell(cell: Cell) -> CellOutput:
     res = episode.run(ep, ctrl)
     B = len(ids)
     arrangement = cell.sweep.get("arrangement", cell.task.arrangement or "")
+    extra = {k: v for k, v in cell.sweep.items() if k not in RESULT_COLUMNS}
     base = {"study": cell.study, "cell": cell.index, "robot": cell.robot, "controller": cell.label,
             "arrangement": arrangement, "control_points": " ".join(ep.points), "dof": len(ep.enabled),
             "task": cell.task.name}
     rows = []
     for b, row in enumerate(episode.result_rows(res)):
-        rows.append({**base, "seed": ids[b], **row, "wall_s": res.wall_s / B,
-                     **{k: v for k, v in cell.sweep.items() if k != "arrangement"}})
+        rows.append({**base, "seed": ids[b], **row, "wall_s": res.wall_s / B, **extra})
     steps = []
     for b in range(B):
         for t in range(int(res.steps[b]) + 1):
@@ -117,7 +117,9 @@ def write_atomic(path: Path, text: str) -> None:
 
 
 def result_header(plan: Plan) -> list[str]:
-    return RESULT_COLUMNS + [k for k in plan.study.sweep if k != "arrangement"]
+    """The standard columns, then one per sweep axis (an axis named like a standard column,
+    such as ``arrangement`` or ``dof``, fills that column instead)."""
+    return RESULT_COLUMNS + [k for k in plan.study.sweep if k not in RESULT_COLUMNS]
 
 
 def write_cell(out: Path, plan: Plan, co: CellOutput) -> None:

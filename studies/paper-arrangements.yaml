@@ -1,0 +1,44 @@
+name: paper-arrangements
+description: >
+  The paper's second experiment (Section 5.2, Tables 3 and 4): kmf9 with all nine joints,
+  three arrangements of control points (1: the end effector; 2: the ends of links 5 and 9;
+  3: the ends of links 3, 6 and 9) on three reaching tasks of increasing dexterity. The
+  paper shows its tasks' poses only in a figure; here each task's targets are the poses of
+  its control points at a joint configuration given below, growing from a gentle bend
+  (task 1) to a curled arch (task 3). Twenty seeds per cell where the paper reports one run.
+seed: 0
+robots: [kmf9]
+controllers:
+  - {name: kmf-paper, label: kmf-paper-averaged, params: {combine: averaged}}
+  - {name: kmf-paper, label: kmf-paper-fused, params: {combine: fused}}
+tasks:
+  - name: task1
+    targets: {config: [0.2, 0.3, -0.2, 0.3, 0.2, -0.3, 0.2, 0.3, -0.2]}
+  - name: task2
+    targets: {config: [0.5, -0.4, 0.5, -0.5, 0.4, 0.6, -0.4, 0.5, 0.5]}
+  - name: task3
+    targets: {config: [0.9, 0.8, -0.7, 0.9, 0.8, -0.9, 0.7, 0.9, 0.8]}
+seeds: 20
+budget: 300
+sigma: 0.03
+sweep:
+  arrangement:
+    path: tasks[*].control_points
+    values:
+      "1": [link_9]
+      "2": [link_5, link_9]
+      "3": [link_3, link_6, link_9]
+reference:
+  - source: "AlAttar, Cursi, Kormushev, Appl. Sci. 2021, Table 4"
+    note: steps to reach, one run per task and arrangement; the paper's budget was not stated (185 steps were used)
+    metric: steps
+    values:
+      - {match: {arrangement: "1", task: task1}, value: 70}
+      - {match: {arrangement: "1", task: task2}, value: 93}
+      - {match: {arrangement: "1", task: task3}, value: 185}
+      - {match: {arrangement: "2", task: task1}, value: 64}
+      - {match: {arrangement: "2", task: task2}, value: 59}
+      - {match: {arrangement: "2", task: task3}, value: 147}
+      - {match: {arrangement: "3", task: task1}, value: 46}
+      - {match: {arrangement: "3", task: task2}, value: 35}
+      - {match: {arrangement: "3", task: task3}, value: 92}
