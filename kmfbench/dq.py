@@ -101,6 +101,13 @@ def qpow(q: Tensor, s: Tensor | float) -> Tensor:
     return torch.cat((w.unsqueeze(-1), xyz), dim=-1)
 
 
+def rotvec(q: Tensor) -> Tensor:
+    """Rotation vector ``angle * axis`` (..., 3) of unit quaternions (the log map), short path."""
+    q = qcanon(q)
+    phi = torch.atan2(safe_norm(q[..., 1:]), q[..., 0])
+    return 2.0 * q[..., 1:] / torch.sinc(phi / math.pi).unsqueeze(-1)
+
+
 def qslerp(a: Tensor, b: Tensor, s: Tensor | float) -> Tensor:
     """Spherical linear interpolation ``a (a* b)^s`` (eq. 9), short path."""
     return qmul(a, qpow(qmul(qconj(a), b), s))
@@ -329,6 +336,14 @@ def dqlc(Q: Tensor, w: Tensor) -> Tensor:
     for i in range(1, Q.shape[-2]):
         prod = qmul(prod, rw[..., i, :])
     return from_pose((w.unsqueeze(-1) * t).sum(-2), prod)
+
+
+def twist(a: Tensor, b: Tensor) -> Tensor:
+    """The world-frame motion from pose ``a`` to pose ``b`` as a 6-vector (..., 6):
+    translation ``tb - ta`` (m) and rotation vector of ``rb ra*`` (rad), the rows of a
+    geometric Jacobian ``(v, omega)``."""
+    r = qmul(b[..., :4], qconj(a[..., :4]))
+    return torch.cat((translation(b) - translation(a), rotvec(r)), dim=-1)
 
 
 def pose_error(a: Tensor, b: Tensor) -> tuple[Tensor, Tensor]:

@@ -9,14 +9,15 @@ of one problem and minimise
 - several points, ``fused`` (eq. 29): ``sum_i DQdist(g_i, DQLC(D_i, w))``, the paper's sum
   of distances (``sum_of="squares"`` sums squares instead),
 
-plus ``ridge * |w|^2``. The start is the least-squares solution of the linearised problem
+plus ``lambda * |w|^2`` (in :func:`solve`, ``lambda = ridge * s`` with ``s`` the mean squared
+size of the k observed displacements, so that ``ridge`` is free of units and of the
+primitives' size). The start is the least-squares solution of the linearised problem
 (rotation vectors and translations combine linearly for small displacements: the first
 order of DQLC), refined by L-BFGS on the exact loss.
 """
 
 from __future__ import annotations
 
-import math
 from typing import Literal
 
 import torch
@@ -26,33 +27,33 @@ from kmfbench import dq, lbfgs
 Tensor = torch.Tensor
 
 
-def rotvec(q: Tensor) -> Tensor:
-    """Rotation vector ``angle * axis`` (..., 3) of unit quaternions (log map), short path."""
-    q = dq.qcanon(q)
-    phi = torch.atan2(dq.safe_norm(q[..., 1:]), q[..., 0])
-    return 2.0 * q[..., 1:] / torch.sinc(phi / math.pi).unsqueeze(-1)
-
-
 def _linear_parts(x: Tensor) -> Tensor:
     """(..., 8) displacements -> (..., 6): half rotation vector and half translation."""
-    return 0.5 * torch.cat((rotvec(x[..., :4]), dq.translation(x)), dim=-1)
+    return 0.5 * torch.cat((dq.rotvec(x[..., :4]), dq.translation(x)), dim=-1)
 
 
-def linear_model(D: Tensor, g: Tensor, ridge: float = 0.0, weights: Tensor | None = None
+def displacement_scale(D: Tensor) -> Tensor:
+    """(P,) mean over the k observations of the squared size of their linearised
+    displacements (summed over the n points): about the mean DQdist^2 they moved."""
+    return (_linear_parts(D) ** 2).sum(-1).sum(1).mean(-1)
+
+
+def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Tensor | None = None
                  ) -> tuple[Tensor, Tensor]:
     """The linearised problem ``min_w sum_i c_i |M_i w - y_i|^2 + ridge |w|^2``.
 
-    D (P, n, k, 8), g (P, n, 8), point weights ``c`` (P, n) (default 1). Returns its
-    least-squares solution w (P, k) and the inverse of its Hessian (P, k, k), a
-    preconditioner for the exact problem.
+    D (P, n, k, 8), g (P, n, 8), point weights ``c`` (P, n) (default 1), ``ridge`` a number
+    or (P,). Returns its least-squares solution w (P, k) and the inverse of its Hessian
+    (P, k, k), a preconditioner for the exact problem.
     """
     P, n, k, _ = D.shape
     c = torch.ones(P, n, dtype=D.dtype) if weights is None else weights
     sc = c.sqrt().view(P, n, 1, 1)
     M = (sc * _linear_parts(D).transpose(-1, -2)).reshape(P, 6 * n, k)
     y = (sc.squeeze(-1) * _linear_parts(g)).reshape(P, 6 * n, 1)
-    if ridge > 0:
-        M = torch.cat((M, math.sqrt(ridge) * torch.eye(k, dtype=D.dtype).expand(P, k, k)), dim=1)
+    ridge = torch.as_tensor(ridge, dtype=D.dtype).expand(P)
+    if (ridge > 0).any():
+        M = torch.cat((M, ridge.sqrt().view(P, 1, 1) * torch.eye(k, dtype=D.dtype).expand(P, k, k)), dim=1)
         y = torch.cat((y, torch.zeros(P, k, 1, dtype=D.dtype)), dim=1)
     w = torch.linalg.lstsq(M, y, driver="gelsd").solution.squeeze(-1)
     H = 2.0 * M.transpose(-1, -2) @ M
@@ -61,7 +62,7 @@ def linear_model(D: Tensor, g: Tensor, ridge: float = 0.0, weights: Tensor | Non
     return w, h0
 
 
-def linear_init(D: Tensor, g: Tensor, ridge: float = 0.0) -> Tensor:
+def linear_init(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0) -> Tensor:
     """Least-squares weights of the linearised problem: (P, n, k, 8), (P, n, 8) -> (P, k)."""
     return linear_model(D, g, ridge)[0]
 
@@ -75,7 +76,7 @@ class Problem:
     and the distance.
     """
 
-    def __init__(self, D: Tensor, g: Tensor, ridge: float = 0.0, sum_of: str = "distances"):
+    def __init__(self, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, sum_of: str = "distances"):
         t, r = dq.to_pose(D)
         r = dq.qcanon(dq.qnormalize(r))
         vn = dq.safe_norm(r[..., 1:])
@@ -84,7 +85,7 @@ class Problem:
         self.t = t  # (P, n, k, 3)
         self.g_conj = dq.qconj(dq.qnormalize(g[..., :4]))
         self.g_t = dq.translation(g)
-        self.ridge = ridge
+        self.ridge = torch.as_tensor(ridge, dtype=D.dtype)
         self.squares = D.shape[1] == 1 or sum_of == "squares"
 
     def fit(self, w: Tensor) -> tuple[Tensor, Tensor]:
@@ -114,7 +115,7 @@ class Problem:
         return out + self.ridge * (w * w).sum(-1)
 
 
-def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float = 0.0,
+def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0,
          sum_of: Literal["distances", "squares"] = "distances") -> Tensor:
     """The DQreg loss of each problem, from the definitions (eqs. 12, 16, 25, 29):
     w (P, k), D (P, n, k, 8), g (P, n, 8) -> (P,)."""
@@ -132,13 +133,19 @@ def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, sum_of: str = "distances"
           max_iter: int = 50, tol: float = 1e-12) -> Tensor:
     """The DQreg weights of P independent problems: D (P, n, k, 8), g (P, n, 8) -> w (P, k).
 
+    ``ridge`` is relative: the penalty is ``ridge * displacement_scale(D) * |w|^2``.
+    ``max_iter = 0`` returns the least-squares solution of the linearised problem.
+
     ``solver="batched"``: :func:`kmfbench.lbfgs.minimize`, one history and line search
     per problem. ``solver="torch"``: ``torch.optim.LBFGS`` (strong Wolfe line search) on
     each problem alone, in a Python loop: the reference, slower by about the batch size.
     """
+    ridge = ridge * displacement_scale(D) if ridge else torch.zeros(D.shape[0], dtype=D.dtype)
     w_lin, h0 = linear_model(D, g, ridge)
     w0 = w_lin if init == "linear" else torch.zeros_like(w_lin)
     problem = Problem(D, g, ridge, sum_of)
+    if max_iter == 0:
+        return w0
     if solver == "batched":
         if not problem.squares:  # sum of distances: weigh each point by 1 / (2 dist) at the start
             d = problem.point_dist(w0).clamp(min=1e-6)
@@ -155,7 +162,7 @@ def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, sum_of: str = "distances"
 
             def closure(p=p, w=w, opt=opt):
                 opt.zero_grad()
-                f = loss(w, D[p:p + 1], g[p:p + 1], ridge, sum_of).sum()
+                f = loss(w, D[p:p + 1], g[p:p + 1], ridge[p:p + 1], sum_of).sum()
                 f.backward()
                 return f
 

@@ -85,6 +85,9 @@ class _PlantModel:
     def joints(self) -> Tensor:
         return self.plant.q[:, self.plant.enabled]
 
+    def poses(self) -> Tensor:
+        return self.robot.fk(self.plant.q, self.plant.points)
+
     def jacobian(self) -> Tensor:
         J = self.robot.jacobian(self.plant.q, self.plant.points)
         return J[..., self.plant.enabled]

@@ -8,7 +8,9 @@ from __future__ import annotations
 from typing import Any
 
 from kmfbench.controllers.base import Context, Controller, Params, Phase
+from kmfbench.controllers.broyden import Broyden
 from kmfbench.controllers.kmf import KMF
+from kmfbench.controllers.oracle import Oracle
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean
 
@@ -17,6 +19,12 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # the paper's structure: k = 4, one fit per point, averaged (eqs. 26 to 28); the values
     # the paper leaves open are the class defaults, chosen by measurement
     "kmf-paper": (KMF, {}),
+    # the tuned default: a local model from the latest observations, as many as the
+    # actuators and three more, one fit for all points (sum of squared DQdist)
+    "kmf": (KMF, {"neighbours": "recent", "k_over_actuators": 3, "combine": "fused", "fused_loss": "squares",
+                  "explore_steps": 0, "reexplore_threshold": 0.05, "lbfgs_iters": 5}),
+    "oracle": (Oracle, {}),
+    "broyden": (Broyden, {}),
 }
 
 

@@ -39,6 +39,9 @@ class Model(Protocol):
     def joints(self) -> Tensor:
         """(B, m) the current values of the enabled joints."""
 
+    def poses(self) -> Tensor:
+        """(B, n, 8) the points' poses by the model's FK at the current joint values."""
+
     def jacobian(self) -> Tensor:
         """(B, n, 6, m) world-frame geometric Jacobians ``(v, omega)`` of the points."""
 

@@ -52,6 +52,8 @@ class KMFParams(Params):
     """
 
     k: int = Field(4, ge=1, description="neighbours in each local model (the paper: 4)")
+    k_over_actuators: int | None = Field(
+        None, ge=0, description="when set, k = the number of actuators + this (overrides k)")
     combine: Literal["averaged", "fused"] = Field(
         "averaged", description="averaged: eqs. 26-28, one fit per point; fused: eq. 29, one fit")
     delta: float = Field(0.02, gt=0, description="exploration primitive half-range (rad or m)")
@@ -72,11 +74,13 @@ class KMFParams(Params):
                                 "what a revolute or prismatic joint's move gives every point it moves)")
     eta: list[float] | None = Field(None, description="averaging weights of the points, ordered by a_i "
                                                       "(the last row of H; default: equal)")
-    ridge: float = Field(1e-6, ge=0, description="ridge term on the weights w: makes the fit unique when "
-                                               "neighbours are degenerate (a point's unmoved observations)")
+    ridge: float = Field(0.01, ge=0, description="ridge term on the weights w, relative to the neighbours' squared "
+                                               "displacements: makes the fit unique when neighbours are degenerate "
+                                               "(a point's unmoved observations)")
     fused_loss: Literal["distances", "squares"] = Field(
         "distances", description="fused mode: sum of DQdist (eq. 29) or of its squares")
-    lbfgs_iters: int = Field(20, ge=1, description="L-BFGS iterations per DQreg solve")
+    lbfgs_iters: int = Field(20, ge=0, description="L-BFGS iterations per DQreg solve (0: the least-squares "
+                                                   "solution of the linearised DQreg only)")
     lbfgs_tol: float = Field(1e-10, gt=0, description="L-BFGS gradient tolerance")
     solver: Literal["batched", "torch"] = Field(
         "batched", description="batched: one L-BFGS history per problem; torch: torch.optim.LBFGS alone")
@@ -95,6 +99,7 @@ class KMF(Controller):
         B, n, _ = obs.shape
         m = ctx.n_actuators
         self.B, self.n, self.m, self.dtype = B, n, m, obs.dtype
+        self.k = p.k if p.k_over_actuators is None else m + p.k_over_actuators
         self.targets = targets
         cap = ctx.budget + 1
         self.mem_pose = torch.zeros(B, cap, n, 8, dtype=obs.dtype)
@@ -127,7 +132,7 @@ class KMF(Controller):
         p: KMFParams = self.params
         B, m = self.B, self.m
         discovering = self.disc_next < m
-        exploring = ~discovering & ((self.explore_left > 0) | (self.count < p.k))
+        exploring = ~discovering & ((self.explore_left > 0) | (self.count < self.k))
         phase = torch.full((B,), int(Phase.CONTROL), dtype=torch.long)
         phase[exploring] = int(Phase.EXPLORE)
         phase[discovering] = int(Phase.DISCOVERY)
@@ -161,12 +166,12 @@ class KMF(Controller):
         if p.combine == "fused":
             score = score.sum(-1, keepdim=True).expand(-1, -1, self.n)
         score = torch.where(valid.unsqueeze(-1), score, torch.inf)
-        return score.topk(p.k, dim=1, largest=False).indices.transpose(1, 2)  # (R, n, k)
+        return score.topk(self.k, dim=1, largest=False).indices.transpose(1, 2)  # (R, n, k)
 
     def _control(self, obs: Tensor, rows: Tensor) -> tuple[Tensor, Tensor]:
         """Actuations (R, m) and predicted displacements (R, n, 8) for the control rows."""
         p: KMFParams = self.params
-        R, n, k = len(rows), self.n, p.k
+        R, n, k = len(rows), self.n, self.k
         inter = dq.step_toward(obs, self.targets[rows], p.step, p.interpolation)
         want = dq.rel(obs, inter)  # (R, n, 8) desired displacements
         idx = self._neighbours(obs, rows)  # (R, n, k)

@@ -1,0 +1,78 @@
+"""``broyden``: model-free Jacobian estimation (uncalibrated visual servoing).
+
+Jagersand's uncalibrated visual servoing, and the model-less control of continuum
+robots of Yip and Camarillo, work this way: an initial Jacobian from one small move of
+each actuator (``probe`` rad or m, one after another: m discovery steps), then after every
+move the rank-one Broyden update ``J += (dy - J dq) dq^T / (dq^T dq)`` with ``dy`` the
+observed world-frame motion of the points (translation, rotation vector), and a damped
+least-squares step toward the same intermediate targets as KMF. It sees only poses and
+its own increments.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import torch
+from pydantic import Field
+
+from kmfbench import dq
+from kmfbench.controllers.base import Context, Controller, Params, Phase
+from kmfbench.controllers.dls import dls_step, stacked_error
+
+Tensor = torch.Tensor
+
+
+class BroydenParams(Params):
+    probe: float = Field(0.02, gt=0, description="size of the initial move of each actuator (rad or m)")
+    step: float = Field(0.1, gt=0, description="DQdist to the intermediate target")
+    damping: float = Field(0.01, ge=0, description="damping of the least squares (m or rad)")
+    max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
+    alpha: float = Field(1.0, gt=0, le=1, description="Broyden update gain")
+    interpolation: Literal["decoupled", "screw"] = "decoupled"
+
+
+class Broyden(Controller):
+    name = "broyden"
+    Params = BroydenParams
+
+    def reset(self, obs: Tensor, targets: Tensor, ctx: Context) -> None:
+        B, n, _ = obs.shape
+        self.m = ctx.n_actuators
+        self.targets = targets
+        self.J = torch.zeros(B, 6 * n, self.m, dtype=obs.dtype)
+        self.probing = torch.zeros(B, dtype=torch.long)  # next actuator to probe; m = done
+        self.before = obs
+
+    def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
+        p: BroydenParams = self.params
+        B = obs.shape[0]
+        probing = self.probing < self.m
+        cmd = torch.zeros(B, self.m, dtype=obs.dtype)
+        rows = torch.nonzero(probing).squeeze(-1)
+        cmd[rows, self.probing[rows]] = p.probe
+        rows = torch.nonzero(~probing & active).squeeze(-1)
+        if len(rows):
+            e = stacked_error(obs[rows], self.targets[rows], p.step, p.interpolation)
+            cmd[rows] = dls_step(self.J[rows], e, p.damping, p.max_action)
+        self.before = obs
+        self.was_probing = probing
+        phase = torch.where(probing, int(Phase.DISCOVERY), int(Phase.CONTROL))
+        return cmd, phase
+
+    def observe(self, obs: Tensor, applied: Tensor, active: Tensor) -> None:
+        p: BroydenParams = self.params
+        dy = dq.twist(self.before, obs).flatten(1)  # (B, 6n)
+        rows = torch.nonzero(active & self.was_probing).squeeze(-1)
+        if len(rows):  # the initial estimate, one column per probe
+            j = self.probing[rows]
+            self.J[rows, :, j] = dy[rows] / applied[rows, j].clamp(min=1e-12).unsqueeze(-1)
+            self.probing[rows] += 1
+        rows = torch.nonzero(active & ~self.was_probing).squeeze(-1)
+        if len(rows):
+            s = applied[rows]
+            ss = (s * s).sum(-1, keepdim=True)
+            ok = ss.squeeze(-1) > 1e-16
+            resid = dy[rows] - (self.J[rows] @ s.unsqueeze(-1)).squeeze(-1)
+            upd = p.alpha * resid.unsqueeze(-1) * s.unsqueeze(1) / ss.clamp(min=1e-16).unsqueeze(-1)
+            self.J[rows] = self.J[rows] + upd * ok.view(-1, 1, 1)

@@ -1,0 +1,34 @@
+"""Damped least squares toward intermediate targets: the step shared by the baselines.
+
+Every control point's intermediate target is the pose on the ScLERP path toward its
+target at DQdist ``step`` (as in KMF). The points' world-frame errors (translation in m,
+rotation vector in rad: the same balance as DQdist) are stacked, with ``weights`` per
+point, and the joint step solves ``min |J dq - e|^2 + damping^2 |dq|^2``.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from kmfbench import dq
+
+Tensor = torch.Tensor
+
+
+def stacked_error(obs: Tensor, targets: Tensor, step: float, interpolation: str = "decoupled") -> Tensor:
+    """(B, n, 8) poses and targets -> (B, 6n) errors toward the intermediate targets."""
+    inter = dq.step_toward(obs, targets, step, interpolation)
+    return dq.twist(obs, inter).flatten(1)
+
+
+def dls_step(J: Tensor, e: Tensor, damping: float, max_action: float) -> Tensor:
+    """``J^T (J J^T + damping^2 I)^-1 e`` scaled to at most ``max_action`` per joint.
+
+    J (B, 6n, m), e (B, 6n) -> (B, m).
+    """
+    JJt = J @ J.transpose(-1, -2)
+    eye = torch.eye(JJt.shape[-1], dtype=J.dtype)
+    x = torch.linalg.solve(JJt + damping ** 2 * eye, e.unsqueeze(-1))
+    b = (J.transpose(-1, -2) @ x).squeeze(-1)
+    scale = (max_action / b.abs().amax(-1).clamp(min=1e-300)).clamp(max=1.0)
+    return b * scale.unsqueeze(-1)

@@ -1,0 +1,53 @@
+"""``oracle``: damped least squares with the true Jacobian, the model-based reference.
+
+It reads the true joint values and the geometric Jacobians of its kinematic model (from
+pytorch-kinematics) at every step, and steps toward the same intermediate targets as KMF,
+with the same step bound. ``feedback: camera`` (the default) measures the error from the
+observed poses, like the model-free controllers: the model enters only through the
+Jacobian. ``feedback: model`` computes the current poses from its model and the joint
+values (no camera), the classic model-based controller, which a wrong model misleads.
+Every step is a control step: it needs no discovery and no exploration.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import torch
+from pydantic import Field
+
+from kmfbench.controllers.base import Context, Controller, Params, Phase
+from kmfbench.controllers.dls import dls_step, stacked_error
+
+Tensor = torch.Tensor
+
+
+class OracleParams(Params):
+    step: float = Field(0.1, gt=0, description="DQdist to the intermediate target")
+    damping: float = Field(0.01, ge=0, description="damping of the least squares (m or rad)")
+    max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
+    interpolation: Literal["decoupled", "screw"] = "decoupled"
+    feedback: Literal["camera", "model"] = Field("camera", description="where the current poses come from")
+
+
+class Oracle(Controller):
+    name = "oracle"
+    Params = OracleParams
+    needs_model = True
+
+    def reset(self, obs: Tensor, targets: Tensor, ctx: Context) -> None:
+        if ctx.model is None:
+            raise ValueError("the oracle needs the model")
+        self.model = ctx.model
+        self.targets = targets
+
+    def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
+        p: OracleParams = self.params
+        cur = self.model.poses() if p.feedback == "model" else obs
+        e = stacked_error(cur, self.targets, p.step, p.interpolation)
+        J = self.model.jacobian().flatten(1, 2)  # (B, 6n, m)
+        cmd = dls_step(J, e, p.damping, p.max_action)
+        return cmd, torch.full((obs.shape[0],), int(Phase.CONTROL), dtype=torch.long)
+
+    def observe(self, obs: Tensor, applied: Tensor, active: Tensor) -> None:
+        pass

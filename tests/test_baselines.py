@@ -1,0 +1,129 @@
+"""The baselines: the oracle (true Jacobian) and Broyden (estimated Jacobian)."""
+
+import numpy as np
+import pytest
+import torch
+
+from kmfbench import controllers, dq, episode
+from kmfbench.robots import registry
+
+F64 = torch.float64
+ROBOTS = ["kmf9", "planar2", "snake20", "panda", "ur5", "iiwa14"]
+
+
+def random_configs(robot, B, seed, spread=1.0):
+    g = torch.Generator().manual_seed(seed)
+    lo = torch.clamp(torch.full((robot.n_joints,), -spread, dtype=F64), min=robot.lower)
+    hi = torch.clamp(torch.full((robot.n_joints,), spread, dtype=F64), max=robot.upper)
+    mid = robot.clamp(torch.zeros(robot.n_joints, dtype=F64))
+    lo, hi = torch.minimum(lo, mid), torch.maximum(hi, mid)
+    return lo + (hi - lo) * torch.rand(B, robot.n_joints, generator=g, dtype=F64)
+
+
+def episodes_between(robot, q0, q_target, points, budget=60, **kw):
+    B = q0.shape[0]
+    return episode.Episodes(robot=robot, points=points, q0=q0, targets=robot.fk(q_target, points),
+                            seeds=list(range(B)), budget=budget, **kw)
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_oracle_step_reduces_the_error_from_random_starts_and_reaches(name):
+    robot = registry.load(name)
+    q0 = random_configs(robot, 16, seed=1)
+    # a nearby target: each joint within 0.4 rad of the start
+    dq_ = 0.4 * (2 * torch.rand(16, robot.n_joints, generator=torch.Generator().manual_seed(2), dtype=F64) - 1)
+    q_t = robot.clamp(q0 + dq_)
+    pts = [robot.end_link]
+    ep = episodes_between(robot, q0, q_t, pts, budget=1)
+    res = episode.run(ep, controllers.make("oracle"))
+    d0, d1 = res.trace_dist[:, 0, 0], res.trace_dist[:, 1, 0]
+    moved = ~torch.isnan(d1)
+    assert moved.any()
+    assert (d1[moved] < d0[moved]).all()  # one step lowers the DQdist of every episode
+    full = episode.run(episodes_between(robot, q0, q_t, pts, budget=40), controllers.make("oracle"))
+    assert full.success.float().mean() >= 0.9
+    assert float(full.steps[full.success].float().median()) <= 12
+
+
+@pytest.mark.parametrize("name", ["kmf9", "panda"])
+def test_broyden_initial_estimate_matches_the_true_jacobian(name):
+    robot = registry.load(name)
+    q0 = robot.clamp(random_configs(robot, 4, seed=3))
+    pts = [robot.end_link, robot.link_names[len(robot.link_names) // 2]]
+    probe = 1e-3
+    ep = episodes_between(robot, q0, robot.clamp(q0 + 0.5), pts, budget=robot.n_joints)
+    ctrl = controllers.make("broyden", {"probe": probe})
+    episode.run(ep, ctrl)
+    # column j was measured after probes 1..j-1 had moved the robot: compare column by column
+    q = q0.clone()
+    for j in range(robot.n_joints):
+        J = robot.jacobian(q, pts).flatten(1, 2)  # (B, 6n, m)
+        err = (ctrl.J[:, :, j] - J[:, :, j]).abs().max()
+        scale = J[:, :, j].abs().max()
+        assert err <= 2 * probe * max(1.0, float(scale)), (j, float(err))
+        q[:, j] += probe
+
+
+def test_broyden_reaches():
+    robot = registry.load("kmf9")
+    q0 = torch.zeros(8, 9, dtype=F64)
+    q_t = random_configs(robot, 8, seed=4, spread=0.6)
+    res = episode.run(episodes_between(robot, q0, q_t, ["link_3", "link_6", "link_9"], budget=150),
+                      controllers.make("broyden"))
+    assert res.success.float().mean() >= 0.75
+
+
+def test_a_stale_model_misleads_the_oracle_and_kmf_needs_no_model():
+    """After 5 steps kmf9's link 5 doubles and joint 4 gains a 0.3 rad offset; the oracle
+    keeps the original model."""
+    robot = registry.load("kmf9")
+    changed = robot.modified(scale={"link_5": 2.0}, offset={"joint_4": 0.3})
+    B = 8
+    q0 = torch.zeros(B, 9, dtype=F64)
+    q_t = random_configs(robot, B, seed=5, spread=0.8)
+    pts = ["link_3", "link_6", "link_9"]
+    # the targets are poses the changed robot can reach
+    targets = changed.fk(q_t, pts)
+
+    def run(name, params=None, stale=True):
+        ep = episode.Episodes(robot=robot, points=pts, q0=q0, targets=targets, seeds=list(range(B)),
+                              budget=150, change=episode.Change(step=5, robot=changed),
+                              model_robot=robot if stale else changed)
+        return episode.run(ep, controllers.make(name, params))
+
+    model_fb = run("oracle", {"feedback": "model"})
+    true_model = run("oracle", {"feedback": "model"}, stale=False)
+    assert true_model.success.float().mean() >= 0.75
+    assert model_fb.success.float().mean() <= 0.25  # it believes its model and misses
+    camera_fb = run("oracle")
+    assert camera_fb.success.float().mean() >= 0.5  # with camera feedback a wrong Jacobian only slows it
+    kmf = run("kmf")
+    assert kmf.success.float().mean() >= 0.5
+    assert controllers.make("kmf").needs_model is False and controllers.make("broyden").needs_model is False
+
+
+@pytest.mark.parametrize("name", ["kmf", "kmf-paper", "broyden", "oracle"])
+def test_joint_limits_are_never_exceeded(name):
+    robot = registry.load("panda")
+    B = 6
+    q0 = robot.clamp(torch.zeros(B, 7, dtype=F64))
+    # targets near the limits of joints 4 and 6, so that controllers push against them
+    q_t = q0.clone()
+    q_t[:, 3], q_t[:, 5] = -0.1, 0.05
+    q_t[:, 0] = torch.linspace(-1, 1, B, dtype=F64)
+    ep = episodes_between(robot, q0, q_t, ["link_4", "tool"], budget=60)
+    res = episode.run(ep, controllers.make(name, {"max_action": 0.5}))
+    q = res.trace_q[~res.trace_q.isnan().any(-1)]
+    assert (q >= robot.lower - 1e-12).all() and (q <= robot.upper + 1e-12).all()
+
+
+def test_oracle_lower_bound_on_the_paper_target():
+    """With the true Jacobian the paper's 2-DoF target takes a handful of steps."""
+    robot = registry.load("kmf9")
+    target = dq.from_pose(torch.tensor([0.4218, 0.0240, 0.0605], dtype=F64),
+                          dq.euler_zyx_to_quat(torch.tensor([0.6202, -0.6009, 2.7578], dtype=F64)))
+    ep = episode.Episodes(robot=robot, points=["link_9"], q0=torch.zeros(1, 9, dtype=F64),
+                          targets=target.view(1, 1, 8), seeds=[0], enabled=[7, 8], budget=50)
+    res = episode.run(ep, controllers.make("oracle"))
+    assert bool(res.success[0]) and int(res.steps[0]) <= 10
+    assert np.isfinite(res.final_pos_mm.numpy()).all()
