@@ -88,12 +88,25 @@ def run(
     try:
         meta = execute(p, out, executor=executor, resume=resume, argv=sys.argv[1:], progress=progress,
                        address=address)
+    except KeyboardInterrupt:
+        if bar is not None:
+            bar.stop()
+        typer.echo(f"interrupted: the finished cells are in {out}; continue with "
+                   f"`kmfbench run {study} --out {out} --resume`", err=True)
+        raise typer.Exit(130) from None
     finally:
         if bar is not None:
             bar.stop()
+    if not (out / "results.csv").exists():
+        typer.echo(f"error: every cell failed; the errors are in {out / 'failures.json'}", err=True)
+        raise typer.Exit(1)
     path = report.write_report(out)
     typer.echo(f"{p.study.name}: {len(p.cells)} cells, {p.n_episodes} episodes in {meta['run_s']:.1f} s; "
                f"wrote {path}")
+    if meta["failed"]:
+        typer.echo(f"error: {len(meta['failed'])} cells failed ({', '.join(map(str, meta['failed']))}); "
+                   f"their errors are in {out / 'failures.json'} and the report", err=True)
+        raise typer.Exit(1)
 
 
 @app.command("report")
@@ -187,3 +200,7 @@ def robots_fk(
 
 def main() -> None:  # pragma: no cover - the console script
     app()
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

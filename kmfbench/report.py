@@ -344,6 +344,13 @@ def write_report(d: str | Path) -> Path:
         lines += ["![joint positions](joints.png)", "",
                   f"Joint positions over the first episode of cells {', '.join(map(str, picks))} "
                   "(the paper's Figure 7); the larger jumps are exploration.", ""]
+    failures_path = run.dir / "failures.json"
+    if failures_path.exists():
+        failures = json.loads(failures_path.read_text())
+        lines += ["## Failed cells", "", f"{len(failures)} cells failed; their results are missing above, and "
+                  f"`{rerun} --resume` runs them again.", ""]
+        lines += [md(pd.DataFrame([{"cell": f["cell"], "attempts": f["attempts"], "error": f["error"]}
+                                   for f in failures])), ""]
     path = run.dir / "report.md"
     path.write_text("\n".join(lines))
     return path

@@ -242,3 +242,17 @@ class Robot:
             mask = torch.tensor(self.joints_moving(link), dtype=self.dtype).view(-1, 1, 1)
             out.append((torch.cat((jv, jw), dim=-1) * mask).permute(1, 2, 0))  # (B, 6, m)
         return torch.stack(out, dim=1)
+
+
+def chain_point(robot: Robot, fraction: float) -> str:
+    """The link that ends the first ``round(fraction * m)`` movable joints along the chain to
+    the end effector: the parent link of the next movable joint (the end effector itself
+    for fraction 1). In a standard-DH robot from a DH table this is ``link_i``, the end of
+    link i."""
+    chain = robot.chain
+    path = [chain.idx_to_frame[int(i)] for i in chain.parents_indices[chain.frame_to_idx[robot.end_link]]]
+    movable = [k for k, name in enumerate(path) if chain.find_frame(name).joint.joint_type != "fixed"]
+    j = max(1, min(len(movable), round(fraction * len(movable))))
+    if j == len(movable):
+        return robot.end_link
+    return path[movable[j] - 1]

@@ -22,7 +22,7 @@ from kmfbench import controllers, dq, inputs, seeding
 from kmfbench.episode import Change, Episodes
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
-from kmfbench.robots.model import Robot
+from kmfbench.robots.model import Robot, chain_point
 from kmfbench.studies.schema import ControllerSpec, Study, Task
 
 
@@ -188,11 +188,19 @@ def _check_controller(spec: ControllerSpec, i: int, source: str) -> None:
         raise KmfbenchError(e.message, source=source, field=field) from None
 
 
+def control_points(task: Task, robot: Robot) -> list[str]:
+    """The task's control points on this robot (default: the end effector)."""
+    if task.chain_fractions is not None:
+        points = [chain_point(robot, f) for f in task.chain_fractions]
+        return list(dict.fromkeys(points))  # two fractions may name the same link
+    return task.control_points or [robot.end_link]
+
+
 def check_task(task: Task, robot: Robot, field: str, source: str) -> None:
     def err(msg: str, sub: str) -> KmfbenchError:
         return KmfbenchError(msg, source=source, field=f"{field}.{sub}")
 
-    points = task.control_points or [robot.end_link]
+    points = control_points(task, robot)
     for j, link in enumerate(points):
         try:
             robot.link_index(link)
@@ -249,7 +257,11 @@ def episodes(cell: Cell) -> tuple[Episodes, list[int]]:
     """The cell's episodes and the value of the ``seed`` column of each."""
     robot = registry.load(cell.robot)
     task = cell.task
-    points = task.control_points or [robot.end_link]
+    points = control_points(task, robot)
+    change = None
+    if task.change is not None:
+        change = Change(step=task.change.step, robot=robot.modified(task.change.scale, task.change.offset))
+    plant_after = change.robot if change is not None else robot  # the targets' robot
     enabled = enabled_joints(task, robot)
     start = torch.tensor(task.start, dtype=robot.dtype) if task.start is not None else robot.zero_config()
     start = robot.clamp(start) if cell.limits != "off" else start
@@ -263,13 +275,13 @@ def episodes(cell: Cell) -> tuple[Episodes, list[int]]:
         g = seeding.generator(cell.seed, task.name, "targets", t.random.seed)
         q_t = start.expand(B, -1).clone()
         q_t[:, enabled] = lo + (hi - lo) * torch.rand(B, len(enabled), generator=g, dtype=robot.dtype)
-        targets = robot.fk(q_t, points)
+        targets = plant_after.fk(q_t, points)
     else:
         ids = list(cell.seeds)
         B = len(ids)
         ep_seeds = [seeding.derive(cell.seed, task.name, s) for s in ids]
         if t.config is not None:
-            targets = robot.fk(torch.tensor([t.config], dtype=robot.dtype), points).expand(B, -1, -1)
+            targets = plant_after.fk(torch.tensor([t.config], dtype=robot.dtype), points).expand(B, -1, -1)
         else:
             poses = []
             for link in points:
@@ -279,9 +291,6 @@ def episodes(cell: Cell) -> tuple[Episodes, list[int]]:
                 poses.append(dq.from_pose(torch.tensor(p.xyz, dtype=robot.dtype), r))
             targets = torch.stack(poses).expand(B, -1, -1)
     limits = cell.limits == "on" or (cell.limits == "auto" and robot.has_limits)
-    change = None
-    if task.change is not None:
-        change = Change(step=task.change.step, robot=robot.modified(task.change.scale, task.change.offset))
     ep = Episodes(robot=robot, points=points, q0=start.expand(B, -1).clone(), targets=targets.clone(),
                   seeds=ep_seeds, enabled=enabled, budget=cell.budget, sigma=cell.sigma,
                   noise_mm=cell.noise_mm, noise_deg=cell.noise_deg, limits=limits, change=change)

@@ -25,8 +25,7 @@ import socket
 import subprocess
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator
-from dataclasses import dataclass
+from collections.abc import Callable, Iterable
 from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
@@ -34,54 +33,10 @@ from pathlib import Path
 import torch
 import yaml
 
-from kmfbench import controllers, episode
-from kmfbench.controllers.base import PHASE_NAMES
 from kmfbench.errors import KmfbenchError
-from kmfbench.studies.plan import Cell, Plan, episodes
-
-RESULT_COLUMNS = ["study", "cell", "robot", "controller", "arrangement", "control_points", "dof", "task",
-                  "seed", "success", "steps", "final_dist", "pos_err_mm", "rot_err_deg", "explore_steps",
-                  "wall_s", "discovery_steps", "control_steps", "ee_pos_err_mm", "ee_rot_err_deg"]
-STEP_COLUMNS = ["cell", "seed", "step", "point", "dist", "pos_err_mm", "rot_err_deg", "phase"]
-JOINT_COLUMNS = ["cell", "seed", "step", "joint", "value"]
-TIMING_COLUMNS = ["wall_s"]
-
-
-@dataclass
-class CellOutput:
-    cell: int
-    results: list[dict]
-    steps: list[list]
-    joints: list[list]
-
-
-def run_cell(cell: Cell) -> CellOutput:
-    """Run one cell's episodes as one batch."""
-    ep, ids = episodes(cell)
-    ctrl = controllers.make(cell.controller.name, cell.controller.params)
-    res = episode.run(ep, ctrl)
-    B = len(ids)
-    arrangement = cell.sweep.get("arrangement", cell.task.arrangement or "")
-    extra = {k: v for k, v in cell.sweep.items() if k not in RESULT_COLUMNS}
-    base = {"study": cell.study, "cell": cell.index, "robot": cell.robot, "controller": cell.label,
-            "arrangement": arrangement, "control_points": " ".join(ep.points), "dof": len(ep.enabled),
-            "task": cell.task.name}
-    rows = []
-    for b, row in enumerate(episode.result_rows(res)):
-        rows.append({**base, "seed": ids[b], **row, "wall_s": res.wall_s / B, **extra})
-    steps = []
-    for b in range(B):
-        for t in range(int(res.steps[b]) + 1):
-            phase = int(res.trace_phase[b, t])
-            name = PHASE_NAMES.get(phase, "start")
-            for i, point in enumerate(ep.points):
-                steps.append([cell.index, ids[b], t, point, float(res.trace_dist[b, t, i]),
-                              float(res.trace_pos_mm[b, t, i]), float(res.trace_rot_deg[b, t, i]), name])
-    names = ep.robot.joint_names
-    joints = [[cell.index, ids[0], t, names[j], float(res.trace_q[0, t, j])]
-              for t in range(int(res.steps[0]) + 1) for j in ep.enabled]
-    return CellOutput(cell=cell.index, results=rows, steps=steps, joints=joints)
-
+from kmfbench.studies.cells import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS, CellOutput
+from kmfbench.studies.executors import CellFailure, run_local, run_ray
+from kmfbench.studies.plan import Plan
 
 # ------------------------------------------------------------------ the files
 
@@ -130,28 +85,59 @@ def write_cell(out: Path, plan: Plan, co: CellOutput) -> None:
     append_csv(out / "results.csv", header, [[r.get(c, "") for c in header] for r in co.results])
 
 
-def finished_cells(out: Path) -> set[int]:
-    path = out / "results.csv"
-    if not path.exists():
+def _read_rows(path: Path) -> tuple[list[str], list[list[str]]]:
+    """Header and complete rows of a CSV file (a last line cut short by a kill is dropped)."""
+    text = path.read_text() if path.exists() else ""
+    if text and not text.endswith("\n"):
+        text = text[: text.rfind("\n") + 1]
+    rows = list(csv.reader(io.StringIO(text)))
+    return (rows[0], rows[1:]) if rows else ([], [])
+
+
+def _rewrite(path: Path, header: list[str], rows: list[list[str]]) -> None:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    w.writerows(rows)
+    write_atomic(path, buf.getvalue())
+
+
+def finished_cells(out: Path, plan: Plan) -> set[int]:
+    """The cells whose every episode is in ``results.csv``; rows of other cells, there and
+    in steps.csv and joints.csv, are removed (an interrupted run's partial writes)."""
+    header, rows = _read_rows(out / "results.csv")
+    if not header:
         return set()
-    with open(path, newline="") as f:
-        return {int(r["cell"]) for r in csv.DictReader(f) if r.get("cell", "").isdigit()}
+    col = header.index("cell")
+    counts: dict[int, int] = {}
+    for r in rows:
+        if len(r) == len(header) and r[col].isdigit():
+            counts[int(r[col])] = counts.get(int(r[col]), 0) + 1
+    expected = {c.index: c.n_episodes for c in plan.cells}
+    done = {c for c, n in counts.items() if expected.get(c) == n}
+    for name in ("results.csv", "steps.csv", "joints.csv"):
+        h, rs = _read_rows(out / name)
+        if h:
+            c = h.index("cell")
+            _rewrite(out / name, h, [r for r in rs if len(r) == len(h) and r[c].isdigit() and int(r[c]) in done])
+    return done
 
 
-def _drop_unfinished(out: Path, done: set[int]) -> None:
-    """Remove rows of cells that did not finish (an interrupted write) from steps/joints."""
-    for name in ("steps.csv", "joints.csv"):
-        path = out / name
-        if not path.exists():
-            continue
-        with open(path, newline="") as f:
-            rows = list(csv.reader(f))
-        if not rows:
-            continue
-        keep = [rows[0]] + [r for r in rows[1:] if r and r[0].isdigit() and int(r[0]) in done]
-        buf = io.StringIO()
-        csv.writer(buf, lineterminator="\n").writerows(keep)
-        write_atomic(path, buf.getvalue())
+def finalize(out: Path) -> None:
+    """Order the rows of every CSV by cell (stable), whatever order the cells finished in."""
+    for name in ("results.csv", "steps.csv", "joints.csv"):
+        header, rows = _read_rows(out / name)
+        if header:
+            col = header.index("cell")
+            _rewrite(out / name, header, sorted(rows, key=lambda r: int(r[col])))
+
+
+def write_failures(out: Path, failures: list[CellFailure]) -> None:
+    path = out / "failures.json"
+    if failures:
+        write_atomic(path, json.dumps([f.__dict__ for f in failures], indent=2))
+    elif path.exists():
+        path.unlink()
 
 
 # -------------------------------------------------------------------- provenance
@@ -215,9 +201,7 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[int]:
             raise KmfbenchError(f"cannot resume: {out} holds the results of a different study "
                                 f"(its study.yaml differs from {plan.source}); choose another --out",
                                 source=str(out))
-        done = finished_cells(out)
-        _drop_unfinished(out, done)
-        return done
+        return finished_cells(out, plan)
     # a fresh run: earlier results are moved aside, not deleted
     old_files = [p for p in out.iterdir() if p.is_file()]
     if any(p.name == "results.csv" for p in old_files):
@@ -230,14 +214,14 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[int]:
     return set()
 
 
-def run_local(cells: list[Cell]) -> Iterator[CellOutput]:
-    for cell in cells:
-        yield run_cell(cell)
+def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False,
+            argv: list[str] | None = None, progress: Callable[[int, int], None] | None = None,
+            address: str | None = None) -> dict:
+    """Run the cells not yet finished in ``out`` and write their files; returns meta.
 
-
-def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False, argv: list[str] | None = None,
-            progress: Callable[[int, int], None] | None = None, address: str | None = None) -> dict:
-    """Run the cells not yet finished in ``out`` and write their files; returns meta."""
+    ``meta["failed"]`` lists the cells that failed (after a retry on Ray); their errors are
+    in ``failures.json`` and the report.
+    """
     done = prepare(plan, out, resume)
     meta = provenance(plan, executor, argv or [])
     meta_path = out / "meta.json"
@@ -245,21 +229,26 @@ def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False
         meta["resumed_from"] = json.loads(meta_path.read_text()).get("start")
     write_atomic(meta_path, json.dumps(meta, indent=2))
     todo = [c for c in plan.cells if c.index not in done]
-    if executor == "local":
-        stream = run_local(todo)
-    else:
-        from kmfbench.studies.executors import run_ray
-
-        stream = run_ray(todo, address=address, meta=meta)
+    stream = run_local(todo) if executor == "local" else run_ray(todo, address=address)
     n_done = len(done)
     if progress:
         progress(n_done, len(plan.cells))
     t0 = time.perf_counter()
-    for co in stream:
-        write_cell(out, plan, co)
+    failures: list[CellFailure] = []
+    hosts = set(meta["hosts"])
+    for item in stream:
+        if isinstance(item, CellFailure):
+            failures.append(item)
+        else:
+            write_cell(out, plan, item)
+            hosts.add(item.host or socket.gethostname())
         n_done += 1
         if progress:
             progress(n_done, len(plan.cells))
+    finalize(out)
+    write_failures(out, failures)
+    meta["hosts"] = sorted(hosts)
+    meta["failed"] = sorted(f.cell for f in failures)
     meta["end"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
     meta["run_s"] = round(time.perf_counter() - t0, 3)
     write_atomic(meta_path, json.dumps(meta, indent=2))

@@ -85,7 +85,8 @@ class Enabled(Strict):
 
 class Change(Strict):
     """The robot changes during each episode: after ``step`` actuations, ``scale`` multiplies
-    the length leading to a link (by link name) and ``offset`` turns a joint's zero (rad)."""
+    the length leading to a link (by link name) and ``offset`` turns a joint's zero (rad).
+    The targets are then poses of the changed robot (reachable after the change)."""
 
     step: int = Field(ge=1)
     scale: dict[str, float] = Field(default_factory=dict)
@@ -107,6 +108,9 @@ class Task(Strict):
     name: str = Field(min_length=1)
     control_points: list[str] | None = Field(None, min_length=1,
                                              description="links to control (default: the end effector)")
+    chain_fractions: list[float] | None = Field(
+        None, min_length=1, description="instead of control_points, for any robot: the link ending the first "
+                                        "round(f * m) of the m joints along the chain, for each f in (0, 1]")
     arrangement: str | None = Field(None, description="a label for the control points in reports")
     start: list[float] | None = Field(None, description="start joint vector (default: zero, clamped)")
     enabled: Enabled | None = None
@@ -119,6 +123,19 @@ class Task(Strict):
         if v is not None and len(set(v)) != len(v):
             raise ValueError("a control point is listed twice")
         return v
+
+    @field_validator("chain_fractions")
+    @classmethod
+    def _fractions(cls, v):
+        if v is not None and any(not 0 < f <= 1 for f in v):
+            raise ValueError("chain fractions must be in (0, 1]")
+        return v
+
+    @model_validator(mode="after")
+    def _points_once(self) -> Task:
+        if self.control_points is not None and self.chain_fractions is not None:
+            raise ValueError("give control_points or chain_fractions, not both")
+        return self
 
 
 class ControllerSpec(Strict):

@@ -1,0 +1,157 @@
+"""Nothing lost: interrupted runs resume to the same files; Ray gives the local results."""
+
+import json
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from kmfbench import report
+from kmfbench.cli import app
+from kmfbench.studies.plan import plan
+from kmfbench.studies.run import execute
+
+runner = CliRunner()
+ROOT = Path(__file__).resolve().parents[1]
+
+SLOW = textwrap.dedent("""\
+    name: slow
+    seed: 5
+    robots: [kmf9]
+    controllers: [{name: kmf}]
+    tasks:
+      - name: arch
+        control_points: [link_3, link_6, link_9]
+        targets: {random: {count: 8, low: -0.8, high: 0.8}}
+    budget: 40
+    sweep:
+      step:
+        path: controllers[0].params.step
+        values: [0.05, 0.07, 0.09, 0.11, 0.13, 0.15]
+    """)
+
+SMALL = textwrap.dedent("""\
+    name: small
+    seed: 2
+    robots: [planar2, kmf9]
+    controllers: [{name: kmf}, {name: broyden}]
+    tasks:
+      - name: random
+        targets: {random: {count: 3, low: -0.6, high: 0.6}}
+    budget: 30
+    """)
+
+
+def same_files(a: Path, b: Path) -> None:
+    ra = pd.read_csv(a / "results.csv").drop(columns=["wall_s"])
+    rb = pd.read_csv(b / "results.csv").drop(columns=["wall_s"])
+    pd.testing.assert_frame_equal(ra, rb)
+    for name in ("steps.csv", "joints.csv"):
+        assert (a / name).read_text() == (b / name).read_text(), name
+
+
+@pytest.fixture(scope="module")
+def slow_study(tmp_path_factory):
+    d = tmp_path_factory.mktemp("slow")
+    study = d / "slow.yaml"
+    study.write_text(SLOW)
+    ref = d / "reference"
+    res = runner.invoke(app, ["run", str(study), "--out", str(ref)])
+    assert res.exit_code == 0, res.stderr
+    return study, ref
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
+def test_an_interrupted_run_resumes_to_the_files_of_an_uninterrupted_one(slow_study, tmp_path, sig):
+    study, ref = slow_study
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "kmfbench.cli", "run", str(study), "--out", str(out)],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    results = out / "results.csv"
+    while time.time() < deadline and proc.poll() is None:
+        if results.exists() and results.read_text().count("\n") >= 1 + 8:  # header + one cell
+            break
+        time.sleep(0.02)
+    assert proc.poll() is None, "the run ended before it could be interrupted"
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
+    if sig == signal.SIGINT:
+        assert proc.returncode == 130 and "--resume" in err and "Traceback" not in err
+    finished = pd.read_csv(results)["cell"].nunique()
+    assert 1 <= finished < 6
+    res = runner.invoke(app, ["run", str(study), "--out", str(out), "--resume"])
+    assert res.exit_code == 0, res.stderr
+    same_files(out, ref)
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["resumed_from"]
+
+
+def test_resume_refuses_another_study(slow_study, tmp_path):
+    study, ref = slow_study
+    other = tmp_path / "other.yaml"
+    other.write_text(SLOW.replace("budget: 40", "budget: 41"))
+    before = (ref / "results.csv").read_text()
+    res = runner.invoke(app, ["run", str(other), "--out", str(ref), "--resume"])
+    assert res.exit_code == 2
+    assert "different study" in res.stderr and len(res.stderr.strip().splitlines()) == 1
+    assert (ref / "results.csv").read_text() == before
+
+
+def test_a_failing_cell_is_reported_and_the_others_kept(tmp_path):
+    """A cell whose robot file vanished after planning fails; the run goes on, exits 1."""
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text((ROOT / "robots" / "planar2.urdf").read_text())
+    study = tmp_path / "s.yaml"
+    study.write_text(SMALL.replace("robots: [planar2, kmf9]", f"robots: [{urdf}, kmf9]"))
+    p = plan(study)
+    urdf.unlink()
+    meta = execute(p, tmp_path / "out")
+    assert meta["failed"] == [0, 1]
+    res = pd.read_csv(tmp_path / "out" / "results.csv")
+    assert sorted(res["cell"].unique()) == [2, 3]
+    failures = json.loads((tmp_path / "out" / "failures.json").read_text())
+    assert "no such" in failures[0]["error"].lower()
+
+
+ray = pytest.importorskip("ray")
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    yield
+    ray.shutdown()
+
+
+def test_ray_gives_the_local_results(local_ray, tmp_path):
+    study = tmp_path / "small.yaml"
+    study.write_text(SMALL)
+    assert runner.invoke(app, ["run", str(study), "--out", str(tmp_path / "local")]).exit_code == 0
+    res = runner.invoke(app, ["run", str(study), "--out", str(tmp_path / "ray"), "--executor", "ray"])
+    assert res.exit_code == 0, res.stderr
+    same_files(tmp_path / "local", tmp_path / "ray")
+    meta = json.loads((tmp_path / "ray" / "meta.json").read_text())
+    assert meta["executor"] == "ray" and meta["hosts"]
+
+
+def test_ray_retries_a_failing_cell_then_reports_it(local_ray, tmp_path):
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text((ROOT / "robots" / "planar2.urdf").read_text())
+    study = tmp_path / "s.yaml"
+    study.write_text(SMALL.replace("robots: [planar2, kmf9]", f"robots: [{urdf}, kmf9]"))
+    p = plan(study)
+    urdf.unlink()
+    meta = execute(p, tmp_path / "out", executor="ray")
+    assert meta["failed"] == [0, 1]
+    failures = json.loads((tmp_path / "out" / "failures.json").read_text())
+    assert all(f["attempts"] == 2 for f in failures)
+    assert sorted(pd.read_csv(tmp_path / "out" / "results.csv")["cell"].unique()) == [2, 3]
+    text = report.write_report(tmp_path / "out").read_text()
+    assert "## Failed cells" in text and "FileNotFound" in text or "no such" in text.lower()
