@@ -32,6 +32,12 @@ def _linear_parts(x: Tensor) -> Tensor:
     return 0.5 * torch.cat((dq.rotvec(x[..., :4]), dq.translation(x)), dim=-1)
 
 
+def _per_weight(ridge: float | Tensor, P: int, k: int, dtype: torch.dtype) -> Tensor:
+    """A ridge given as a number, (P,) or (P, k), as (P, k)."""
+    r = torch.as_tensor(ridge, dtype=dtype)
+    return (r.unsqueeze(-1) if r.ndim == 1 else r).expand(P, k)
+
+
 def displacement_scale(D: Tensor) -> Tensor:
     """(P,) mean over the k observations of the squared size of their linearised
     displacements (summed over the n points): about the mean DQdist^2 they moved."""
@@ -42,8 +48,8 @@ def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Ten
                  ) -> tuple[Tensor, Tensor]:
     """The linearised problem ``min_w sum_i c_i |M_i w - y_i|^2 + ridge |w|^2``.
 
-    D (P, n, k, 8), g (P, n, 8), point weights ``c`` (P, n) (default 1), ``ridge`` a number
-    or (P,). Returns its least-squares solution w (P, k) and the inverse of its Hessian
+    D (P, n, k, 8), g (P, n, 8), point weights ``c`` (P, n) (default 1), ``ridge`` a number,
+    (P,) or (P, k) (one penalty per weight). Returns its least-squares solution w (P, k) and the inverse of its Hessian
     (P, k, k), a preconditioner for the exact problem.
     """
     P, n, k, _ = D.shape
@@ -51,9 +57,9 @@ def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Ten
     sc = c.sqrt().view(P, n, 1, 1)
     M = (sc * _linear_parts(D).transpose(-1, -2)).reshape(P, 6 * n, k)
     y = (sc.squeeze(-1) * _linear_parts(g)).reshape(P, 6 * n, 1)
-    ridge = torch.as_tensor(ridge, dtype=D.dtype).expand(P)
+    ridge = _per_weight(ridge, P, k, D.dtype)
     if (ridge > 0).any():
-        M = torch.cat((M, ridge.sqrt().view(P, 1, 1) * torch.eye(k, dtype=D.dtype).expand(P, k, k)), dim=1)
+        M = torch.cat((M, torch.diag_embed(ridge.sqrt())), dim=1)
         y = torch.cat((y, torch.zeros(P, k, 1, dtype=D.dtype)), dim=1)
     w = torch.linalg.lstsq(M, y, driver="gelsd").solution.squeeze(-1)
     H = 2.0 * M.transpose(-1, -2) @ M
@@ -85,7 +91,7 @@ class Problem:
         self.t = t  # (P, n, k, 3)
         self.g_conj = dq.qconj(dq.qnormalize(g[..., :4]))
         self.g_t = dq.translation(g)
-        self.ridge = torch.as_tensor(ridge, dtype=D.dtype)
+        self.ridge = _per_weight(ridge, D.shape[0], D.shape[2], D.dtype)
         self.squares = D.shape[1] == 1 or sum_of == "squares"
 
     def fit(self, w: Tensor) -> tuple[Tensor, Tensor]:
@@ -112,7 +118,7 @@ class Problem:
         else:
             pos = sq > 0
             out = torch.where(pos, torch.sqrt(torch.where(pos, sq, torch.ones_like(sq))), 0).sum(-1)
-        return out + self.ridge * (w * w).sum(-1)
+        return out + (self.ridge * w * w).sum(-1)
 
 
 def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0,
@@ -125,15 +131,18 @@ def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0,
         out = sq.sum(-1)
     else:
         out = dq.dist(g, fit).sum(-1)
-    return out + ridge * (w * w).sum(-1)
+    return out + (_per_weight(ridge, *w.shape, w.dtype) * w * w).sum(-1)
 
 
-def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, sum_of: str = "distances",
+def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, ridge_factor: Tensor | None = None,
+          sum_of: str = "distances",
           init: Literal["linear", "zeros"] = "linear", solver: Literal["batched", "torch"] = "batched",
           max_iter: int = 50, tol: float = 1e-12) -> Tensor:
     """The DQreg weights of P independent problems: D (P, n, k, 8), g (P, n, 8) -> w (P, k).
 
-    ``ridge`` is relative: the penalty is ``ridge * displacement_scale(D) * |w|^2``.
+    ``ridge`` is relative: the penalty is ``ridge * displacement_scale(D) * sum_j f_j w_j^2``
+    with ``f = ridge_factor`` (P, k) (default 1): a larger factor makes an observation
+    costlier to use (a kernel on its distance gives locally weighted regression).
     ``max_iter = 0`` returns the least-squares solution of the linearised problem.
 
     ``solver="batched"``: :func:`kmfbench.lbfgs.minimize`, one history and line search
@@ -141,6 +150,8 @@ def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, sum_of: str = "distances"
     each problem alone, in a Python loop: the reference, slower by about the batch size.
     """
     ridge = ridge * displacement_scale(D) if ridge else torch.zeros(D.shape[0], dtype=D.dtype)
+    if ridge_factor is not None:
+        ridge = ridge.unsqueeze(-1) * ridge_factor
     w_lin, h0 = linear_model(D, g, ridge)
     w0 = w_lin if init == "linear" else torch.zeros_like(w_lin)
     problem = Problem(D, g, ridge, sum_of)
@@ -162,7 +173,7 @@ def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, sum_of: str = "distances"
 
             def closure(p=p, w=w, opt=opt):
                 opt.zero_grad()
-                f = loss(w, D[p:p + 1], g[p:p + 1], ridge[p:p + 1], sum_of).sum()
+                f = loss(w, D[p:p + 1], g[p:p + 1], _per_weight(ridge, *w0.shape, D.dtype)[p:p + 1], sum_of).sum()
                 f.backward()
                 return f
 

@@ -71,8 +71,10 @@ def slow_study(tmp_path_factory):
 def test_an_interrupted_run_resumes_to_the_files_of_an_uninterrupted_one(slow_study, tmp_path, sig):
     study, ref = slow_study
     out = tmp_path / "out"
+    # a background shell starts its jobs with SIGINT ignored: give the child the default
     proc = subprocess.Popen([sys.executable, "-m", "kmfbench.cli", "run", str(study), "--out", str(out)],
-                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 120
     results = out / "results.csv"
     while time.time() < deadline and proc.poll() is None:

@@ -67,6 +67,14 @@ class KMFParams(Params):
     max_action: float = Field(0.2, gt=0, description="largest increment of one actuator per step (rad or m)")
     neighbours: Literal["pose", "recent"] = Field(
         "pose", description="nearest by the point's pose before (pose) or the latest observations (recent)")
+    kernel: float | None = Field(
+        None, gt=0, description="locally weighted fit: the ridge on an observation's weight grows by "
+                                "(1 + (d / kernel)^2), d the DQdist of its pose before from the current pose")
+    exploration: Literal["random", "orthogonal"] = Field(
+        "random", description="random: uniform in [-delta, delta] per actuator (eq. 18); orthogonal: delta "
+                              "along the actuator direction the neighbours' primitives span least")
+    dither: float = Field(0.0, ge=0, description="uniform noise in [-dither, dither] added to each control "
+                                                 "actuation (rad or m), to keep the local model excited")
     discovery: Literal["move", "given"] = Field("move", description="actuator discovery (eq. 17)")
     discovery_delta: float | None = Field(None, gt=0, description="discovery move (default: delta)")
     discovery_threshold: float | None = Field(
@@ -142,16 +150,32 @@ class KMF(Controller):
         cmd[rows, self.disc_next[rows]] = self.disc_delta
 
         rows = torch.nonzero(exploring & active).squeeze(-1)
-        cmd[rows] = p.delta * self.randoms[rows, self.draws[rows]]
+        noise = self.randoms[rows, self.draws[rows]]
+        if p.exploration == "orthogonal" and len(rows):
+            cmd[rows] = p.delta * self._least_spanned(rows) * torch.where(noise[:, :1] < 0, -1.0, 1.0)
+        else:
+            cmd[rows] = p.delta * noise
         self.draws[rows] += 1
         self.explore_left[rows] = (self.explore_left[rows] - 1).clamp(min=0)
 
         rows = torch.nonzero((phase == Phase.CONTROL) & active).squeeze(-1)
         if len(rows):
             cmd[rows], self.pred[rows] = self._control(obs[rows], rows)
+            if p.dither > 0:
+                cmd[rows] += p.dither * self.randoms[rows, self.draws[rows]]
+                self.draws[rows] += 1
         self.before = obs
         self.phase = phase
         return cmd, phase
+
+    def _least_spanned(self, rows: Tensor) -> Tensor:
+        """(R, m) unit actuator direction least represented in the last k primitives."""
+        cap = self.mem_prim.shape[1]
+        recent = torch.arange(cap).unsqueeze(0) >= (self.count[rows] - self.k).unsqueeze(1)
+        valid = recent & (torch.arange(cap).unsqueeze(0) < self.count[rows].unsqueeze(1))
+        A = self.mem_prim[rows] * valid.unsqueeze(-1)  # (R, cap, m)
+        _, vecs = torch.linalg.eigh(A.transpose(1, 2) @ A)
+        return vecs[..., 0]
 
     def _neighbours(self, obs: Tensor, rows: Tensor) -> Tensor:
         """Indices (R, n, k) of each point's k nearest observations (R rows)."""
@@ -179,14 +203,20 @@ class KMF(Controller):
         D = self.mem_disp[r_, idx, torch.arange(n).view(1, n, 1)]  # (R, n, k, 8)
         A = self.mem_prim[r_, idx]  # (R, n, k, m)
         S = self.S[rows].to(self.dtype)  # (R, n, m)
+        factor = None
+        if p.kernel is not None:  # (R, n, k): each neighbour's pose distance, per point
+            d2 = dq.dist_sq(self.mem_pose[r_, idx, torch.arange(n).view(1, n, 1)], obs.unsqueeze(2))
+            factor = 1.0 + d2 / p.kernel ** 2
         if p.combine == "fused":
-            w = dqreg.solve(D, want, ridge=p.ridge, sum_of=p.fused_loss, solver=p.solver,
+            fk = None if factor is None else factor.sum(1) / n  # mean squared distance over the points
+            w = dqreg.solve(D, want, ridge=p.ridge, ridge_factor=fk, sum_of=p.fused_loss, solver=p.solver,
                             max_iter=p.lbfgs_iters, tol=p.lbfgs_tol)  # (R, k)
             distal = S.sum(-1).argmax(-1)  # the point moved by the most actuators: n in eq. 29
             b = (w.unsqueeze(-1) * A[:, 0]).sum(1) * S[torch.arange(R), distal]
             W = w.unsqueeze(1).expand(R, n, k)
         else:
-            W = dqreg.solve(D.reshape(R * n, 1, k, 8), want.reshape(R * n, 1, 8), ridge=p.ridge,
+            fk = None if factor is None else factor.reshape(R * n, k)
+            W = dqreg.solve(D.reshape(R * n, 1, k, 8), want.reshape(R * n, 1, 8), ridge=p.ridge, ridge_factor=fk,
                             solver=p.solver, max_iter=p.lbfgs_iters, tol=p.lbfgs_tol).view(R, n, k)
             b_i = (W.unsqueeze(-1) * A).sum(2) * S  # (R, n, m): Z(A_i w_i)
             eta = self._eta(S)  # (R, n)
