@@ -97,6 +97,9 @@ def minimize(fun: Callable[[Tensor], Tensor], x0: Tensor, *, max_iter: int = 50,
         t = torch.ones_like(f)
         if h0 is None:
             t = torch.where(first, (1.0 / g.abs().sum(-1).clamp(min=1e-30)).clamp(max=1.0), t)
+        # a step may not move further than max(1, |x|) (a trust region: stay in this basin)
+        reach = torch.maximum(x.norm(dim=-1), torch.ones_like(f))
+        t = torch.minimum(t, reach / d.norm(dim=-1).clamp(min=1e-300))
         pending = active.clone()
         x_new, f_new = x.clone(), f.clone()
         for _ in range(max_backtracks):
