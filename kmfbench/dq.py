@@ -108,6 +108,16 @@ def rotvec(q: Tensor) -> Tensor:
     return 2.0 * q[..., 1:] / torch.sinc(phi / math.pi).unsqueeze(-1)
 
 
+def qprod(q: Tensor) -> Tensor:
+    """Ordered product ``q_1 q_2 ... q_k`` of (..., k, 4) quaternions -> (..., 4), by pairwise
+    reduction (log2 k batched products instead of k - 1)."""
+    while q.shape[-2] > 1:
+        odd = q.shape[-2] % 2
+        head = qmul(q[..., 0:q.shape[-2] - odd:2, :], q[..., 1::2, :])
+        q = torch.cat((head, q[..., -1:, :]), dim=-2) if odd else head
+    return q[..., 0, :]
+
+
 def qslerp(a: Tensor, b: Tensor, s: Tensor | float) -> Tensor:
     """Spherical linear interpolation ``a (a* b)^s`` (eq. 9), short path."""
     return qmul(a, qpow(qmul(qconj(a), b), s))
@@ -331,11 +341,7 @@ def dqlc(Q: Tensor, w: Tensor) -> Tensor:
     ordered (``i = 1`` leftmost). One-hot weights return that displacement.
     """
     t, r = to_pose(Q)
-    rw = qpow(r, w)
-    prod = rw[..., 0, :]
-    for i in range(1, Q.shape[-2]):
-        prod = qmul(prod, rw[..., i, :])
-    return from_pose((w.unsqueeze(-1) * t).sum(-2), prod)
+    return from_pose((w.unsqueeze(-1) * t).sum(-2), qprod(qpow(r, w)))
 
 
 def twist(a: Tensor, b: Tensor) -> Tensor:

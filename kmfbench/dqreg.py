@@ -98,10 +98,7 @@ class Problem:
         """Rotation (P, n, 4) and translation (P, n, 3) of DQLC at weights w (P, k)."""
         a = w.unsqueeze(1) * self.phi
         rw = torch.cat((torch.cos(a).unsqueeze(-1), torch.sin(a).unsqueeze(-1) * self.axis), dim=-1)
-        prod = rw[..., 0, :]
-        for i in range(1, rw.shape[-2]):
-            prod = dq.qmul(prod, rw[..., i, :])
-        return prod, (w.unsqueeze(1).unsqueeze(-1) * self.t).sum(-2)
+        return dq.qprod(rw), (w.unsqueeze(1).unsqueeze(-1) * self.t).sum(-2)
 
     def point_dist_sq(self, w: Tensor) -> Tensor:
         """(P, n) squared distance of each point's fit to its desired displacement."""

@@ -1,7 +1,8 @@
 """Reports: tables (pandas, markdown) and figures (matplotlib) from a run's files alone.
 
 ``kmfbench report DIR`` rebuilds ``DIR/report.md`` and its PNG figures from
-``results.csv``, ``steps.csv``, ``joints.csv``, ``study.yaml`` and ``meta.json``.
+``results.csv``, ``steps.csv`` (or ``steps.csv.gz``, as the committed reports keep it),
+``joints.csv``, ``study.yaml`` and ``meta.json``.
 Success rates carry a Wilson 95 % interval; steps are medians with the interquartile
 range over all episodes (an episode that fails counts its whole budget).
 """
@@ -57,7 +58,7 @@ def load_run(d: str | Path) -> Run:
     for c in ("arrangement", "task", "controller", "robot"):
         if c in results:
             results[c] = results[c].astype(object).where(results[c].notna(), "").astype(str)
-    steps = pd.read_csv(d / "steps.csv") if (d / "steps.csv").exists() else None
+    steps = next((pd.read_csv(p) for p in (d / "steps.csv", d / "steps.csv.gz") if p.exists()), None)
     joints = pd.read_csv(d / "joints.csv") if (d / "joints.csv").exists() else None
     study = yaml.safe_load((d / "study.yaml").read_text()) if (d / "study.yaml").exists() else {}
     meta = json.loads((d / "meta.json").read_text()) if (d / "meta.json").exists() else {}
@@ -134,6 +135,30 @@ def attach_reference(table: pd.DataFrame, references: list[dict]) -> pd.DataFram
 
 
 # ----------------------------------------------------------------------- tables
+
+
+def change_text(run: Run, changes: dict[str, int]) -> str:
+    """Per controller and task: success and steps, and how the episodes fared after the
+    change (tasks without a change are the reference)."""
+    rows = []
+    for (ctrl, task), g in run.results.groupby(["controller", "task"], sort=False):
+        at = changes.get(task)
+        n, k = len(g), int(g["success"].sum())
+        lo, hi = wilson(k, n)
+        row = {"controller": ctrl, "task": task, "change at step": "-" if at is None else str(at),
+               "success % [95% CI]": f"{_pct(k / n)} [{_pct(lo)}, {_pct(hi)}]",
+               "steps median": _num(float(g["steps"].median()))}
+        if at is not None:
+            after = g[g["steps"] > at]
+            row["done before the change"] = f"{n - len(after)}"
+            row["success after it %"] = _pct(after["success"].mean()) if len(after) else "-"
+            ok = after[after["success"]]
+            row["steps after it, successes"] = _num(float((ok["steps"] - at).median())) if len(ok) else "-"
+        else:
+            row["done before the change"] = row["success after it %"] = row["steps after it, successes"] = "-"
+        rows.append(row)
+    return md(pd.DataFrame(rows))
+
 
 
 def _pct(x: float) -> str:
@@ -260,9 +285,12 @@ def figure_success_budget(run: Run, cells: pd.DataFrame, path: Path, budget: int
 def figure_joints(run: Run, cells: pd.DataFrame, path: Path) -> list[int]:
     """Joint positions over the first episode of up to three cells (the paper's Figure 7)."""
     J, st = run.joints, run.steps
+    first = cells["controller"].iloc[0]
     picks = []
     for _, g in cells.groupby("task", sort=False):
-        picks.append(int(g.sort_values("cell").iloc[-1]["cell"]))
+        g = g[g["controller"] == first] if (g["controller"] == first).any() else g
+        n_points = g["cell"].map(run.results.groupby("cell")["control_points"].first().str.split().str.len())
+        picks.append(int(g.loc[n_points.idxmax(), "cell"]))
     picks = picks[:3]
     fig, axes = _grid(len(picks))
     for ax, cell in zip(axes, picks):
@@ -326,6 +354,9 @@ def write_report(d: str | Path) -> Path:
         for r in st.get("reference", []):
             lines += [f"- {r['source']}" + (f": {r['note']}" if r.get("note") else "")]
         lines += [""]
+    changes = {t["name"]: t["change"]["step"] for t in st.get("tasks", []) if t.get("change")}
+    if changes:
+        lines += ["## Before and after the change", "", change_text(run, changes), ""]
     lines += ["## Cells", "", f"One row per cell (`{rerun}`). Steps count every actuation (discovery, "
               "exploration, control); `steps, successes` is the median over successful episodes only.", ""]
     lines += [md(_format(cells, ["cell", *ident], with_paper)), ""]

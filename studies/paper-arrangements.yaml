@@ -6,11 +6,15 @@ description: >
   paper shows its tasks' poses only in a figure; here each task's targets are the poses of
   its control points at a joint configuration given below, growing from a gentle bend
   (task 1) to a curled arch (task 3). Twenty seeds per cell where the paper reports one run.
+  kmf-paper in both combining modes, the tuned kmf, broyden and oracle.
 seed: 0
 robots: [kmf9]
 controllers:
   - {name: kmf-paper, label: kmf-paper-averaged, params: {combine: averaged}}
   - {name: kmf-paper, label: kmf-paper-fused, params: {combine: fused}}
+  - {name: kmf}
+  - {name: broyden}
+  - {name: oracle}
 tasks:
   - name: task1
     targets: {config: [0.2, 0.3, -0.2, 0.3, 0.2, -0.3, 0.2, 0.3, -0.2]}

@@ -5,12 +5,16 @@ description: >
   paper's target pose, position (0.4218, 0.0240, 0.0605) m and ZYX Euler angles
   (0.6202, -0.6009, 2.7578) rad (the pose of q8 = 0.7, q9 = -0.5 rad). Twenty seeds per
   cell where the paper reports one run. With one control point the averaged and fused
-  modes are the same algorithm: their rows agree.
+  modes of kmf-paper are the same algorithm: their rows agree. Beside them the tuned kmf
+  and the baselines broyden (model-free) and oracle (true Jacobian).
 seed: 0
 robots: [kmf9]
 controllers:
   - {name: kmf-paper, label: kmf-paper-averaged, params: {combine: averaged}}
   - {name: kmf-paper, label: kmf-paper-fused, params: {combine: fused}}
+  - {name: kmf}
+  - {name: broyden}
+  - {name: oracle}
 tasks:
   - name: paper-target
     control_points: [link_9]

@@ -4,12 +4,16 @@ description: >
   ends of links 3, 6 and 9) reaching 100 random reachable targets within 150 steps, from
   home. Each target is the pose of the three points at a joint vector drawn uniformly in
   [-1, 1] rad per joint (the paper says only "within its configuration space"). The paper
-  reached 82 of its 100.
+  reached 82 of its 100. kmf-paper in both combining modes, the tuned kmf, and the
+  baselines broyden (model-free) and oracle (true Jacobian) on the same targets.
 seed: 0
 robots: [kmf9]
 controllers:
   - {name: kmf-paper, label: kmf-paper-averaged, params: {combine: averaged}}
   - {name: kmf-paper, label: kmf-paper-fused, params: {combine: fused}}
+  - {name: kmf}
+  - {name: broyden}
+  - {name: oracle}
 tasks:
   - name: random-targets
     control_points: [link_3, link_6, link_9]

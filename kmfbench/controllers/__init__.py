@@ -19,10 +19,13 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # the paper's structure: k = 4, one fit per point, averaged (eqs. 26 to 28); the values
     # the paper leaves open are the class defaults, chosen by measurement
     "kmf-paper": (KMF, {}),
-    # the tuned default: a local model from the latest observations, as many as the
-    # actuators and three more, one fit for all points (sum of squared DQdist)
+    # the tuned default (see reports/kmf-ablation): a local model from the latest m + 3
+    # observations, one fit for all points (sum of squared DQdist), control from the first
+    # observation on with a small move along the least explored direction added to each
+    # actuation, and exploration along that direction when a prediction fails
     "kmf": (KMF, {"neighbours": "recent", "k_over_actuators": 3, "combine": "fused", "fused_loss": "squares",
-                  "explore_steps": 0, "reexplore_threshold": 0.05, "lbfgs_iters": 5}),
+                  "explore_steps": 0, "min_observations": 1, "excite": 0.02, "exploration": "orthogonal",
+                  "delta": 0.05, "reexplore_threshold": 0.05, "lbfgs_iters": 5}),
     "oracle": (Oracle, {}),
     "broyden": (Broyden, {}),
 }

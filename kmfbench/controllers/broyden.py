@@ -26,7 +26,8 @@ Tensor = torch.Tensor
 class BroydenParams(Params):
     probe: float = Field(0.02, gt=0, description="size of the initial move of each actuator (rad or m)")
     step: float = Field(0.1, gt=0, description="DQdist to the intermediate target")
-    damping: float = Field(0.01, ge=0, description="damping of the least squares (m or rad)")
+    damping: float = Field(0.1, ge=0, description="damping of the least squares (m or rad); 0.1 reached more "
+                                                  "random targets on kmf9 than 0.01")
     max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
     alpha: float = Field(1.0, gt=0, le=1, description="Broyden update gain")
     interpolation: Literal["decoupled", "screw"] = "decoupled"

@@ -75,6 +75,11 @@ class KMFParams(Params):
                               "along the actuator direction the neighbours' primitives span least")
     dither: float = Field(0.0, ge=0, description="uniform noise in [-dither, dither] added to each control "
                                                  "actuation (rad or m), to keep the local model excited")
+    excite: float = Field(0.0, ge=0, description="a move of this size (rad or m) along the actuator direction "
+                                                 "the neighbours span least, added to each control actuation")
+    min_observations: int | None = Field(
+        None, ge=1, description="control starts once this many observations exist (default: k); until k "
+                                "exist, the local model uses all of them")
     discovery: Literal["move", "given"] = Field("move", description="actuator discovery (eq. 17)")
     discovery_delta: float | None = Field(None, gt=0, description="discovery move (default: delta)")
     discovery_threshold: float | None = Field(
@@ -108,6 +113,7 @@ class KMF(Controller):
         m = ctx.n_actuators
         self.B, self.n, self.m, self.dtype = B, n, m, obs.dtype
         self.k = p.k if p.k_over_actuators is None else m + p.k_over_actuators
+        self.min_obs = min(self.k, p.min_observations or self.k)
         self.targets = targets
         cap = ctx.budget + 1
         self.mem_pose = torch.zeros(B, cap, n, 8, dtype=obs.dtype)
@@ -140,7 +146,7 @@ class KMF(Controller):
         p: KMFParams = self.params
         B, m = self.B, self.m
         discovering = self.disc_next < m
-        exploring = ~discovering & ((self.explore_left > 0) | (self.count < self.k))
+        exploring = ~discovering & ((self.explore_left > 0) | (self.count < self.min_obs))
         phase = torch.full((B,), int(Phase.CONTROL), dtype=torch.long)
         phase[exploring] = int(Phase.EXPLORE)
         phase[discovering] = int(Phase.DISCOVERY)
@@ -163,6 +169,10 @@ class KMF(Controller):
             cmd[rows], self.pred[rows] = self._control(obs[rows], rows)
             if p.dither > 0:
                 cmd[rows] += p.dither * self.randoms[rows, self.draws[rows]]
+            if p.excite > 0:
+                sign = torch.where(self.randoms[rows, self.draws[rows], :1] < 0, -1.0, 1.0)
+                cmd[rows] += p.excite * sign * self._least_spanned(rows)
+            if p.dither > 0 or p.excite > 0:
                 self.draws[rows] += 1
         self.before = obs
         self.phase = phase

@@ -24,7 +24,9 @@ Tensor = torch.Tensor
 
 class OracleParams(Params):
     step: float = Field(0.1, gt=0, description="DQdist to the intermediate target")
-    damping: float = Field(0.01, ge=0, description="damping of the least squares (m or rad)")
+    damping: float = Field(0.2, ge=0, description="damping of the least squares (m or rad); 0.2 reached more "
+                                                  "random targets than 0.01 or 0.1 on kmf9, and as many on panda, "
+                                                  "ur5 and iiwa14")
     max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
     interpolation: Literal["decoupled", "screw"] = "decoupled"
     feedback: Literal["camera", "model"] = Field("camera", description="where the current poses come from")

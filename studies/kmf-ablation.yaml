@@ -1,0 +1,48 @@
+name: kmf-ablation
+description: >
+  What each choice of the tuned kmf preset is worth: kmf itself, then kmf with one of its
+  choices undone at a time (the others kept); kmf-paper (all of the paper's choices), and
+  kmf-paper with the two choices that matter most (k = m + 3 neighbours, one fused fit)
+  added one at a time and together.
+  Three tasks on kmf9, with targets other than the paper studies use: 100 random targets
+  for three control points (joint vectors uniform in [-1, 1] rad, target seed 1), the
+  paper's single-point target with all nine joints, and the curled arch of
+  paper-arrangements (task 3) with three control points; 20 seeds for the fixed targets.
+seed: 1
+robots: [kmf9]
+controllers:
+  - {name: kmf}
+  - {name: kmf, label: k=4, params: {k: 4, k_over_actuators: null}}
+  - {name: kmf, label: k=m, params: {k_over_actuators: 0}}
+  - {name: kmf, label: neighbours-by-pose, params: {neighbours: pose}}
+  - {name: kmf, label: averaged, params: {combine: averaged}}
+  - {name: kmf, label: sum-of-distances, params: {fused_loss: distances}}
+  - {name: kmf, label: random-exploration, params: {exploration: random}}
+  - {name: kmf, label: no-excitation, params: {excite: 0.0}}
+  - {name: kmf, label: wait-for-k, params: {min_observations: null}}
+  - {name: kmf, label: no-reexploration, params: {reexplore_threshold: 1.0}}
+  - {name: kmf, label: delta=0.02, params: {delta: 0.02}}
+  - {name: kmf, label: step=0.05, params: {step: 0.05}}
+  - {name: kmf, label: step=0.2, params: {step: 0.2}}
+  - {name: kmf, label: ridge=0.1, params: {ridge: 0.1}}
+  - {name: kmf, label: ridge=0.001, params: {ridge: 0.001}}
+  - {name: kmf, label: linear-fit-only, params: {lbfgs_iters: 0}}
+  - {name: kmf-paper}
+  - {name: kmf-paper, label: paper+k=m+3, params: {k_over_actuators: 3}}
+  - {name: kmf-paper, label: paper+fused, params: {combine: fused, fused_loss: squares}}
+  - {name: kmf-paper, label: paper+k=m+3+fused, params: {k_over_actuators: 3, combine: fused, fused_loss: squares}}
+tasks:
+  - name: random-3-points
+    control_points: [link_3, link_6, link_9]
+    targets: {random: {count: 100, low: -1.0, high: 1.0, seed: 1}}
+  - name: paper-target-9-dof
+    control_points: [link_9]
+    targets:
+      poses:
+        link_9: {xyz: [0.4218, 0.0240, 0.0605], euler_zyx: [0.6202, -0.6009, 2.7578]}
+  - name: arch-3-points
+    control_points: [link_3, link_6, link_9]
+    targets: {config: [0.9, 0.8, -0.7, 0.9, 0.8, -0.9, 0.7, 0.9, 0.8]}
+seeds: 20
+budget: 150
+sigma: 0.03
