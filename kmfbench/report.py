@@ -137,6 +137,19 @@ def attach_reference(table: pd.DataFrame, references: list[dict]) -> pd.DataFram
 # ----------------------------------------------------------------------- tables
 
 
+def ranking(cells: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
+    """Cells grouped by robot (and the other identity columns but the controller), the
+    controllers of each group ranked by success rate, then by median steps."""
+    group = [c for c in ident if c != "controller"]
+    parts = []
+    for _, g in cells.groupby(group, sort=False):
+        g = g.sort_values(["success", "steps_median"], ascending=[False, True], kind="stable")
+        f = _format(g, [*group, "controller"], False)
+        f.insert(len(group), "rank", range(1, len(g) + 1))
+        parts.append(f)
+    return pd.concat(parts, ignore_index=True)
+
+
 def change_text(run: Run, changes: dict[str, int]) -> str:
     """Per controller and task: success and steps, and how the episodes fared after the
     change (tasks without a change are the reference)."""
@@ -227,13 +240,29 @@ def _ee_curves(run: Run, budget: int) -> dict[int, np.ndarray]:
     return out
 
 
-def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigma: float) -> None:
+def _panels(run: Run, cells: pd.DataFrame):
+    """A figure with one panel per robot and task: ``(fig, [(ax, title, cells)], line columns)``."""
     panel, lines = _facets(run)
     groups = list(cells.groupby(panel, sort=False)) if panel else [((), cells)]
-    curves = _ee_curves(run, budget)
     fig, axes = _grid(len(groups))
+    return fig, [(ax, _title(run, panel, key), g) for ax, (key, g) in zip(axes, groups)], lines
+
+
+def _finish(fig, axes_titles, path: Path) -> None:
+    for ax, title, _ in axes_titles:
+        ax.set_title(title)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigma: float) -> None:
+    fig, panels, lines = _panels(run, cells)
+    curves = _ee_curves(run, budget)
     x = np.arange(budget + 1)
-    for ax, (key, g) in zip(axes, groups):
+    for ax, _, g in panels:
         for _, row in g.iterrows():
             c = curves.get(int(row["cell"]))
             if c is None or not len(c):
@@ -246,12 +275,7 @@ def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigm
         ax.set_yscale("log")
         ax.set_xlabel("step")
         ax.set_ylabel("DQdist of the last control point")
-        ax.set_title(_title(run, panel, key))
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish(fig, panels, path)
 
 
 def _title(run: Run, panel: list[str], key) -> str:
@@ -261,11 +285,9 @@ def _title(run: Run, panel: list[str], key) -> str:
 
 
 def figure_success_budget(run: Run, cells: pd.DataFrame, path: Path, budget: int) -> None:
-    panel, lines = _facets(run)
-    groups = list(cells.groupby(panel, sort=False)) if panel else [((), cells)]
-    fig, axes = _grid(len(groups))
+    fig, panels, lines = _panels(run, cells)
     b = np.arange(budget + 1)
-    for ax, (key, g) in zip(axes, groups):
+    for ax, _, g in panels:
         for _, row in g.iterrows():
             r = run.results[run.results["cell"] == row["cell"]]
             ok = np.sort(r.loc[r["success"], "steps"].to_numpy())
@@ -274,12 +296,7 @@ def figure_success_budget(run: Run, cells: pd.DataFrame, path: Path, budget: int
         ax.set_xlabel("step budget")
         ax.set_ylabel("success %")
         ax.set_ylim(-2, 102)
-        ax.set_title(_title(run, panel, key))
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish(fig, panels, path)
 
 
 def figure_joints(run: Run, cells: pd.DataFrame, path: Path) -> list[int]:
@@ -354,6 +371,10 @@ def write_report(d: str | Path) -> Path:
         for r in st.get("reference", []):
             lines += [f"- {r['source']}" + (f": {r['note']}" if r.get("note") else "")]
         lines += [""]
+    if "robot" in ident:
+        lines += ["## Ranking per robot", "", "Controllers ranked within each robot" +
+                  (" and arrangement" if "arrangement" in ident else "") +
+                  " by success rate, then median steps:", "", md(ranking(cells, ident)), ""]
     changes = {t["name"]: t["change"]["step"] for t in st.get("tasks", []) if t.get("change")}
     if changes:
         lines += ["## Before and after the change", "", change_text(run, changes), ""]

@@ -17,16 +17,20 @@ controllers:
   - {name: kmf, label: neighbours-by-pose, params: {neighbours: pose}}
   - {name: kmf, label: averaged, params: {combine: averaged}}
   - {name: kmf, label: sum-of-distances, params: {fused_loss: distances}}
+  - {name: kmf, label: lbfgs-5-iterations, params: {lbfgs_iters: 5}}
+  - {name: kmf, label: lbfgs-20-iterations, params: {lbfgs_iters: 20}}
   - {name: kmf, label: random-exploration, params: {exploration: random}}
   - {name: kmf, label: no-excitation, params: {excite: 0.0}}
   - {name: kmf, label: wait-for-k, params: {min_observations: null}}
+  - {name: kmf, label: explore-2-first, params: {explore_steps: 2}}
   - {name: kmf, label: no-reexploration, params: {reexplore_threshold: 1.0}}
+  - {name: kmf, label: reexplore-2-steps, params: {reexplore_steps: 2}}
+  - {name: kmf, label: reexplore-at-0.005, params: {reexplore_threshold: 0.005}}
   - {name: kmf, label: delta=0.02, params: {delta: 0.02}}
-  - {name: kmf, label: step=0.05, params: {step: 0.05}}
-  - {name: kmf, label: step=0.2, params: {step: 0.2}}
+  - {name: kmf, label: step=0.1, params: {step: 0.1}}
+  - {name: kmf, label: step=0.25, params: {step: 0.25}}
   - {name: kmf, label: ridge=0.1, params: {ridge: 0.1}}
   - {name: kmf, label: ridge=0.001, params: {ridge: 0.001}}
-  - {name: kmf, label: linear-fit-only, params: {lbfgs_iters: 0}}
   - {name: kmf-paper}
   - {name: kmf-paper, label: paper+k=m+3, params: {k_over_actuators: 3}}
   - {name: kmf-paper, label: paper+fused, params: {combine: fused, fused_loss: squares}}

@@ -106,15 +106,20 @@ def test_resume_refuses_another_study(slow_study, tmp_path):
     assert (ref / "results.csv").read_text() == before
 
 
-def test_a_failing_cell_is_reported_and_the_others_kept(tmp_path):
-    """A cell whose robot file vanished after planning fails; the run goes on, exits 1."""
+def plan_with_a_vanishing_robot(tmp_path):
+    """A plan whose first robot's URDF is deleted after planning: its cells (0, 1) fail."""
     urdf = tmp_path / "arm.urdf"
     urdf.write_text((ROOT / "robots" / "planar2.urdf").read_text())
     study = tmp_path / "s.yaml"
     study.write_text(SMALL.replace("robots: [planar2, kmf9]", f"robots: [{urdf}, kmf9]"))
     p = plan(study)
     urdf.unlink()
-    meta = execute(p, tmp_path / "out")
+    return p
+
+
+def test_a_failing_cell_is_reported_and_the_others_kept(tmp_path):
+    """A cell whose robot file vanished after planning fails; the run goes on, exits 1."""
+    meta = execute(plan_with_a_vanishing_robot(tmp_path), tmp_path / "out")
     assert meta["failed"] == [0, 1]
     res = pd.read_csv(tmp_path / "out" / "results.csv")
     assert sorted(res["cell"].unique()) == [2, 3]
@@ -144,13 +149,7 @@ def test_ray_gives_the_local_results(local_ray, tmp_path):
 
 
 def test_ray_retries_a_failing_cell_then_reports_it(local_ray, tmp_path):
-    urdf = tmp_path / "arm.urdf"
-    urdf.write_text((ROOT / "robots" / "planar2.urdf").read_text())
-    study = tmp_path / "s.yaml"
-    study.write_text(SMALL.replace("robots: [planar2, kmf9]", f"robots: [{urdf}, kmf9]"))
-    p = plan(study)
-    urdf.unlink()
-    meta = execute(p, tmp_path / "out", executor="ray")
+    meta = execute(plan_with_a_vanishing_robot(tmp_path), tmp_path / "out", executor="ray")
     assert meta["failed"] == [0, 1]
     failures = json.loads((tmp_path / "out" / "failures.json").read_text())
     assert all(f["attempts"] == 2 for f in failures)

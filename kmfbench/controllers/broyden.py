@@ -2,7 +2,8 @@
 
 Jagersand's uncalibrated visual servoing, and the model-less control of continuum
 robots of Yip and Camarillo, work this way: an initial Jacobian from one small move of
-each actuator (``probe`` rad or m, one after another: m discovery steps), then after every
+each actuator (``probe`` rad or m, one after another: m discovery steps, and one more for
+an actuator that a joint limit stops, probed the other way then), then after every
 move the rank-one Broyden update ``J += (dy - J dq) dq^T / (dq^T dq)`` with ``dy`` the
 observed world-frame motion of the points (translation, rotation vector), and a damped
 least-squares step toward the same intermediate targets as KMF. It sees only poses and
@@ -25,7 +26,7 @@ Tensor = torch.Tensor
 
 class BroydenParams(Params):
     probe: float = Field(0.02, gt=0, description="size of the initial move of each actuator (rad or m)")
-    step: float = Field(0.1, gt=0, description="DQdist to the intermediate target")
+    step: float = Field(0.15, gt=0, description="DQdist to the intermediate target (as the kmf preset)")
     damping: float = Field(0.1, ge=0, description="damping of the least squares (m or rad); 0.1 reached more "
                                                   "random targets on kmf9 than 0.01")
     max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
@@ -43,6 +44,7 @@ class Broyden(Controller):
         self.targets = targets
         self.J = torch.zeros(B, 6 * n, self.m, dtype=obs.dtype)
         self.probing = torch.zeros(B, dtype=torch.long)  # next actuator to probe; m = done
+        self.sign = torch.ones(B, dtype=obs.dtype)  # -1 once a limit stopped the + probe
         self.before = obs
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
@@ -51,7 +53,7 @@ class Broyden(Controller):
         probing = self.probing < self.m
         cmd = torch.zeros(B, self.m, dtype=obs.dtype)
         rows = torch.nonzero(probing).squeeze(-1)
-        cmd[rows, self.probing[rows]] = p.probe
+        cmd[rows, self.probing[rows]] = p.probe * self.sign[rows]
         rows = torch.nonzero(~probing & active).squeeze(-1)
         if len(rows):
             e = stacked_error(obs[rows], self.targets[rows], p.step, p.interpolation)
@@ -66,9 +68,16 @@ class Broyden(Controller):
         dy = dq.twist(self.before, obs).flatten(1)  # (B, 6n)
         rows = torch.nonzero(active & self.was_probing).squeeze(-1)
         if len(rows):  # the initial estimate, one column per probe
+            a = applied[rows, self.probing[rows]]
+            retry = (a.abs() < 0.5 * p.probe) & (self.sign[rows] > 0)  # at a limit: the other way
+            self.sign[rows[retry]] = -1.0
+            rows = rows[~retry]
+            a = a[~retry]
             j = self.probing[rows]
-            self.J[rows, :, j] = dy[rows] / applied[rows, j].clamp(min=1e-12).unsqueeze(-1)
+            moved = a.abs() > 1e-12
+            self.J[rows, :, j] = torch.where(moved.unsqueeze(-1), dy[rows] / torch.where(moved, a, 1).unsqueeze(-1), 0)
             self.probing[rows] += 1
+            self.sign[rows] = 1.0
         rows = torch.nonzero(active & ~self.was_probing).squeeze(-1)
         if len(rows):
             s = applied[rows]

@@ -5,7 +5,8 @@ Per episode, in lockstep over a batch:
 1. **Actuator discovery** (eq. 17): each actuator moves once by ``discovery_delta``, one
    after another; a control point "moves" if its DQdist to its pose before exceeds
    ``discovery_threshold``. This gives S (n x m) and ``a_i = s_i . s_i``. It costs m
-   steps. ``discovery: given`` takes S from the simulator instead (as the paper did).
+   steps, and one more for an actuator that a joint limit stops (it moves the other way
+   then). ``discovery: given`` takes S from the simulator instead (as the paper did).
 2. **Exploration** (eq. 18): ``explore_steps`` pseudo-random primitives, uniform in
    ``[-delta, delta]`` per actuator (joint-position increments, as in the paper).
 3. **Control**: every actuation, of any phase, is stored as an observation: each point's
@@ -134,6 +135,7 @@ class KMF(Controller):
             self.S = torch.zeros(B, n, m, dtype=torch.bool)
             self.disc_next = torch.zeros(B, dtype=torch.long)
             self.explore_left = torch.zeros(B, dtype=torch.long)
+        self.disc_sign = torch.ones(B, dtype=obs.dtype)  # -1 once a limit stopped the + move
         if p.eta is not None and len(p.eta) != n:
             raise ValueError(f"eta has {len(p.eta)} weights for {n} control points")
         self.before = obs
@@ -153,7 +155,7 @@ class KMF(Controller):
         cmd = torch.zeros(B, m, dtype=self.dtype)
 
         rows = torch.nonzero(discovering & active).squeeze(-1)
-        cmd[rows, self.disc_next[rows]] = self.disc_delta
+        cmd[rows, self.disc_next[rows]] = self.disc_delta * self.disc_sign[rows]
 
         rows = torch.nonzero(exploring & active).squeeze(-1)
         noise = self.randoms[rows, self.draws[rows]]
@@ -264,9 +266,14 @@ class KMF(Controller):
 
         d = rows[ph == Phase.DISCOVERY]
         if len(d):
+            stopped = applied[d, self.disc_next[d]].abs() < 0.5 * self.disc_delta
+            retry = d[stopped & (self.disc_sign[d] > 0)]  # at a limit: move the other way next
+            self.disc_sign[retry] = -1.0
+            d = d[~torch.isin(d, retry)]
             moved = dq.dist(self.before[d], obs[d]) > self.disc_threshold  # (Rd, n)
             self.S[d, :, self.disc_next[d]] = moved
             self.disc_next[d] += 1
+            self.disc_sign[d] = 1.0
             finished = d[self.disc_next[d] == self.m]
             self.explore_left[finished] = p.explore_steps
 

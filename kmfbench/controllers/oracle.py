@@ -23,7 +23,7 @@ Tensor = torch.Tensor
 
 
 class OracleParams(Params):
-    step: float = Field(0.1, gt=0, description="DQdist to the intermediate target")
+    step: float = Field(0.15, gt=0, description="DQdist to the intermediate target (as the kmf preset)")
     damping: float = Field(0.2, ge=0, description="damping of the least squares (m or rad); 0.2 reached more "
                                                   "random targets than 0.01 or 0.1 on kmf9, and as many on panda, "
                                                   "ur5 and iiwa14")

@@ -63,7 +63,7 @@ def load(name_or_path: str, field: str | None = None) -> Robot:
 def add(urdf: str | Path, name: str | None = None, force: bool = False) -> Path:
     """Validate a URDF (it loads and has a movable joint), then copy it into the registry."""
     urdf = Path(urdf)
-    robot = Robot(urdf)  # raises on a malformed file or one without movable joints
+    Robot(urdf)  # raises on a malformed file or one without movable joints
     name = name or urdf.stem
     if not name.replace("_", "").replace("-", "").isalnum():
         raise KmfbenchError(f"robot name '{name}' must be letters, digits, '_' or '-'")
@@ -75,5 +75,4 @@ def add(urdf: str | Path, name: str | None = None, force: bool = False) -> Path:
     tmp = dest.with_name(dest.name + ".tmp")
     shutil.copyfile(urdf, tmp)
     tmp.replace(dest)
-    del robot
     return dest

@@ -33,6 +33,7 @@ from pathlib import Path
 import torch
 import yaml
 
+from kmfbench import controllers
 from kmfbench.errors import KmfbenchError
 from kmfbench.studies.cells import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS, CellOutput
 from kmfbench.studies.executors import CellFailure, run_local, run_ray
@@ -184,7 +185,11 @@ def provenance(plan: Plan, executor: str, argv: list[str]) -> dict:
 
 
 def resolved_yaml(plan: Plan) -> str:
+    """The study with every default filled in, each controller's parameters complete (its
+    preset, the overrides and the class defaults): a record that outlives later defaults."""
     data = plan.study.model_dump(mode="json", exclude_none=True)
+    for spec in data["controllers"]:
+        spec["params"] = controllers.params_for(spec["name"], spec.get("params")).model_dump(mode="json")
     return yaml.safe_dump(data, sort_keys=False)
 
 

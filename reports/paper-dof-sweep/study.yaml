@@ -1,0 +1,94 @@
+name: paper-dof-sweep
+description: 'The paper''s first experiment (Section 5.1, Table 2): one control point
+  at the end effector of kmf9, the last 2 to 9 joints enabled, from home (all joints
+  at zero) to the paper''s target pose, position (0.4218, 0.0240, 0.0605) m and ZYX
+  Euler angles (0.6202, -0.6009, 2.7578) rad (the pose of q8 = 0.7, q9 = -0.5 rad).
+  Twenty seeds per cell where the paper reports one run. With one control point the
+  averaged and fused modes of kmf-paper are the same algorithm: their rows agree.
+  Beside them the tuned kmf and the baselines broyden (model-free) and oracle (true
+  Jacobian).
+
+  '
+seed: 0
+robots:
+- kmf9
+controllers:
+- name: kmf-paper
+  label: kmf-paper-averaged
+  params:
+    combine: averaged
+- name: kmf-paper
+  label: kmf-paper-fused
+  params:
+    combine: fused
+- name: kmf
+  params: {}
+- name: broyden
+  params: {}
+- name: oracle
+  params: {}
+tasks:
+- name: paper-target
+  control_points:
+  - link_9
+  enabled:
+    last: 2
+  targets:
+    poses:
+      link_9:
+        xyz:
+        - 0.4218
+        - 0.024
+        - 0.0605
+        euler_zyx:
+        - 0.6202
+        - -0.6009
+        - 2.7578
+seeds: 20
+budget: 150
+sigma: 0.03
+noise:
+  mm: 0.0
+  deg: 0.0
+limits: auto
+sweep:
+  dof:
+    path: tasks[0].enabled.last
+    values:
+    - 2
+    - 3
+    - 4
+    - 5
+    - 6
+    - 7
+    - 8
+    - 9
+reference:
+- source: AlAttar, Cursi, Kormushev, Appl. Sci. 2021, Table 2
+  metric: steps
+  note: steps to reach, one run per number of enabled joints
+  values:
+  - match:
+      dof: 2
+    value: 21.0
+  - match:
+      dof: 3
+    value: 40.0
+  - match:
+      dof: 4
+    value: 42.0
+  - match:
+      dof: 5
+    value: 35.0
+  - match:
+      dof: 6
+    value: 41.0
+  - match:
+      dof: 7
+    value: 76.0
+  - match:
+      dof: 8
+    value: 127.0
+  - match:
+      dof: 9
+    value: 150.0

@@ -1,0 +1,55 @@
+name: paper-robustness
+description: 'The paper''s robustness experiment (Section 5.3): kmf9 with three control
+  points (the ends of links 3, 6 and 9) reaching 100 random reachable targets within
+  150 steps, from home. Each target is the pose of the three points at a joint vector
+  drawn uniformly in [-1, 1] rad per joint (the paper says only "within its configuration
+  space"). The paper reached 82 of its 100. kmf-paper in both combining modes, the
+  tuned kmf, and the baselines broyden (model-free) and oracle (true Jacobian) on
+  the same targets.
+
+  '
+seed: 0
+robots:
+- kmf9
+controllers:
+- name: kmf-paper
+  label: kmf-paper-averaged
+  params:
+    combine: averaged
+- name: kmf-paper
+  label: kmf-paper-fused
+  params:
+    combine: fused
+- name: kmf
+  params: {}
+- name: broyden
+  params: {}
+- name: oracle
+  params: {}
+tasks:
+- name: random-targets
+  control_points:
+  - link_3
+  - link_6
+  - link_9
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+seeds: 1
+budget: 150
+sigma: 0.03
+noise:
+  mm: 0.0
+  deg: 0.0
+limits: auto
+sweep: {}
+reference:
+- source: AlAttar, Cursi, Kormushev, Appl. Sci. 2021, Section 5.3
+  metric: success_rate
+  note: 82 of 100 random targets reached within 150 steps, one run
+  values:
+  - match: {}
+    value: 0.82

@@ -1,0 +1,49 @@
+"""The presets: kmf-paper keeps the paper's structure; the tuned kmf beats it."""
+
+from math import comb
+
+import torch
+
+from kmfbench import controllers, episode
+from kmfbench.controllers.kmf import KMF
+from kmfbench.robots import registry
+
+F64 = torch.float64
+
+
+def test_kmf_paper_keeps_the_papers_structure():
+    ctrl = controllers.make("kmf-paper")
+    p = ctrl.params
+    assert isinstance(ctrl, KMF)
+    assert p.k == 4 and p.k_over_actuators is None  # "k = 4 nearest neighbours" (Section 5)
+    assert p.neighbours == "pose"  # nearest observations, not the latest
+    assert p.combine == "averaged" and p.eta is None  # eqs. 26-28 with equal weights
+    assert p.discovery == "move"  # eq. 17, counted as steps
+    assert p.exploration == "random" and p.excite == 0 and p.dither == 0  # eq. 18 primitives only
+    assert p.fused_loss == "distances"  # eq. 29 sums DQdist when fused
+    assert p.solver == "batched" and p.lbfgs_iters > 0  # DQreg by L-BFGS
+    assert controllers.make("kmf-paper", {"combine": "fused"}).params.combine == "fused"
+
+
+def one_sided_fisher(k1: int, k2: int, n: int) -> float:
+    """P(successes of the first >= k1 | the total) for two groups of n (hypergeometric)."""
+    total = k1 + k2
+    den = comb(2 * n, total)
+    return sum(comb(n, a) * comb(n, total - a) for a in range(k1, min(n, total) + 1)) / den
+
+
+def test_tuned_kmf_beats_kmf_paper_on_a_fixed_robustness_set():
+    robot = registry.load("kmf9")
+    n = 30
+    g = torch.Generator().manual_seed(2024)
+    q_t = 2 * torch.rand(n, 9, generator=g, dtype=F64) - 1
+    pts = ["link_3", "link_6", "link_9"]
+
+    def successes(name):
+        ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(n, 9, dtype=F64),
+                              targets=robot.fk(q_t, pts), seeds=list(range(n)), budget=150)
+        return int(episode.run(ep, controllers.make(name)).success.sum())
+
+    tuned, paper = successes("kmf"), successes("kmf-paper")
+    assert tuned >= 0.9 * n
+    assert tuned > paper and one_sided_fisher(tuned, paper, n) < 0.01, (tuned, paper)
