@@ -27,8 +27,8 @@ Tensor = torch.Tensor
 
 @dataclass
 class Change:
-    """The plant's kinematics change: from step ``step`` on (after that many actuations)
-    the robot is ``robot`` (same joints, other geometry)."""
+    """The plant's kinematics change: from step ``step`` on (after that many actuations; 0:
+    from the start) the robot is ``robot`` (same joints, other geometry)."""
 
     step: int
     robot: Robot
@@ -114,6 +114,8 @@ class _Plant:
         else:
             self.noise = None
         self.t = 0
+        if ep.change is not None and ep.change.step == 0:
+            self.robot = ep.change.robot
         self.true = self.robot.fk(self.q, self.points)
         assert B == self.q.shape[0]
 

@@ -137,6 +137,39 @@ def attach_reference(table: pd.DataFrame, references: list[dict]) -> pd.DataFram
 # ----------------------------------------------------------------------- tables
 
 
+def newcombe(k1: int, n1: int, k2: int, n2: int) -> tuple[float, float]:
+    """95 % interval of the difference of two proportions k1/n1 - k2/n2 (Newcombe's
+    hybrid score interval, from the two Wilson intervals)."""
+    p1, p2 = k1 / n1, k2 / n2
+    l1, u1 = wilson(k1, n1)
+    l2, u2 = wilson(k2, n2)
+    d = p1 - p2
+    return d - math.sqrt((p1 - l1) ** 2 + (u2 - p2) ** 2), d + math.sqrt((u1 - p1) ** 2 + (p2 - l2) ** 2)
+
+
+def against_first(cells: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
+    """Each controller's cells beside the same cells of the study's first controller:
+    the change in success rate (percentage points, 95 % interval) and in median steps."""
+    first = cells["controller"].iloc[0]
+    group = [c for c in ident if c != "controller"]
+    ref = {tuple(r[c] for c in group): r for _, r in cells[cells["controller"] == first].iterrows()}
+    rows = []
+    for _, r in cells[cells["controller"] != first].iterrows():
+        b = ref.get(tuple(r[c] for c in group))
+        if b is None:
+            continue
+        k1, n1, k2, n2 = round(r["success"] * r["episodes"]), r["episodes"], round(b["success"] * b["episodes"]), \
+            b["episodes"]
+        lo, hi = newcombe(k1, n1, k2, n2)
+        rows.append({**{c: str(r[c]) for c in ["controller", *group]},
+                     "success": f"{_pct(r['success'])} %",
+                     f"change vs {first}, points [95% CI]": f"{100 * (r['success'] - b['success']):+.0f} "
+                                                            f"[{100 * lo:+.0f}, {100 * hi:+.0f}]",
+                     "steps median": _num(r["steps_median"]),
+                     f"change vs {first}, steps": f"{r['steps_median'] - b['steps_median']:+.1f}"})
+    return pd.DataFrame(rows)
+
+
 def ranking(cells: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
     """Cells grouped by robot (and the other identity columns but the controller), the
     controllers of each group ranked by success rate, then by median steps."""
@@ -164,11 +197,11 @@ def change_text(run: Run, changes: dict[str, int]) -> str:
         if at is not None:
             after = g[g["steps"] > at]
             row["done before the change"] = f"{n - len(after)}"
-            row["success after it %"] = _pct(after["success"].mean()) if len(after) else "-"
+            row["reached after it"] = f"{int(after['success'].sum())} of {len(after)}"
             ok = after[after["success"]]
             row["steps after it, successes"] = _num(float((ok["steps"] - at).median())) if len(ok) else "-"
         else:
-            row["done before the change"] = row["success after it %"] = row["steps after it, successes"] = "-"
+            row["done before the change"] = row["reached after it"] = row["steps after it, successes"] = "-"
         rows.append(row)
     return md(pd.DataFrame(rows))
 
@@ -221,7 +254,7 @@ def _facets(run: Run) -> tuple[list[str], list[str]]:
 def _grid(n: int):
     cols = min(3, n)
     rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 3.8 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 3.8 * rows), squeeze=False, layout="constrained")
     for ax in axes.flat[n:]:
         ax.set_visible(False)
     return fig, list(axes.flat[:n])
@@ -251,9 +284,9 @@ def _panels(run: Run, cells: pd.DataFrame):
 def _finish(fig, axes_titles, path: Path) -> None:
     for ax, title, _ in axes_titles:
         ax.set_title(title)
-        ax.legend(fontsize=7)
+        many = len(ax.get_lines()) > 9
+        ax.legend(fontsize=5 if many else 7, ncol=2 if many else 1)
         ax.grid(alpha=0.3)
-    fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -324,7 +357,6 @@ def figure_joints(run: Run, cells: pd.DataFrame, path: Path) -> list[int]:
         ax.set_ylabel("joint position (rad)")
         ax.legend(fontsize=6, ncol=2)
         ax.grid(alpha=0.3)
-    fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return picks
@@ -371,6 +403,11 @@ def write_report(d: str | Path) -> Path:
         for r in st.get("reference", []):
             lines += [f"- {r['source']}" + (f": {r['note']}" if r.get("note") else "")]
         lines += [""]
+    if cells["controller"].nunique() > 1:
+        first = cells["controller"].iloc[0]
+        lines += [f"## Against {first}", "", f"Each controller beside {first} (the study's first) on the same "
+                  "cells: the change of the success rate in percentage points with a 95 % interval (Newcombe), "
+                  "and of the median steps.", "", md(against_first(cells, ident)), ""]
     if "robot" in ident:
         lines += ["## Ranking per robot", "", "Controllers ranked within each robot" +
                   (" and arrangement" if "arrangement" in ident else "") +

@@ -16,7 +16,6 @@ controllers:
   - {name: kmf, label: k=m, params: {k_over_actuators: 0}}
   - {name: kmf, label: neighbours-by-pose, params: {neighbours: pose}}
   - {name: kmf, label: averaged, params: {combine: averaged}}
-  - {name: kmf, label: sum-of-distances, params: {fused_loss: distances}}
   - {name: kmf, label: lbfgs-5-iterations, params: {lbfgs_iters: 5}}
   - {name: kmf, label: lbfgs-20-iterations, params: {lbfgs_iters: 20}}
   - {name: kmf, label: random-exploration, params: {exploration: random}}

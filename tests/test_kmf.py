@@ -220,3 +220,15 @@ def test_joint_limits_are_never_exceeded():
     q = res.trace_q[~res.trace_q.isnan().any(-1)]
     assert (q >= ep.robot.lower - 1e-12).all() and (q <= ep.robot.upper + 1e-12).all()
     assert math.isclose(float(q[:, 3].max()), -0.0698, abs_tol=1e-9)  # it did press against a limit
+
+
+def test_a_change_at_step_zero_is_a_robot_unlike_its_model():
+    robot = registry.load("kmf9")
+    changed = robot.modified(scale={"link_5": 2.0})
+    ep = paper_episodes(9, [0, 1], budget=3)
+    ep.change = episode.Change(step=0, robot=changed)
+    res = episode.run(ep, controllers.make("oracle"))
+    start = changed.fk(torch.zeros(1, 9, dtype=F64), ["link_9"])
+    assert torch.allclose(res.trace_dist[:, 0, 0], dq.dist(start, PAPER_TARGET).flatten().expand(2))
+    assert not torch.allclose(dq.dist(robot.fk(torch.zeros(1, 9, dtype=F64), ["link_9"]), PAPER_TARGET),
+                              dq.dist(start, PAPER_TARGET))

@@ -92,7 +92,8 @@ class KMFParams(Params):
                                                "displacements: makes the fit unique when neighbours are degenerate "
                                                "(a point's unmoved observations)")
     fused_loss: Literal["distances", "squares"] = Field(
-        "distances", description="fused mode: sum of DQdist (eq. 29) or of its squares")
+        "distances", description="fused mode: sum of DQdist (eq. 29) or of its squares (L-BFGS only: the "
+                                 "linearised fit is least squares)")
     lbfgs_iters: int = Field(20, ge=0, description="L-BFGS iterations per DQreg solve (0: the least-squares "
                                                    "solution of the linearised DQreg only)")
     lbfgs_tol: float = Field(1e-10, gt=0, description="L-BFGS gradient tolerance")

@@ -84,11 +84,12 @@ class Enabled(Strict):
 
 
 class Change(Strict):
-    """The robot changes during each episode: after ``step`` actuations, ``scale`` multiplies
-    the length leading to a link (by link name) and ``offset`` turns a joint's zero (rad).
-    The targets are then poses of the changed robot (reachable after the change)."""
+    """The robot changes during each episode: after ``step`` actuations (0: from the start,
+    a robot unlike its model), ``scale`` multiplies the length leading to a link (by link
+    name) and ``offset`` turns a joint's zero (rad). The targets are then poses of the
+    changed robot (reachable after the change)."""
 
-    step: int = Field(ge=1)
+    step: int = Field(ge=0)
     scale: dict[str, float] = Field(default_factory=dict)
     offset: dict[str, float] = Field(default_factory=dict)
 

@@ -25,9 +25,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -42,7 +42,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf-paper
@@ -75,14 +75,14 @@ controllers:
 - name: broyden
   params:
     probe: 0.02
-    step: 0.1
+    step: 0.15
     damping: 0.1
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
 - name: oracle
   params:
-    step: 0.1
+    step: 0.15
     damping: 0.2
     max_action: 0.2
     interpolation: decoupled

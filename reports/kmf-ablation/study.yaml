@@ -20,9 +20,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -37,7 +37,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -48,9 +48,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -65,7 +65,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -76,9 +76,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -93,7 +93,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -104,9 +104,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: pose
@@ -121,7 +121,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -132,9 +132,9 @@ controllers:
     combine: averaged
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -149,7 +149,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -160,9 +160,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -177,7 +177,63 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: distances
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf
+  label: lbfgs-5-iterations
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
     lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf
+  label: lbfgs-20-iterations
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -188,9 +244,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -205,7 +261,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -216,9 +272,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -233,7 +289,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -244,9 +300,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -261,7 +317,35 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf
+  label: explore-2-first
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 2
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -272,9 +356,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 1.0
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -289,7 +373,63 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf
+  label: reexplore-2-steps
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 2
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf
+  label: reexplore-at-0.005
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.005
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -300,7 +440,35 @@ controllers:
     combine: fused
     delta: 0.02
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf
+  label: step=0.1
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.1
     interpolation: decoupled
@@ -317,20 +485,20 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
-  label: step=0.05
+  label: step=0.25
   params:
     k: 4
     k_over_actuators: 3
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.05
+    step: 0.25
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -345,35 +513,7 @@ controllers:
     eta: null
     ridge: 0.01
     fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    solver: batched
-- name: kmf
-  label: step=0.2
-  params:
-    k: 4
-    k_over_actuators: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: 0
-    reexplore_steps: 2
-    reexplore_threshold: 0.05
-    step: 0.2
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    min_observations: 1
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    ridge: 0.01
-    fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -384,9 +524,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -401,7 +541,7 @@ controllers:
     eta: null
     ridge: 0.1
     fused_loss: squares
-    lbfgs_iters: 5
+    lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
@@ -412,9 +552,9 @@ controllers:
     combine: fused
     delta: 0.05
     explore_steps: 0
-    reexplore_steps: 2
+    reexplore_steps: 1
     reexplore_threshold: 0.05
-    step: 0.1
+    step: 0.15
     interpolation: decoupled
     max_action: 0.2
     neighbours: recent
@@ -428,34 +568,6 @@ controllers:
     discovery_threshold: null
     eta: null
     ridge: 0.001
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    solver: batched
-- name: kmf
-  label: linear-fit-only
-  params:
-    k: 4
-    k_over_actuators: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: 0
-    reexplore_steps: 2
-    reexplore_threshold: 0.05
-    step: 0.1
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    min_observations: 1
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    ridge: 0.01
     fused_loss: squares
     lbfgs_iters: 0
     lbfgs_tol: 1.0e-10

@@ -16,17 +16,101 @@ controllers:
 - name: kmf-paper
   label: kmf-paper-averaged
   params:
+    k: 4
+    k_over_actuators: null
     combine: averaged
+    delta: 0.02
+    explore_steps: 2
+    reexplore_steps: 2
+    reexplore_threshold: 0.005
+    step: 0.1
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: pose
+    kernel: null
+    exploration: random
+    dither: 0.0
+    excite: 0.0
+    min_observations: null
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: distances
+    lbfgs_iters: 20
+    lbfgs_tol: 1.0e-10
+    solver: batched
 - name: kmf-paper
   label: kmf-paper-fused
   params:
+    k: 4
+    k_over_actuators: null
     combine: fused
+    delta: 0.02
+    explore_steps: 2
+    reexplore_steps: 2
+    reexplore_threshold: 0.005
+    step: 0.1
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: pose
+    kernel: null
+    exploration: random
+    dither: 0.0
+    excite: 0.0
+    min_observations: null
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: distances
+    lbfgs_iters: 20
+    lbfgs_tol: 1.0e-10
+    solver: batched
 - name: kmf
-  params: {}
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
 - name: broyden
-  params: {}
+  params:
+    probe: 0.02
+    step: 0.15
+    damping: 0.1
+    max_action: 0.2
+    alpha: 1.0
+    interpolation: decoupled
 - name: oracle
-  params: {}
+  params:
+    step: 0.15
+    damping: 0.2
+    max_action: 0.2
+    interpolation: decoupled
+    feedback: camera
 tasks:
 - name: paper-target
   control_points:
