@@ -303,7 +303,7 @@ def sclerp(a: Tensor, b: Tensor, s: Tensor | float, mode: str = "decoupled") -> 
 
 
 def step_toward(a: Tensor, b: Tensor, step: Tensor | float, mode: str = "decoupled",
-                iters: int = 40) -> Tensor:
+                iters: int = 30) -> Tensor:
     """The pose on the ScLERP path from ``a`` to ``b`` at DQdist ``step`` from ``a``.
 
     Returns ``b`` itself where it is within ``step``; otherwise bisects the interpolation

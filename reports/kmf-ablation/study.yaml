@@ -153,34 +153,6 @@ controllers:
     lbfgs_tol: 1.0e-10
     solver: batched
 - name: kmf
-  label: sum-of-distances
-  params:
-    k: 4
-    k_over_actuators: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: 0
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    min_observations: 1
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    ridge: 0.01
-    fused_loss: distances
-    lbfgs_iters: 0
-    lbfgs_tol: 1.0e-10
-    solver: batched
-- name: kmf
   label: lbfgs-5-iterations
   params:
     k: 4
