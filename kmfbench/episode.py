@@ -55,6 +55,10 @@ class Episodes:
     def __post_init__(self):
         if self.enabled is None:
             self.enabled = list(range(self.robot.n_joints))
+        B, n = len(self.seeds), len(self.points)
+        if tuple(self.q0.shape) != (B, self.robot.n_joints) or tuple(self.targets.shape) != (B, n, 8):
+            raise ValueError(f"q0 {tuple(self.q0.shape)} and targets {tuple(self.targets.shape)} do not fit "
+                             f"{B} seeds, {n} points and {self.robot.n_joints} joints")
 
 
 @dataclass
@@ -117,7 +121,6 @@ class _Plant:
         if ep.change is not None and ep.change.step == 0:
             self.robot = ep.change.robot
         self.true = self.robot.fk(self.q, self.points)
-        assert B == self.q.shape[0]
 
     def observe(self) -> Tensor:
         if self.noise is None:

@@ -148,6 +148,8 @@ BAD = [
      "planar2 has 2 joints, got 1"),
     ("empty sweep", lambda t: edit(t, "values: [3, 4]", "values: []"), "sweep.k.values", "empty sweep"),
     ("bad sweep value", lambda t: edit(t, "values: [3, 4]", "values: [3, 0]"), "controllers", "k = 0"),
+    ("eta of the wrong length", lambda t: edit(t, "- {name: kmf-paper}", "- {name: kmf-paper, params: {eta: [1, 2]}}"),
+     "controllers[0].params.eta", "eta has 2 weights for 1 control points"),
     ("bad sweep path", lambda t: edit(t, "path: controllers[*].params.k", "path: controllers[7].params.k"),
      "sweep.k.path", "no element [7]"),
 ]

@@ -84,6 +84,12 @@ class Controller(ABC):
     Params: ClassVar[type[Params]]
     needs_model: ClassVar[bool] = False
 
+    @classmethod
+    def check(cls, params: Params, n_points: int) -> tuple[str, str] | None:
+        """A problem of these parameters with ``n_points`` control points, as ``(field,
+        message)``, or None: checked when a study is planned."""
+        return None
+
     def __init__(self, params: Params | dict[str, Any] | None = None):
         self.params = params if isinstance(params, self.Params) else self.Params(**(params or {}))
 

@@ -29,6 +29,16 @@ Per episode, in lockstep over a batch:
 
 The episode runner applies the stopping test (every point within sigma of its target).
 The controller sees only poses, its targets and the increments the robot made.
+
+Beyond the paper (all off in ``kmf-paper``, measured in ``reports/kmf-ablation``):
+``k_over_actuators`` sizes k by the number of actuators; ``neighbours: recent`` takes the
+latest observations instead of the nearest; ``kernel`` weighs the neighbours by pose
+distance through their ridge penalties (locally weighted regression);
+``exploration: orthogonal`` explores along the actuator direction the neighbours span
+least; ``excite`` adds a small move along that direction to every control actuation, and
+``dither`` uniform noise; ``min_observations`` starts control before k observations
+exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised DQreg (the
+start of L-BFGS) without refining it.
 """
 
 from __future__ import annotations
@@ -107,6 +117,12 @@ class KMF(Controller):
     name = "kmf"
     Params = KMFParams
 
+    @classmethod
+    def check(cls, params: KMFParams, n_points: int) -> tuple[str, str] | None:
+        if params.eta is not None and len(params.eta) != n_points:
+            return "eta", f"eta has {len(params.eta)} weights for {n_points} control points"
+        return None
+
     # ------------------------------------------------------------------ reset
 
     def reset(self, obs: Tensor, targets: Tensor, ctx: Context) -> None:
@@ -137,8 +153,6 @@ class KMF(Controller):
             self.disc_next = torch.zeros(B, dtype=torch.long)
             self.explore_left = torch.zeros(B, dtype=torch.long)
         self.disc_sign = torch.ones(B, dtype=obs.dtype)  # -1 once a limit stopped the + move
-        if p.eta is not None and len(p.eta) != n:
-            raise ValueError(f"eta has {len(p.eta)} weights for {n} control points")
         self.before = obs
         self.phase = torch.full((B,), -1, dtype=torch.long)
         self.pred = dq.identity((B, n), obs.dtype)

@@ -162,9 +162,14 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot], sou
             robots[robot_name] = _robot(robot_name, source, f"robots[{ri}]")
         robot = robots[robot_name]
         for ci, spec in enumerate(variant.controllers):
-            _check_controller(spec, ci, source)
+            params = _check_controller(spec, ci, source)
+            cls, _ = controllers.lookup(spec.name)
             for ti, task in enumerate(variant.tasks):
                 check_task(task, robot, f"tasks[{ti}]", source)
+                problem = cls.check(params, len(control_points(task, robot)))
+                if problem is not None:
+                    raise KmfbenchError(f"{problem[1]} (in {task.name})", source=source,
+                                        field=f"controllers[{ci}].params.{problem[0]}")
                 cells.append(Cell(index=start + len(cells), study=variant.name, seed=variant.seed,
                                   robot=robot_name, controller=spec, task=task,
                                   budget=variant.budget, sigma=variant.sigma,
@@ -180,9 +185,9 @@ def _robot(name: str, source: str, field: str) -> Robot:
         raise e.at(source=source, field=field) from None
 
 
-def _check_controller(spec: ControllerSpec, i: int, source: str) -> None:
+def _check_controller(spec: ControllerSpec, i: int, source: str):
     try:
-        controllers.params_for(spec.name, spec.params, field=f"controllers[{i}].params")
+        return controllers.params_for(spec.name, spec.params, field=f"controllers[{i}].params")
     except KmfbenchError as e:
         field = e.field if spec.name in controllers.PRESETS else f"controllers[{i}].name"
         raise KmfbenchError(e.message, source=source, field=field) from None
