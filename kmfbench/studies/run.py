@@ -161,7 +161,7 @@ def provenance(plan: Plan, executor: str, argv: list[str]) -> dict:
             versions[pkg] = metadata.version(pkg)
         except metadata.PackageNotFoundError:
             pass
-    dirty = _git("status", "--porcelain")
+    dirty = _git("status", "--porcelain", "--", ".", ":(exclude)reports")  # the code, not the outputs
     return {
         "study": plan.study.name,
         "study_file": plan.source,
