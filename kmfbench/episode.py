@@ -108,8 +108,7 @@ class _Plant:
         self.q = ep.robot.check_joints(ep.q0).clone()
         if ep.limits:
             self.q = ep.robot.clamp(self.q)
-        B, n = len(ep.seeds), len(ep.points)
-        T = ep.budget
+        n, T = len(ep.points), ep.budget
         if ep.noise_mm > 0 or ep.noise_deg > 0:
             noise = torch.stack([torch.randn(T + 1, n, 6, generator=seeding.generator(s, "noise"),
                                              dtype=self.q.dtype) for s in ep.seeds])

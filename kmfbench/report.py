@@ -245,10 +245,14 @@ def _label(row: dict, cols: list[str]) -> str:
 
 
 def _facets(run: Run) -> tuple[list[str], list[str]]:
-    """Columns that split figures into panels, and those that make the lines of a panel."""
+    """Columns that split figures into panels (every varying cell column but the
+    controller, and but dof where the robot fixes it), and the lines of a panel (one per
+    controller)."""
     ident = run.identity
-    panel = [c for c in ("robot", "task") if c in ident]
-    return panel, [c for c in ident if c not in panel]
+    r = run.results
+    implied = "robot" in ident and "dof" in ident and (r.groupby("robot")["dof"].nunique() == 1).all()
+    panel = [c for c in ident if c != "controller" and not (c == "dof" and implied)]
+    return panel, ["controller"]
 
 
 def _grid(n: int):
@@ -274,10 +278,15 @@ def _ee_curves(run: Run, budget: int) -> dict[int, np.ndarray]:
 
 
 def _panels(run: Run, cells: pd.DataFrame):
-    """A figure with one panel per robot and task: ``(fig, [(ax, title, cells)], line columns)``."""
+    """A figure with one panel per combination of the panel columns:
+    ``(fig, [(ax, title, cells)], line columns)``."""
     panel, lines = _facets(run)
     groups = list(cells.groupby(panel, sort=False)) if panel else [((), cells)]
     fig, axes = _grid(len(groups))
+    n_lines = cells["controller"].nunique()
+    colors = plt.get_cmap("tab10" if n_lines <= 10 else "tab20").colors
+    for ax in axes:
+        ax.set_prop_cycle(color=colors)
     return fig, [(ax, _title(run, panel, key), g) for ax, (key, g) in zip(axes, groups)], lines
 
 
@@ -314,7 +323,8 @@ def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigm
 def _title(run: Run, panel: list[str], key) -> str:
     if not panel:
         return str(run.study.get("name", ""))
-    return ", ".join(map(str, key if isinstance(key, tuple) else (key,)))
+    values = key if isinstance(key, tuple) else (key,)
+    return ", ".join(str(v) if c in ("robot", "task") else f"{c} {v}" for c, v in zip(panel, values))
 
 
 def figure_success_budget(run: Run, cells: pd.DataFrame, path: Path, budget: int) -> None:
