@@ -1,0 +1,174 @@
+name: adaptation
+description: 'The KMF selling point, measured: the robot is not the one its model
+  describes, or changes in the middle of an episode. kmf9, three control points (ends
+  of links 3, 6 and 9), 100 random targets (joint vectors uniform in [-1, 1] rad).
+  The change: link 5 grows by 100 % (0.05 to 0.10 m), joint 4 gains a fixed offset
+  of 0.3 rad, or both; it happens after 4 steps (the middle of an oracle episode),
+  after 15 (the middle of a kmf or broyden episode), or before the start (step 0:
+  the model is wrong from the outset). The targets of a changed task are poses of
+  the changed robot; the three tasks with both changes share their targets, `nominal`
+  has the unchanged robot''s. The oracle keeps the original model: with `feedback:
+  camera` (oracle) it measures the error from the camera and only its Jacobian is
+  stale; with `feedback: model` (oracle-model) it also computes the current poses
+  from its model, as a controller without a camera does. kmf and broyden see only
+  poses.
+
+  '
+seed: 0
+robots:
+- kmf9
+controllers:
+- name: kmf
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: broyden
+  params:
+    probe: 0.02
+    step: 0.15
+    damping: 0.1
+    max_action: 0.2
+    alpha: 1.0
+    interpolation: decoupled
+- name: oracle
+  params:
+    step: 0.15
+    damping: 0.2
+    max_action: 0.2
+    interpolation: decoupled
+    feedback: camera
+- name: oracle
+  label: oracle-model
+  params:
+    step: 0.15
+    damping: 0.2
+    max_action: 0.2
+    interpolation: decoupled
+    feedback: model
+tasks:
+- name: nominal
+  control_points:
+  - link_3
+  - link_6
+  - link_9
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+- name: link5-x2-at-4
+  control_points:
+  - link_3
+  - link_6
+  - link_9
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+  change:
+    step: 4
+    scale:
+      link_5: 2.0
+    offset: {}
+- name: joint4-offset-at-4
+  control_points:
+  - link_3
+  - link_6
+  - link_9
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+  change:
+    step: 4
+    scale: {}
+    offset:
+      joint_4: 0.3
+- name: both-from-start
+  control_points:
+  - link_3
+  - link_6
+  - link_9
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+  change:
+    step: 0
+    scale:
+      link_5: 2.0
+    offset:
+      joint_4: 0.3
+- name: both-at-4
+  control_points:
+  - link_3
+  - link_6
+  - link_9
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+  change:
+    step: 4
+    scale:
+      link_5: 2.0
+    offset:
+      joint_4: 0.3
+- name: both-at-15
+  control_points:
+  - link_3
+  - link_6
+  - link_9
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+  change:
+    step: 15
+    scale:
+      link_5: 2.0
+    offset:
+      joint_4: 0.3
+seeds: 1
+budget: 150
+sigma: 0.03
+noise:
+  mm: 0.0
+  deg: 0.0
+limits: auto
+sweep: {}
+reference: []

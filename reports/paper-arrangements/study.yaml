@@ -1,0 +1,212 @@
+name: paper-arrangements
+description: 'The paper''s second experiment (Section 5.2, Tables 3 and 4): kmf9 with
+  all nine joints, three arrangements of control points (1: the end effector; 2: the
+  ends of links 5 and 9; 3: the ends of links 3, 6 and 9) on three reaching tasks
+  of increasing dexterity. The paper shows its tasks'' poses only in a figure; here
+  each task''s targets are the poses of its control points at a joint configuration
+  given below, growing from a gentle bend (task 1) to a curled arch (task 3). Twenty
+  seeds per cell where the paper reports one run. kmf-paper in both combining modes,
+  the tuned kmf, broyden and oracle.
+
+  '
+seed: 0
+robots:
+- kmf9
+controllers:
+- name: kmf-paper
+  label: kmf-paper-averaged
+  params:
+    k: 4
+    k_over_actuators: null
+    combine: averaged
+    delta: 0.02
+    explore_steps: 2
+    reexplore_steps: 2
+    reexplore_threshold: 0.005
+    step: 0.1
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: pose
+    kernel: null
+    exploration: random
+    dither: 0.0
+    excite: 0.0
+    min_observations: null
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: distances
+    lbfgs_iters: 20
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf-paper
+  label: kmf-paper-fused
+  params:
+    k: 4
+    k_over_actuators: null
+    combine: fused
+    delta: 0.02
+    explore_steps: 2
+    reexplore_steps: 2
+    reexplore_threshold: 0.005
+    step: 0.1
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: pose
+    kernel: null
+    exploration: random
+    dither: 0.0
+    excite: 0.0
+    min_observations: null
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: distances
+    lbfgs_iters: 20
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: broyden
+  params:
+    probe: 0.02
+    step: 0.15
+    damping: 0.1
+    max_action: 0.2
+    alpha: 1.0
+    interpolation: decoupled
+- name: oracle
+  params:
+    step: 0.15
+    damping: 0.2
+    max_action: 0.2
+    interpolation: decoupled
+    feedback: camera
+tasks:
+- name: task1
+  targets:
+    config:
+    - 0.2
+    - 0.3
+    - -0.2
+    - 0.3
+    - 0.2
+    - -0.3
+    - 0.2
+    - 0.3
+    - -0.2
+- name: task2
+  targets:
+    config:
+    - 0.5
+    - -0.4
+    - 0.5
+    - -0.5
+    - 0.4
+    - 0.6
+    - -0.4
+    - 0.5
+    - 0.5
+- name: task3
+  targets:
+    config:
+    - 0.9
+    - 0.8
+    - -0.7
+    - 0.9
+    - 0.8
+    - -0.9
+    - 0.7
+    - 0.9
+    - 0.8
+seeds: 20
+budget: 300
+sigma: 0.03
+noise:
+  mm: 0.0
+  deg: 0.0
+limits: auto
+sweep:
+  arrangement:
+    path: tasks[*].control_points
+    values:
+      '1':
+      - link_9
+      '2':
+      - link_5
+      - link_9
+      '3':
+      - link_3
+      - link_6
+      - link_9
+reference:
+- source: AlAttar, Cursi, Kormushev, Appl. Sci. 2021, Table 4
+  metric: steps
+  note: steps to reach, one run per task and arrangement; the paper's budget was not
+    stated (185 steps were used)
+  values:
+  - match:
+      arrangement: '1'
+      task: task1
+    value: 70.0
+  - match:
+      arrangement: '1'
+      task: task2
+    value: 93.0
+  - match:
+      arrangement: '1'
+      task: task3
+    value: 185.0
+  - match:
+      arrangement: '2'
+      task: task1
+    value: 64.0
+  - match:
+      arrangement: '2'
+      task: task2
+    value: 59.0
+  - match:
+      arrangement: '2'
+      task: task3
+    value: 147.0
+  - match:
+      arrangement: '3'
+      task: task1
+    value: 46.0
+  - match:
+      arrangement: '3'
+      task: task2
+    value: 35.0
+  - match:
+      arrangement: '3'
+      task: task3
+    value: 92.0

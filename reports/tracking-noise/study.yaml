@@ -1,0 +1,118 @@
+name: tracking-noise
+description: 'How each controller degrades with Gaussian noise on the observed poses:
+  0, 1, 3 and 10 mm per position axis, with the matching rotation noise (1 mm of translation
+  and 1 mrad = 0.0573 degrees of rotation weigh the same in DQdist). kmf9, three control
+  points (ends of links 3, 6 and 9), 100 random targets (joint vectors uniform in
+  [-1, 1] rad), budget 150. An episode stops when the observed poses are within sigma;
+  it succeeds if the true poses are.
+
+  '
+seed: 0
+robots:
+- kmf9
+controllers:
+- name: kmf
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 0
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: kmf-paper
+  params:
+    k: 4
+    k_over_actuators: null
+    combine: averaged
+    delta: 0.02
+    explore_steps: 2
+    reexplore_steps: 2
+    reexplore_threshold: 0.005
+    step: 0.1
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: pose
+    kernel: null
+    exploration: random
+    dither: 0.0
+    excite: 0.0
+    min_observations: null
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    ridge: 0.01
+    fused_loss: distances
+    lbfgs_iters: 20
+    lbfgs_tol: 1.0e-10
+    solver: batched
+- name: broyden
+  params:
+    probe: 0.02
+    step: 0.15
+    damping: 0.1
+    max_action: 0.2
+    alpha: 1.0
+    interpolation: decoupled
+- name: oracle
+  params:
+    step: 0.15
+    damping: 0.2
+    max_action: 0.2
+    interpolation: decoupled
+    feedback: camera
+tasks:
+- name: random-targets
+  control_points:
+  - link_3
+  - link_6
+  - link_9
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+seeds: 1
+budget: 150
+sigma: 0.03
+noise:
+  mm: 0.0
+  deg: 0.0
+limits: auto
+sweep:
+  noise_mm:
+    path: noise
+    values:
+      '0':
+        mm: 0.0
+        deg: 0.0
+      '1':
+        mm: 1.0
+        deg: 0.0573
+      '3':
+        mm: 3.0
+        deg: 0.1719
+      '10':
+        mm: 10.0
+        deg: 0.573
+reference: []
