@@ -443,6 +443,8 @@ def write_report(d: str | Path) -> Path:
         lines += ["![joint positions](joints.png)", "",
                   f"Joint positions over the first episode of cells {', '.join(map(str, picks))} "
                   "(the paper's Figure 7); the larger jumps are exploration.", ""]
+    if st.get("notes"):
+        lines += ["## Notes", "", st["notes"].strip(), ""]
     failures_path = run.dir / "failures.json"
     if failures_path.exists():
         failures = json.loads(failures_path.read_text())

@@ -208,6 +208,7 @@ class Study(Strict):
 
     name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""
+    notes: str | None = Field(None, description="findings to print at the end of the report (markdown)")
     seed: int = 0
     robots: list[str] = Field(min_length=1)
     controllers: list[ControllerSpec] = Field(min_length=1)
