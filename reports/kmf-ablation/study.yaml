@@ -9,6 +9,29 @@ description: 'What each choice of the tuned kmf preset is worth: kmf itself, the
   (task 3) with three control points; 20 seeds for the fixed targets.
 
   '
+notes: "What the traces show (the phase columns of results.csv and the distance figure):\n\
+  \n- **kmf-paper spends its budget exploring.** On the random and arch tasks its\
+  \ median\n  episode is 94 exploration steps of 150: its local models of 4 observations\
+  \ span 4 of\n  the 9 actuator directions, eq. 26 averages the points' actuations,\
+  \ the predictions miss,\n  and every miss re-explores. Fused (paper+fused), it rarely\
+  \ re-explores but stalls: one\n  weight vector over 4 neighbours cannot fit 18 pose\
+  \ equations, the fitted weights shrink\n  toward zero, the predicted \"no motion\"\
+  \ comes true, and nothing triggers exploration (median\n  final DQdist 0.13 to 0.25).\n\
+  - **Two choices carry the success rate**: a local model of m + 3 observations instead\
+  \ of\n  4 (k=4 loses 37 points on the random targets and 50 on the arch) and one\
+  \ fit for all\n  points instead of averaged per-point fits (averaged loses 10 and\
+  \ 35). Added to the\n  paper's controller together they lift it from 26 % to 95\
+  \ % on the random targets and from\n  10 % to 95 % on the arch (paper+k=m+3+fused).\n\
+  - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random\n\
+  \  targets, 26 of them exploring; kmf needs 27, 3 exploring. No single other choice\
+  \ moves\n  the success rate beyond its interval; undone, each changes a median by\
+  \ -5 to +11 steps\n  (most of them add steps on the arch, some save a few on the\
+  \ 9-DoF task). Refining the\n  linearised DQreg fit with L-BFGS (5 or 20 iterations)\
+  \ costs 4 to 9 steps: the\n  product-of-powers DQLC extrapolates worse than its\
+  \ first-order model when the weights\n  are large, as they are when a 0.15 step\
+  \ is built from 0.05 moves.\n- Of the 9 + 3 + 15 steps of a median kmf episode on\
+  \ the random targets, 9 are actuator\n  discovery, which no model-free controller\
+  \ here avoids (broyden probes the same 9).\n"
 seed: 1
 robots:
 - kmf9
