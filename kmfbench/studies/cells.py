@@ -13,7 +13,6 @@ RESULT_COLUMNS = ["study", "cell", "robot", "controller", "arrangement", "contro
                   "wall_s", "discovery_steps", "control_steps", "ee_pos_err_mm", "ee_rot_err_deg"]
 STEP_COLUMNS = ["cell", "seed", "step", "point", "dist", "pos_err_mm", "rot_err_deg", "phase"]
 JOINT_COLUMNS = ["cell", "seed", "step", "joint", "value"]
-TIMING_COLUMNS = ["wall_s"]
 
 
 @dataclass

@@ -2,8 +2,9 @@
 process; ``ray`` runs each cell as a Ray task (``pip install -e ".[ray]"``) on a local
 Ray instance or on a cluster (``address``) and yields each result as it arrives.
 
-A cell that fails (an exception, or a worker that dies) is tried once more, then yielded
-as a :class:`CellFailure`; the other cells go on.
+A cell that fails is yielded as a :class:`CellFailure` and the other cells go on. On Ray a
+failing cell (an exception, or a worker that died) is first tried once more; locally it is
+not, as the same code in the same process fails the same way.
 """
 
 from __future__ import annotations
