@@ -70,12 +70,6 @@ def qcanon(q: Tensor) -> Tensor:
     return torch.where(q[..., :1] < 0, -q, q)
 
 
-def qrotate(q: Tensor, v: Tensor) -> Tensor:
-    """Rotate 3-vectors ``v`` (..., 3) by unit quaternions ``q`` (..., 4)."""
-    vq = torch.cat((torch.zeros_like(v[..., :1]), v), dim=-1)
-    return qmul(qmul(q, vq), qconj(q))[..., 1:]
-
-
 def qangle(q: Tensor) -> Tensor:
     """Rotation angle in ``[0, pi]`` (radians) of unit quaternions (..., 4)."""
     return 2.0 * torch.atan2(safe_norm(q[..., 1:]), q[..., 0].abs())
@@ -205,12 +199,6 @@ def conj(x: Tensor) -> Tensor:
 def canon(x: Tensor) -> Tensor:
     """The representative with ``r_w >= 0`` (both parts flip sign together)."""
     return torch.where(x[..., :1] < 0, -x, x)
-
-
-def normalize(x: Tensor) -> Tensor:
-    """Project onto unit dual quaternions: unit rotation, translation kept."""
-    t, r = to_pose(x)
-    return from_pose(t, qnormalize(r))
 
 
 def rel(a: Tensor, b: Tensor) -> Tensor:

@@ -105,6 +105,17 @@ def test_quaternion_powers(r, s1, s2):
     assert float(dq.qangle(dq.qpow(q, s1))) == pytest.approx(s1 * float(dq.qangle(q)), abs=1e-9)
 
 
+@given(vec4, vec4, frac)
+def test_slerp_eq_9(r1, r2, s):
+    a, b = dq.qcanon(quat(r1)), quat(r2)
+    assert torch.allclose(dq.qslerp(a, b, 0.0), a, atol=1e-12)
+    assert float(dq.dist(dq.from_pose(torch.zeros(3, dtype=F64), dq.qslerp(a, b, 1.0)),
+                         dq.from_pose(torch.zeros(3, dtype=F64), b))) < 1e-6
+    # it turns by s times the (short) angle between a and b
+    full = float(dq.qangle(dq.qmul(dq.qconj(a), b)))
+    assert float(dq.qangle(dq.qmul(dq.qconj(a), dq.qslerp(a, b, s)))) == pytest.approx(s * full, abs=1e-9)
+
+
 @given(vec4, vec3, frac, frac)
 def test_screw_powers(r, t, s1, s2):
     x = pose(r, t)
