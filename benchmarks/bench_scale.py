@@ -1,24 +1,30 @@
 """Episodes per second and peak memory of whole runs, from 100 to 100,000 episodes.
 
     python benchmarks/bench_scale.py [--sizes 1e2 1e3 1e4 1e5] [--devices cpu cuda]
-                                     [--controller kmf] [--shard-size 1000] [--out FILE.jsonl]
+                                     [--controller kmf] [--shard-size 1000]
+                                     [--executor local|processes] [--workers N] [--out FILE.jsonl]
 
 The paper's robustness task (kmf9, three control points at the ends of links 3, 6 and 9,
 random targets with joints uniform in +-1 rad, budget 150 steps) as one cell of N
 episodes, run by ``kmfbench run`` with ``traces: summary`` in shards of ``shard-size``,
-each size in a fresh process so that its peak resident memory is its own. Devices: those
-given that this machine has (CUDA only where torch sees it). One JSON line per size and
-device: episodes, seconds, episodes per second, peak resident memory (MB), success rate.
+each size in a fresh process. Its peak resident memory is that of the whole process tree
+(the run and its worker processes, summed), sampled every 50 ms from /proc; where there is
+no /proc, the largest of the run's and its workers' own peaks. Devices: those given that
+this machine has (CUDA only where torch sees it). One JSON line per size and device:
+episodes, seconds (the run, without starting Python), episodes per second, peak resident
+memory (MB), success rate and median steps.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import tempfile
 import textwrap
+import time
 from pathlib import Path
 
 import torch
@@ -45,16 +51,62 @@ CHILD = textwrap.dedent("""\
     from pathlib import Path
     from kmfbench.studies.plan import plan
     from kmfbench.studies.run import execute
-    study, out = sys.argv[1:]
+    study, out, executor, workers = sys.argv[1:]
     t0 = time.perf_counter()
-    meta = execute(plan(study), Path(out))
+    meta = execute(plan(study), Path(out), executor=executor, workers=int(workers) or None)
     seconds = time.perf_counter() - t0
     import pandas as pd
     res = pd.read_csv(Path(out) / "results.csv")
-    print(json.dumps({"seconds": seconds, "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+    peak = max(resource.getrusage(r).ru_maxrss for r in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
+    print(json.dumps({"seconds": seconds, "peak_rss_mb": peak / 1024,
                       "success_rate": float((res["success"].astype(str) == "True").mean()),
                       "median_steps": float(res["steps"].median()), "device": meta["device"]}))
     """)
+
+
+def _tree_rss_mb(root: int) -> float | None:
+    """Resident memory (MB) of process ``root`` and all its descendants, from /proc."""
+    try:
+        parent = {}
+        for d in os.listdir("/proc"):
+            if d.isdigit():
+                try:
+                    stat = Path(f"/proc/{d}/stat").read_text()
+                except OSError:
+                    continue
+                parent[int(d)] = int(stat.rsplit(")", 1)[1].split()[1])
+    except OSError:
+        return None
+    tree, grew = {root}, True
+    while grew:
+        new = {p for p, pp in parent.items() if pp in tree} - tree
+        tree |= new
+        grew = bool(new)
+    kb = 0
+    for pid in tree:
+        try:
+            for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+                if line.startswith("VmRSS:"):
+                    kb += int(line.split()[1])
+        except OSError:
+            pass
+    return kb / 1024
+
+
+def _run_sampled(cmd: list[str]) -> tuple[subprocess.CompletedProcess, float | None]:
+    """Run ``cmd``, sampling the resident memory of its process tree; returns the process
+    and the largest sample (None without /proc)."""
+    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+        proc = subprocess.Popen(cmd, cwd=ROOT, stdout=out, stderr=err, text=True)
+        peak = None
+        while proc.poll() is None:
+            rss = _tree_rss_mb(proc.pid)
+            if rss is not None:
+                peak = rss if peak is None else max(peak, rss)
+            time.sleep(0.05)
+        out.seek(0)
+        err.seek(0)
+        return subprocess.CompletedProcess(cmd, proc.returncode, out.read(), err.read()), peak
 
 
 def main() -> None:
@@ -63,6 +115,8 @@ def main() -> None:
     ap.add_argument("--devices", nargs="+", default=["cpu", "cuda"])
     ap.add_argument("--controller", default="kmf")
     ap.add_argument("--shard-size", type=int, default=1000)
+    ap.add_argument("--executor", choices=["local", "processes"], default="local")
+    ap.add_argument("--workers", type=int, default=0, help="worker processes (0: one per CPU)")
     ap.add_argument("--out", type=Path, help="also append the JSON lines to this file")
     args = ap.parse_args()
     devices = [d for d in args.devices if d == "cpu" or (d.startswith("cuda") and torch.cuda.is_available())]
@@ -76,16 +130,19 @@ def main() -> None:
                 study = Path(tmp) / "scale.yaml"
                 study.write_text(STUDY.format(controller=args.controller, count=n, shard=args.shard_size,
                                               device=device))
-                proc = subprocess.run([sys.executable, "-c", CHILD, str(study), str(Path(tmp) / "out")],
-                                      cwd=ROOT, capture_output=True, text=True)
+                proc, tree_peak = _run_sampled([sys.executable, "-c", CHILD, str(study), str(Path(tmp) / "out"),
+                                                args.executor, str(args.workers)])
             if proc.returncode != 0:
                 print(proc.stderr, file=sys.stderr)
                 raise SystemExit(proc.returncode)
             child = json.loads(proc.stdout.strip().splitlines()[-1])
             line = {"device": device, "device_name": child["device"]["name"], "controller": args.controller,
-                    "episodes": n, "shard_size": args.shard_size, "cpus": torch.get_num_threads(),
+                    "episodes": n, "shard_size": args.shard_size, "executor": args.executor,
+                    "workers": (args.workers or os.cpu_count()) if args.executor == "processes" else 1,
+                    "cpus": os.cpu_count(),
                     "seconds": round(child["seconds"], 2), "episodes_per_s": round(n / child["seconds"], 1),
-                    "peak_rss_mb": round(child["peak_rss_mb"], 1), "success_rate": child["success_rate"],
+                    "peak_rss_mb": round(tree_peak if tree_peak is not None else child["peak_rss_mb"], 1),
+                    "success_rate": child["success_rate"],
                     "median_steps": child["median_steps"]}
             print(json.dumps(line), flush=True)
             if args.out:

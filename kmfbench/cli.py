@@ -59,7 +59,10 @@ def validate(study: Annotated[Path, typer.Argument(help="study file (YAML)")]) -
 def run(
     study: Annotated[Path, typer.Argument(help="study file (YAML)")],
     out: Annotated[Path | None, typer.Option(help="output folder (default: reports/<study name>)")] = None,
-    executor: Annotated[str, typer.Option(help="local (in this process) or ray")] = "local",
+    executor: Annotated[str, typer.Option(help="local (in this process), processes (a pool on this "
+                                               "machine) or ray")] = "local",
+    workers: Annotated[int | None, typer.Option(min=1, help="worker processes (with --executor processes; "
+                                                            "default: one per CPU)")] = None,
     address: Annotated[str | None, typer.Option(help="Ray cluster address (with --executor ray)")] = None,
     resume: Annotated[bool, typer.Option(help="skip the shards already finished in the output folder")] = False,
     device: Annotated[str | None, typer.Option(help="torch device: auto, cpu, cuda or cuda:N (default: the "
@@ -72,8 +75,8 @@ def run(
     from kmfbench.studies.plan import plan
     from kmfbench.studies.run import execute
 
-    if executor not in ("local", "ray"):
-        raise KmfbenchError(f"unknown executor '{executor}' (local or ray)", field="--executor")
+    if executor not in ("local", "processes", "ray"):
+        raise KmfbenchError(f"unknown executor '{executor}' (local, processes or ray)", field="--executor")
     p = plan(study, device=device)
     out = out or Path("reports") / p.study.name
     progress = None
@@ -90,7 +93,7 @@ def run(
             bar.update(task, completed=done)
     try:
         meta = execute(p, out, executor=executor, resume=resume, argv=sys.argv[1:], progress=progress,
-                       address=address)
+                       address=address, workers=workers)
     except KeyboardInterrupt:
         if bar is not None:
             bar.stop()

@@ -103,29 +103,35 @@ class Problem:
         self.squares = D.shape[1] == 1 or sum_of == "squares"
         self.proximal, self.center = proximal, center  # (P,), (P, k): mu * s * |w - center|^2
 
-    def fit(self, w: Tensor) -> tuple[Tensor, Tensor]:
-        """Rotation (P, n, 4) and translation (P, n, 3) of DQLC at weights w (P, k)."""
-        a = w.unsqueeze(1) * self.phi
-        rw = torch.cat((torch.cos(a).unsqueeze(-1), torch.sin(a).unsqueeze(-1) * self.axis), dim=-1)
-        return dq.qprod(rw), (w.unsqueeze(1).unsqueeze(-1) * self.t).sum(-2)
+    def _take(self, name: str, rows: Tensor | None) -> Tensor:
+        v = getattr(self, name)
+        return v if rows is None else v[rows]
 
-    def point_dist_sq(self, w: Tensor) -> Tensor:
-        """(P, n) squared distance of each point's fit to its desired displacement."""
-        r, t = self.fit(w)
-        return dq.rel_dist_sq(dq.qmul(self.g_conj, r), t - self.g_t)
+    def fit(self, w: Tensor, rows: Tensor | None = None) -> tuple[Tensor, Tensor]:
+        """Rotation (R, n, 4) and translation (R, n, 3) of DQLC at weights w (R, k) of the
+        problems ``rows`` (R,) long (default: all P)."""
+        a = w.unsqueeze(1) * self._take("phi", rows)
+        rw = torch.cat((torch.cos(a).unsqueeze(-1), torch.sin(a).unsqueeze(-1) * self._take("axis", rows)), dim=-1)
+        return dq.qprod(rw), (w.unsqueeze(1).unsqueeze(-1) * self._take("t", rows)).sum(-2)
 
-    def point_dist(self, w: Tensor) -> Tensor:
-        return self.point_dist_sq(w).sqrt()
+    def point_dist_sq(self, w: Tensor, rows: Tensor | None = None) -> Tensor:
+        """(R, n) squared distance of each point's fit to its desired displacement."""
+        r, t = self.fit(w, rows)
+        return dq.rel_dist_sq(dq.qmul(self._take("g_conj", rows), r), t - self._take("g_t", rows))
 
-    def loss(self, w: Tensor) -> Tensor:
-        sq = self.point_dist_sq(w)
+    def point_dist(self, w: Tensor, rows: Tensor | None = None) -> Tensor:
+        return self.point_dist_sq(w, rows).sqrt()
+
+    def loss(self, w: Tensor, rows: Tensor | None = None) -> Tensor:
+        """(R,) the loss of the problems ``rows`` (default: all) at their weights w (R, k)."""
+        sq = self.point_dist_sq(w, rows)
         if self.squares:
             out = sq.sum(-1)
         else:
             out = dq.safe_sqrt(sq).sum(-1)
-        out = out + (self.ridge * w * w).sum(-1)
+        out = out + (self._take("ridge", rows) * w * w).sum(-1)
         if self.proximal is not None:
-            out = out + self.proximal * ((w - self.center) ** 2).sum(-1)
+            out = out + self._take("proximal", rows) * ((w - self._take("center", rows)) ** 2).sum(-1)
         return out
 
 
@@ -173,7 +179,7 @@ def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, ridge_factor: Tensor | No
             d = problem.point_dist(w0).clamp(min=1e-6)
             h0 = linear_model(D, g, ridge, weights=0.5 / d, proximal=prox)[1]
         return lbfgs.minimize(problem.loss, w0, max_iter=max_iter, tol_grad=tol, tol_change=tol * 1e-3,
-                              h0=h0).x
+                              h0=h0, rowwise=True).x
     if solver == "torch":
         out = []
         for p in range(D.shape[0]):

@@ -64,8 +64,8 @@ def _two_loop(g: Tensor, S: Tensor, Y: Tensor, rho: Tensor, h0: Tensor | None) -
         a = rho[:, i] * (S[:, i] * q).sum(-1)
         alpha.append(a)
         q = q - a.unsqueeze(-1) * Y[:, i]
-    if h0 is not None:
-        z = (h0 @ q.unsqueeze(-1)).squeeze(-1)
+    if h0 is not None:  # row by row, as elementwise products: no kernel choice by batch size
+        z = (h0 * q.unsqueeze(-2)).sum(-1)
     else:  # gamma = s.y / y.y of the newest pair (1 where there is none)
         yy = (Y[:, -1] * Y[:, -1]).sum(-1)
         gamma = torch.where(rho[:, -1] > 0, (S[:, -1] * Y[:, -1]).sum(-1) / torch.where(yy > 0, yy, 1), 1)
@@ -76,20 +76,32 @@ def _two_loop(g: Tensor, S: Tensor, Y: Tensor, rho: Tensor, h0: Tensor | None) -
     return -z
 
 
-def minimize(fun: Callable[[Tensor], Tensor], x0: Tensor, *, max_iter: int = 50, history: int = 5,
+def minimize(fun: Callable[..., Tensor], x0: Tensor, *, max_iter: int = 50, history: int = 5,
              tol_grad: float = 1e-9, tol_change: float = 1e-14, max_backtracks: int = 30,
-             c1: float = 1e-4, h0: Tensor | None = None) -> Result:
+             c1: float = 1e-4, h0: Tensor | None = None, rowwise: bool = False) -> Result:
     """Minimise P independent smooth functions of k variables each.
 
     ``fun``: (P, k) -> (P,), the loss of each problem at its own point (must not couple
-    rows). ``x0``: (P, k) starting points. ``h0``: (P, k, k) initial inverse Hessians (a
-    preconditioner; the default is the usual scaled identity). A problem stops when its gradient's largest
-    entry is below ``tol_grad``, when its loss or its step changes by less than
-    ``tol_change``, when its line search fails, or after ``max_iter`` iterations.
+    rows); with ``rowwise``, ``fun(x, rows)`` is the loss of the problems ``rows`` (R,)
+    long at the points x (R, k), and only the problems not yet stopped (or, in a line
+    search, not yet satisfied) are evaluated. ``x0``: (P, k) starting points. ``h0``:
+    (P, k, k) initial inverse Hessians (a preconditioner; the default is the usual scaled
+    identity). A problem stops when its gradient's largest entry is below ``tol_grad``,
+    when its loss or its step changes by less than ``tol_change``, when its line search
+    fails, or after ``max_iter`` iterations.
     """
     P, k = x0.shape
     x = x0.detach().clone()
-    f, g = _loss_and_grad(fun, x)
+
+    def evaluate(xs: Tensor, rows: Tensor) -> Tensor:
+        if rowwise:
+            return fun(xs, rows)
+        full = x.detach().clone()
+        full[rows] = xs
+        return fun(full)[rows]
+
+    everything = torch.arange(P, device=x.device)
+    f, g = _loss_and_grad(lambda v: fun(v, everything) if rowwise else fun(v), x)
     S = torch.zeros(P, history, k, dtype=x.dtype, device=x.device)
     Y = torch.zeros_like(S)
     rho = torch.zeros(P, history, dtype=x.dtype, device=x.device)
@@ -98,53 +110,60 @@ def minimize(fun: Callable[[Tensor], Tensor], x0: Tensor, *, max_iter: int = 50,
     iters = torch.zeros(P, dtype=torch.long, device=x.device)
     first = torch.ones(P, dtype=torch.bool, device=x.device)
     for _ in range(max_iter):
-        if not active.any():
+        rows = torch.nonzero(active).squeeze(-1)
+        if not len(rows):
             break
-        d = _two_loop(g, S, Y, rho, h0)
-        slope = (g * d).sum(-1)
+        xa, fa, ga, Sa, Ya, ra = x[rows], f[rows], g[rows], S[rows], Y[rows], rho[rows]
+        d = _two_loop(ga, Sa, Ya, ra, None if h0 is None else h0[rows])
+        slope = (ga * d).sum(-1)
         bad = slope >= 0  # not a descent direction: restart from steepest descent
-        d = torch.where(bad.unsqueeze(-1), -g, d)
-        slope = torch.where(bad, -(g * g).sum(-1), slope)
+        d = torch.where(bad.unsqueeze(-1), -ga, d)
+        slope = torch.where(bad, -(ga * ga).sum(-1), slope)
         # first step of a problem: as torch.optim.LBFGS, t = min(1, 1/|g|_1)
-        t = torch.ones_like(f)
+        t = torch.ones_like(fa)
         if h0 is None:
-            t = torch.where(first, (1.0 / g.abs().sum(-1).clamp(min=1e-30)).clamp(max=1.0), t)
+            t = torch.where(first[rows], (1.0 / ga.abs().sum(-1).clamp(min=1e-30)).clamp(max=1.0), t)
         # a step may not move further than max(1, |x|) (a trust region: stay in this basin)
-        reach = torch.maximum(x.norm(dim=-1), torch.ones_like(f))
+        reach = torch.maximum(xa.norm(dim=-1), torch.ones_like(fa))
         t = torch.minimum(t, reach / d.norm(dim=-1).clamp(min=1e-300))
-        pending = active.clone()
-        x_new, f_new = x.clone(), f.clone()
+        pending = torch.ones_like(fa, dtype=torch.bool)
+        x_new, f_new = xa.clone(), fa.clone()
         for _ in range(max_backtracks):
-            trial = x + t.unsqueeze(-1) * d
+            p = torch.nonzero(pending).squeeze(-1)  # the line searches still going
+            trial = xa[p] + t[p].unsqueeze(-1) * d[p]
             with torch.no_grad():
-                f_trial = fun(trial)
-            ok = pending & torch.isfinite(f_trial) & (f_trial <= f + c1 * t * slope)
-            x_new = torch.where(ok.unsqueeze(-1), trial, x_new)
-            f_new = torch.where(ok, f_trial, f_new)
-            pending = pending & ~ok
+                f_trial = evaluate(trial, rows[p])
+            ok = torch.isfinite(f_trial) & (f_trial <= fa[p] + c1 * t[p] * slope[p])
+            x_new[p[ok]] = trial[ok]
+            f_new[p[ok]] = f_trial[ok]
+            pending[p[ok]] = False
             if not pending.any():
                 break
             t = torch.where(pending, 0.5 * t, t)
         failed = pending  # no sufficient decrease found: stop where we are
-        moved = active & ~failed
-        f_new, g_new = _loss_and_grad(fun, torch.where(moved.unsqueeze(-1), x_new, x))
-        f_new = torch.where(moved, f_new, f)
-        g_new = torch.where(moved.unsqueeze(-1), g_new, g)
-        s = torch.where(moved.unsqueeze(-1), x_new - x, torch.zeros_like(x))
-        y = g_new - g
+        m_ = torch.nonzero(~failed).squeeze(-1)  # the problems that moved
+        g_new = ga.clone()
+        if len(m_):
+            rm = rows[m_]
+            fm, gm = _loss_and_grad(lambda v, rm=rm: evaluate(v, rm), x_new[m_])
+            f_new[m_], g_new[m_] = fm, gm
+        moved = ~failed
+        f_new = torch.where(moved, f_new, fa)
+        s = torch.where(moved.unsqueeze(-1), x_new - xa, torch.zeros_like(xa))
+        y = g_new - ga
         sy = (s * y).sum(-1)
         store = moved & (sy > 1e-12 * (y * y).sum(-1).clamp(min=1e-300))
         keep = store.view(-1, 1, 1)
-        S = torch.where(keep, torch.cat((S[:, 1:], s.unsqueeze(1)), dim=1), S)
-        Y = torch.where(keep, torch.cat((Y[:, 1:], y.unsqueeze(1)), dim=1), Y)
+        S[rows] = torch.where(keep, torch.cat((Sa[:, 1:], s.unsqueeze(1)), dim=1), Sa)
+        Y[rows] = torch.where(keep, torch.cat((Ya[:, 1:], y.unsqueeze(1)), dim=1), Ya)
         r_new = torch.where(store, 1.0 / torch.where(store, sy, 1), 0)
-        rho = torch.where(store.view(-1, 1), torch.cat((rho[:, 1:], r_new.unsqueeze(1)), dim=1), rho)
-        iters = iters + active.long()
-        small = ((f - f_new).abs() <= tol_change) | (s.abs().amax(-1) <= tol_change) \
+        rho[rows] = torch.where(store.view(-1, 1), torch.cat((ra[:, 1:], r_new.unsqueeze(1)), dim=1), ra)
+        iters[rows] += 1
+        small = ((fa - f_new).abs() <= tol_change) | (s.abs().amax(-1) <= tol_change) \
             | (g_new.abs().amax(-1) <= tol_grad)
-        x = torch.where(moved.unsqueeze(-1), x_new, x)
-        f, g = f_new, g_new
-        first = first & ~moved
-        converged = converged | (active & small & ~failed)
-        active = active & ~small & ~failed
+        x[rows] = torch.where(moved.unsqueeze(-1), x_new, xa)
+        f[rows], g[rows] = f_new, g_new
+        first[rows] = first[rows] & ~moved
+        converged[rows] = converged[rows] | (small & ~failed)
+        active[rows] = ~small & ~failed
     return Result(x=x, loss=f, iterations=iters, converged=converged)

@@ -59,6 +59,17 @@ def test_any_shard_size_gives_the_same_rows(whole, tmp_path, size):
     assert list(rows(out).query("task == 'fixed'")["seed"][:3]) == [4, 1, 3]
 
 
+def test_a_pool_of_worker_processes_gives_the_same_files(whole, tmp_path):
+    study = tmp_path / "pool.yaml"
+    study.write_text(STUDY + "shard_size: 4\n")
+    out = tmp_path / "pool"
+    res = runner.invoke(app, ["run", str(study), "--out", str(out), "--executor", "processes", "--workers", "2"])
+    assert res.exit_code == 0, res.stderr
+    pd.testing.assert_frame_equal(rows(out), rows(whole))
+    for name in ("steps.csv", "joints.csv"):
+        assert (out / name).read_text() == (whole / name).read_text(), name
+
+
 def test_a_resumed_sharded_run_gives_the_same_rows(whole, tmp_path):
     out = run(tmp_path, "cut", "shard_size: 2\n")
     text = (out / "results.csv").read_text().splitlines(keepends=True)

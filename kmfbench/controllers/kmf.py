@@ -105,6 +105,10 @@ class KMFParams(Params):
                                                  "actuation (rad or m), to keep the local model excited")
     excite: float = Field(0.0, ge=0, description="a move of this size (rad or m) along the actuator direction "
                                                  "the neighbours span least, added to each control actuation")
+    excite_taper: float | None = Field(
+        None, gt=0, description="where the worst point's DQdist to its target d is below this, the excite move "
+                                "is excite * d / excite_taper: it shrinks as the target nears (default: it does "
+                                "not)")
     min_observations: int | None = Field(
         None, ge=1, description="control starts once this many observations exist (default: k); until k "
                                 "exist, the local model uses all of them")
@@ -211,7 +215,11 @@ class KMF(Controller):
             if p.dither > 0:
                 cmd[rows] += p.dither * self.randoms[rows, self.draws[rows]]
             if p.excite > 0:
-                cmd[rows] += p.excite * self._least_spanned(rows)
+                size = torch.full((len(rows), 1), p.excite, dtype=self.dtype)
+                if p.excite_taper is not None:
+                    d = dq.dist(obs[rows], self.targets[rows]).amax(-1, keepdim=True)
+                    size = size * (d / p.excite_taper).clamp(max=1.0)
+                cmd[rows] += size * self._least_spanned(rows)
             if p.dither > 0 or p.excite > 0:
                 self.draws[rows] += 1
         self.before = obs

@@ -1,20 +1,25 @@
 """Executors: where a study's shards run (a shard: at most ``shard_size`` episodes of one
-cell). ``local`` runs them one after another in this process; ``ray`` runs each shard as
-a Ray task (``pip install -e ".[ray]"``, with one GPU per task when the study runs on
-CUDA) on a local Ray instance or on a cluster (``address``) and yields each result as it
-arrives.
+cell). ``local`` runs them one after another in this process; ``processes`` runs them in
+a pool of worker processes on this machine (``workers``, default one per CPU, each with
+one torch thread); ``ray`` runs each shard as a Ray task (``pip install -e ".[ray]"``,
+with one GPU per task when the study runs on CUDA) on a local Ray instance or on a cluster
+(``address``). The pool and Ray yield each result as it arrives.
 
 A shard that fails is yielded as a :class:`CellFailure` of its cell and the others go on.
 On Ray a failing shard (an exception, or a worker that died) is first tried once more;
-locally it is not, as the same code in the same process fails the same way.
+locally it is not, as the same code in the same process fails the same way; in the pool a
+shard whose worker died fails with the pool's error (the others that were running with it
+too, as the pool cannot go on).
 """
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import socket
 import traceback
 from collections.abc import Iterator
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 
 from kmfbench.errors import KmfbenchError
@@ -46,10 +51,36 @@ def run_local(shards: list[Shard]) -> Iterator[CellOutput | CellFailure]:
             yield CellFailure(shard.cell.index, error, detail, attempts=1)
 
 
-def _remote_shard(shard: Shard) -> CellOutput:
+def _one_thread() -> None:
     import torch
 
     torch.set_num_threads(1)  # one shard per CPU: no thread oversubscription
+
+
+def run_processes(shards: list[Shard], workers: int | None = None) -> Iterator[CellOutput | CellFailure]:
+    """The shards in a pool of ``workers`` processes (default: one per CPU), as they finish."""
+    if not shards:
+        return
+    workers = min(workers or os.cpu_count() or 1, len(shards))
+    # spawn: a fresh interpreter per worker, never a fork of a process with torch's threads
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_one_thread) as pool:
+        futures = {pool.submit(run_shard, s): s for s in shards}
+        try:
+            for fut in as_completed(futures):
+                shard = futures[fut]
+                try:
+                    yield fut.result()
+                except Exception as e:  # the shard's error, or a dead worker
+                    error, detail = _describe(e)
+                    yield CellFailure(shard.cell.index, error, detail, attempts=1)
+        finally:
+            for fut in futures:
+                fut.cancel()
+
+
+def _remote_shard(shard: Shard) -> CellOutput:
+    _one_thread()
     out = run_shard(shard)
     out.host = socket.gethostname()
     return out

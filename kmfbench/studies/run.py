@@ -40,7 +40,7 @@ from kmfbench.contract import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS, SUMMA
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
 from kmfbench.studies.cells import CellOutput, histogram_quantiles
-from kmfbench.studies.executors import CellFailure, run_local, run_ray
+from kmfbench.studies.executors import CellFailure, run_local, run_processes, run_ray
 from kmfbench.studies.plan import Plan, cell_points
 
 SHARDS_DIR = ".shards"  #: per-shard distance histograms (traces: summary), merged at the end
@@ -342,7 +342,7 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[tuple[int, int]]:
 
 def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False,
             argv: list[str] | None = None, progress: Callable[[int, int], None] | None = None,
-            address: str | None = None) -> dict:
+            address: str | None = None, workers: int | None = None) -> dict:
     """Run the shards not yet finished in ``out`` and write their files; returns meta.
 
     ``meta["failed"]`` lists the cells that failed (after a retry on Ray); their errors are
@@ -356,7 +356,12 @@ def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False
     write_atomic(meta_path, json.dumps(meta, indent=2))
     shards = [s for c in plan.cells for s in c.shards()]
     todo = [s for s in shards if (s.cell.index, s.index) not in done]
-    stream = run_local(todo) if executor == "local" else run_ray(todo, address=address)
+    if executor == "local":
+        stream = run_local(todo)
+    elif executor == "processes":
+        stream = run_processes(todo, workers=workers)
+    else:
+        stream = run_ray(todo, address=address)
     n_done = len(shards) - len(todo)
     if progress:
         progress(n_done, len(shards))
