@@ -297,3 +297,27 @@ def test_the_papers_printed_target_starts_0_425_from_home():
     assert abs(float(dq.dist(home, PAPER_TARGET)) - 0.4253) < 5e-4
     pos_mm, rot_deg = dq.pose_error(home, PAPER_TARGET)
     assert abs(float(pos_mm) - 70.9) < 0.1 and abs(float(rot_deg) - 48.9) < 0.1
+
+
+def test_the_excite_move_tapers_in_proportion_to_the_distance_left():
+    # the first control step (after the 9 discovery steps) of kmf, near its target: the
+    # excite move is excite * d / excite_taper there, d the worst point's DQdist
+    q_target = [0.01, -0.02, 0.015, 0.0, 0.01, -0.01, 0.02, 0.0, -0.015]
+    first_control = 10
+
+    def moved(**params):
+        ep = config_episodes("kmf9", q_target, ["link_9"], [0], budget=first_control, sigma=1e-9)
+        res = episode.run(ep, controllers.make("kmf", params))
+        assert int(res.trace_phase[0, first_control]) == Phase.CONTROL
+        return res, res.trace_q[0, first_control] - res.trace_q[0, first_control - 1]
+
+    res, plain = moved(excite=0.0)
+    _, full = moved(excite_taper=None)
+    _, tapered = moved()  # the preset's taper: 0.15
+    d = float(res.trace_dist[0, first_control - 1].max())
+    assert 0.0 < d < 0.15
+    assert float((full - plain).norm()) == pytest.approx(0.02, rel=1e-9)
+    assert float((tapered - plain).norm()) == pytest.approx(0.02 * d / 0.15, rel=1e-9)
+    # with the worst point further than the taper, the full move
+    _, wide = moved(excite_taper=d / 2)
+    assert float((wide - plain).norm()) == pytest.approx(0.02, rel=1e-9)

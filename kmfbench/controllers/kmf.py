@@ -44,7 +44,8 @@ Beyond the paper (all off in ``kmf-paper``, measured in ``reports/kmf-ablation``
 latest observations instead of the nearest; ``kernel`` weighs the neighbours by pose
 distance through their ridge penalties (locally weighted regression);
 ``exploration: orthogonal`` explores along the actuator direction the neighbours span
-least; ``excite`` adds a small move along that direction to every control actuation, and
+least; ``excite`` adds a small move along that direction to every control actuation
+(``excite_taper``: smaller in proportion to the distance left near the target), and
 ``dither`` uniform noise; ``min_observations`` starts control before k observations
 exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised DQreg (the
 start of L-BFGS) without refining it.

@@ -53,6 +53,7 @@ controllers:
   - {name: kmf, label: lbfgs-20-iterations, params: {lbfgs_iters: 20}}
   - {name: kmf, label: random-exploration, params: {exploration: random}}
   - {name: kmf, label: no-excitation, params: {excite: 0.0}}
+  - {name: kmf, label: untapered-excitation, params: {excite_taper: null}}
   - {name: kmf, label: wait-for-k, params: {min_observations: null}}
   - {name: kmf, label: explore-2-first, params: {explore_steps: 2}}
   - {name: kmf, label: no-reexploration, params: {reexplore_threshold: 1.0}}
