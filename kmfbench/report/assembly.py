@@ -32,6 +32,7 @@ from kmfbench.report.tables import (
     start_table,
     summary_table,
 )
+from kmfbench.studies.plan import portable_name
 
 
 def write_report(d: str | Path) -> Path:
@@ -45,7 +46,7 @@ def write_report(d: str | Path) -> Path:
     refs = references(st)
     matches = reference_matches(cells, st)
     meta = run.meta
-    study_file = meta.get("study_file", f"studies/{st.get('name', 'STUDY')}.yaml")
+    study_file = portable_name(meta.get("study_file", f"studies/{st.get('name', 'STUDY')}.yaml"))
     rerun = f"kmfbench run {study_file} --out {run.dir}"
     lines = [f"# {st.get('name', run.dir.name)}", ""]
     if st.get("description"):

@@ -168,6 +168,17 @@ def study_path(path: str | Path) -> Path:
     return p
 
 
+def portable_name(source: str | Path) -> str:
+    """How to name a study file on another machine: a bundled study by its name (which
+    ``kmfbench run`` takes anywhere), any other file as it was given."""
+    p = Path(source)
+    try:
+        bundled = p.parent.resolve() == BUNDLED_STUDIES.resolve() and p.suffix == ".yaml"
+    except OSError:
+        bundled = False
+    return p.stem if bundled else str(source)
+
+
 def load(path: str | Path) -> tuple[Study, dict]:
     path = study_path(path)
     raw = inputs.load_yaml(path)

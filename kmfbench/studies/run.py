@@ -41,7 +41,7 @@ from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
 from kmfbench.studies.cells import CellOutput, histogram_quantiles
 from kmfbench.studies.executors import CellFailure, run_local, run_processes, run_ray
-from kmfbench.studies.plan import Plan, cell_points
+from kmfbench.studies.plan import Plan, cell_points, portable_name
 
 SHARDS_DIR = ".shards"  #: per-shard distance histograms (traces: summary), merged at the end
 
@@ -283,7 +283,7 @@ def provenance(plan: Plan, executor: str, argv: list[str]) -> dict:
     dirty = _git("status", "--porcelain", "--", ".", ":(exclude)reports")  # the code, not the outputs
     return {
         "study": plan.study.name,
-        "study_file": plan.source,
+        "study_file": portable_name(plan.source),
         "command": " ".join(["kmfbench", *argv]),
         "executor": executor,
         "seed": plan.study.seed,
