@@ -321,3 +321,15 @@ def test_the_excite_move_tapers_in_proportion_to_the_distance_left():
     # with the worst point further than the taper, the full move
     _, wide = moved(excite_taper=d / 2)
     assert float((wide - plain).norm()) == pytest.approx(0.02, rel=1e-9)
+
+
+def test_a_kernel_on_pose_neighbours_with_unfilled_slots_gives_finite_actuations():
+    # min_observations 1 (the kmf preset) fits before k observations exist: the kernel
+    # weighs the unfilled slots too, which must not make the fit NaN
+    ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
+                         [0, 1], budget=40)
+    res = episode.run(ep, controllers.make("kmf", {"neighbours": "pose", "kernel": 0.1}))
+    assert res.phase_steps[:, Phase.CONTROL].min() > 0
+    last = res.steps.max()
+    assert torch.isfinite(res.trace_q[:, : last + 1]).all()
+    assert (res.final_dist.amax(-1) < res.trace_dist[:, 0].amax(-1)).all()

@@ -61,6 +61,22 @@ def test_kmf9_is_the_papers_table_1():
     assert signs == [1, 1, -1, 1, -1, 1, -1, 1, 0]
 
 
+def test_a_kmf9_segment_has_another_solution_for_its_rotation():
+    # (a + pi, -b, c + pi) on a segment's three joints: the same rotation of the link at its
+    # end (within the rounding of alpha = 1.5708 to pi/2), its position about 0.2 m away
+    robot = registry.load("kmf9")
+    g = torch.Generator().manual_seed(0)
+    for seg, link in enumerate(["link_3", "link_6", "link_9"]):
+        q = torch.rand(20, 9, generator=g, dtype=torch.float64) * 2 - 1
+        f = q.clone()
+        j = slice(3 * seg, 3 * seg + 3)
+        f[:, j] = q[:, j] * torch.tensor([1.0, -1.0, 1.0], dtype=torch.float64) \
+            + torch.tensor([math.pi, 0.0, math.pi], dtype=torch.float64)
+        pos_mm, rot_deg = dq.pose_error(robot.fk(q, [link]), robot.fk(f, [link]))
+        assert rot_deg.max() < 0.01
+        assert 150 < pos_mm.min() and pos_mm.max() < 250
+
+
 def test_paper_target_is_reached_from_home_with_the_identity_base():
     """The paper prints home (0, 0, 0.45); standard DH at q = 0 gives (0.45, 0, 0).
 

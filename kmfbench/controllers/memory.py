@@ -24,13 +24,14 @@ LEAST_SPANNED_TOL = 1e-8
 class Memory:
     """Up to ``cap`` observations of each of B episodes, n points, m actuators.
 
-    ``pose`` (B, cap, n, 8) each point's pose before, ``disp`` (B, cap, n, 8) its
+    ``pose`` (B, cap, n, 8) each point's pose before (the identity where nothing is
+    stored, so that a kernel weighs an unfilled slot finitely), ``disp`` (B, cap, n, 8) its
     displacement (identity where nothing is stored), ``prim`` (B, cap, m) the primitive
     (rad or m), ``count`` (B,) the observations stored; slot ``t`` holds the t-th.
     """
 
     def __init__(self, B: int, cap: int, n: int, m: int, dtype: torch.dtype):
-        self.pose = torch.zeros(B, cap, n, 8, dtype=dtype)
+        self.pose = dq.identity((B, cap, n), dtype)
         self.disp = dq.identity((B, cap, n), dtype)
         self.prim = torch.zeros(B, cap, m, dtype=dtype)
         self.count = torch.zeros(B, dtype=torch.long)

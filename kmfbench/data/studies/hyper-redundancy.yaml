@@ -10,15 +10,16 @@ notes: |
   **Do more control points take fewer steps?** Success with its Wilson 95 % interval, then
   the median steps [quartiles], end effector against three points:
 
-  - snake20, kmf: 86 % [74, 93], 42 [34, 86] against 100 % [93, 100], 39 [34, 51]: three
-    points reach more targets, in steps that overlap; broyden: 96 % [87, 99], 30 against
-    92 % [81, 97], 37: no gain.
-  - snake50, kmf: 42 % [29, 56] against 16 % [8, 29], both at the 150-step budget in the
+  - snake20, kmf: 92 % [81, 97], 41.5 [34, 74] against 100 % [93, 100], 39.5 [32, 52.5]:
+    three points reach at least as many targets, in steps that overlap; broyden: 96 %
+    [87, 99], 30.5 against 92 % [81, 97], 37: no gain.
+  - snake50, kmf: 40 % [28, 54] against 16 % [8, 29], both at the 150-step budget in the
     median: 50 actuators cost 50 discovery steps, and the local model of m + 3 observations
     is still being gathered when the budget runs out; broyden 68 % against 54 %.
   - The paper's claim holds for kmf on snake20 in success, not in steps; on snake50 the
     budget, not the arrangement, decides. The goal of 95 % for kmf on both robots and
-    both arrangements is met only by snake20 with three points.
+    both arrangements is met only by snake20 with three points (and within the interval
+    with the end effector).
 
 seed: 0
 robots: [snake20, snake50]
