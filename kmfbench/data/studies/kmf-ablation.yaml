@@ -20,21 +20,25 @@ notes: |
     toward zero, the predicted "no motion" comes true, and nothing triggers exploration (median
     final DQdist 0.13 on the random targets, 0.25 on the arch).
   - **Two choices carry the success rate**: a local model of m + 3 observations instead of
-    4 (k=4 loses 25 points on the random targets and 40 on the arch) and one fit for all
-    points instead of averaged per-point fits (averaged loses 13 and 60). Added to the
+    4 (k=4 loses 23 points on the random targets and 40 on the arch) and one fit for all
+    points instead of averaged per-point fits (averaged loses 11 and 70). Added to the
     paper's controller together they lift it from 25 % to 95 % on the random targets and from
     10 % to 95 % on the arch (paper+k=m+3+fused).
   - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random
-    targets, 26 of them exploring; kmf needs 27, 3 exploring. No single other choice moves
+    targets, 26 of them exploring; kmf needs 26.5, 3 exploring. No single other choice moves
     the success rate beyond its interval.
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations
     and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term
-    (lbfgs-without-proximal) the exact optimum costs 4 steps on the random targets, 6.5 on
-    the arch and 5.5 on the 9-DoF target (and one of its 20 episodes): it fits second-order
+    (lbfgs-without-proximal) the exact optimum costs 4.5 steps on the random targets, 6.5
+    on the arch and 6 on the 9-DoF target (and one of its 20 episodes): it fits second-order
     cross terms of DQLC's ordered product, which come from the order of the neighbours,
     not from the robot. With the term, L-BFGS is as good as the linearised fit alone
     (linearised-fit-only: 96 % against 97 %, the same median steps within half a step),
     for mu from 1 to 10 and for 5 or 20 iterations.
+  - **The excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03
+    (27 against 26.5 steps on the random targets): it is for precision, where the full
+    0.02 rad move pushes the robot off a target it is about to reach
+    (`reports/precision`: kmf against kmf-untapered at sigma 0.003).
   - Of the 9 + 3 + 15 steps of a median kmf episode on the random targets, 9 are actuator
     discovery, which no model-free controller here avoids (broyden probes the same 9).
 

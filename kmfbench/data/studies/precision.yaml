@@ -9,6 +9,7 @@ seed: 0
 robots: [kmf9, panda]
 controllers:
   - {name: kmf}
+  - {name: kmf, label: kmf-untapered, params: {excite_taper: null}}
   - {name: broyden}
   - {name: oracle}
 tasks:
