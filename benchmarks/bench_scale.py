@@ -8,7 +8,7 @@ The paper's robustness task (kmf9, three control points at the ends of links 3, 
 random targets with joints uniform in +-1 rad, budget 150 steps) as one cell of N
 episodes, run by ``kmfbench run`` with ``traces: summary`` in shards of ``shard-size``,
 each size in a fresh process. Its peak resident memory is that of the whole process tree
-(the run and its worker processes, summed), sampled every 50 ms from /proc; where there is
+(the run and its worker processes, summed), sampled every 100 ms from /proc; where there is
 no /proc, the largest of the run's and its workers' own peaks. Devices: those given that
 this machine has (CUDA only where torch sees it). One JSON line per size and device:
 episodes, seconds (the run, without starting Python), episodes per second, peak resident
@@ -64,24 +64,25 @@ CHILD = textwrap.dedent("""\
     """)
 
 
+def _children(pid: int) -> list[int]:
+    kids = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        kids += [int(c) for c in (task / "children").read_text().split()]
+    return kids
+
+
 def _tree_rss_mb(root: int) -> float | None:
     """Resident memory (MB) of process ``root`` and all its descendants, from /proc."""
+    tree, todo = set(), [root]
     try:
-        parent = {}
-        for d in os.listdir("/proc"):
-            if d.isdigit():
-                try:
-                    stat = Path(f"/proc/{d}/stat").read_text()
-                except OSError:
-                    continue
-                parent[int(d)] = int(stat.rsplit(")", 1)[1].split()[1])
+        while todo:
+            pid = todo.pop()
+            if pid not in tree:
+                tree.add(pid)
+                todo += _children(pid)
     except OSError:
-        return None
-    tree, grew = {root}, True
-    while grew:
-        new = {p for p, pp in parent.items() if pp in tree} - tree
-        tree |= new
-        grew = bool(new)
+        if root not in tree or not Path("/proc").exists():
+            return None
     kb = 0
     for pid in tree:
         try:
@@ -103,7 +104,7 @@ def _run_sampled(cmd: list[str]) -> tuple[subprocess.CompletedProcess, float | N
             rss = _tree_rss_mb(proc.pid)
             if rss is not None:
                 peak = rss if peak is None else max(peak, rss)
-            time.sleep(0.05)
+            time.sleep(0.1)
         out.seek(0)
         err.seek(0)
         return subprocess.CompletedProcess(cmd, proc.returncode, out.read(), err.read()), peak

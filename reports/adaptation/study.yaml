@@ -36,6 +36,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null

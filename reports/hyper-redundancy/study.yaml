@@ -8,6 +8,18 @@ description: 'The robots the paper is about: the 20- and 50-joint snakes (the km
   steps with their quartiles.
 
   '
+notes: "**Do more control points take fewer steps?** Success with its Wilson 95 %\
+  \ interval, then\nthe median steps [quartiles], end effector against three points:\n\
+  \n- snake20, kmf: 92 % [81, 97], 41.5 [34, 74] against 100 % [93, 100], 39.5 [32,\
+  \ 52.5]:\n  three points reach at least as many targets, in steps that overlap;\
+  \ broyden: 96 %\n  [87, 99], 30.5 against 92 % [81, 97], 37: no gain.\n- snake50,\
+  \ kmf: 40 % [28, 54] against 16 % [8, 29], both at the 150-step budget in the\n\
+  \  median: 50 actuators cost 50 discovery steps, and the local model of m + 3 observations\n\
+  \  is still being gathered when the budget runs out; broyden 68 % against 54 %.\n\
+  - The paper's claim holds for kmf on snake20 in success, not in steps; on snake50\
+  \ the\n  budget, not the arrangement, decides. The goal of 95 % for kmf on both\
+  \ robots and\n  both arrangements is met only by snake20 with three points (and\
+  \ within the interval\n  with the end effector).\n"
 seed: 0
 robots:
 - snake20
@@ -30,6 +42,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -88,14 +101,3 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 1000
-notes: "**Do more control points take fewer steps?** Success with its Wilson 95 %\
-  \ interval, then\nthe median steps [quartiles], end effector against three points:\n\
-  \n- snake20, kmf: 86 % [74, 93], 42 [34, 86] against 100 % [93, 100], 39 [34, 51]:\
-  \ three\n  points reach more targets, in steps that overlap; broyden: 96 % [87,\
-  \ 99], 30 against\n  92 % [81, 97], 37: no gain.\n- snake50, kmf: 42 % [29, 56]\
-  \ against 16 % [8, 29], both at the 150-step budget in the\n  median: 50 actuators\
-  \ cost 50 discovery steps, and the local model of m + 3 observations\n  is still\
-  \ being gathered when the budget runs out; broyden 68 % against 54 %.\n- The paper's\
-  \ claim holds for kmf on snake20 in success, not in steps; on snake50 the\n  budget,\
-  \ not the arrangement, decides. The goal of 95 % for kmf on both robots and\n  both\
-  \ arrangements is met only by snake20 with three points.\n"

@@ -19,23 +19,27 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ zero, the predicted \"no motion\" comes true, and nothing triggers exploration\
   \ (median\n  final DQdist 0.13 on the random targets, 0.25 on the arch).\n- **Two\
   \ choices carry the success rate**: a local model of m + 3 observations instead\
-  \ of\n  4 (k=4 loses 25 points on the random targets and 40 on the arch) and one\
-  \ fit for all\n  points instead of averaged per-point fits (averaged loses 13 and\
-  \ 60). Added to the\n  paper's controller together they lift it from 25 % to 95\
+  \ of\n  4 (k=4 loses 23 points on the random targets and 40 on the arch) and one\
+  \ fit for all\n  points instead of averaged per-point fits (averaged loses 11 and\
+  \ 70). Added to the\n  paper's controller together they lift it from 25 % to 95\
   \ % on the random targets and from\n  10 % to 95 % on the arch (paper+k=m+3+fused).\n\
   - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random\n\
-  \  targets, 26 of them exploring; kmf needs 27, 3 exploring. No single other choice\
+  \  targets, 26 of them exploring; kmf needs 26.5, 3 exploring. No single other choice\
   \ moves\n  the success rate beyond its interval.\n- **DQreg by L-BFGS**: the default\
   \ refines the linearised fit with five L-BFGS iterations\n  and a proximal term\
   \ mu * s * |w - w_lin|^2 (mu = 3). Without the term\n  (lbfgs-without-proximal)\
-  \ the exact optimum costs 4 steps on the random targets, 6.5 on\n  the arch and\
-  \ 5.5 on the 9-DoF target (and one of its 20 episodes): it fits second-order\n \
-  \ cross terms of DQLC's ordered product, which come from the order of the neighbours,\n\
+  \ the exact optimum costs 4.5 steps on the random targets, 6.5\n  on the arch and\
+  \ 6 on the 9-DoF target (and one of its 20 episodes): it fits second-order\n  cross\
+  \ terms of DQLC's ordered product, which come from the order of the neighbours,\n\
   \  not from the robot. With the term, L-BFGS is as good as the linearised fit alone\n\
   \  (linearised-fit-only: 96 % against 97 %, the same median steps within half a\
-  \ step),\n  for mu from 1 to 10 and for 5 or 20 iterations.\n- Of the 9 + 3 + 15\
-  \ steps of a median kmf episode on the random targets, 9 are actuator\n  discovery,\
-  \ which no model-free controller here avoids (broyden probes the same 9).\n"
+  \ step),\n  for mu from 1 to 10 and for 5 or 20 iterations.\n- **The excite move's\
+  \ taper** (untapered-excitation) changes nothing here, at sigma 0.03\n  (27 against\
+  \ 26.5 steps on the random targets): it is for precision, where the full\n  0.02\
+  \ rad move pushes the robot off a target it is about to reach\n  (`reports/precision`:\
+  \ kmf against kmf-untapered at sigma 0.003).\n- Of the 9 + 3 + 15 steps of a median\
+  \ kmf episode on the random targets, 9 are actuator\n  discovery, which no model-free\
+  \ controller here avoids (broyden probes the same 9).\n"
 seed: 1
 robots:
 - kmf9
@@ -57,6 +61,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -87,6 +92,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -117,6 +123,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -147,6 +154,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -177,6 +185,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -207,6 +216,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -237,6 +247,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -267,6 +278,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -297,6 +309,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -327,6 +340,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -357,6 +371,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -387,6 +402,38 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.0
+    excite_taper: 0.15
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    solver: batched
+- name: kmf
+  label: untapered-excitation
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: null
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -417,6 +464,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -447,6 +495,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -477,6 +526,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -507,6 +557,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -537,6 +588,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -567,6 +619,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -597,6 +650,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -627,6 +681,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -657,6 +712,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -687,6 +743,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -716,6 +773,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -746,6 +804,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -776,6 +835,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -806,6 +866,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null

@@ -13,19 +13,19 @@ description: 'The paper''s second experiment (Section 5.2, Tables 3 and 4): kmf9
 notes: 'Against the goal of half the paper''s steps with at least 95 % success in
   every cell, the
 
-  tuned kmf misses two of the nine: task 2 with arrangement 3 (a median 21 steps;
+  tuned kmf misses two of the nine: task 2 with arrangement 3 (a median 19 steps;
   half the
 
-  paper''s 35 is 17.5: 9 of the 21 are actuator discovery, 11 control) and task 3
+  paper''s 35 is 17.5: 9 of the 19 are actuator discovery, 10 control) and task 3
   with
 
   arrangement 2 (25 % success). In the failures of the latter every episode stalls
   at the
 
-  same place (the table "Where the failures are"): the end effector rests 83 to 91
+  same place (the table "Where the failures are"): the end effector rests 85 to 87
   mm from
 
-  its target (worst point''s DQdist 0.043 to 0.046), a local minimum of the two-point
+  its target (worst point''s DQdist 0.043 to 0.044), a local minimum of the two-point
   fit
 
   on the way to the arch; predictions stay accurate there, so nothing
@@ -57,6 +57,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -87,6 +88,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -116,6 +118,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null

@@ -32,6 +32,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -62,6 +63,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -91,6 +93,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null

@@ -53,6 +53,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -83,6 +84,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -113,6 +115,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null
@@ -143,6 +146,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: given
     discovery_delta: null
@@ -173,6 +177,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: given
     discovery_delta: null
@@ -202,6 +207,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null

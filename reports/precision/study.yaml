@@ -6,6 +6,32 @@ description: 'How close is close: the success radius sigma swept over 0.03, 0.01
   the limits), within 150 steps from home.
 
   '
+notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least explored
+  actuator
+
+  direction to every control actuation, to keep its local model excited. kmf-untapered
+
+  keeps that move at full size to the end: with three points it reaches 30 % [18,
+  45]
+
+  (kmf9) and 18 % [9, 32] (panda) at sigma 0.003 and none at 0.001, since near the
+  target
+
+  the move is larger than sigma. The default shrinks it in proportion to the distance
+  left
+
+  within DQdist 0.15 of the target: then kmf reaches 100 % [91, 100] with three points
+  at
+
+  every sigma on both robots (median 33 and 28 steps at 0.003). With the end effector
+  alone
+
+  it reaches 95 % [83, 99] (kmf9) and 90 % [77, 96] (panda) at 0.003: the goal of
+  95 % is
+
+  met with three points and on kmf9, not on the panda''s end effector.
+
+  '
 seed: 0
 robots:
 - kmf9
@@ -28,6 +54,38 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    solver: batched
+- name: kmf
+  label: kmf-untapered
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: null
     min_observations: 1
     discovery: move
     discovery_delta: null

@@ -7,6 +7,40 @@ description: 'The paper''s robustness setting at scale: kmf9 with three control 
   stall are in the tables and figures.
 
   '
+notes: '**Where kmf''s failures end.** Each of kmf9''s segments (three joints) gives
+  the link at
+
+  its end the same rotation with the joint values (a + pi, -b, c + pi) as with (a,
+  b, c),
+
+  about 0.2 m away (`tests/test_robots.py`): a second solution for the rotation where
+  the
+
+  distance has a local minimum near DQdist 0.1. `python benchmarks/failure_kinds.py`
+  runs
+
+  the failed episodes again and classes each segment''s final joints against the target''s:
+
+  338 of kmf''s 383 failures (88 %) end with at least one segment in its other solution
+
+  (238 with the last one), and 793 of broyden''s 963 (82 %). They stall there, at
+  a worst
+
+  point''s DQdist of 0.09 (about 180 mm, the table below): a controller that follows
+  the
+
+  distance downhill from a local model does not climb out (broyden no more than kmf),
+  and
+
+  kmf''s failures start far (worst-point DQdist 1.34 against 0.77 for the successes),
+  where
+
+  the rotation to make is largest. The goal of 99 % is not met; the planning oracle,
+  which
+
+  solves inverse kinematics before it moves, reaches every target.
+
+  '
 seed: 0
 robots:
 - kmf9
@@ -28,6 +62,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null

@@ -28,6 +28,7 @@ controllers:
     exploration: orthogonal
     dither: 0.0
     excite: 0.02
+    excite_taper: 0.15
     min_observations: 1
     discovery: move
     discovery_delta: null
@@ -57,6 +58,7 @@ controllers:
     exploration: random
     dither: 0.0
     excite: 0.0
+    excite_taper: null
     min_observations: null
     discovery: move
     discovery_delta: null

@@ -5,6 +5,16 @@ description: >
   panda, with the end effector alone and with three points along the chain, 40 random
   targets each (the poses at joint vectors uniform in [-1, 1] rad, within the limits),
   within 150 steps from home.
+notes: |
+  **The excite move's taper.** kmf adds a 0.02 rad move along the least explored actuator
+  direction to every control actuation, to keep its local model excited. kmf-untapered
+  keeps that move at full size to the end: with three points it reaches 30 % [18, 45]
+  (kmf9) and 18 % [9, 32] (panda) at sigma 0.003 and none at 0.001, since near the target
+  the move is larger than sigma. The default shrinks it in proportion to the distance left
+  within DQdist 0.15 of the target: then kmf reaches 100 % [91, 100] with three points at
+  every sigma on both robots (median 33 and 28 steps at 0.003). With the end effector alone
+  it reaches 95 % [83, 99] (kmf9) and 90 % [77, 96] (panda) at 0.003: the goal of 95 % is
+  met with three points and on kmf9, not on the panda's end effector.
 seed: 0
 robots: [kmf9, panda]
 controllers:
