@@ -264,3 +264,20 @@ def test_index_has_one_line_per_study_folder(pair, tmp_path):
     assert cli("index", reports)[0] == 0 and (reports / contract.INDEX).read_text() == before
     code, _, err = cli("index", tmp_path / "empty-nothing")
     assert code == 2 and len(err.strip().splitlines()) == 1
+
+
+def test_the_success_radius_lines_follow_a_sigma_sweep():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from kmfbench.report.figures import _sigma_lines
+
+    fig, (a, b) = plt.subplots(1, 2)
+    _sigma_lines(a, pd.DataFrame({"sigma": [0.003, 0.03, 0.003]}), sigma=0.05)
+    _sigma_lines(b, pd.DataFrame({"cell": [0, 1]}), sigma=0.05)
+    assert sorted(line.get_ydata()[0] for line in a.get_lines()) == [0.003, 0.03]
+    assert [line.get_ydata()[0] for line in b.get_lines()] == [0.05]
+    assert [line.get_label() for line in a.get_lines()][0] == "sigma = 0.003, 0.03"
+    plt.close(fig)

@@ -112,6 +112,15 @@ def _finish(fig, axes_titles, path: Path) -> None:
     save(fig, path)
 
 
+def _sigma_lines(ax, frame: pd.DataFrame, sigma: float) -> None:
+    """A dotted line at each success radius of the rows of ``frame``: the study's sigma, or
+    each value of a ``sigma`` sweep column."""
+    values = sorted({float(v) for v in frame["sigma"]}) if "sigma" in frame.columns else [sigma]
+    for i, v in enumerate(values):
+        ax.axhline(v, color="k", ls=":", lw=1,
+                   label=(f"sigma = {', '.join(f'{x:g}' for x in values)}" if i == 0 else None))
+
+
 def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigma: float) -> None:
     fig, panels, lines = _panels(run, cells)
     quartiles = _ee_quartiles(run, budget)
@@ -123,7 +132,7 @@ def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigm
             q1, med, q3 = quartiles[int(row["cell"])]
             (ln,) = ax.plot(x, med, lw=1.5, label=_label(row, lines))
             ax.fill_between(x, q1, q3, color=ln.get_color(), alpha=0.15, lw=0)
-        ax.axhline(sigma, color="k", ls=":", lw=1, label=f"sigma = {sigma}")
+        _sigma_lines(ax, g, sigma)
         ax.set_yscale("log")
         ax.set_xlabel("step")
         ax.set_ylabel("DQdist of the last control point")
@@ -224,7 +233,7 @@ def figure_failures(run: Run, path: Path, sigma: float) -> None:
                    label=f"successes ({len(ok)})", rasterized=True)
         ax.scatter(bad["start_dist"], bad["final_dist"], s=8, alpha=0.7, color="tab:red", lw=0,
                    label=f"failures ({len(bad)})", rasterized=True)
-        ax.axhline(sigma, color="k", ls=":", lw=1, label=f"sigma = {sigma}")
+        _sigma_lines(ax, g, sigma)
         ax.set_yscale("log")
         ax.set_xlabel("worst point's DQdist at the start")
         ax.set_ylabel("worst point's final DQdist")
