@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -73,16 +74,17 @@ def _children(pid: int) -> list[int]:
 
 def _tree_rss_mb(root: int) -> float | None:
     """Resident memory (MB) of process ``root`` and all its descendants, from /proc."""
+    if not Path(f"/proc/{root}").exists():
+        return None
     tree, todo = set(), [root]
-    try:
-        while todo:
-            pid = todo.pop()
-            if pid not in tree:
-                tree.add(pid)
+    while todo:
+        pid = todo.pop()
+        if pid not in tree:
+            tree.add(pid)
+            try:
                 todo += _children(pid)
-    except OSError:
-        if root not in tree or not Path("/proc").exists():
-            return None
+            except OSError:  # ended meanwhile
+                pass
     kb = 0
     for pid in tree:
         try:
@@ -139,7 +141,9 @@ def main() -> None:
             child = json.loads(proc.stdout.strip().splitlines()[-1])
             line = {"device": device, "device_name": child["device"]["name"], "controller": args.controller,
                     "episodes": n, "shard_size": args.shard_size, "executor": args.executor,
-                    "workers": (args.workers or os.cpu_count()) if args.executor == "processes" else 1,
+                    # the pool starts no more workers than there are shards
+                    "workers": min(args.workers or os.cpu_count(), math.ceil(n / args.shard_size))
+                    if args.executor == "processes" else 1,
                     "cpus": os.cpu_count(),
                     "seconds": round(child["seconds"], 2), "episodes_per_s": round(n / child["seconds"], 1),
                     "peak_rss_mb": round(tree_peak if tree_peak is not None else child["peak_rss_mb"], 1),

@@ -101,7 +101,7 @@ def minimize(fun: Callable[..., Tensor], x0: Tensor, *, max_iter: int = 50, hist
         return fun(full)[rows]
 
     everything = torch.arange(P, device=x.device)
-    f, g = _loss_and_grad(lambda v: fun(v, everything) if rowwise else fun(v), x)
+    f, g = _loss_and_grad(lambda v: evaluate(v, everything), x)
     S = torch.zeros(P, history, k, dtype=x.dtype, device=x.device)
     Y = torch.zeros_like(S)
     rho = torch.zeros(P, history, dtype=x.dtype, device=x.device)
@@ -147,8 +147,7 @@ def minimize(fun: Callable[..., Tensor], x0: Tensor, *, max_iter: int = 50, hist
             rm = rows[m_]
             fm, gm = _loss_and_grad(lambda v, rm=rm: evaluate(v, rm), x_new[m_])
             f_new[m_], g_new[m_] = fm, gm
-        moved = ~failed
-        f_new = torch.where(moved, f_new, fa)
+        moved = ~failed  # (a failed problem keeps its f and g: f_new and g_new start as them)
         s = torch.where(moved.unsqueeze(-1), x_new - xa, torch.zeros_like(xa))
         y = g_new - ga
         sy = (s * y).sum(-1)

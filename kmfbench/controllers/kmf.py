@@ -216,10 +216,10 @@ class KMF(Controller):
             if p.dither > 0:
                 cmd[rows] += p.dither * self.randoms[rows, self.draws[rows]]
             if p.excite > 0:
-                size = torch.full((len(rows), 1), p.excite, dtype=self.dtype)
+                size = p.excite
                 if p.excite_taper is not None:
                     d = dq.dist(obs[rows], self.targets[rows]).amax(-1, keepdim=True)
-                    size = size * (d / p.excite_taper).clamp(max=1.0)
+                    size = p.excite * (d / p.excite_taper).clamp(max=1.0)
                 cmd[rows] += size * self._least_spanned(rows)
             if p.dither > 0 or p.excite > 0:
                 self.draws[rows] += 1
