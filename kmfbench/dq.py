@@ -236,15 +236,19 @@ def dist_sq(a: Tensor, b: Tensor) -> Tensor:
                        translation(b) - translation(a))
 
 
-def rel_dist_sq(r: Tensor, dt: Tensor) -> Tensor:
+def rel_dist_sq(r: Tensor, dt: Tensor, rotation_weight: Tensor | None = None) -> Tensor:
     """``dist^2`` of a displacement given as rotation ``r`` (..., 4, unit) and translation
-    ``dt`` (..., 3): ``(1 - c)^2 + |v|^2 + |dt|^2 / 4`` with ``c = |r_w|``, ``v = r_xyz``.
+    ``dt`` (..., 3): ``(1 - c)^2 + |v|^2 + |dt|^2 / 4`` with ``c = |r_w|``, ``v = r_xyz``;
+    ``rotation_weight`` (broadcast to ``...``) multiplies the rotation's part (the first two terms).
 
     ``1 - c`` is computed as ``|v|^2 / (1 + c)``, exact to rounding also for tiny angles.
     """
     v2 = (r[..., 1:] ** 2).sum(-1)
     one_minus_c = v2 / (1.0 + r[..., 0].abs())
-    return one_minus_c ** 2 + v2 + 0.25 * (dt * dt).sum(-1)
+    rot = one_minus_c ** 2 + v2
+    if rotation_weight is not None:
+        rot = rotation_weight * rot
+    return rot + 0.25 * (dt * dt).sum(-1)
 
 
 def dist(a: Tensor, b: Tensor) -> Tensor:

@@ -49,19 +49,24 @@ def displacement_scale(D: Tensor) -> Tensor:
 
 
 def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Tensor | None = None,
-                 proximal: Tensor | None = None) -> tuple[Tensor, Tensor]:
+                 proximal: Tensor | None = None, rotation_weight: Tensor | None = None) -> tuple[Tensor, Tensor]:
     """The linearised problem ``min_w sum_i c_i |M_i w - y_i|^2 + ridge |w|^2``.
 
     D (P, n, k, 8), g (P, n, 8), point weights ``c`` (P, n) (default 1), ``ridge`` a number,
-    (P,) or (P, k) (one penalty per weight). Returns its least-squares solution w (P, k) and the inverse of its Hessian
+    (P,) or (P, k) (one penalty per weight), ``rotation_weight`` (P, n) the weight of each
+    point's rotation rows (their squares: the weight of the rotation's part of DQdist^2).
+    Returns its least-squares solution w (P, k) and the inverse of its Hessian
     (P, k, k), a preconditioner for the exact problem (with ``2 * proximal`` (P,) added to
     the Hessian's diagonal, the proximal term's).
     """
     P, n, k, _ = D.shape
     c = torch.ones(P, n, dtype=D.dtype) if weights is None else weights
-    sc = c.sqrt().view(P, n, 1, 1)
-    M = (sc * _linear_parts(D).transpose(-1, -2)).reshape(P, 6 * n, k)
-    y = (sc.squeeze(-1) * _linear_parts(g)).reshape(P, 6 * n, 1)
+    sc = c.sqrt().view(P, n, 1).expand(P, n, 6)
+    if rotation_weight is not None:
+        rot = rotation_weight.sqrt().unsqueeze(-1).expand(P, n, 3)
+        sc = sc * torch.cat((rot, torch.ones(P, n, 3, dtype=D.dtype)), -1)
+    M = (sc.unsqueeze(-1) * _linear_parts(D).transpose(-1, -2)).reshape(P, 6 * n, k)
+    y = (sc * _linear_parts(g)).reshape(P, 6 * n, 1)
     ridge = _per_weight(ridge, P, k, D.dtype)
     if (ridge > 0).any():
         M = torch.cat((M, torch.diag_embed(ridge.sqrt())), dim=1)
@@ -90,7 +95,8 @@ class Problem:
     """
 
     def __init__(self, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, sum_of: str = "distances",
-                 proximal: Tensor | None = None, center: Tensor | None = None):
+                 proximal: Tensor | None = None, center: Tensor | None = None,
+                 rotation_weight: Tensor | None = None):
         t, r = dq.to_pose(D)
         r = dq.qcanon(dq.qnormalize(r))
         vn = dq.safe_norm(r[..., 1:])
@@ -102,6 +108,7 @@ class Problem:
         self.ridge = _per_weight(ridge, D.shape[0], D.shape[2], D.dtype)
         self.squares = D.shape[1] == 1 or sum_of == "squares"
         self.proximal, self.center = proximal, center  # (P,), (P, k): mu * s * |w - center|^2
+        self.rotation_weight = rotation_weight  # (P, n) or None
 
     def _take(self, name: str, rows: Tensor | None) -> Tensor:
         v = getattr(self, name)
@@ -117,7 +124,8 @@ class Problem:
     def point_dist_sq(self, w: Tensor, rows: Tensor | None = None) -> Tensor:
         """(R, n) squared distance of each point's fit to its desired displacement."""
         r, t = self.fit(w, rows)
-        return dq.rel_dist_sq(dq.qmul(self._take("g_conj", rows), r), t - self._take("g_t", rows))
+        omega = None if self.rotation_weight is None else self._take("rotation_weight", rows)
+        return dq.rel_dist_sq(dq.qmul(self._take("g_conj", rows), r), t - self._take("g_t", rows), omega)
 
     def point_dist(self, w: Tensor, rows: Tensor | None = None) -> Tensor:
         return self.point_dist_sq(w, rows).sqrt()
@@ -136,48 +144,54 @@ class Problem:
 
 
 def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0,
-         sum_of: Literal["distances", "squares"] = "distances") -> Tensor:
+         sum_of: Literal["distances", "squares"] = "distances", rotation_weight: Tensor | None = None) -> Tensor:
     """The DQreg loss of each problem, from the definitions (eqs. 12, 16, 25, 29):
-    w (P, k), D (P, n, k, 8), g (P, n, 8) -> (P,)."""
+    w (P, k), D (P, n, k, 8), g (P, n, 8) -> (P,); ``rotation_weight`` (P, n) as in :func:`solve`."""
     fit = dq.dqlc(D, w.unsqueeze(1).expand(-1, D.shape[1], -1))
-    sq = dq.dist_sq(g, fit)  # (P, n)
+    if rotation_weight is None:
+        sq = dq.dist_sq(g, fit)  # (P, n)
+    else:
+        r = dq.qmul(dq.qconj(dq.qnormalize(g[..., :4])), dq.qnormalize(fit[..., :4]))
+        sq = dq.rel_dist_sq(r, dq.translation(fit) - dq.translation(g), rotation_weight)
     if D.shape[1] == 1 or sum_of == "squares":
         out = sq.sum(-1)
     else:
-        out = dq.dist(g, fit).sum(-1)
+        out = dq.safe_sqrt(sq).sum(-1)
     return out + (_per_weight(ridge, *w.shape, w.dtype) * w * w).sum(-1)
 
 
-def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, ridge_factor: Tensor | None = None,
-          sum_of: str = "distances", proximal: float = 0.0,
+def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Tensor | None = None,
+          sum_of: str = "distances", proximal: float = 0.0, rotation_weight: Tensor | None = None,
           init: Literal["linear", "zeros"] = "linear", solver: Literal["batched", "torch"] = "batched",
           max_iter: int = 50, tol: float = 1e-12) -> Tensor:
     """The DQreg weights of P independent problems: D (P, n, k, 8), g (P, n, 8) -> w (P, k).
 
-    ``ridge`` is relative: the penalty is ``ridge * displacement_scale(D) * sum_j f_j w_j^2``
+    ``ridge`` (a number or (P,)) is relative: the penalty is ``ridge * displacement_scale(D) * sum_j f_j w_j^2``
     with ``f = ridge_factor`` (P, k) (default 1): a larger factor makes an observation
     costlier to use (a kernel on its distance gives locally weighted regression).
     ``max_iter = 0`` returns the least-squares solution of the linearised problem.
     ``proximal`` (mu): the term ``mu * displacement_scale(D) * |w - w_lin|^2`` (see above).
+    ``rotation_weight`` (P, n): each point's DQdist^2 counts its rotation's part times this
+    (default 1; 0 fits the translations alone).
 
     ``solver="batched"``: :func:`kmfbench.lbfgs.minimize`, one history and line search
     per problem. ``solver="torch"``: ``torch.optim.LBFGS`` (strong Wolfe line search) on
     each problem alone, in a Python loop: the reference, slower by about the batch size.
     """
     scale = displacement_scale(D)
-    ridge = ridge * scale if ridge else torch.zeros(D.shape[0], dtype=D.dtype)
+    ridge = torch.as_tensor(ridge, dtype=D.dtype) * scale  # (P,)
     if ridge_factor is not None:
         ridge = ridge.unsqueeze(-1) * ridge_factor
     prox = proximal * scale if proximal else None
-    w_lin, h0 = linear_model(D, g, ridge, proximal=prox)
+    w_lin, h0 = linear_model(D, g, ridge, proximal=prox, rotation_weight=rotation_weight)
     w0 = w_lin if init == "linear" else torch.zeros_like(w_lin)
     if max_iter == 0:
         return w0
-    problem = Problem(D, g, ridge, sum_of, proximal=prox, center=w_lin)
+    problem = Problem(D, g, ridge, sum_of, proximal=prox, center=w_lin, rotation_weight=rotation_weight)
     if solver == "batched":
         if not problem.squares:  # sum of distances: weigh each point by 1 / (2 dist) at the start
             d = problem.point_dist(w0).clamp(min=1e-6)
-            h0 = linear_model(D, g, ridge, weights=0.5 / d, proximal=prox)[1]
+            h0 = linear_model(D, g, ridge, weights=0.5 / d, proximal=prox, rotation_weight=rotation_weight)[1]
         return lbfgs.minimize(problem.loss, w0, max_iter=max_iter, tol_grad=tol, tol_change=tol * 1e-3,
                               h0=h0, rowwise=True).x
     if solver == "torch":
@@ -190,7 +204,9 @@ def solve(D: Tensor, g: Tensor, *, ridge: float = 0.0, ridge_factor: Tensor | No
 
             def closure(p=p, w=w, opt=opt):
                 opt.zero_grad()
-                f = loss(w, D[p:p + 1], g[p:p + 1], _per_weight(ridge, *w0.shape, D.dtype)[p:p + 1], sum_of).sum()
+                omega = None if rotation_weight is None else rotation_weight[p:p + 1]
+                f = loss(w, D[p:p + 1], g[p:p + 1], _per_weight(ridge, *w0.shape, D.dtype)[p:p + 1], sum_of,
+                         omega).sum()
                 if prox is not None:
                     f = f + prox[p] * ((w - w_lin[p:p + 1]) ** 2).sum()
                 f.backward()

@@ -333,3 +333,52 @@ def test_a_kernel_on_pose_neighbours_with_unfilled_slots_gives_finite_actuations
     last = res.steps.max()
     assert torch.isfinite(res.trace_q[:, : last + 1]).all()
     assert (res.final_dist.amax(-1) < res.trace_dist[:, 0].amax(-1)).all()
+
+
+def test_dqreg_without_the_rotations_weight_is_the_least_squares_fit_of_the_translations():
+    """rotation_weight 0: DQLC's translation is sum_i w_i t_i, so the fit is the ordinary
+    least squares of the translations, whatever the rotations of the observations and targets."""
+    D, g = random_displacements(30, 3, 3, seed=31, rot=0.3)
+    target, _ = random_displacements(30, 3, 1, seed=32, rot=0.3)
+    target = target[:, :, 0]
+    zero = torch.zeros(30, 3, dtype=F64)
+    T = dq.translation(D).permute(0, 1, 3, 2).reshape(30, 9, 3)  # (P, 3 points x xyz, k)
+    ls = torch.linalg.lstsq(T, dq.translation(target).reshape(30, 9, 1)).solution.squeeze(-1)
+    other = dq.from_pose(dq.translation(D), dq.from_rotvec(0.3 * torch.randn(30, 3, 3, 3, generator=g, dtype=F64)))
+    for Dr in (D, other):
+        for solver in ("batched", "torch"):
+            w = dqreg.solve(Dr, target, sum_of="squares", rotation_weight=zero, max_iter=50, tol=1e-14,
+                            solver=solver)
+            assert torch.allclose(w, ls, atol=1e-8)
+    # and weighing the rotations in moves the fit (the rotations are not fitted by those weights)
+    w_full = dqreg.solve(D, target, sum_of="squares", max_iter=50, tol=1e-14)
+    assert (w_full - ls).abs().max() > 1e-3
+    # the fast loss equals the definition with weights
+    half = torch.full((30, 3), 0.5, dtype=F64)
+    assert torch.allclose(dqreg.Problem(D, target, 1e-3, "squares", rotation_weight=half).loss(w_full),
+                          dqreg.loss(w_full, D, target, 1e-3, "squares", half), atol=1e-14)
+
+
+def test_positions_first_ignores_the_targets_rotations_until_every_point_is_within_reach():
+    robot = registry.load("kmf9")
+    points = ["link_3", "link_6", "link_9"]
+    q_target = torch.tensor([[0.6, -0.5, 0.7, 0.4, -0.6, 0.5, -0.7, 0.6, -0.4]], dtype=F64)
+    target = robot.fk(q_target, points)
+    turned = dq.from_pose(dq.translation(target), dq.from_rotvec(torch.tensor([[[0.0, 1.5, 0.0]] * 3], dtype=F64)))
+
+    def run(targets, **params):
+        ep = episode.Episodes(robot=robot, points=points, q0=torch.zeros(1, 9, dtype=F64), targets=targets,
+                              seeds=[4], budget=30)
+        res = episode.run(ep, controllers.make("kmf", params))
+        return res.trace_q[0, :int(res.steps[0]) + 1]  # (NaN after the episode ends)
+
+    def same(a, b, atol=0.0):
+        return a.shape == b.shape and torch.allclose(a, b, rtol=0, atol=atol)
+
+    # never within 1 um: the same targets' positions give the same moves, whatever their rotations
+    # (to the rounding of the turned targets' translations, 1e-17 m)
+    assert same(run(target, position_first=1e-6), run(turned, position_first=1e-6), atol=1e-12)
+    assert not same(run(target, position_first=None), run(turned, position_first=None), atol=1e-3)
+    # within reach from the start (10 m): the phase ends at once, as if it were not there
+    assert same(run(target, position_first=10.0), run(target, position_first=None))
+    assert not same(run(target, position_first=1e-6), run(target, position_first=None), atol=1e-3)

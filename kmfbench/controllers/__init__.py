@@ -41,13 +41,15 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # from the linearised solution, with a proximal term that keeps it near that solution),
     # control from the first observation on with a small move along the least explored
     # direction added to each actuation (shrinking within one step of the target, so that
-    # it does not push the robot off a target it is about to reach), and one exploration
-    # step along that direction when a prediction fails
+    # it does not push the robot off a target it is about to reach), one exploration step
+    # along that direction when a prediction fails, and positions first: the translations
+    # alone are fitted (with a larger ridge) until every point has come within 0.2 m of its
+    # target, so that a large rotation does not lead the arm into the wrong solution
     "kmf": (KMF, {"neighbours": "recent", "k_over_actuators": 3, "combine": "fused", "fused_loss": "squares",
                   "explore_steps": 0, "min_observations": 1, "excite": 0.02, "excite_taper": 0.15,
                   "exploration": "orthogonal",
                   "delta": 0.05, "reexplore_threshold": 0.05, "reexplore_steps": 1, "step": 0.15,
-                  "lbfgs_iters": 5, "proximal": 3.0}),
+                  "lbfgs_iters": 5, "proximal": 3.0, "position_first": 0.2}),
     # the model-based references: inverse kinematics, then joint-space steps (the floor of
     # the step counts); the classic damped-least-squares servo with the true Jacobian
     "oracle": (Planner, {}),

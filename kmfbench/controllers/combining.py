@@ -4,7 +4,9 @@ Both take, for R episodes, n points and k neighbours of m actuators: the neighbo
 displacements ``D`` (R, n, k, 8) and primitives ``A`` (R, n, k, m), which actuator moves
 which point ``S`` (R, n, m) (0 or 1), the desired displacements ``want`` (R, n, 8), the
 kernel's ridge factors ``factor`` (R, n, k) or None, and ``fit``, :func:`kmfbench.dqreg.solve`
-with the fit's options bound. Both return the actuation ``b`` (R, m), scaled down to at most
+with the fit's options bound, each episode's ``ridge`` (a number or (R,)), and
+``rotation_weight`` (R, n) or None, the weight of each point's rotation in its DQdist^2
+(see :func:`kmfbench.dqreg.solve`). Both return the actuation ``b`` (R, m), scaled down to at most
 ``max_action`` (rad or m) per actuator, and the weights ``W`` (R, n, k) whose DQLC of each
 point's neighbours predicts its displacement under ``b``.
 """
@@ -22,13 +24,13 @@ Tensor = torch.Tensor
 
 
 def fused(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, fit: Callable[..., Tensor],
-          max_action: float) -> tuple[Tensor, Tensor]:
+          max_action: float, ridge: float | Tensor, rotation_weight: Tensor | None = None) -> tuple[Tensor, Tensor]:
     """Eq. 29: one w for the sum of all points' DQdist on the shared neighbours, ``b = A_n w``
     over the actuators of n, the point that the most actuators move (of several such points,
     the one listed last)."""
     R, n, k, _ = D.shape
     fk = None if factor is None else factor.sum(1) / n  # mean squared distance over the points
-    w = fit(D, want, ridge_factor=fk)  # (R, k)
+    w = fit(D, want, ridge=ridge, ridge_factor=fk, rotation_weight=rotation_weight)  # (R, k)
     distal = n - 1 - S.sum(-1).flip(-1).argmax(-1)
     b = (w.unsqueeze(-1) * A[:, 0]).sum(1) * S[torch.arange(R), distal]
     W = w.unsqueeze(1).expand(R, n, k)
@@ -38,14 +40,17 @@ def fused(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, 
 
 def averaged(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, fit: Callable[..., Tensor],
              eta: Tensor, averaging: Literal["per_point", "per_actuator"],
-             max_action: float) -> tuple[Tensor, Tensor]:
+             max_action: float, ridge: float | Tensor, rotation_weight: Tensor | None = None) -> tuple[Tensor, Tensor]:
     """Eqs. 26 to 28: one w_i per point, ``b = sum_r eta_r Z(A_r w_r) / den`` with the points'
     weights ``eta`` (R, n) and ``den`` the sum of all etas (``per_point``) or, per actuator,
     of the etas of the points it moves (``per_actuator``). The prediction weights are the
     least-squares ``w`` with ``A_i w = b`` over point i's actuators."""
     R, n, k, _ = D.shape
     fk = None if factor is None else factor.reshape(R * n, k)
-    W = fit(D.reshape(R * n, 1, k, 8), want.reshape(R * n, 1, 8), ridge_factor=fk).view(R, n, k)
+    omega = None if rotation_weight is None else rotation_weight.reshape(R * n, 1)
+    ridge = ridge.repeat_interleave(n) if torch.is_tensor(ridge) else ridge
+    W = fit(D.reshape(R * n, 1, k, 8), want.reshape(R * n, 1, 8), ridge=ridge, ridge_factor=fk,
+            rotation_weight=omega).view(R, n, k)
     b_i = (W.unsqueeze(-1) * A).sum(2) * S  # (R, n, m): Z(A_i w_i)
     if averaging == "per_point":
         den = eta.sum(1, keepdim=True)  # (R, 1)

@@ -46,7 +46,11 @@ distance through their ridge penalties (locally weighted regression);
 ``exploration: orthogonal`` explores along the actuator direction the neighbours span
 least; ``excite`` adds a small move along that direction to every control actuation
 (``excite_taper``: smaller in proportion to the distance left near the target), and
-``dither`` uniform noise; ``min_observations`` starts control before k observations
+``dither`` uniform noise; ``position_first`` fits the translations alone, toward
+intermediate targets that keep the current rotations, until every point has come within
+that distance of its target's position (a large rotation to make otherwise leads a chain
+of three-joint segments into the segments' other solution for that rotation, where the
+distance has a local minimum: ``reports/robustness-10k``); ``min_observations`` starts control before k observations
 exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised DQreg (the
 start of L-BFGS) without refining it.
 
@@ -113,6 +117,12 @@ class KMFParams(Params):
     min_observations: int | None = Field(
         None, ge=1, description="control starts once this many observations exist (default: k); until k "
                                 "exist, the local model uses all of them")
+    position_first: float | None = Field(
+        None, gt=0, description="positions first: until every control point has once come within this distance "
+                                "(m) of its target's position, the intermediate targets keep the current "
+                                "rotations and DQreg fits the displacements' translations alone, with the ridge "
+                                "position_ridge (default: rotations and translations from the start)")
+    position_ridge: float = Field(1.0, ge=0, description="the ridge of DQreg while positions come first (see ridge)")
     discovery: Literal["move", "given"] = Field("move", description="actuator discovery (eq. 17)")
     discovery_delta: float | None = Field(None, gt=0, description="discovery move (default: delta)")
     discovery_threshold: float | None = Field(
@@ -187,6 +197,7 @@ class KMF(Controller):
         self.before = obs
         self.phase = torch.full((B,), -1, dtype=torch.long)
         self.pred = dq.identity((B, n), obs.dtype)
+        self.positioned = torch.zeros(B, dtype=torch.bool)  # every point once within position_first
 
     # -------------------------------------------------------------------- act
 
@@ -235,7 +246,16 @@ class KMF(Controller):
     def _control(self, obs: Tensor, rows: Tensor) -> tuple[Tensor, Tensor]:
         """Actuations (R, m) and predicted displacements (R, n, 8) for the control rows."""
         p: KMFParams = self.params
-        inter = dq.step_toward(obs, self.targets[rows], p.step, p.interpolation)
+        targets, ridge, omega = self.targets[rows], p.ridge, None
+        if p.position_first is not None:  # positions first, until every point has once been within reach
+            gap = (dq.translation(targets) - dq.translation(obs)).norm(dim=-1).amax(-1)  # (R,)
+            self.positioned[rows] |= gap <= p.position_first
+            far = ~self.positioned[rows]
+            # toward the target's position, keeping the rotation; the translations alone fit
+            targets = torch.where(far.view(-1, 1, 1), dq.from_pose(dq.translation(targets), obs[..., :4]), targets)
+            omega = (~far).to(self.dtype).unsqueeze(-1).expand(-1, self.n)
+            ridge = torch.full(far.shape, p.ridge, dtype=self.dtype).masked_fill(far, p.position_ridge)
+        inter = dq.step_toward(obs, targets, p.step, p.interpolation)
         want = dq.rel(obs, inter)  # (R, n, 8) desired displacements
         idx = self.memory.neighbours(obs, rows, self.k, p.neighbours, fused=p.combine == "fused")  # (R, n, k)
         poses, D, A = self.memory.gather(rows, idx)  # (R, n, k, 8), (R, n, k, 8), (R, n, k, m)
@@ -243,14 +263,14 @@ class KMF(Controller):
         factor = None
         if p.kernel is not None:  # (R, n, k): each neighbour's pose distance, per point
             factor = 1.0 + dq.dist_sq(poses, obs.unsqueeze(2)) / p.kernel ** 2
-        fit = functools.partial(dqreg.solve, ridge=p.ridge, solver=p.solver, max_iter=p.lbfgs_iters,
+        fit = functools.partial(dqreg.solve, solver=p.solver, max_iter=p.lbfgs_iters,
                                 tol=p.lbfgs_tol, proximal=p.proximal)
         if p.combine == "fused":
             b, W = combining.fused(D, A, S, want, factor, functools.partial(fit, sum_of=p.fused_loss),
-                                   p.max_action)
+                                   p.max_action, ridge, omega)
         else:
             b, W = combining.averaged(D, A, S, want, factor, fit, combining.eta_weights(S, p.eta), p.averaging,
-                                      p.max_action)
+                                      p.max_action, ridge, omega)
         return b, dq.dqlc(D, W)
 
     # ---------------------------------------------------------------- observe

@@ -58,6 +58,9 @@ controllers:
   - {name: kmf, label: random-exploration, params: {exploration: random}}
   - {name: kmf, label: no-excitation, params: {excite: 0.0}}
   - {name: kmf, label: untapered-excitation, params: {excite_taper: null}}
+  - {name: kmf, label: rotations-from-the-start, params: {position_first: null}}
+  - {name: kmf, label: positions-to-0.1, params: {position_first: 0.1}}
+  - {name: kmf, label: position-ridge=0.01, params: {position_ridge: 0.01}}
   - {name: kmf, label: wait-for-k, params: {min_observations: null}}
   - {name: kmf, label: explore-2-first, params: {explore_steps: 2}}
   - {name: kmf, label: no-reexploration, params: {reexplore_threshold: 1.0}}

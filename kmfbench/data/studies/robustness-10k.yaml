@@ -22,6 +22,7 @@ seed: 0
 robots: [kmf9]
 controllers:
   - {name: kmf}
+  - {name: kmf, label: kmf-rotations-from-the-start, params: {position_first: null}}
   - {name: broyden}
   - {name: oracle}
 tasks:
