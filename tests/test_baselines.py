@@ -148,3 +148,26 @@ def test_the_planning_oracle_reaches_every_random_target_in_the_fewest_joint_ste
     need = torch.ceil((ctrl.goal - q0).abs().amax(-1) / 0.2 - 1e-9).clamp(min=1).long()
     assert bool((res.steps[exact] <= need[exact]).all())
     assert (res.steps[exact] == need[exact]).float().mean() > 0.5  # mostly within sigma only on arrival
+
+
+def test_positions_first_steps_the_servo_by_the_translation_rows_of_the_jacobian_alone():
+    """In the positions-first phase the servo's first step is the damped least-squares step of
+    the translation rows alone toward the targets' positions, computed here from the model."""
+    from kmfbench.controllers.dls import dls_step
+
+    robot = registry.load("kmf9")
+    points = ["link_3", "link_6", "link_9"]
+    q0 = random_configs(robot, 6, seed=5)
+    q_t = random_configs(robot, 6, seed=6)
+    ep = episodes_between(robot, q0, q_t, points, budget=1)
+    res = episode.run(ep, controllers.make("oracle-servo", {"position_first": 1e-6}))
+    step = res.trace_q[:, 1] - res.trace_q[:, 0]
+    J = robot.jacobian(q0, points)[:, :, :3]  # (B, n, 3, m): the translation rows
+    start, goal = robot.fk(q0, points), robot.fk(q_t, points)
+    toward = dq.from_pose(dq.translation(goal), start[..., :4])  # the positions, the rotations kept
+    e = dq.twist(start, dq.step_toward(start, toward, 0.15))[..., :3]
+    expect = dls_step(J.flatten(1, 2), e.flatten(1), 0.2, 0.2)
+    assert torch.allclose(step, expect, atol=1e-10)
+    # and without the phase the rotations move it
+    full = episode.run(ep, controllers.make("oracle-servo")).trace_q[:, 1] - res.trace_q[:, 0]
+    assert (full - expect).abs().max() > 1e-3

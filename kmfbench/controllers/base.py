@@ -18,6 +18,8 @@ from typing import Any, ClassVar, Protocol
 import torch
 from pydantic import BaseModel, ConfigDict
 
+from kmfbench import dq
+
 Tensor = torch.Tensor
 
 
@@ -81,6 +83,33 @@ def action_scale(b: Tensor, max_action: float) -> Tensor:
     """(B,) the factor (at most 1) that brings actuations ``b`` (B, m) to at most
     ``max_action`` per actuator, the same for every actuator (the direction is kept)."""
     return (max_action / b.abs().amax(-1).clamp(min=1e-300)).clamp(max=1.0)
+
+
+class PositionsFirst:
+    """The positions-first phase of B episodes: until every control point has once come
+    within ``reach`` (m) of its target's position, the intermediate targets keep the points'
+    current rotations (and the controller weighs the rotations out of its fit).
+
+    A large rotation to make leads a controller that follows the pose distance downhill
+    into another solution for that rotation, where the distance has a local minimum
+    (kmf9's segments: ``reports/robustness-10k``); the positions, reached first, choose
+    the solution. ``reach`` None: no such phase.
+    """
+
+    def __init__(self, B: int, reach: float | None):
+        self.reach = reach
+        self.positioned = torch.zeros(B, dtype=torch.bool)
+
+    def targets(self, obs: Tensor, targets: Tensor, rows: Tensor) -> tuple[Tensor, Tensor | None]:
+        """The targets (R, n, 8) of the rows (R,) at poses ``obs`` (R, n, 8): toward the
+        positions alone where still far, and which rows are (R,) bool (None without a phase)."""
+        if self.reach is None:
+            return targets, None
+        gap = (dq.translation(targets) - dq.translation(obs)).norm(dim=-1).amax(-1)
+        self.positioned[rows] |= gap <= self.reach
+        far = ~self.positioned[rows]
+        moved = dq.from_pose(dq.translation(targets), obs[..., :4])
+        return torch.where(far.view(-1, 1, 1), moved, targets), far
 
 
 class Params(BaseModel):

@@ -19,8 +19,8 @@ import torch
 from pydantic import Field
 
 from kmfbench import dq
-from kmfbench.controllers.base import Context, Controller, Params, Phase
-from kmfbench.controllers.dls import dls_step, stacked_error
+from kmfbench.controllers.base import Context, Controller, Params, Phase, PositionsFirst
+from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 from kmfbench.controllers.probing import Probing
 
 Tensor = torch.Tensor
@@ -34,6 +34,9 @@ class BroydenParams(Params):
     max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
     alpha: float = Field(1.0, gt=0, le=1, description="Broyden update gain")
     interpolation: Literal["decoupled", "screw"] = "decoupled"
+    position_first: float | None = Field(
+        None, gt=0, description="positions first (m), as kmf's: the rotations weigh nothing in the step until "
+                                "every point has come within this distance of its target's position")
 
 
 class Broyden(Controller):
@@ -46,6 +49,7 @@ class Broyden(Controller):
         self.J = torch.zeros(B, 6 * n, self.m, dtype=obs.dtype)
         self.probe = Probing(B, self.m, self.params.probe, obs.dtype)
         self.before = obs
+        self.first = PositionsFirst(B, self.params.position_first)
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
         p: BroydenParams = self.params
@@ -55,8 +59,9 @@ class Broyden(Controller):
         self.probe.command(cmd, torch.nonzero(probing).squeeze(-1))
         rows = torch.nonzero(~probing & active).squeeze(-1)
         if len(rows):
-            e = stacked_error(obs[rows], self.targets[rows], p.step, p.interpolation)
-            cmd[rows] = dls_step(self.J[rows], e, p.damping, p.max_action)
+            targets, far = self.first.targets(obs[rows], self.targets[rows], rows)
+            J, e = without_rotations(self.J[rows], stacked_error(obs[rows], targets, p.step, p.interpolation), far)
+            cmd[rows] = dls_step(J, e, p.damping, p.max_action)
         self.before = obs
         self.was_probing = probing
         phase = torch.where(probing, int(Phase.DISCOVERY), int(Phase.CONTROL))

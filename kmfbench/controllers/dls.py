@@ -22,6 +22,18 @@ def stacked_error(obs: Tensor, targets: Tensor, step: float, interpolation: str 
     return dq.twist(obs, inter).flatten(1)
 
 
+def without_rotations(J: Tensor, e: Tensor, far: Tensor | None) -> tuple[Tensor, Tensor]:
+    """The rows J (B, 6n, m) and e (B, 6n) with the points' rotations weighed out where
+    ``far`` (B,) (the positions-first phase, :class:`~kmfbench.controllers.base.PositionsFirst`)."""
+    if far is None:
+        return J, e
+    B = e.shape[0]
+    keep = torch.ones(B, e.shape[1] // 6, 6, dtype=e.dtype)
+    keep[..., 3:] = (~far).to(e.dtype).view(B, 1, 1)
+    keep = keep.flatten(1)
+    return J * keep.unsqueeze(-1), e * keep
+
+
 def dls_step(J: Tensor, e: Tensor, damping: float, max_action: float) -> Tensor:
     """``J^T (J J^T + damping^2 I)^-1 e`` scaled to at most ``max_action`` per joint.
 

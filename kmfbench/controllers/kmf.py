@@ -69,7 +69,7 @@ from pydantic import Field
 
 from kmfbench import dq, dqreg, seeding
 from kmfbench.controllers import combining
-from kmfbench.controllers.base import Context, Controller, Params, Phase
+from kmfbench.controllers.base import Context, Controller, Params, Phase, PositionsFirst
 from kmfbench.controllers.memory import Memory
 from kmfbench.controllers.probing import Probing
 
@@ -197,7 +197,7 @@ class KMF(Controller):
         self.before = obs
         self.phase = torch.full((B,), -1, dtype=torch.long)
         self.pred = dq.identity((B, n), obs.dtype)
-        self.positioned = torch.zeros(B, dtype=torch.bool)  # every point once within position_first
+        self.first = PositionsFirst(B, p.position_first)
 
     # -------------------------------------------------------------------- act
 
@@ -246,13 +246,9 @@ class KMF(Controller):
     def _control(self, obs: Tensor, rows: Tensor) -> tuple[Tensor, Tensor]:
         """Actuations (R, m) and predicted displacements (R, n, 8) for the control rows."""
         p: KMFParams = self.params
-        targets, ridge, omega = self.targets[rows], p.ridge, None
-        if p.position_first is not None:  # positions first, until every point has once been within reach
-            gap = (dq.translation(targets) - dq.translation(obs)).norm(dim=-1).amax(-1)  # (R,)
-            self.positioned[rows] |= gap <= p.position_first
-            far = ~self.positioned[rows]
-            # toward the target's position, keeping the rotation; the translations alone fit
-            targets = torch.where(far.view(-1, 1, 1), dq.from_pose(dq.translation(targets), obs[..., :4]), targets)
+        targets, far = self.first.targets(obs, self.targets[rows], rows)
+        ridge, omega = p.ridge, None
+        if far is not None:  # positions first: the translations alone fit, with position_ridge
             omega = (~far).to(self.dtype).unsqueeze(-1).expand(-1, self.n)
             ridge = torch.full(far.shape, p.ridge, dtype=self.dtype).masked_fill(far, p.position_ridge)
         inter = dq.step_toward(obs, targets, p.step, p.interpolation)

@@ -16,8 +16,8 @@ from typing import Literal
 import torch
 from pydantic import Field
 
-from kmfbench.controllers.base import Context, Controller, Params, Phase
-from kmfbench.controllers.dls import dls_step, stacked_error
+from kmfbench.controllers.base import Context, Controller, Params, Phase, PositionsFirst
+from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 
 Tensor = torch.Tensor
 
@@ -30,6 +30,9 @@ class OracleParams(Params):
     max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
     interpolation: Literal["decoupled", "screw"] = "decoupled"
     feedback: Literal["camera", "model"] = Field("camera", description="where the current poses come from")
+    position_first: float | None = Field(
+        None, gt=0, description="positions first (m), as kmf's: the rotations weigh nothing in the step until "
+                                "every point has come within this distance of its target's position")
 
 
 class Oracle(Controller):
@@ -41,12 +44,14 @@ class Oracle(Controller):
             raise ValueError("the oracle needs the model")
         self.model = ctx.model
         self.targets = targets
+        self.first = PositionsFirst(obs.shape[0], self.params.position_first)
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
         p: OracleParams = self.params
         cur = self.model.poses() if p.feedback == "model" else obs
-        e = stacked_error(cur, self.targets, p.step, p.interpolation)
-        J = self.model.jacobian().flatten(1, 2)  # (B, 6n, m)
+        targets, far = self.first.targets(cur, self.targets, torch.arange(obs.shape[0]))
+        J, e = without_rotations(self.model.jacobian().flatten(1, 2),  # (B, 6n, m)
+                                 stacked_error(cur, targets, p.step, p.interpolation), far)
         cmd = dls_step(J, e, p.damping, p.max_action)
         return cmd, torch.full((obs.shape[0],), int(Phase.CONTROL), dtype=torch.long)
 

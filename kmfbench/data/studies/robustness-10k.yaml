@@ -24,6 +24,7 @@ controllers:
   - {name: kmf}
   - {name: kmf, label: kmf-rotations-from-the-start, params: {position_first: null}}
   - {name: broyden}
+  - {name: broyden, label: broyden-positions-first, params: {position_first: 0.2}}
   - {name: oracle}
 tasks:
   - name: random-targets
