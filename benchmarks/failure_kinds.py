@@ -1,6 +1,6 @@
 """Where robustness-10k's failures end: each segment of kmf9 in its own solution or in the other one.
 
-    python benchmarks/failure_kinds.py [--report reports/robustness-10k] [--controllers kmf broyden]
+    python benchmarks/failure_kinds.py [--report reports/robustness-10k] [--controllers kmf broyden ...]
 
 kmf9's three segments are each three revolute joints (DH alpha +-pi/2, a = 0.05 m): the
 joint values (a + pi, -b, c + pi) give the link at a segment's end the rotation that
@@ -48,7 +48,8 @@ def kind(q: list[float], qt: list[float]) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--report", type=Path, default=Path("reports/robustness-10k"))
-    ap.add_argument("--controllers", nargs="+", default=["kmf", "broyden"])
+    ap.add_argument("--controllers", nargs="+", default=["kmf", "kmf-rotations-from-the-start", "broyden",
+                                                         "broyden-positions-first"])
     args = ap.parse_args()
     torch.set_num_threads(1)
     p = plan(args.report / "study.yaml")
