@@ -10,7 +10,8 @@ distance's slope do not leave.
 The failed episodes of each controller's cell are run again (the same episodes: they fail
 again), and each segment's final joints are classed against the target's joint values
 (the study's random draw): "same" within 0.5 rad of them, "flipped" within 0.5 rad of the
-other solution, else "other". Prints the counts per controller and, last, one JSON line.
+other solution, else "other". Prints the counts per controller, the failures by the rotation
+the worst point had to make at the start, and, last, one JSON line.
 """
 
 from __future__ import annotations
@@ -24,11 +25,12 @@ from pathlib import Path
 import pandas as pd
 import torch
 
-from kmfbench import episode, seeding
+from kmfbench import dq, episode, seeding
 from kmfbench.studies.build import episodes
 from kmfbench.studies.plan import plan
 
 TOL = 0.5  #: rad
+BINS = [0, 90, 120, 150, 165, 181]  #: degrees: the worst point's rotation to make at the start
 
 
 def wrap(a: float) -> float:
@@ -75,11 +77,23 @@ def main() -> None:
             q = r.trace_q[i, int(r.steps[i])].tolist()
             counts[" ".join(kind(q[3 * s:3 * s + 3], q_t[f, 3 * s:3 * s + 3].tolist()) for s in range(3))] += 1
         some = sum(n for k, n in counts.items() if "flipped" in k)
+        # the failures by the rotation the worst point had to make at the start
+        _, rot = dq.pose_error(ep.robot.fk(ep.q0, ep.points), ep.targets)
+        worst = rot.amax(-1)
+        fails = torch.zeros(len(worst), dtype=torch.bool)
+        fails[rows] = True
+        by_rotation = {}
+        for lo, hi in zip(BINS[:-1], BINS[1:]):
+            inside = (worst >= lo) & (worst < hi)
+            by_rotation[f"{lo}-{hi}"] = [int((inside & fails).sum()), int(inside.sum())]
         print(f"{cell.label}: {len(failed)} failures, {some} with a segment in its other solution "
               f"({100 * some / max(len(failed), 1):.0f} %); segments 1, 2, 3 at the end:")
         for k, n in counts.most_common():
             print(f"  {k:<24} {n}")
-        out[cell.label] = {"failures": len(failed), "some_segment_flipped": some, "kinds": dict(counts)}
+        print("  failed / episodes by the worst point's start rotation (deg): "
+              + ", ".join(f"{k}: {a} / {b}" for k, (a, b) in by_rotation.items()))
+        out[cell.label] = {"failures": len(failed), "some_segment_flipped": some, "kinds": dict(counts),
+                           "by_start_rotation_deg": by_rotation}
     print(json.dumps(out))
 
 

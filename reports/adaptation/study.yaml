@@ -38,6 +38,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -57,6 +59,7 @@ controllers:
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
+    position_first: null
 - name: oracle
   params:
     restarts: 8
@@ -72,6 +75,7 @@ controllers:
     max_action: 0.2
     interpolation: decoupled
     feedback: camera
+    position_first: null
 - name: oracle-servo
   label: oracle-model
   params:
@@ -80,6 +84,7 @@ controllers:
     max_action: 0.2
     interpolation: decoupled
     feedback: model
+    position_first: null
 tasks:
 - name: nominal
   control_points:

@@ -11,6 +11,23 @@ description: 'KMF beside its two baselines on every bundled robot: kmf (the tune
   into the limits). Budget 150 steps.
 
   '
+notes: "**kmf against broyden** (success with its Wilson 95 % interval; median steps\
+  \ over all\nepisodes, a failure counting 150):\n\n- kmf succeeds at least as often\
+  \ as broyden on every robot and arrangement but snake20's\n  end effector (73 %\
+  \ [64, 81] against 82 % [73, 88]), and more often beyond the intervals\n  on kmf9\
+  \ (99 and 100 % against 87 and 88 %), on the Panda's end effector (99 against\n\
+  \  72 %), iiwa14's (100 against 89 %) and snake20 with three points (72 against\
+  \ 54 %).\n- Its median steps are at most 0.8 x broyden's only on the Panda's end\
+  \ effector (25.5\n  against 40); elsewhere they are 0.86 to 1.4 x (equal on planar2)\
+  \ and 2 x on snake20's\n  end effector (81 against 41.5).\n- What the traces show\
+  \ (the phase columns of results.csv): both spend the same discovery\n  steps, one\
+  \ per actuator. Where kmf takes more steps it takes more control steps (the\n  Panda\
+  \ with three points 16 against 10, iiwa14 with three points 20 against 13) or\n\
+  \  explores (kmf9: 1 or 2 exploration steps and as many control steps as broyden's,\
+  \ in\n  the median), and on snake20 it re-explores: a median 24\n  exploration steps\
+  \ with the end effector and 16 with three points, where its\n  predictions for 20\
+  \ actuators miss. The goal (kmf's success at least broyden's and its\n  median steps\
+  \ at most 0.8 x broyden's on every robot) is not met.\n"
 seed: 0
 robots:
 - kmf9
@@ -39,6 +56,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -69,6 +88,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -88,6 +109,7 @@ controllers:
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
+    position_first: null
 - name: oracle
   params:
     restarts: 8
@@ -103,6 +125,7 @@ controllers:
     max_action: 0.2
     interpolation: decoupled
     feedback: camera
+    position_first: null
 tasks:
 - name: random-targets
   targets:

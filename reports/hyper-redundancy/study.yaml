@@ -10,16 +10,19 @@ description: 'The robots the paper is about: the 20- and 50-joint snakes (the km
   '
 notes: "**Do more control points take fewer steps?** Success with its Wilson 95 %\
   \ interval, then\nthe median steps [quartiles], end effector against three points:\n\
-  \n- snake20, kmf: 92 % [81, 97], 41.5 [34, 74] against 100 % [93, 100], 39.5 [32,\
-  \ 52.5]:\n  three points reach at least as many targets, in steps that overlap;\
-  \ broyden: 96 %\n  [87, 99], 30.5 against 92 % [81, 97], 37: no gain.\n- snake50,\
-  \ kmf: 40 % [28, 54] against 16 % [8, 29], both at the 150-step budget in the\n\
-  \  median: 50 actuators cost 50 discovery steps, and the local model of m + 3 observations\n\
-  \  is still being gathered when the budget runs out; broyden 68 % against 54 %.\n\
-  - The paper's claim holds for kmf on snake20 in success, not in steps; on snake50\
-  \ the\n  budget, not the arrangement, decides. The goal of 95 % for kmf on both\
-  \ robots and\n  both arrangements is met only by snake20 with three points (and\
-  \ within the interval\n  with the end effector).\n"
+  \n- snake20, kmf: 96 % [87, 99], 36 [30, 53] against 100 % [93, 100], 42 [33, 51]:\n\
+  \  three points reach at least as many targets, in steps that overlap; broyden:\
+  \ 96 %\n  [87, 99], 30.5 against 92 % [81, 97], 37: no gain either.\n- snake50,\
+  \ kmf: 42 % [29, 56] against 28 % [17, 42], both at the 150-step budget in the\n\
+  \  median; broyden 68 % [54, 79] against 54 % [40, 67]. 50 actuators cost 50 discovery\n\
+  \  steps, and kmf then re-explores (a median 48 exploration steps with the end effector,\n\
+  \  38 with three points): its predictions of the displacements miss by more than\
+  \ the\n  re-exploration threshold; with no re-exploration, a smaller discovery move,\
+  \ a larger\n  ridge or a larger local model (m + 10 to m + 50 observations) its\
+  \ end effector reached\n  30 to 44 % of these targets in one-off runs, no more.\n\
+  - The paper's claim does not show here: on snake20 three points reach as many targets\
+  \ in\n  as many steps, on snake50 fewer. The goal of 95 % for kmf is met on snake20\
+  \ (both\n  arrangements), not on snake50.\n"
 seed: 0
 robots:
 - snake20
@@ -44,6 +47,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -63,6 +68,7 @@ controllers:
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
+    position_first: null
 - name: oracle
   params:
     restarts: 8

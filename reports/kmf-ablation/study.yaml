@@ -24,22 +24,34 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ 70). Added to the\n  paper's controller together they lift it from 25 % to 95\
   \ % on the random targets and from\n  10 % to 95 % on the arch (paper+k=m+3+fused).\n\
   - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random\n\
-  \  targets, 26 of them exploring; kmf needs 26.5, 3 exploring. No single other choice\
-  \ moves\n  the success rate beyond its interval.\n- **DQreg by L-BFGS**: the default\
-  \ refines the linearised fit with five L-BFGS iterations\n  and a proximal term\
-  \ mu * s * |w - w_lin|^2 (mu = 3). Without the term\n  (lbfgs-without-proximal)\
-  \ the exact optimum costs 4.5 steps on the random targets, 6.5\n  on the arch and\
-  \ 6 on the 9-DoF target (and one of its 20 episodes): it fits second-order\n  cross\
-  \ terms of DQLC's ordered product, which come from the order of the neighbours,\n\
-  \  not from the robot. With the term, L-BFGS is as good as the linearised fit alone\n\
-  \  (linearised-fit-only: 96 % against 97 %, the same median steps within half a\
-  \ step),\n  for mu from 1 to 10 and for 5 or 20 iterations.\n- **The excite move's\
-  \ taper** (untapered-excitation) changes nothing here, at sigma 0.03\n  (27 against\
-  \ 26.5 steps on the random targets): it is for precision, where the full\n  0.02\
-  \ rad move pushes the robot off a target it is about to reach\n  (`reports/precision`:\
-  \ kmf against kmf-untapered at sigma 0.003).\n- Of the 9 + 3 + 15 steps of a median\
-  \ kmf episode on the random targets, 9 are actuator\n  discovery, which no model-free\
-  \ controller here avoids (broyden probes the same 9).\n"
+  \  targets, 26 of them exploring; kmf needs 28, 1 exploring. No single other choice\
+  \ moves\n  the success rate beyond its interval, except the two of positions first\
+  \ below.\n- **Positions first** (the translations alone fitted until every point\
+  \ is within 0.2 m of\n  its target's position, with a ridge of 1 meanwhile): without\
+  \ it\n  (rotations-from-the-start) kmf reaches 97 % of the random targets in 26.5\
+  \ steps, with it\n  100 % in 28; its ridge matters (position-ridge=0.01, the ordinary\
+  \ ridge: 94 %), its\n  radius costs steps when small (positions-to-0.1: 35 steps\
+  \ on the random targets and 87\n  on the arch, against 28 and 32.5). Its worth is\
+  \ measured at scale in\n  `reports/robustness-10k`: 96.2 % without, 99.92 % with,\
+  \ over 10,000 targets.\n- **DQreg by L-BFGS**: the default refines the linearised\
+  \ fit with five L-BFGS iterations\n  and a proximal term mu * s * |w - w_lin|^2\
+  \ (mu = 3). Without the term\n  (lbfgs-without-proximal) the exact optimum costs\
+  \ 1 step on the random targets, 3.5 on\n  the arch and 6 on the 9-DoF target (and\
+  \ one of its 20 episodes): it fits second-order\n  cross terms of DQLC's ordered\
+  \ product, which come from the order of the neighbours,\n  not from the robot. With\
+  \ the term, L-BFGS is as good as the linearised fit alone\n  (linearised-fit-only:\
+  \ the same success and median steps within a step), for mu from 1\n  to 10 and for\
+  \ 5 or 20 iterations.\n- **The excite move's taper** (untapered-excitation) changes\
+  \ nothing here, at sigma 0.03:\n  it is for precision, where the full 0.02 rad move\
+  \ pushes the robot off a target it is\n  about to reach (`reports/precision`: kmf\
+  \ against kmf-untapered at sigma 0.003).\n- **A smaller ridge** (ridge=0.001) takes\
+  \ fewer steps on kmf9 (25 on the random targets,\n  12 on the 9-DoF target, against\
+  \ 28 and 15.5) at the same success; it is not the default\n  because on snake20\
+  \ (`compare-controllers`' setting, 100 targets each) it reached 68 % and\n  56 %\
+  \ (end effector, three points) where the default reaches 73 % and 72 %.\n- Of the\
+  \ 9 + 1 + 16 steps of a median kmf episode on the random targets, 9 are actuator\n\
+  \  discovery, which no model-free controller here avoids (broyden probes the same\
+  \ 9).\n"
 seed: 1
 robots:
 - kmf9
@@ -63,6 +75,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -94,6 +108,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -125,6 +141,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -156,6 +174,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -187,6 +207,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -218,6 +240,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -249,6 +273,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -280,6 +306,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -311,6 +339,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -342,6 +372,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -373,6 +405,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -404,6 +438,8 @@ controllers:
     excite: 0.0
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -435,6 +471,107 @@ controllers:
     excite: 0.02
     excite_taper: null
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    solver: batched
+- name: kmf
+  label: rotations-from-the-start
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: null
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    solver: batched
+- name: kmf
+  label: positions-to-0.1
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.1
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    solver: batched
+- name: kmf
+  label: position-ridge=0.01
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_ridge: 0.01
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -466,6 +603,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: null
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -497,6 +636,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -528,6 +669,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -559,6 +702,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -590,6 +735,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -621,6 +768,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -652,6 +801,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -683,6 +834,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -714,6 +867,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -745,6 +900,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -775,6 +932,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -806,6 +965,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -837,6 +998,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -868,6 +1031,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null

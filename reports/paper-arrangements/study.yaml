@@ -13,26 +13,16 @@ description: 'The paper''s second experiment (Section 5.2, Tables 3 and 4): kmf9
 notes: 'Against the goal of half the paper''s steps with at least 95 % success in
   every cell, the
 
-  tuned kmf misses two of the nine: task 2 with arrangement 3 (a median 19 steps;
+  tuned kmf misses one of the nine: task 2 with arrangement 3 (a median 19 steps;
   half the
 
-  paper''s 35 is 17.5: 9 of the 19 are actuator discovery, 10 control) and task 3
-  with
+  paper''s 35 is 17.5: 9 of the 19 are actuator discovery, 10 control). Every cell
+  of kmf
 
-  arrangement 2 (25 % success). In the failures of the latter every episode stalls
-  at the
+  succeeds in all 20 episodes (task 3 with arrangement 2 in a median 31.5 steps, where
+  the
 
-  same place (the table "Where the failures are"): the end effector rests 85 to 87
-  mm from
-
-  its target (worst point''s DQdist 0.043 to 0.044), a local minimum of the two-point
-  fit
-
-  on the way to the arch; predictions stay accurate there, so nothing
-
-  re-explores. broyden, from another
-
-  path, reaches all 20. kmf-paper reaches half the paper''s steps only with one point.
+  paper needed 147). kmf-paper reaches half the paper''s steps only with one point.
 
   '
 seed: 0
@@ -59,6 +49,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -90,6 +82,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -120,6 +114,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -139,6 +135,7 @@ controllers:
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
+    position_first: null
 - name: oracle
   params:
     restarts: 8
@@ -154,6 +151,7 @@ controllers:
     max_action: 0.2
     interpolation: decoupled
     feedback: camera
+    position_first: null
 tasks:
 - name: task1
   targets:

@@ -34,6 +34,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -65,6 +67,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -95,6 +99,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -114,6 +120,7 @@ controllers:
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
+    position_first: null
 - name: oracle
   params:
     restarts: 8
@@ -129,6 +136,7 @@ controllers:
     max_action: 0.2
     interpolation: decoupled
     feedback: camera
+    position_first: null
 tasks:
 - name: paper-target
   control_points:

@@ -55,6 +55,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -86,6 +88,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -117,6 +121,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -148,6 +154,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: given
     discovery_delta: null
     discovery_threshold: null
@@ -179,6 +187,8 @@ controllers:
     excite: 0.0
     excite_taper: null
     min_observations: null
+    position_first: null
+    position_ridge: 1.0
     discovery: given
     discovery_delta: null
     discovery_threshold: null
@@ -209,6 +219,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -228,6 +240,7 @@ controllers:
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
+    position_first: null
 - name: oracle
   params:
     restarts: 8
@@ -243,6 +256,7 @@ controllers:
     max_action: 0.2
     interpolation: decoupled
     feedback: camera
+    position_first: null
 tasks:
 - name: random-targets
   control_points:

@@ -11,10 +11,10 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
 
   direction to every control actuation, to keep its local model excited. kmf-untapered
 
-  keeps that move at full size to the end: with three points it reaches 30 % [18,
-  45]
+  keeps that move at full size to the end: with three points it reaches 38 % [24,
+  53]
 
-  (kmf9) and 18 % [9, 32] (panda) at sigma 0.003 and none at 0.001, since near the
+  (kmf9) and 10 % [4, 23] (panda) at sigma 0.003 and none at 0.001, since near the
   target
 
   the move is larger than sigma. The default shrinks it in proportion to the distance
@@ -23,13 +23,16 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   within DQdist 0.15 of the target: then kmf reaches 100 % [91, 100] with three points
   at
 
-  every sigma on both robots (median 33 and 28 steps at 0.003). With the end effector
-  alone
+  every sigma on both robots (median 34 and 28.5 steps at 0.003). With the end effector
 
-  it reaches 95 % [83, 99] (kmf9) and 90 % [77, 96] (panda) at 0.003: the goal of
-  95 % is
+  alone it reaches 90 % [77, 96] (kmf9) and 88 % [74, 95] (panda) at 0.003; its failures
 
-  met with three points and on kmf9, not on the panda''s end effector.
+  there run out of budget close to the target (final DQdist 0.004 to 0.05, 2 to 36
+  mm).
+
+  The goal of 95 % at sigma 0.003 is met with three points, not with the end effector
+
+  alone.
 
   '
 seed: 0
@@ -56,6 +59,8 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -87,6 +92,8 @@ controllers:
     excite: 0.02
     excite_taper: null
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -106,6 +113,7 @@ controllers:
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
+    position_first: null
 - name: oracle
   params:
     restarts: 8

@@ -1,44 +1,64 @@
 name: robustness-10k
 description: 'The paper''s robustness setting at scale: kmf9 with three control points
   (the ends of links 3, 6 and 9) reaching 10,000 random targets (the poses at joint
-  vectors uniform in [-1, 1] rad) within 150 steps, from home; kmf, broyden (model-free)
-  and oracle (inverse kinematics with the true model, then joint-space steps). Success
-  is reported with its Wilson interval; where the episodes start and where the failures
-  stall are in the tables and figures.
+  vectors uniform in [-1, 1] rad) within 150 steps, from home; kmf and broyden (model-free),
+  each with and without the positions-first phase, and oracle (inverse kinematics
+  with the true model, then joint-space steps). Success is reported with its Wilson
+  interval; where the episodes start and where the failures stall are in the tables
+  and figures.
 
   '
-notes: '**Where kmf''s failures end.** Each of kmf9''s segments (three joints) gives
-  the link at
+notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the link
+  at its end the
 
-  its end the same rotation with the joint values (a + pi, -b, c + pi) as with (a,
-  b, c),
+  same rotation with the joint values (a + pi, -b, c + pi) as with (a, b, c), about
+  0.2 m
 
-  about 0.2 m away (`tests/test_robots.py`): a second solution for the rotation where
+  away (`tests/test_robots.py`): a second solution for the rotation, where the distance
+
+  has a local minimum near DQdist 0.1. A controller that follows the pose distance
+
+  downhill from the start is led there when the rotation to make is large: without
   the
 
-  distance has a local minimum near DQdist 0.1. `python benchmarks/failure_kinds.py`
-  runs
+  positions-first phase (kmf-rotations-from-the-start) kmf fails 383 of the 10,000
 
-  the failed episodes again and classes each segment''s final joints against the target''s:
+  targets, and `python benchmarks/failure_kinds.py` finds 338 of them (88 %) ending
+  with a
 
-  338 of kmf''s 383 failures (88 %) end with at least one segment in its other solution
+  segment in its other solution; 179 of the 361 targets whose worst point starts more
+  than
 
-  (238 with the last one), and 793 of broyden''s 963 (82 %). They stall there, at
-  a worst
+  165 degrees off fail, 8 of the 4,889 that start within 90 degrees. The default kmf
+  fits
 
-  point''s DQdist of 0.09 (about 180 mm, the table below): a controller that follows
+  the translations alone, toward intermediate targets that keep the current rotations,
+
+  until every point has come within 0.2 m of its target''s position (the positions
+  choose
+
+  the solution), then the whole pose: 8 failures, 99.92 % [99.84, 99.96], in a median
+  28
+
+  steps against 27 (9 discovery, 1 exploration, 17 control in the median episode).
+  The
+
+  goal of 99 % (Wilson lower bound 98.7 %) is met; the median of 20 steps is not:
   the
 
-  distance downhill from a local model does not climb out (broyden no more than kmf),
-  and
+  servo with the true Jacobian toward the same intermediate targets needs 7 steps,
+  kmf''s
 
-  kmf''s failures start far (worst-point DQdist 1.34 against 0.77 for the successes),
-  where
+  local model 17 control steps and broyden''s 16.
 
-  the rotation to make is largest. The goal of 99 % is not met; the planning oracle,
-  which
+  The same phase in broyden (broyden-positions-first) lifts it from 90.4 % to 92.8
+  %: 536
 
-  solves inverse kinematics before it moves, reaches every target.
+  of its 717 failures still end in a segment''s other solution (the phase helps kmf
+  more than
+
+  broyden; why is not measured here). The planning oracle, which solves inverse kinematics
+  before it moves, reaches every target.
 
   '
 seed: 0
@@ -64,6 +84,41 @@ controllers:
     excite: 0.02
     excite_taper: 0.15
     min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    solver: batched
+- name: kmf
+  label: kmf-rotations-from-the-start
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: null
+    position_ridge: 1.0
     discovery: move
     discovery_delta: null
     discovery_threshold: null
@@ -83,6 +138,17 @@ controllers:
     max_action: 0.2
     alpha: 1.0
     interpolation: decoupled
+    position_first: null
+- name: broyden
+  label: broyden-positions-first
+  params:
+    probe: 0.02
+    step: 0.15
+    damping: 0.1
+    max_action: 0.2
+    alpha: 1.0
+    interpolation: decoupled
+    position_first: 0.2
 - name: oracle
   params:
     restarts: 8

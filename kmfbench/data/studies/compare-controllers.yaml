@@ -9,6 +9,26 @@ description: >
   joints; planar2 has two). 100 random reachable targets per robot: the poses at joint
   vectors drawn uniformly in [-1, 1] rad per joint, within the joint limits, from the zero
   configuration (clamped into the limits). Budget 150 steps.
+notes: |
+  **kmf against broyden** (success with its Wilson 95 % interval; median steps over all
+  episodes, a failure counting 150):
+
+  - kmf succeeds at least as often as broyden on every robot and arrangement but snake20's
+    end effector (73 % [64, 81] against 82 % [73, 88]), and more often beyond the intervals
+    on kmf9 (99 and 100 % against 87 and 88 %), on the Panda's end effector (99 against
+    72 %), iiwa14's (100 against 89 %) and snake20 with three points (72 against 54 %).
+  - Its median steps are at most 0.8 x broyden's only on the Panda's end effector (25.5
+    against 40); elsewhere they are 0.86 to 1.4 x (equal on planar2) and 2 x on snake20's
+    end effector (81 against 41.5).
+  - What the traces show (the phase columns of results.csv): both spend the same discovery
+    steps, one per actuator. Where kmf takes more steps it takes more control steps (the
+    Panda with three points 16 against 10, iiwa14 with three points 20 against 13) or
+    explores (kmf9: 1 or 2 exploration steps and as many control steps as broyden's, in
+    the median), and on snake20 it re-explores: a median 24
+    exploration steps with the end effector and 16 with three points, where its
+    predictions for 20 actuators miss. The goal (kmf's success at least broyden's and its
+    median steps at most 0.8 x broyden's on every robot) is not met.
+
 seed: 0
 robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]
 controllers:

@@ -10,16 +10,19 @@ notes: |
   **Do more control points take fewer steps?** Success with its Wilson 95 % interval, then
   the median steps [quartiles], end effector against three points:
 
-  - snake20, kmf: 92 % [81, 97], 41.5 [34, 74] against 100 % [93, 100], 39.5 [32, 52.5]:
+  - snake20, kmf: 96 % [87, 99], 36 [30, 53] against 100 % [93, 100], 42 [33, 51]:
     three points reach at least as many targets, in steps that overlap; broyden: 96 %
-    [87, 99], 30.5 against 92 % [81, 97], 37: no gain.
-  - snake50, kmf: 40 % [28, 54] against 16 % [8, 29], both at the 150-step budget in the
-    median: 50 actuators cost 50 discovery steps, and the local model of m + 3 observations
-    is still being gathered when the budget runs out; broyden 68 % against 54 %.
-  - The paper's claim holds for kmf on snake20 in success, not in steps; on snake50 the
-    budget, not the arrangement, decides. The goal of 95 % for kmf on both robots and
-    both arrangements is met only by snake20 with three points (and within the interval
-    with the end effector).
+    [87, 99], 30.5 against 92 % [81, 97], 37: no gain either.
+  - snake50, kmf: 42 % [29, 56] against 28 % [17, 42], both at the 150-step budget in the
+    median; broyden 68 % [54, 79] against 54 % [40, 67]. 50 actuators cost 50 discovery
+    steps, and kmf then re-explores (a median 48 exploration steps with the end effector,
+    38 with three points): its predictions of the displacements miss by more than the
+    re-exploration threshold; with no re-exploration, a smaller discovery move, a larger
+    ridge or a larger local model (m + 10 to m + 50 observations) its end effector reached
+    30 to 44 % of these targets in one-off runs, no more.
+  - The paper's claim does not show here: on snake20 three points reach as many targets in
+    as many steps, on snake50 fewer. The goal of 95 % for kmf is met on snake20 (both
+    arrangements), not on snake50.
 
 seed: 0
 robots: [snake20, snake50]

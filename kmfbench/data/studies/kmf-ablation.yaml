@@ -25,21 +25,31 @@ notes: |
     paper's controller together they lift it from 25 % to 95 % on the random targets and from
     10 % to 95 % on the arch (paper+k=m+3+fused).
   - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random
-    targets, 26 of them exploring; kmf needs 26.5, 3 exploring. No single other choice moves
-    the success rate beyond its interval.
+    targets, 26 of them exploring; kmf needs 28, 1 exploring. No single other choice moves
+    the success rate beyond its interval, except the two of positions first below.
+  - **Positions first** (the translations alone fitted until every point is within 0.2 m of
+    its target's position, with a ridge of 1 meanwhile): without it
+    (rotations-from-the-start) kmf reaches 97 % of the random targets in 26.5 steps, with it
+    100 % in 28; its ridge matters (position-ridge=0.01, the ordinary ridge: 94 %), its
+    radius costs steps when small (positions-to-0.1: 35 steps on the random targets and 87
+    on the arch, against 28 and 32.5). Its worth is measured at scale in
+    `reports/robustness-10k`: 96.2 % without, 99.92 % with, over 10,000 targets.
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations
     and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term
-    (lbfgs-without-proximal) the exact optimum costs 4.5 steps on the random targets, 6.5
-    on the arch and 6 on the 9-DoF target (and one of its 20 episodes): it fits second-order
+    (lbfgs-without-proximal) the exact optimum costs 1 step on the random targets, 3.5 on
+    the arch and 6 on the 9-DoF target (and one of its 20 episodes): it fits second-order
     cross terms of DQLC's ordered product, which come from the order of the neighbours,
     not from the robot. With the term, L-BFGS is as good as the linearised fit alone
-    (linearised-fit-only: 96 % against 97 %, the same median steps within half a step),
-    for mu from 1 to 10 and for 5 or 20 iterations.
-  - **The excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03
-    (27 against 26.5 steps on the random targets): it is for precision, where the full
-    0.02 rad move pushes the robot off a target it is about to reach
-    (`reports/precision`: kmf against kmf-untapered at sigma 0.003).
-  - Of the 9 + 3 + 15 steps of a median kmf episode on the random targets, 9 are actuator
+    (linearised-fit-only: the same success and median steps within a step), for mu from 1
+    to 10 and for 5 or 20 iterations.
+  - **The excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03:
+    it is for precision, where the full 0.02 rad move pushes the robot off a target it is
+    about to reach (`reports/precision`: kmf against kmf-untapered at sigma 0.003).
+  - **A smaller ridge** (ridge=0.001) takes fewer steps on kmf9 (25 on the random targets,
+    12 on the 9-DoF target, against 28 and 15.5) at the same success; it is not the default
+    because on snake20 (`compare-controllers`' setting, 100 targets each) it reached 68 % and
+    56 % (end effector, three points) where the default reaches 73 % and 72 %.
+  - Of the 9 + 1 + 16 steps of a median kmf episode on the random targets, 9 are actuator
     discovery, which no model-free controller here avoids (broyden probes the same 9).
 
 seed: 1

@@ -10,14 +10,10 @@ description: >
   the true model) and oracle-servo (damped least squares with the true Jacobian).
 notes: |
   Against the goal of half the paper's steps with at least 95 % success in every cell, the
-  tuned kmf misses two of the nine: task 2 with arrangement 3 (a median 19 steps; half the
-  paper's 35 is 17.5: 9 of the 19 are actuator discovery, 10 control) and task 3 with
-  arrangement 2 (25 % success). In the failures of the latter every episode stalls at the
-  same place (the table "Where the failures are"): the end effector rests 85 to 87 mm from
-  its target (worst point's DQdist 0.043 to 0.044), a local minimum of the two-point fit
-  on the way to the arch; predictions stay accurate there, so nothing
-  re-explores. broyden, from another
-  path, reaches all 20. kmf-paper reaches half the paper's steps only with one point.
+  tuned kmf misses one of the nine: task 2 with arrangement 3 (a median 19 steps; half the
+  paper's 35 is 17.5: 9 of the 19 are actuator discovery, 10 control). Every cell of kmf
+  succeeds in all 20 episodes (task 3 with arrangement 2 in a median 31.5 steps, where the
+  paper needed 147). kmf-paper reaches half the paper's steps only with one point.
 
 seed: 0
 robots: [kmf9]
