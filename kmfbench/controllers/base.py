@@ -96,9 +96,9 @@ class PositionsFirst:
     the solution. ``reach`` None: no such phase.
     """
 
-    def __init__(self, B: int, reach: float | None):
+    def __init__(self, B: int, reach: float | None, device: torch.device | str = "cpu"):
         self.reach = reach
-        self.positioned = torch.zeros(B, dtype=torch.bool)
+        self.positioned = torch.zeros(B, dtype=torch.bool, device=device)
 
     def targets(self, obs: Tensor, targets: Tensor, rows: Tensor) -> tuple[Tensor, Tensor | None]:
         """The targets (R, n, 8) of the rows (R,) at poses ``obs`` (R, n, 8): toward the

@@ -49,7 +49,7 @@ class Broyden(Controller):
         self.J = torch.zeros(B, 6 * n, self.m, dtype=obs.dtype)
         self.probe = Probing(B, self.m, self.params.probe, obs.dtype)
         self.before = obs
-        self.first = PositionsFirst(B, self.params.position_first)
+        self.first = PositionsFirst(B, self.params.position_first, obs.device)
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
         p: BroydenParams = self.params

@@ -28,7 +28,7 @@ def without_rotations(J: Tensor, e: Tensor, far: Tensor | None) -> tuple[Tensor,
     if far is None:
         return J, e
     B = e.shape[0]
-    keep = torch.ones(B, e.shape[1] // 6, 6, dtype=e.dtype)
+    keep = torch.ones(B, e.shape[1] // 6, 6, dtype=e.dtype, device=e.device)
     keep[..., 3:] = (~far).to(e.dtype).view(B, 1, 1)
     keep = keep.flatten(1)
     return J * keep.unsqueeze(-1), e * keep

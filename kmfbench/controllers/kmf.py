@@ -197,7 +197,7 @@ class KMF(Controller):
         self.before = obs
         self.phase = torch.full((B,), -1, dtype=torch.long)
         self.pred = dq.identity((B, n), obs.dtype)
-        self.first = PositionsFirst(B, p.position_first)
+        self.first = PositionsFirst(B, p.position_first, obs.device)
 
     # -------------------------------------------------------------------- act
 
@@ -250,7 +250,8 @@ class KMF(Controller):
         ridge, omega = p.ridge, None
         if far is not None:  # positions first: the translations alone fit, with position_ridge
             omega = (~far).to(self.dtype).unsqueeze(-1).expand(-1, self.n)
-            ridge = torch.full(far.shape, p.ridge, dtype=self.dtype).masked_fill(far, p.position_ridge)
+            ridge = torch.full(far.shape, p.ridge, dtype=self.dtype, device=far.device)
+            ridge = ridge.masked_fill(far, p.position_ridge)
         inter = dq.step_toward(obs, targets, p.step, p.interpolation)
         want = dq.rel(obs, inter)  # (R, n, 8) desired displacements
         idx = self.memory.neighbours(obs, rows, self.k, p.neighbours, fused=p.combine == "fused")  # (R, n, k)

@@ -44,12 +44,12 @@ class Oracle(Controller):
             raise ValueError("the oracle needs the model")
         self.model = ctx.model
         self.targets = targets
-        self.first = PositionsFirst(obs.shape[0], self.params.position_first)
+        self.first = PositionsFirst(obs.shape[0], self.params.position_first, obs.device)
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
         p: OracleParams = self.params
         cur = self.model.poses() if p.feedback == "model" else obs
-        targets, far = self.first.targets(cur, self.targets, torch.arange(obs.shape[0]))
+        targets, far = self.first.targets(cur, self.targets, torch.arange(obs.shape[0], device=obs.device))
         J, e = without_rotations(self.model.jacobian().flatten(1, 2),  # (B, 6n, m)
                                  stacked_error(cur, targets, p.step, p.interpolation), far)
         cmd = dls_step(J, e, p.damping, p.max_action)
