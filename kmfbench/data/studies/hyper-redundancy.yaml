@@ -20,6 +20,11 @@ notes: |
     re-exploration threshold; with no re-exploration, a smaller discovery move, a larger
     ridge or a larger local model (m + 10 to m + 50 observations) its end effector reached
     30 to 44 % of these targets in one-off runs, no more.
+  - The difference of the median steps, three points minus end effector, over all
+    episodes (a failure counting 150), with a percentile bootstrap 95 % interval (2,000
+    resamples, as `kmfbench compare`): snake20, kmf +6 [-0.5, +11.5] and broyden +6.5
+    [+2.5, +22.5]; snake50, kmf 0 [0, +12.5] (both at the budget) and broyden +56
+    [+11.5, +77]. No interval lies below zero.
   - The paper's claim does not show here: on snake20 three points reach as many targets in
     as many steps, on snake50 fewer. The goal of 95 % for kmf is met on snake20 (both
     arrangements), not on snake50.
