@@ -230,10 +230,11 @@ def apply_rel(a: Tensor, x: Tensor) -> Tensor:
     return from_pose(translation(a) + t, qmul(a[..., :4], r))
 
 
-def dist_sq(a: Tensor, b: Tensor) -> Tensor:
-    """Square of :func:`dist`; smooth where the distance is zero."""
+def dist_sq(a: Tensor, b: Tensor, rotation_weight: Tensor | None = None) -> Tensor:
+    """Square of :func:`dist`; smooth where the distance is zero. ``rotation_weight``: as in
+    :func:`rel_dist_sq`."""
     return rel_dist_sq(qmul(qconj(qnormalize(a[..., :4])), qnormalize(b[..., :4])),
-                       translation(b) - translation(a))
+                       translation(b) - translation(a), rotation_weight)
 
 
 def rel_dist_sq(r: Tensor, dt: Tensor, rotation_weight: Tensor | None = None) -> Tensor:

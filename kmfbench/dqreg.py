@@ -110,9 +110,9 @@ class Problem:
         self.proximal, self.center = proximal, center  # (P,), (P, k): mu * s * |w - center|^2
         self.rotation_weight = rotation_weight  # (P, n) or None
 
-    def _take(self, name: str, rows: Tensor | None) -> Tensor:
+    def _take(self, name: str, rows: Tensor | None) -> Tensor | None:
         v = getattr(self, name)
-        return v if rows is None else v[rows]
+        return v if rows is None or v is None else v[rows]
 
     def fit(self, w: Tensor, rows: Tensor | None = None) -> tuple[Tensor, Tensor]:
         """Rotation (R, n, 4) and translation (R, n, 3) of DQLC at weights w (R, k) of the
@@ -124,8 +124,8 @@ class Problem:
     def point_dist_sq(self, w: Tensor, rows: Tensor | None = None) -> Tensor:
         """(R, n) squared distance of each point's fit to its desired displacement."""
         r, t = self.fit(w, rows)
-        omega = None if self.rotation_weight is None else self._take("rotation_weight", rows)
-        return dq.rel_dist_sq(dq.qmul(self._take("g_conj", rows), r), t - self._take("g_t", rows), omega)
+        return dq.rel_dist_sq(dq.qmul(self._take("g_conj", rows), r), t - self._take("g_t", rows),
+                              self._take("rotation_weight", rows))
 
     def point_dist(self, w: Tensor, rows: Tensor | None = None) -> Tensor:
         return self.point_dist_sq(w, rows).sqrt()
@@ -148,11 +148,7 @@ def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0,
     """The DQreg loss of each problem, from the definitions (eqs. 12, 16, 25, 29):
     w (P, k), D (P, n, k, 8), g (P, n, 8) -> (P,); ``rotation_weight`` (P, n) as in :func:`solve`."""
     fit = dq.dqlc(D, w.unsqueeze(1).expand(-1, D.shape[1], -1))
-    if rotation_weight is None:
-        sq = dq.dist_sq(g, fit)  # (P, n)
-    else:
-        r = dq.qmul(dq.qconj(dq.qnormalize(g[..., :4])), dq.qnormalize(fit[..., :4]))
-        sq = dq.rel_dist_sq(r, dq.translation(fit) - dq.translation(g), rotation_weight)
+    sq = dq.dist_sq(g, fit, rotation_weight)  # (P, n)
     if D.shape[1] == 1 or sum_of == "squares":
         out = sq.sum(-1)
     else:
