@@ -7,7 +7,7 @@ import torch
 
 from kmfbench import controllers, dq, dqreg, episode, lbfgs
 from kmfbench.controllers.base import Phase
-from kmfbench.controllers.kmf import KMF
+from kmfbench.controllers.kmf import KMF, KMFParams, adapted_ridge
 from kmfbench.robots import registry
 
 from .reference import paper_target, random_displacements
@@ -382,3 +382,26 @@ def test_positions_first_ignores_the_targets_rotations_until_every_point_is_with
     # within reach from the start (10 m): the phase ends at once, as if it were not there
     assert same(run(target, position_first=10.0), run(target, position_first=None))
     assert not same(run(target, position_first=1e-6), run(target, position_first=None), atol=1e-3)
+
+
+def test_the_adaptive_ridge_halves_after_a_good_prediction_and_doubles_after_a_miss():
+    p = KMFParams(ridge=0.01, ridge_min=1e-4, ridge_good=0.3, ridge_bad=0.6)
+    ridge = torch.tensor([0.01, 0.01, 2e-4, 0.004, 0.004, 0.004], dtype=F64)
+    miss = torch.tensor([0.1, 0.9, 0.1, 0.45, 0.29, 0.61], dtype=F64)
+    want = torch.tensor([0.005, 0.01, 1e-4, 0.004, 0.002, 0.008], dtype=F64)  # capped at ridge, floored at ridge_min
+    assert torch.allclose(adapted_ridge(ridge, miss, p), want, rtol=1e-15, atol=0)
+
+
+def test_an_adaptive_ridge_pinned_to_one_value_is_the_fixed_ridge_and_the_preset_adapts_within_its_bounds():
+    ep = config_episodes("kmf9", [0.4, -0.3, 0.5, 0.2, -0.4, 0.3, 0.6, -0.5, 0.2], ["link_3", "link_6", "link_9"],
+                         [0, 1, 2], budget=60)
+    fixed = episode.run(ep, controllers.make("kmf", {"ridge_min": None, "ridge": 0.003}))
+    pinned = episode.run(ep, controllers.make("kmf", {"ridge_min": 0.003, "ridge": 0.003}))
+    assert torch.allclose(fixed.trace_q, pinned.trace_q, atol=0, rtol=0, equal_nan=True)
+    adaptive = controllers.make("kmf")
+    res = episode.run(ep, adaptive)
+    assert res.success.all()
+    r = adaptive.ridge
+    assert ((r >= 1e-4 * (1 - 1e-12)) & (r <= 0.01)).all()
+    assert (r < 0.01).any()  # it adapted: good predictions halved it
+    assert not torch.allclose(res.trace_q, fixed.trace_q, equal_nan=True)

@@ -157,6 +157,9 @@ BAD = [
     ("bad sweep value", lambda t: edit(t, "values: [3, 4]", "values: [3, 0]"), "controllers", "k = 0"),
     ("eta of the wrong length", lambda t: edit(t, "- {name: kmf-paper}", "- {name: kmf-paper, params: {eta: [1, 2]}}"),
      "controllers[0].params.eta", "eta has 2 weights for 1 control points"),
+    ("adaptive ridge above its top", lambda t: edit(t, "- {name: kmf-paper}",
+                                                    "- {name: kmf-paper, params: {ridge_min: 0.1}}"),
+     "controllers[0].params.ridge_min", "ridge_min 0.1 is above ridge 0.01"),
     ("bad sweep path", lambda t: edit(t, "path: controllers[*].params.k", "path: controllers[7].params.k"),
      "sweep.k.path", "no element [7]"),
 ]

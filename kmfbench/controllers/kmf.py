@@ -50,7 +50,11 @@ least; ``excite`` adds a small move along that direction to every control actuat
 intermediate targets that keep the current rotations, until every point has come within
 that distance of its target's position (a large rotation to make otherwise leads a chain
 of three-joint segments into the segments' other solution for that rotation, where the
-distance has a local minimum: ``reports/robustness-10k``); ``min_observations`` starts control before k observations
+distance has a local minimum: ``reports/robustness-10k``); ``ridge_min`` adapts each episode's
+ridge as a Levenberg-Marquardt damping, halved after a control step that its local model
+predicted well and doubled after one it missed, between ``ridge_min`` and ``ridge`` (a small
+ridge lets the last steps to the target use the directions its neighbours span least, a
+large one keeps an unreliable model's steps short); ``min_observations`` starts control before k observations
 exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised DQreg (the
 start of L-BFGS) without refining it.
 
@@ -139,7 +143,14 @@ class KMFParams(Params):
                                  "points that actuator j moves")
     ridge: float = Field(0.01, ge=0, description="ridge term on the weights w, relative to the neighbours' squared "
                                                "displacements: makes the fit unique when neighbours are degenerate "
-                                               "(a point's unmoved observations)")
+                                               "(a point's unmoved observations); with ridge_min, the largest ridge")
+    ridge_min: float | None = Field(
+        None, gt=0, description="an adaptive ridge: each episode's ridge starts at ridge and is halved (down to "
+                                "ridge_min) after a control step whose relative miss (DQdist between the predicted "
+                                "and the observed displacement over the predicted one's, worst point) is below "
+                                "ridge_good, doubled (up to ridge) where it is above ridge_bad (default: fixed)")
+    ridge_good: float = Field(0.3, gt=0, description="relative miss below which the adaptive ridge halves")
+    ridge_bad: float = Field(0.6, gt=0, description="relative miss above which the adaptive ridge doubles")
     fused_loss: Literal["distances", "squares"] = Field(
         "distances", description="fused mode: sum of DQdist (eq. 29) or of its squares (L-BFGS only: the "
                                  "linearised fit is least squares)")
@@ -162,6 +173,10 @@ class KMF(Controller):
     def check(cls, params: KMFParams, n_points: int) -> tuple[str, str] | None:
         if params.eta is not None and len(params.eta) != n_points:
             return "eta", f"eta has {len(params.eta)} weights for {n_points} control points"
+        if params.ridge_min is not None and params.ridge_min > params.ridge:
+            return "ridge_min", f"ridge_min {params.ridge_min} is above ridge {params.ridge}"
+        if params.ridge_good > params.ridge_bad:
+            return "ridge_good", f"ridge_good {params.ridge_good} is above ridge_bad {params.ridge_bad}"
         return None
 
     # ------------------------------------------------------------------ reset
@@ -198,6 +213,7 @@ class KMF(Controller):
         self.phase = torch.full((B,), -1, dtype=torch.long)
         self.pred = dq.identity((B, n), obs.dtype)
         self.first = PositionsFirst(B, p.position_first, obs.device)
+        self.ridge = torch.full((B,), p.ridge, dtype=obs.dtype, device=obs.device)
 
     # -------------------------------------------------------------------- act
 
@@ -247,10 +263,10 @@ class KMF(Controller):
         """Actuations (R, m) and predicted displacements (R, n, 8) for the control rows."""
         p: KMFParams = self.params
         targets, far = self.first.targets(obs, self.targets[rows], rows)
-        ridge, omega = p.ridge, None
+        ridge, omega = (p.ridge if p.ridge_min is None else self.ridge[rows]), None
         if far is not None:  # positions first: the translations alone fit, with position_ridge
             omega = (~far).to(self.dtype).unsqueeze(-1).expand(-1, self.n)
-            ridge = torch.full(far.shape, p.ridge, dtype=self.dtype, device=far.device)
+            ridge = torch.as_tensor(ridge, dtype=self.dtype, device=far.device).expand(far.shape)
             ridge = ridge.masked_fill(far, p.position_ridge)
         inter = dq.step_toward(obs, targets, p.step, p.interpolation)
         want = dq.rel(obs, inter)  # (R, n, 8) desired displacements
@@ -291,5 +307,16 @@ class KMF(Controller):
         if c.any():
             cr = rows[c]
             err = dq.dist(self.pred[cr], disp[c]).amax(-1)
+            if p.ridge_min is not None:
+                size = dq.dist(dq.identity(self.pred[cr].shape[:-1], self.dtype, obs.device), self.pred[cr]).amax(-1)
+                self.ridge[cr] = adapted_ridge(self.ridge[cr], err / size.clamp(min=1e-12), p)
             bad = cr[err > p.reexplore_threshold]
             self.explore_left[bad] = p.reexplore_steps
+
+
+def adapted_ridge(ridge: Tensor, miss: Tensor, p: KMFParams) -> Tensor:
+    """The adaptive ridge after a control step (a Levenberg-Marquardt damping): halved where
+    the relative miss of the prediction is below ``ridge_good``, doubled where it is above
+    ``ridge_bad``, within ``[ridge_min, ridge]``."""
+    factor = torch.where(miss < p.ridge_good, 0.5, torch.where(miss > p.ridge_bad, 2.0, 1.0)).to(ridge.dtype)
+    return (ridge * factor).clamp(min=p.ridge_min, max=p.ridge)
