@@ -13,21 +13,23 @@ description: 'KMF beside its two baselines on every bundled robot: kmf (the tune
   '
 notes: "**kmf against broyden** (success with its Wilson 95 % interval; median steps\
   \ over all\nepisodes, a failure counting 150):\n\n- kmf succeeds at least as often\
-  \ as broyden on every robot and arrangement but snake20's\n  end effector (73 %\
-  \ [64, 81] against 82 % [73, 88]), and more often beyond the intervals\n  on kmf9\
-  \ (99 and 100 % against 87 and 88 %), on the Panda's end effector (99 against\n\
-  \  72 %), iiwa14's (100 against 89 %) and snake20 with three points (72 against\
-  \ 54 %).\n- Its median steps are at most 0.8 x broyden's only on the Panda's end\
-  \ effector (25.5\n  against 40); elsewhere they are 0.86 to 1.4 x (equal on planar2)\
-  \ and 2 x on snake20's\n  end effector (81 against 41.5).\n- What the traces show\
-  \ (the phase columns of results.csv): both spend the same discovery\n  steps, one\
-  \ per actuator. Where kmf takes more steps it takes more control steps (the\n  Panda\
-  \ with three points 16 against 10, iiwa14 with three points 20 against 13) or\n\
-  \  explores (kmf9: 1 or 2 exploration steps and as many control steps as broyden's,\
-  \ in\n  the median), and on snake20 it re-explores: a median 24\n  exploration steps\
-  \ with the end effector and 16 with three points, where its\n  predictions for 20\
-  \ actuators miss. The goal (kmf's success at least broyden's and its\n  median steps\
-  \ at most 0.8 x broyden's on every robot) is not met.\n"
+  \ as broyden on every robot and arrangement but snake20's\n  end effector (80 %\
+  \ [71, 87] against 82 % [73, 88], inside the intervals), and more\n  often beyond\
+  \ the intervals on kmf9 (99 and 100 % against 87 and 88 %), on the Panda's\n  end\
+  \ effector (99 against 72 %), iiwa14's (99 against 89 %) and snake20 with three\n\
+  \  points (70 against 54 %).\n- Its median steps are at most 0.8 x broyden's only\
+  \ on the Panda's end effector (26\n  against 40); elsewhere they are 0.83 x (snake20,\
+  \ three points: 102 against 123) to\n  1.3 x (iiwa14, three points: 26 against 20),\
+  \ equal on kmf9 with three points and on\n  planar2's end effector, and 1.9 x on\
+  \ snake20's end effector (79 against 41.5).\n- What the traces show (the phase columns\
+  \ of results.csv): both spend the same discovery\n  steps, one per actuator. Where\
+  \ kmf takes more steps it takes more control steps (the\n  Panda with three points\
+  \ 12 against 10, iiwa14 with three points 19 against 13) or\n  explores (kmf9: 2\
+  \ or 3 exploration steps and 13 or 15 control steps against broyden's\n  16 or 17,\
+  \ in the median), and on snake20 it re-explores: a median 21\n  exploration steps\
+  \ with the end effector and 14.5 with three points, where its\n  predictions for\
+  \ 20 actuators miss. The goal (kmf's success at least broyden's and its\n  median\
+  \ steps at most 0.8 x broyden's on every robot) is not met.\n"
 seed: 0
 robots:
 - kmf9
@@ -64,6 +66,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -96,6 +101,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10

@@ -10,7 +10,7 @@ description: 'The robots the paper is about: the 20- and 50-joint snakes (the km
   '
 notes: "**Do more control points take fewer steps?** Success with its Wilson 95 %\
   \ interval, then\nthe median steps [quartiles], end effector against three points:\n\
-  \n- snake20, kmf: 96 % [87, 99], 36 [30, 53] against 100 % [93, 100], 42 [33, 51]:\n\
+  \n- snake20, kmf: 94 % [84, 98], 37 [32, 54] against 100 % [93, 100], 40 [31, 53.5]:\n\
   \  three points reach at least as many targets, in steps that overlap; broyden:\
   \ 96 %\n  [87, 99], 30.5 against 92 % [81, 97], 37: no gain either.\n- snake50,\
   \ kmf: 42 % [29, 56] against 28 % [17, 42], both at the 150-step budget in the\n\
@@ -22,12 +22,14 @@ notes: "**Do more control points take fewer steps?** Success with its Wilson 95 
   \ end effector reached\n  30 to 44 % of these targets in one-off runs, no more.\n\
   - The difference of the median steps, three points minus end effector, over all\n\
   \  episodes (a failure counting 150), with a percentile bootstrap 95 % interval\
-  \ (2,000\n  resamples, as `kmfbench compare`): snake20, kmf +6 [-0.5, +11.5] and\
-  \ broyden +6.5\n  [+2.5, +22.5]; snake50, kmf 0 [0, +12.5] (both at the budget)\
-  \ and broyden +56\n  [+11.5, +77]. No interval lies below zero.\n- The paper's claim\
-  \ does not show here: on snake20 three points reach as many targets in\n  as many\
-  \ steps, on snake50 fewer. The goal of 95 % for kmf is met on snake20 (both\n  arrangements),\
-  \ not on snake50.\n"
+  \ (2,000\n  resamples, as `kmfbench compare`): snake20, kmf +3 [-5, +10] and broyden\
+  \ +6.5\n  [+2.5, +22.5]; snake50, kmf 0 [0, +12.5] (both at the budget) and broyden\
+  \ +56\n  [+11.5, +77]. No interval lies below zero.\n- The paper's claim does not\
+  \ show here: on snake20 three points reach as many targets in\n  as many steps,\
+  \ on snake50 fewer. The goal of 95 % for kmf is met on snake20 with three\n  points,\
+  \ missed by one episode of 50 with the end effector (94 %; 96 % with the fixed\n\
+  \  ridge of kmf before its adaptive ridge; on 200 other targets of this kind, in\
+  \ one-off\n  runs, both reached 88 to 90 %), and not met on snake50.\n"
 seed: 0
 robots:
 - snake20
@@ -60,6 +62,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10

@@ -19,39 +19,44 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ zero, the predicted \"no motion\" comes true, and nothing triggers exploration\
   \ (median\n  final DQdist 0.13 on the random targets, 0.25 on the arch).\n- **Two\
   \ choices carry the success rate**: a local model of m + 3 observations instead\
-  \ of\n  4 (k=4 loses 23 points on the random targets and 40 on the arch) and one\
-  \ fit for all\n  points instead of averaged per-point fits (averaged loses 11 and\
-  \ 70). Added to the\n  paper's controller together they lift it from 25 % to 95\
-  \ % on the random targets and from\n  10 % to 95 % on the arch (paper+k=m+3+fused).\n\
-  - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random\n\
-  \  targets, 26 of them exploring; kmf needs 28, 1 exploring. No single other choice\
-  \ moves\n  the success rate beyond its interval, except the two of positions first\
-  \ below.\n- **Positions first** (the translations alone fitted until every point\
-  \ is within 0.2 m of\n  its target's position, with a ridge of 1 meanwhile): without\
-  \ it\n  (rotations-from-the-start) kmf reaches 97 % of the random targets in 26.5\
-  \ steps, with it\n  100 % in 28; its ridge matters (position-ridge=0.01, the ordinary\
-  \ ridge: 94 %), its\n  radius costs steps when small (positions-to-0.1: 35 steps\
-  \ on the random targets and 87\n  on the arch, against 28 and 32.5). Its worth is\
-  \ measured at scale in\n  `reports/robustness-10k`: 96.2 % without, 99.92 % with,\
-  \ over 10,000 targets.\n- **DQreg by L-BFGS**: the default refines the linearised\
-  \ fit with five L-BFGS iterations\n  and a proximal term mu * s * |w - w_lin|^2\
-  \ (mu = 3). Without the term\n  (lbfgs-without-proximal) the exact optimum costs\
-  \ 1 step on the random targets, 3.5 on\n  the arch and 6 on the 9-DoF target (and\
-  \ one of its 20 episodes): it fits second-order\n  cross terms of DQLC's ordered\
-  \ product, which come from the order of the neighbours,\n  not from the robot. With\
-  \ the term, L-BFGS is as good as the linearised fit alone\n  (linearised-fit-only:\
-  \ the same success and median steps within a step), for mu from 1\n  to 10 and for\
-  \ 5 or 20 iterations.\n- **The excite move's taper** (untapered-excitation) changes\
-  \ nothing here, at sigma 0.03:\n  it is for precision, where the full 0.02 rad move\
-  \ pushes the robot off a target it is\n  about to reach (`reports/precision`: kmf\
-  \ against kmf-untapered at sigma 0.003).\n- **A smaller ridge** (ridge=0.001) takes\
-  \ fewer steps on kmf9 (25 on the random targets,\n  12 on the 9-DoF target, against\
-  \ 28 and 15.5) at the same success; it is not the default\n  because on snake20\
-  \ (`compare-controllers`' setting, 100 targets each) it reached 68 % and\n  56 %\
-  \ (end effector, three points) where the default reaches 73 % and 72 %.\n- Of the\
-  \ 9 + 1 + 16 steps of a median kmf episode on the random targets, 9 are actuator\n\
-  \  discovery, which no model-free controller here avoids (broyden probes the same\
-  \ 9).\n"
+  \ of\n  4 (k=4 loses 29 points on the random targets and 55 on the arch) and one\
+  \ fit for all\n  points instead of averaged per-point fits (averaged loses 20 and\
+  \ 70; with the fixed\n  ridge, in one-off runs on the same episodes, it lost 9 and\
+  \ 25: the adaptive ridge suits\n  the fused fit, not the averaged one).\n  Added\
+  \ to the\n  paper's controller together they lift it from 25 % to 95 % on the random\
+  \ targets and from\n  10 % to 95 % on the arch (paper+k=m+3+fused).\n- **The rest\
+  \ shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random\n  targets,\
+  \ 26 of them exploring; kmf needs 25, 2 exploring. No single other choice moves\n\
+  \  the success rate beyond its interval, except the two of positions first below.\n\
+  - **Positions first** (the translations alone fitted until every point is within\
+  \ 0.2 m of\n  its target's position, with a ridge of 1 meanwhile): without it\n\
+  \  (rotations-from-the-start) kmf reaches 94 % of the random targets in 24 steps,\
+  \ with it\n  100 % in 25; its ridge matters (position-ridge=0.01, the ordinary ridge:\
+  \ 94 %), its\n  radius costs steps when small (positions-to-0.1: 30 steps on the\
+  \ random targets and 83\n  on the arch, against 25 and 32). Its worth is measured\
+  \ at scale in\n  `reports/robustness-10k`: 95.4 % without, 99.83 % with, over 10,000\
+  \ targets.\n- **DQreg by L-BFGS**: the default refines the linearised fit with five\
+  \ L-BFGS iterations\n  and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without\
+  \ the term\n  (lbfgs-without-proximal) the exact optimum costs 2 steps on the random\
+  \ targets, 6.5 on\n  the arch and 3 on the 9-DoF target: it fits second-order\n\
+  \  cross terms of DQLC's ordered product, which come from the order of the neighbours,\n\
+  \  not from the robot. With the term, L-BFGS is as good as the linearised fit alone\n\
+  \  (linearised-fit-only: the same success and median steps within a step), for mu\
+  \ from 1\n  to 10 and for 5 or 20 iterations.\n- **The excite move's taper** (untapered-excitation)\
+  \ changes nothing here, at sigma 0.03:\n  it is for precision, where the full 0.02\
+  \ rad move pushes the robot off a target it is\n  about to reach (`reports/precision`:\
+  \ kmf against kmf-untapered at sigma 0.003).\n- **The adaptive ridge** (from 0.01\
+  \ down to 1e-4 while the local model predicts its\n  displacements within 30 %,\
+  \ doubled back after a miss beyond 60 %): with the fixed ridge\n  of 0.01 (fixed-ridge)\
+  \ kmf takes 28 steps on the random targets against 25, the same on\n  the arch and\
+  \ the 9-DoF target. A fixed small ridge (fixed-ridge=0.001) is as fast here\n  (25,\
+  \ 12 and 32 steps), but on snake20 (`compare-controllers`' setting, 100 targets\n\
+  \  each) it reached 68 % and 56 % (end effector, three points) where the fixed ridge\
+  \ of\n  0.01 reached 73 % and 72 % and the adaptive one reaches 80 % and 70 %. Starting\
+  \ the\n  adaptive ridge at 0.1 (adaptive-ridge-from-0.1) costs 3 steps on the random\
+  \ targets.\n- Of the 9 + 2 + 13 steps of a median kmf episode on the random targets,\
+  \ 9 are actuator\n  discovery, which no model-free controller here avoids (broyden\
+  \ probes the same 9).\n"
 seed: 1
 robots:
 - kmf9
@@ -83,6 +88,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -116,6 +124,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -149,6 +160,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -182,6 +196,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -215,6 +232,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -248,6 +268,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
@@ -281,6 +304,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -314,6 +340,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -347,6 +376,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -380,6 +412,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -413,6 +448,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -446,6 +484,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -479,6 +520,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -512,6 +556,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -545,6 +592,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -578,6 +628,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -611,6 +664,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -644,6 +700,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -677,6 +736,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -710,6 +772,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -743,6 +808,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -776,6 +844,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -809,6 +880,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -842,13 +916,16 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     solver: batched
 - name: kmf
-  label: ridge=0.1
+  label: fixed-ridge
   params:
     k: 4
     k_over_actuators: 3
@@ -874,14 +951,17 @@ controllers:
     discovery_threshold: null
     eta: null
     averaging: per_point
-    ridge: 0.1
+    ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     solver: batched
 - name: kmf
-  label: ridge=0.001
+  label: fixed-ridge=0.001
   params:
     k: 4
     k_over_actuators: 3
@@ -908,6 +988,45 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.001
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    solver: batched
+- name: kmf
+  label: adaptive-ridge-from-0.1
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.1
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -940,6 +1059,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -973,6 +1095,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -1006,6 +1131,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -1039,6 +1167,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10

@@ -13,16 +13,19 @@ description: 'The paper''s second experiment (Section 5.2, Tables 3 and 4): kmf9
 notes: 'Against the goal of half the paper''s steps with at least 95 % success in
   every cell, the
 
-  tuned kmf misses one of the nine: task 2 with arrangement 3 (a median 19 steps;
-  half the
+  tuned kmf misses one of the nine: task 2 with arrangement 3 (a median 18.5 steps;
+  half
 
-  paper''s 35 is 17.5: 9 of the 19 are actuator discovery, 10 control). Every cell
-  of kmf
+  the paper''s 35 is 17.5: 9 of the 18.5 are actuator discovery, 9.5 control). Every
+  cell of
 
-  succeeds in all 20 episodes (task 3 with arrangement 2 in a median 31.5 steps, where
-  the
+  kmf succeeds in all 20 episodes but task 3 with arrangement 2, in 19 of 20 (95 %,
+  a
 
-  paper needed 147). kmf-paper reaches half the paper''s steps only with one point.
+  median 32 steps, where the paper needed 147). kmf-paper reaches half the paper''s
+  steps
+
+  only with one point.
 
   '
 seed: 0
@@ -57,6 +60,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -90,6 +96,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -122,6 +131,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10

@@ -63,6 +63,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -96,6 +99,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -129,6 +135,9 @@ controllers:
     eta: null
     averaging: per_actuator
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -162,6 +171,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -195,6 +207,9 @@ controllers:
     eta: null
     averaging: per_actuator
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
@@ -227,6 +242,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10

@@ -11,28 +11,42 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
 
   direction to every control actuation, to keep its local model excited. kmf-untapered
 
-  keeps that move at full size to the end: with three points it reaches 38 % [24,
-  53]
+  keeps that move at full size to the end: with three points it reaches 20 % [10,
+  35]
 
-  (kmf9) and 10 % [4, 23] (panda) at sigma 0.003 and none at 0.001, since near the
-  target
+  (kmf9) and 25 % [14, 40] (panda) at sigma 0.003 and at most 2.5 % at 0.001, since
+  near
 
-  the move is larger than sigma. The default shrinks it in proportion to the distance
-  left
+  the target the move is larger than sigma. The default shrinks it in proportion to
+  the
 
-  within DQdist 0.15 of the target: then kmf reaches 100 % [91, 100] with three points
-  at
+  distance left within DQdist 0.15 of the target: then kmf reaches 100 % [91, 100]
+  with
 
-  every sigma on both robots (median 34 and 28.5 steps at 0.003). With the end effector
+  three points at every sigma on both robots (median 31 and 23 steps at 0.003). With
+  the
 
-  alone it reaches 90 % [77, 96] (kmf9) and 88 % [74, 95] (panda) at 0.003; its failures
+  end effector alone it reaches 90 % [77, 96] (kmf9) and 95 % [83, 99] (panda) at
+  0.003;
 
-  there run out of budget close to the target (final DQdist 0.004 to 0.05, 2 to 36
-  mm).
+  3 of kmf9''s 4 failures there run out of budget close to the target (final DQdist
+  0.016
 
-  The goal of 95 % at sigma 0.003 is met with three points, not with the end effector
+  to 0.051, 4 to 10 mm), the fourth stalls at 0.14. With the end effector alone the
 
-  alone.
+  untapered move does better on kmf9 (97.5 % [87, 100] at 0.003), not on the Panda
+  (82.5 %).
+
+  The goal of 95 % at sigma 0.003 is met with three points on both robots and with
+  the
+
+  end effector on the Panda, not with kmf9''s end effector. On 200 other targets of
+  kmf9
+
+  (one-off runs), its end effector reached 90.5 % at 0.003 with the adaptive ridge
+  and
+
+  79 % with the fixed ridge of 0.01 of kmf before it: the 40 targets here are few.
 
   '
 seed: 0
@@ -67,6 +81,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -100,6 +117,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10

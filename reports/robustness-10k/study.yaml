@@ -21,15 +21,15 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   downhill from the start is led there when the rotation to make is large: without
   the
 
-  positions-first phase (kmf-rotations-from-the-start) kmf fails 383 of the 10,000
+  positions-first phase (kmf-rotations-from-the-start) kmf fails 462 of the 10,000
 
-  targets, and `python benchmarks/failure_kinds.py` finds 338 of them (88 %) ending
+  targets, and `python benchmarks/failure_kinds.py` finds 397 of them (86 %) ending
   with a
 
-  segment in its other solution; 179 of the 361 targets whose worst point starts more
+  segment in its other solution; 196 of the 361 targets whose worst point starts more
   than
 
-  165 degrees off fail, 8 of the 4,889 that start within 90 degrees. The default kmf
+  165 degrees off fail, 9 of the 4,889 that start within 90 degrees. The default kmf
   fits
 
   the translations alone, toward intermediate targets that keep the current rotations,
@@ -37,19 +37,21 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   until every point has come within 0.2 m of its target''s position (the positions
   choose
 
-  the solution), then the whole pose: 8 failures, 99.92 % [99.84, 99.96], in a median
-  28
+  the solution), then the whole pose: 17 failures, 99.83 % [99.73, 99.89], in a median
+  25
 
-  steps against 27 (9 discovery, 1 exploration, 17 control in the median episode).
-  The
+  steps [quartiles 20, 30] (9 discovery, 2 exploration, 13 control in the median episode);
 
-  goal of 99 % (Wilson lower bound 98.7 %) is met; the median of 20 steps is not:
-  the
+  12 of the 17 end with a segment in its other solution. The goal of 99 % (Wilson
+  lower
 
-  servo with the true Jacobian toward the same intermediate targets needs 7 steps,
-  kmf''s
+  bound 98.7 %) is met; the median of 20 steps is not: the servo with the true Jacobian
 
-  local model 17 control steps and broyden''s 16.
+  toward the same intermediate targets needs 7 steps, kmf''s local model 13 control
+  steps
+
+  and 2 exploration steps, broyden''s 16 control steps.
+
 
   The same phase in broyden (broyden-positions-first) lifts it from 90.4 % to 92.8
   %: 536
@@ -59,6 +61,26 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
 
   broyden; why is not measured here). The planning oracle, which solves inverse kinematics
   before it moves, reaches every target.
+
+
+  **The adaptive ridge.** kmf''s ridge starts at 0.01 and is halved, down to 1e-4,
+  after
+
+  each control step whose displacement its local model predicted within 30 % (and
+  doubled
+
+  after a miss beyond 60 %): the last steps to the target may then use the directions
+  the
+
+  neighbours span least. With the fixed ridge of 0.01, the same study gave 8 failures
+
+  (99.92 % [99.84, 99.96]) in a median 28 steps: the adaptive ridge saves 3 steps
+  in the
+
+  median episode (on the first 500 targets, one-off: the median episode''s steps from
+  DQdist
+
+  0.1 to 0.03 fall from 5 to 2) at the cost of 9 failures in 10,000.
 
   '
 seed: 0
@@ -92,6 +114,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -125,6 +150,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10

@@ -38,6 +38,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: squares
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
@@ -70,6 +73,9 @@ controllers:
     eta: null
     averaging: per_point
     ridge: 0.01
+    ridge_min: null
+    ridge_good: 0.3
+    ridge_bad: 0.6
     fused_loss: distances
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10

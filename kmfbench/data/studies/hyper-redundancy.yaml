@@ -10,7 +10,7 @@ notes: |
   **Do more control points take fewer steps?** Success with its Wilson 95 % interval, then
   the median steps [quartiles], end effector against three points:
 
-  - snake20, kmf: 96 % [87, 99], 36 [30, 53] against 100 % [93, 100], 42 [33, 51]:
+  - snake20, kmf: 94 % [84, 98], 37 [32, 54] against 100 % [93, 100], 40 [31, 53.5]:
     three points reach at least as many targets, in steps that overlap; broyden: 96 %
     [87, 99], 30.5 against 92 % [81, 97], 37: no gain either.
   - snake50, kmf: 42 % [29, 56] against 28 % [17, 42], both at the 150-step budget in the
@@ -22,12 +22,14 @@ notes: |
     30 to 44 % of these targets in one-off runs, no more.
   - The difference of the median steps, three points minus end effector, over all
     episodes (a failure counting 150), with a percentile bootstrap 95 % interval (2,000
-    resamples, as `kmfbench compare`): snake20, kmf +6 [-0.5, +11.5] and broyden +6.5
+    resamples, as `kmfbench compare`): snake20, kmf +3 [-5, +10] and broyden +6.5
     [+2.5, +22.5]; snake50, kmf 0 [0, +12.5] (both at the budget) and broyden +56
     [+11.5, +77]. No interval lies below zero.
   - The paper's claim does not show here: on snake20 three points reach as many targets in
-    as many steps, on snake50 fewer. The goal of 95 % for kmf is met on snake20 (both
-    arrangements), not on snake50.
+    as many steps, on snake50 fewer. The goal of 95 % for kmf is met on snake20 with three
+    points, missed by one episode of 50 with the end effector (94 %; 96 % with the fixed
+    ridge of kmf before its adaptive ridge; on 200 other targets of this kind, in one-off
+    runs, both reached 88 to 90 %), and not met on snake50.
 
 seed: 0
 robots: [snake20, snake50]

@@ -20,24 +20,27 @@ notes: |
     toward zero, the predicted "no motion" comes true, and nothing triggers exploration (median
     final DQdist 0.13 on the random targets, 0.25 on the arch).
   - **Two choices carry the success rate**: a local model of m + 3 observations instead of
-    4 (k=4 loses 23 points on the random targets and 40 on the arch) and one fit for all
-    points instead of averaged per-point fits (averaged loses 11 and 70). Added to the
+    4 (k=4 loses 29 points on the random targets and 55 on the arch) and one fit for all
+    points instead of averaged per-point fits (averaged loses 20 and 70; with the fixed
+    ridge, in one-off runs on the same episodes, it lost 9 and 25: the adaptive ridge suits
+    the fused fit, not the averaged one).
+    Added to the
     paper's controller together they lift it from 25 % to 95 % on the random targets and from
     10 % to 95 % on the arch (paper+k=m+3+fused).
   - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random
-    targets, 26 of them exploring; kmf needs 28, 1 exploring. No single other choice moves
+    targets, 26 of them exploring; kmf needs 25, 2 exploring. No single other choice moves
     the success rate beyond its interval, except the two of positions first below.
   - **Positions first** (the translations alone fitted until every point is within 0.2 m of
     its target's position, with a ridge of 1 meanwhile): without it
-    (rotations-from-the-start) kmf reaches 97 % of the random targets in 26.5 steps, with it
-    100 % in 28; its ridge matters (position-ridge=0.01, the ordinary ridge: 94 %), its
-    radius costs steps when small (positions-to-0.1: 35 steps on the random targets and 87
-    on the arch, against 28 and 32.5). Its worth is measured at scale in
-    `reports/robustness-10k`: 96.2 % without, 99.92 % with, over 10,000 targets.
+    (rotations-from-the-start) kmf reaches 94 % of the random targets in 24 steps, with it
+    100 % in 25; its ridge matters (position-ridge=0.01, the ordinary ridge: 94 %), its
+    radius costs steps when small (positions-to-0.1: 30 steps on the random targets and 83
+    on the arch, against 25 and 32). Its worth is measured at scale in
+    `reports/robustness-10k`: 95.4 % without, 99.83 % with, over 10,000 targets.
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations
     and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term
-    (lbfgs-without-proximal) the exact optimum costs 1 step on the random targets, 3.5 on
-    the arch and 6 on the 9-DoF target (and one of its 20 episodes): it fits second-order
+    (lbfgs-without-proximal) the exact optimum costs 2 steps on the random targets, 6.5 on
+    the arch and 3 on the 9-DoF target: it fits second-order
     cross terms of DQLC's ordered product, which come from the order of the neighbours,
     not from the robot. With the term, L-BFGS is as good as the linearised fit alone
     (linearised-fit-only: the same success and median steps within a step), for mu from 1
@@ -45,11 +48,15 @@ notes: |
   - **The excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03:
     it is for precision, where the full 0.02 rad move pushes the robot off a target it is
     about to reach (`reports/precision`: kmf against kmf-untapered at sigma 0.003).
-  - **A smaller ridge** (ridge=0.001) takes fewer steps on kmf9 (25 on the random targets,
-    12 on the 9-DoF target, against 28 and 15.5) at the same success; it is not the default
-    because on snake20 (`compare-controllers`' setting, 100 targets each) it reached 68 % and
-    56 % (end effector, three points) where the default reaches 73 % and 72 %.
-  - Of the 9 + 1 + 16 steps of a median kmf episode on the random targets, 9 are actuator
+  - **The adaptive ridge** (from 0.01 down to 1e-4 while the local model predicts its
+    displacements within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge
+    of 0.01 (fixed-ridge) kmf takes 28 steps on the random targets against 25, the same on
+    the arch and the 9-DoF target. A fixed small ridge (fixed-ridge=0.001) is as fast here
+    (25, 12 and 32 steps), but on snake20 (`compare-controllers`' setting, 100 targets
+    each) it reached 68 % and 56 % (end effector, three points) where the fixed ridge of
+    0.01 reached 73 % and 72 % and the adaptive one reaches 80 % and 70 %. Starting the
+    adaptive ridge at 0.1 (adaptive-ridge-from-0.1) costs 3 steps on the random targets.
+  - Of the 9 + 2 + 13 steps of a median kmf episode on the random targets, 9 are actuator
     discovery, which no model-free controller here avoids (broyden probes the same 9).
 
 seed: 1
