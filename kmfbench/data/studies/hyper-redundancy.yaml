@@ -1,7 +1,7 @@
 name: hyper-redundancy
 description: >
   The robots the paper is about: the 20- and 50-joint snakes (the kmf9 pattern), reaching
-  50 random targets each (the poses at joint vectors uniform in [-0.5, 0.5] rad) with the
+  100 random targets each (the poses at joint vectors uniform in [-0.5, 0.5] rad) with the
   end effector alone or with three points along the chain (the links ending a third, two
   thirds and all of it), within 150 steps from home. Do more control points take fewer
   steps (the paper's claim)? The table "Against" compares each controller with the study's
@@ -39,7 +39,7 @@ controllers:
   - {name: oracle}
 tasks:
   - name: random-targets
-    targets: {random: {count: 50, low: -0.5, high: 0.5, seed: 0}}
+    targets: {random: {count: 100, low: -0.5, high: 0.5, seed: 0}}
 budget: 150
 sigma: 0.03
 traces: summary

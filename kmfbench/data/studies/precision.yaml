@@ -2,7 +2,7 @@ name: precision
 description: >
   How close is close: the success radius sigma swept over 0.03, 0.01, 0.003 and 0.001
   (DQdist; about 60, 20, 6 and 2 mm, or 3.4, 1.1, 0.34 and 0.11 degrees) on kmf9 and
-  panda, with the end effector alone and with three points along the chain, 40 random
+  panda, with the end effector alone and with three points along the chain, 100 random
   targets each (the poses at joint vectors uniform in [-1, 1] rad, within the limits),
   within 150 steps from home.
 notes: |
@@ -30,7 +30,7 @@ controllers:
   - {name: oracle}
 tasks:
   - name: random-targets
-    targets: {random: {count: 40, low: -1.0, high: 1.0, seed: 0}}
+    targets: {random: {count: 100, low: -1.0, high: 1.0, seed: 0}}
 budget: 150
 traces: summary
 sweep:
