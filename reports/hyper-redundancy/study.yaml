@@ -1,6 +1,6 @@
 name: hyper-redundancy
 description: 'The robots the paper is about: the 20- and 50-joint snakes (the kmf9
-  pattern), reaching 50 random targets each (the poses at joint vectors uniform in
+  pattern), reaching 100 random targets each (the poses at joint vectors uniform in
   [-0.5, 0.5] rad) with the end effector alone or with three points along the chain
   (the links ending a third, two thirds and all of it), within 150 steps from home.
   Do more control points take fewer steps (the paper''s claim)? The table "Against"
@@ -10,26 +10,25 @@ description: 'The robots the paper is about: the 20- and 50-joint snakes (the km
   '
 notes: "**Do more control points take fewer steps?** Success with its Wilson 95 %\
   \ interval, then\nthe median steps [quartiles], end effector against three points:\n\
-  \n- snake20, kmf: 94 % [84, 98], 37 [32, 54] against 100 % [93, 100], 40 [31, 53.5]:\n\
-  \  three points reach at least as many targets, in steps that overlap; broyden:\
-  \ 96 %\n  [87, 99], 30.5 against 92 % [81, 97], 37: no gain either.\n- snake50,\
-  \ kmf: 42 % [29, 56] against 28 % [17, 42], both at the 150-step budget in the\n\
-  \  median; broyden 68 % [54, 79] against 54 % [40, 67]. 50 actuators cost 50 discovery\n\
-  \  steps, and kmf then re-explores (a median 48 exploration steps with the end effector,\n\
-  \  38 with three points): its predictions of the displacements miss by more than\
-  \ the\n  re-exploration threshold; with no re-exploration, a smaller discovery move,\
-  \ a larger\n  ridge or a larger local model (m + 10 to m + 50 observations) its\
-  \ end effector reached\n  30 to 44 % of these targets in one-off runs, no more.\n\
-  - The difference of the median steps, three points minus end effector, over all\n\
-  \  episodes (a failure counting 150), with a percentile bootstrap 95 % interval\
-  \ (2,000\n  resamples, as `kmfbench compare`): snake20, kmf +3 [-5, +10] and broyden\
-  \ +6.5\n  [+2.5, +22.5]; snake50, kmf 0 [0, +12.5] (both at the budget) and broyden\
-  \ +56\n  [+11.5, +77]. No interval lies below zero.\n- The paper's claim does not\
-  \ show here: on snake20 three points reach as many targets in\n  as many steps,\
-  \ on snake50 fewer. The goal of 95 % for kmf is met on snake20 with three\n  points,\
-  \ missed by one episode of 50 with the end effector (94 %; 96 % with the fixed\n\
-  \  ridge of kmf before its adaptive ridge; on 200 other targets of this kind, in\
-  \ one-off\n  runs, both reached 88 to 90 %), and not met on snake50.\n"
+  \n- snake20, kmf: 93 % [86, 97], 37 [31, 54] against 100 % [96, 100], 40 [31, 55]:\n\
+  \  three points reach more targets, in steps that overlap; broyden: 90 % [83, 94],\
+  \ 31\n  against 94 % [88, 97], 39.\n- snake50, kmf: 38 % [29, 48] against 33 % [25,\
+  \ 43], both at the 150-step budget in the\n  median; broyden 68 % [58, 76] against\
+  \ 55 % [45, 64]. 50 actuators cost 50 discovery\n  steps, and kmf then re-explores\
+  \ (a median 47 exploration steps with the end effector,\n  36.5 with three points):\
+  \ its predictions of the displacements miss by more than the\n  re-exploration threshold;\
+  \ with no re-exploration, a smaller discovery move, a larger\n  ridge or a larger\
+  \ local model (m + 10 to m + 50 observations) its end effector reached\n  30 to\
+  \ 44 % of these targets in one-off runs, no more.\n- The difference of the median\
+  \ steps, three points minus end effector, over all\n  episodes (a failure counting\
+  \ 150), with a percentile bootstrap 95 % interval (2,000\n  resamples, as `kmfbench\
+  \ compare`): snake20, kmf +3 [-2.5, +8] and broyden +8\n  [+4.5, +14]; snake50,\
+  \ kmf 0 [0, 0] (both at the budget) and broyden +50 [+24, +77].\n  No interval lies\
+  \ below zero.\n- The paper's claim does not show here: on snake20 three points reach\
+  \ more targets (100\n  against 93 %) in as many steps, on snake50 no more. The goal\
+  \ of 95 % for kmf is met on\n  snake20 with three points, not with its end effector\
+  \ (93 %; on 200 other targets of\n  this kind, in one-off runs, 88 % with the adaptive\
+  \ ridge and 89.5 % with the fixed\n  one), and not on snake50.\n"
 seed: 0
 robots:
 - snake20
@@ -91,7 +90,7 @@ tasks:
 - name: random-targets
   targets:
     random:
-      count: 50
+      count: 100
       low: -0.5
       high: 0.5
       seed: 0

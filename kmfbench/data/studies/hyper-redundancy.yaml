@@ -10,26 +10,26 @@ notes: |
   **Do more control points take fewer steps?** Success with its Wilson 95 % interval, then
   the median steps [quartiles], end effector against three points:
 
-  - snake20, kmf: 94 % [84, 98], 37 [32, 54] against 100 % [93, 100], 40 [31, 53.5]:
-    three points reach at least as many targets, in steps that overlap; broyden: 96 %
-    [87, 99], 30.5 against 92 % [81, 97], 37: no gain either.
-  - snake50, kmf: 42 % [29, 56] against 28 % [17, 42], both at the 150-step budget in the
-    median; broyden 68 % [54, 79] against 54 % [40, 67]. 50 actuators cost 50 discovery
-    steps, and kmf then re-explores (a median 48 exploration steps with the end effector,
-    38 with three points): its predictions of the displacements miss by more than the
+  - snake20, kmf: 93 % [86, 97], 37 [31, 54] against 100 % [96, 100], 40 [31, 55]:
+    three points reach more targets, in steps that overlap; broyden: 90 % [83, 94], 31
+    against 94 % [88, 97], 39.
+  - snake50, kmf: 38 % [29, 48] against 33 % [25, 43], both at the 150-step budget in the
+    median; broyden 68 % [58, 76] against 55 % [45, 64]. 50 actuators cost 50 discovery
+    steps, and kmf then re-explores (a median 47 exploration steps with the end effector,
+    36.5 with three points): its predictions of the displacements miss by more than the
     re-exploration threshold; with no re-exploration, a smaller discovery move, a larger
     ridge or a larger local model (m + 10 to m + 50 observations) its end effector reached
     30 to 44 % of these targets in one-off runs, no more.
   - The difference of the median steps, three points minus end effector, over all
     episodes (a failure counting 150), with a percentile bootstrap 95 % interval (2,000
-    resamples, as `kmfbench compare`): snake20, kmf +3 [-5, +10] and broyden +6.5
-    [+2.5, +22.5]; snake50, kmf 0 [0, +12.5] (both at the budget) and broyden +56
-    [+11.5, +77]. No interval lies below zero.
-  - The paper's claim does not show here: on snake20 three points reach as many targets in
-    as many steps, on snake50 fewer. The goal of 95 % for kmf is met on snake20 with three
-    points, missed by one episode of 50 with the end effector (94 %; 96 % with the fixed
-    ridge of kmf before its adaptive ridge; on 200 other targets of this kind, in one-off
-    runs, both reached 88 to 90 %), and not met on snake50.
+    resamples, as `kmfbench compare`): snake20, kmf +3 [-2.5, +8] and broyden +8
+    [+4.5, +14]; snake50, kmf 0 [0, 0] (both at the budget) and broyden +50 [+24, +77].
+    No interval lies below zero.
+  - The paper's claim does not show here: on snake20 three points reach more targets (100
+    against 93 %) in as many steps, on snake50 no more. The goal of 95 % for kmf is met on
+    snake20 with three points, not with its end effector (93 %; on 200 other targets of
+    this kind, in one-off runs, 88 % with the adaptive ridge and 89.5 % with the fixed
+    one), and not on snake50.
 
 seed: 0
 robots: [snake20, snake50]
