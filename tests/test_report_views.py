@@ -7,16 +7,14 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from typer.testing import CliRunner
 
 from kmfbench import contract, report
-from kmfbench.cli import app
 from kmfbench.report import compare as comparing
 from kmfbench.report import poses as posing
 from kmfbench.report.loading import load_run
 from kmfbench.report.tables import cell_table
 
-runner = CliRunner()
+from .clirun import cli
 
 PAIR = textwrap.dedent("""\
     name: pair
@@ -33,11 +31,6 @@ PAIR = textwrap.dedent("""\
     seeds: 4
     budget: 40
     """)
-
-
-def cli(*args):
-    res = runner.invoke(app, [str(a) for a in args])
-    return res.exit_code, res.stdout, res.stderr
 
 
 @pytest.fixture(scope="module")

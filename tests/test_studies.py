@@ -9,13 +9,12 @@ import pandas as pd
 import pytest
 import torch
 import yaml
-from typer.testing import CliRunner
 
-from kmfbench.cli import app
 from kmfbench.contract import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS
 from kmfbench.studies import plan as planning
 
-runner = CliRunner()
+from .clirun import cli
+
 STUDIES = Path(__file__).resolve().parents[1] / "studies"
 
 TINY = textwrap.dedent("""\
@@ -44,11 +43,6 @@ TINY = textwrap.dedent("""\
         values:
           - {match: {task: reach, k: 4}, value: 20}
     """)
-
-
-def cli(*args):
-    res = runner.invoke(app, [str(a) for a in args])
-    return res.exit_code, res.stdout, res.stderr
 
 
 @pytest.fixture(scope="module")

@@ -23,6 +23,7 @@ from __future__ import annotations
 import io
 import math
 import re
+from collections.abc import Collection
 from pathlib import Path
 
 import yourdfpy
@@ -74,6 +75,16 @@ def _where(el: etree._Element, attr: str | None = None) -> str:
     if attr:
         parts.append(attr)
     return " ".join(parts) or "<robot>"
+
+
+def _new_name(el: etree._Element, seen: Collection[str], source: str) -> str:
+    """The name of a <link> or <joint>: an error where it has none or one already ``seen``."""
+    name = el.get("name")
+    if not name:
+        raise KmfbenchError(f"a <{el.tag}> has no name", source=source, field=_where(el))
+    if name in seen:
+        raise KmfbenchError(f"duplicate {el.tag} name '{name}'", source=source, field=_where(el, "name"))
+    return name
 
 
 def _numbers(el: etree._Element, attr: str, count: int | None, source: str) -> list[float] | None:
@@ -151,12 +162,7 @@ def check(path: str | Path) -> tuple[etree._Element, list[str]]:
         raise KmfbenchError("not a valid URDF: no <link>", source=source)
     link_names: set[str] = set()
     for el in links:
-        name = el.get("name")
-        if not name:
-            raise KmfbenchError("a <link> has no name", source=source, field=_where(el))
-        if name in link_names:
-            raise KmfbenchError(f"duplicate link name '{name}'", source=source, field=_where(el, "name"))
-        link_names.add(name)
+        link_names.add(_new_name(el, link_names, source))
     for owner in [*links, *root.findall("joint")]:  # not <gazebo> or <transmission> content
         for el in owner.iter(*_NUMERIC):
             for attr, count in _NUMERIC[el.tag].items():
@@ -165,11 +171,7 @@ def check(path: str | Path) -> tuple[etree._Element, list[str]]:
     joints = root.findall("joint")
     types: dict[str, str] = {}
     for el in joints:
-        name = el.get("name")
-        if not name:
-            raise KmfbenchError("a <joint> has no name", source=source, field=_where(el))
-        if name in types:
-            raise KmfbenchError(f"duplicate joint name '{name}'", source=source, field=_where(el, "name"))
+        name = _new_name(el, types, source)
         kind = el.get("type")
         if kind in _UNSUPPORTED:
             raise KmfbenchError(f"joint type '{kind}' is not supported (revolute, continuous, prismatic, fixed)",
