@@ -15,7 +15,10 @@ notes: |
   every sigma on both robots (median 31 and 25.5 steps at 0.003). With the end effector
   alone it reaches 90 % [83, 94] (kmf9) and 92 % [85, 96] (panda) at 0.003; its failures
   there use up the budget, the Panda's 7 of 8 close to the target (final DQdist 0.005 to
-  0.014, 7 to 22 mm). With the end effector alone the untapered move does better on kmf9
+  0.014, 7 to 22 mm). Each of those 8 ends with a joint at its limit (within 0.002 rad, in
+  a one-off rerun of the episodes): kmf knows no joint limits, and its local model, fitted
+  to moves that the limit cut short, does not lead the joint off it. kmf9's limits (+-pi)
+  are not reached there. With the end effector alone the untapered move does better on kmf9
   (95 % [89, 98] at 0.003, in a median 58.5 steps against 37.5), not on the Panda (77 %).
   The goal of 95 % at sigma 0.003 is met with three points on both robots, not with the
   end effector alone. On 200 other targets of kmf9 (one-off runs) its end effector reached
