@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar, Protocol
 
 import torch
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field
 
 from kmfbench import dq
 
@@ -110,6 +110,12 @@ class PositionsFirst:
         far = ~self.positioned[rows]
         moved = dq.from_pose(dq.translation(targets), obs[..., :4])
         return torch.where(far.view(-1, 1, 1), moved, targets), far
+
+
+#: the ``position_first`` parameter of the baselines that take kmf's phase as an option
+POSITION_FIRST = Field(None, gt=0, description="positions first (m), as kmf's: the rotations weigh nothing in the "
+                                               "step until every point has come within this distance of its "
+                                               "target's position")
 
 
 class Params(BaseModel):

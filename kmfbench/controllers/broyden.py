@@ -19,7 +19,7 @@ import torch
 from pydantic import Field
 
 from kmfbench import dq
-from kmfbench.controllers.base import Context, Controller, Params, Phase, PositionsFirst
+from kmfbench.controllers.base import POSITION_FIRST, Context, Controller, Params, Phase, PositionsFirst
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 from kmfbench.controllers.probing import Probing
 
@@ -34,9 +34,7 @@ class BroydenParams(Params):
     max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
     alpha: float = Field(1.0, gt=0, le=1, description="Broyden update gain")
     interpolation: Literal["decoupled", "screw"] = "decoupled"
-    position_first: float | None = Field(
-        None, gt=0, description="positions first (m), as kmf's: the rotations weigh nothing in the step until "
-                                "every point has come within this distance of its target's position")
+    position_first: float | None = POSITION_FIRST
 
 
 class Broyden(Controller):

@@ -308,7 +308,8 @@ class KMF(Controller):
             cr = rows[c]
             err = dq.dist(self.pred[cr], disp[c]).amax(-1)
             if p.ridge_min is not None:
-                size = dq.dist(dq.identity(self.pred[cr].shape[:-1], self.dtype, obs.device), self.pred[cr]).amax(-1)
+                pred = self.pred[cr]  # the predicted displacements' own DQdist (from no motion)
+                size = dq.safe_sqrt(dq.rel_dist_sq(dq.qnormalize(pred[..., :4]), dq.translation(pred))).amax(-1)
                 self.ridge[cr] = adapted_ridge(self.ridge[cr], err / size.clamp(min=1e-12), p)
             bad = cr[err > p.reexplore_threshold]
             self.explore_left[bad] = p.reexplore_steps

@@ -16,7 +16,7 @@ from typing import Literal
 import torch
 from pydantic import Field
 
-from kmfbench.controllers.base import Context, Controller, Params, Phase, PositionsFirst
+from kmfbench.controllers.base import POSITION_FIRST, Context, Controller, Params, Phase, PositionsFirst
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 
 Tensor = torch.Tensor
@@ -30,9 +30,7 @@ class OracleParams(Params):
     max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
     interpolation: Literal["decoupled", "screw"] = "decoupled"
     feedback: Literal["camera", "model"] = Field("camera", description="where the current poses come from")
-    position_first: float | None = Field(
-        None, gt=0, description="positions first (m), as kmf's: the rotations weigh nothing in the step until "
-                                "every point has come within this distance of its target's position")
+    position_first: float | None = POSITION_FIRST
 
 
 class Oracle(Controller):
