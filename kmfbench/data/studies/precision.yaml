@@ -23,6 +23,21 @@ notes: |
   The goal of 95 % at sigma 0.003 is met with three points on both robots, not with the
   end effector alone. On 200 other targets of kmf9 (one-off runs) its end effector reached
   90.5 % at 0.003 with the adaptive ridge and 79 % with the fixed ridge of 0.01.
+
+  **What the failures near the target do.** `python benchmarks/precision_failures.py`
+  measures kmf's control steps that start within DQdist 0.03 of the target against the
+  true kinematics, which kmf never sees. In the failed episodes the actuation kmf commands
+  lies almost wholly in the null space of the end effector's true Jacobian (a median part
+  of 0.94 on kmf9, 0.99 on the Panda), against 0.60 and 0.43 in the successful ones (a
+  direction drawn at random: 0.58 and 0.38), and 61 % (kmf9) and 50 % (Panda) of those
+  steps take the end effector farther from its target (14 % and 20 % in the successful
+  ones). kmf's local model, fitted to its recent moves, predicts that joint motions which
+  barely move the end effector will carry it to the target: it moves the arm along its
+  self-motion, which on the Panda runs a joint into its limit. On the failing steps the
+  observed displacement is a small part of the predicted one. Re-exploring after such a
+  step (a one-off variant: the prediction missed by more than 0.8 of its size) raised
+  kmf9's end effector at 0.003 from 90 % to 98 % on these targets, but only from 90.5 %
+  to 92.5 % on 200 other targets (the Panda: 94 % to 93.5 %), so it is not the default.
 seed: 0
 robots: [kmf9, panda]
 controllers:
