@@ -28,7 +28,15 @@ notes: "**Do more control points take fewer steps?** Success with its Wilson 95 
   \ more targets (100\n  against 93 %) in as many steps, on snake50 no more. The goal\
   \ of 95 % for kmf is met on\n  snake20 with three points, not with its end effector\
   \ (93 %; on 200 other targets of\n  this kind, in one-off runs, 88 % with the adaptive\
-  \ ridge and 89.5 % with the fixed\n  one), and not on snake50.\n"
+  \ ridge and 89.5 % with the fixed\n  one), and not on snake50.\n- Where the end\
+  \ effector's failures stall (`python benchmarks/near_target_steps.py\n  --report\
+  \ reports/hyper-redundancy --sigma 0.03 --near 0.1`): on snake20, 5 of kmf's 7\n\
+  \  failures come within DQdist 0.1 of the target; there, a median 54 % of their\
+  \ control\n  steps take the end effector farther away (none in the successful episodes),\
+  \ and their\n  actuation lies mostly in the null space of the true Jacobian (a median\
+  \ part of 0.96,\n  against 0.78 in the successful episodes and 0.84 for a direction\
+  \ drawn at random). On\n  snake50, 52 of the 62 failures never come within 0.1 of\
+  \ the target.\n"
 seed: 0
 robots:
 - snake20

@@ -54,7 +54,7 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   90.5 % at 0.003 with the adaptive ridge and 79 % with the fixed ridge of 0.01.
 
 
-  **What the failures near the target do.** `python benchmarks/precision_failures.py`
+  **What the failures near the target do.** `python benchmarks/near_target_steps.py`
 
   measures kmf''s control steps that start within DQdist 0.03 of the target against
   the

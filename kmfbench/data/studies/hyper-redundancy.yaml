@@ -30,6 +30,13 @@ notes: |
     snake20 with three points, not with its end effector (93 %; on 200 other targets of
     this kind, in one-off runs, 88 % with the adaptive ridge and 89.5 % with the fixed
     one), and not on snake50.
+  - Where the end effector's failures stall (`python benchmarks/near_target_steps.py
+    --report reports/hyper-redundancy --sigma 0.03 --near 0.1`): on snake20, 5 of kmf's 7
+    failures come within DQdist 0.1 of the target; there, a median 54 % of their control
+    steps take the end effector farther away (none in the successful episodes), and their
+    actuation lies mostly in the null space of the true Jacobian (a median part of 0.96,
+    against 0.78 in the successful episodes and 0.84 for a direction drawn at random). On
+    snake50, 52 of the 62 failures never come within 0.1 of the target.
 
 seed: 0
 robots: [snake20, snake50]

@@ -24,7 +24,7 @@ notes: |
   end effector alone. On 200 other targets of kmf9 (one-off runs) its end effector reached
   90.5 % at 0.003 with the adaptive ridge and 79 % with the fixed ridge of 0.01.
 
-  **What the failures near the target do.** `python benchmarks/precision_failures.py`
+  **What the failures near the target do.** `python benchmarks/near_target_steps.py`
   measures kmf's control steps that start within DQdist 0.03 of the target against the
   true kinematics, which kmf never sees. In the failed episodes the actuation kmf commands
   lies almost wholly in the null space of the end effector's true Jacobian (a median part

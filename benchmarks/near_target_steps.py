@@ -1,6 +1,7 @@
-"""What kmf's control steps near the target do in precision's end-effector cells, failed and successful episodes.
+"""What kmf's control steps near the target do in a report's end-effector cells, failed and successful episodes.
 
-    python benchmarks/precision_failures.py [--report reports/precision] [--sigma 0.003] [--near 0.03]
+    python benchmarks/near_target_steps.py [--report reports/precision] [--sigma 0.003] [--near 0.03]
+    python benchmarks/near_target_steps.py --report reports/hyper-redundancy --sigma 0.03 --near 0.1
 
 The episodes of each end-effector cell of ``kmf`` at ``--sigma`` are run again (the same
 episodes, the same results: checked against the report's results.csv). For each control
