@@ -17,7 +17,13 @@ first order of DQLC), refined by L-BFGS on the exact loss. ``proximal`` (mu) add
 ``mu * s * |w - w_lin|^2``: the exact optimum also fits the second-order cross terms of
 DQLC's ordered product, which come from the order of the neighbours and not from the
 robot; the proximal term keeps the refinement near the first-order answer, where the
-local linear model holds (``mu = 0``: the plain DQreg of the paper).
+local linear model holds (``mu = 0``: the plain DQreg of the paper). ``action_damping``
+(mu_b), given the neighbours' primitives ``A`` (k, m), adds ``mu_b * (s / s_a) * |A^T w|^2``
+(``s_a`` the mean squared size of the k primitives): the size of the actuation ``b = A^T w``
+that the weights give, the damping of a damped-least-squares Jacobian controller. Where the
+k displacements are exactly linear in their primitives (``D_j = J a_j`` to first order) and
+k = m, the linearised solution's actuation is the damped least squares of J with damping
+``mu_b * s / s_a``.
 """
 
 from __future__ import annotations
@@ -49,12 +55,14 @@ def displacement_scale(D: Tensor) -> Tensor:
 
 
 def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Tensor | None = None,
-                 proximal: Tensor | None = None, rotation_weight: Tensor | None = None) -> tuple[Tensor, Tensor]:
-    """The linearised problem ``min_w sum_i c_i |M_i w - y_i|^2 + ridge |w|^2``.
+                 proximal: Tensor | None = None, rotation_weight: Tensor | None = None,
+                 penalty: Tensor | None = None) -> tuple[Tensor, Tensor]:
+    """The linearised problem ``min_w sum_i c_i |M_i w - y_i|^2 + ridge |w|^2 + |L w|^2``.
 
     D (P, n, k, 8), g (P, n, 8), point weights ``c`` (P, n) (default 1), ``ridge`` a number,
     (P,) or (P, k) (one penalty per weight), ``rotation_weight`` (P, n) the weight of each
-    point's rotation rows (their squares: the weight of the rotation's part of DQdist^2).
+    point's rotation rows (their squares: the weight of the rotation's part of DQdist^2),
+    ``penalty`` L (P, r, k) or None.
     Returns its least-squares solution w (P, k) and the inverse of its Hessian
     (P, k, k), a preconditioner for the exact problem (with ``2 * proximal`` (P,) added to
     the Hessian's diagonal, the proximal term's).
@@ -71,6 +79,9 @@ def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Ten
     if (ridge > 0).any():
         M = torch.cat((M, torch.diag_embed(ridge.sqrt())), dim=1)
         y = torch.cat((y, torch.zeros(P, k, 1, dtype=D.dtype)), dim=1)
+    if penalty is not None:
+        M = torch.cat((M, penalty), dim=1)
+        y = torch.cat((y, torch.zeros(P, penalty.shape[1], 1, dtype=D.dtype)), dim=1)
     w = torch.linalg.lstsq(M, y, driver="gelsd").solution.squeeze(-1)
     H = 2.0 * M.transpose(-1, -2) @ M
     if proximal is not None:
@@ -96,7 +107,7 @@ class Problem:
 
     def __init__(self, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, sum_of: str = "distances",
                  proximal: Tensor | None = None, center: Tensor | None = None,
-                 rotation_weight: Tensor | None = None):
+                 rotation_weight: Tensor | None = None, penalty: Tensor | None = None):
         t, r = dq.to_pose(D)
         r = dq.qcanon(dq.qnormalize(r))
         vn = dq.safe_norm(r[..., 1:])
@@ -109,6 +120,7 @@ class Problem:
         self.squares = D.shape[1] == 1 or sum_of == "squares"
         self.proximal, self.center = proximal, center  # (P,), (P, k): mu * s * |w - center|^2
         self.rotation_weight = rotation_weight  # (P, n) or None
+        self.penalty = penalty  # (P, r, k) or None: |L w|^2
 
     def _take(self, name: str, rows: Tensor | None) -> Tensor | None:
         v = getattr(self, name)
@@ -140,6 +152,8 @@ class Problem:
         out = out + (self._take("ridge", rows) * w * w).sum(-1)
         if self.proximal is not None:
             out = out + self._take("proximal", rows) * ((w - self._take("center", rows)) ** 2).sum(-1)
+        if self.penalty is not None:
+            out = out + ((self._take("penalty", rows) @ w.unsqueeze(-1)) ** 2).sum((-2, -1))
         return out
 
 
@@ -159,7 +173,8 @@ def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0,
 def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Tensor | None = None,
           sum_of: str = "distances", proximal: float = 0.0, rotation_weight: Tensor | None = None,
           init: Literal["linear", "zeros"] = "linear", solver: Literal["batched", "torch"] = "batched",
-          max_iter: int = 50, tol: float = 1e-12) -> Tensor:
+          max_iter: int = 50, tol: float = 1e-12, primitives: Tensor | None = None,
+          action_damping: float = 0.0) -> Tensor:
     """The DQreg weights of P independent problems: D (P, n, k, 8), g (P, n, 8) -> w (P, k).
 
     ``ridge`` (a number or (P,)) is relative: the penalty is ``ridge * displacement_scale(D) * sum_j f_j w_j^2``
@@ -169,6 +184,8 @@ def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Te
     ``proximal`` (mu): the term ``mu * displacement_scale(D) * |w - w_lin|^2`` (see above).
     ``rotation_weight`` (P, n): each point's DQdist^2 counts its rotation's part times this
     (default 1; 0 fits the translations alone).
+    ``action_damping`` (mu_b) with ``primitives`` A (P, k, m): the term
+    ``mu_b * (s / s_a) * |A^T w|^2`` (see above; s_a the mean of the k primitives' squared sizes).
 
     ``solver="batched"``: :func:`kmfbench.lbfgs.minimize`, one history and line search
     per problem. ``solver="torch"``: ``torch.optim.LBFGS`` (strong Wolfe line search) on
@@ -179,15 +196,24 @@ def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Te
     if ridge_factor is not None:
         ridge = ridge.unsqueeze(-1) * ridge_factor
     prox = proximal * scale if proximal else None
-    w_lin, h0 = linear_model(D, g, ridge, proximal=prox, rotation_weight=rotation_weight)
+    pen = None
+    if action_damping:
+        if primitives is None:
+            raise ValueError("action_damping needs the primitives")
+        s_a = (primitives * primitives).sum(-1).mean(-1)  # (P,)
+        factor = torch.where(s_a > 0, action_damping * scale / torch.where(s_a > 0, s_a, 1.0), 0.0)
+        pen = factor.sqrt().view(-1, 1, 1) * primitives.transpose(-1, -2)  # (P, m, k)
+    w_lin, h0 = linear_model(D, g, ridge, proximal=prox, rotation_weight=rotation_weight, penalty=pen)
     w0 = w_lin if init == "linear" else torch.zeros_like(w_lin)
     if max_iter == 0:
         return w0
-    problem = Problem(D, g, ridge, sum_of, proximal=prox, center=w_lin, rotation_weight=rotation_weight)
+    problem = Problem(D, g, ridge, sum_of, proximal=prox, center=w_lin, rotation_weight=rotation_weight,
+                      penalty=pen)
     if solver == "batched":
         if not problem.squares:  # sum of distances: weigh each point by 1 / (2 dist) at the start
             d = problem.point_dist(w0).clamp(min=1e-6)
-            h0 = linear_model(D, g, ridge, weights=0.5 / d, proximal=prox, rotation_weight=rotation_weight)[1]
+            h0 = linear_model(D, g, ridge, weights=0.5 / d, proximal=prox, rotation_weight=rotation_weight,
+                              penalty=pen)[1]
         return lbfgs.minimize(problem.loss, w0, max_iter=max_iter, tol_grad=tol, tol_change=tol * 1e-3,
                               h0=h0, rowwise=True).x
     if solver == "torch":
@@ -205,6 +231,8 @@ def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Te
                          omega).sum()
                 if prox is not None:
                     f = f + prox[p] * ((w - w_lin[p:p + 1]) ** 2).sum()
+                if pen is not None:
+                    f = f + ((pen[p] @ w[0]) ** 2).sum()
                 f.backward()
                 return f
 

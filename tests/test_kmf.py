@@ -405,3 +405,46 @@ def test_an_adaptive_ridge_pinned_to_one_value_is_the_fixed_ridge_and_the_preset
     assert ((r >= 1e-4 * (1 - 1e-12)) & (r <= 0.01)).all()
     assert (r < 0.01).any()  # it adapted: good predictions halved it
     assert not torch.allclose(res.trace_q, fixed.trace_q, equal_nan=True)
+
+
+def _linear_displacements(lin):
+    """Displacements (..., 8) whose linearised parts (half rotation vector, half translation)
+    are ``lin`` (..., 6), the inverse of what DQreg linearises."""
+    return dq.from_pose(2 * lin[..., 3:], dq.from_rotvec(2 * lin[..., :3]))
+
+
+def test_the_action_damping_gives_the_damped_least_squares_of_the_true_jacobian_where_the_data_is_linear():
+    """k = m neighbours whose displacements are a Jacobian's images of their primitives (to
+    first order, exactly): the linearised DQreg with the action damping and no ridge gives the
+    actuation of damped least squares with that Jacobian and damping mu_b * s / s_a, which
+    has no part in the Jacobian's null space (a redundant robot's self-motion); without the
+    damping the actuation does have one."""
+    g = torch.Generator().manual_seed(41)
+    P, m = 30, 8  # 8 actuators for a 6-dimensional displacement: a 2-dimensional self-motion
+    J = torch.randn(P, 6, m, generator=g, dtype=F64)
+    A = 0.01 * torch.randn(P, m, m, generator=g, dtype=F64)  # (P, k, m), k = m
+    lin = A @ J.transpose(-1, -2)  # (P, k, 6)
+    D = _linear_displacements(lin).unsqueeze(1)  # (P, 1, k, 8)
+    y = 0.02 * torch.randn(P, 6, generator=g, dtype=F64)
+    target = _linear_displacements(y).unsqueeze(1)  # (P, 1, 8)
+    mu = 0.05
+    w = dqreg.solve(D, target, max_iter=0, primitives=A, action_damping=mu)
+    b = (w.unsqueeze(-1) * A).sum(1)  # A^T w
+    lam = mu * (lin ** 2).sum(-1).mean(-1) / (A ** 2).sum(-1).mean(-1)  # (P,)
+    JtJ = J.transpose(-1, -2) @ J
+    b_dls = torch.linalg.solve(JtJ + lam.view(P, 1, 1) * torch.eye(m, dtype=F64),
+                               J.transpose(-1, -2) @ y.unsqueeze(-1)).squeeze(-1)
+    assert torch.allclose(b, b_dls, atol=1e-10)
+    null = torch.linalg.svd(J).Vh[:, 6:]  # (P, 2, m) the null space's basis
+    assert (null @ b.unsqueeze(-1)).norm(dim=(-2, -1)).max() < 1e-10
+    # the plain fit's minimum-norm weights give an actuation with a part in the null space
+    b0 = (dqreg.solve(D, target, max_iter=0).unsqueeze(-1) * A).sum(1)
+    assert (null @ b0.unsqueeze(-1)).norm(dim=(-2, -1)).min() > 1e-4
+    # L-BFGS on the exact DQreg with the damping: from the linear start, the batched solver
+    # lowers the loss at least as far as torch.optim.LBFGS does
+    pen = (mu * dqreg.displacement_scale(D) / (A ** 2).sum(-1).mean(-1)).sqrt().view(P, 1, 1) * A.transpose(-1, -2)
+    loss = dqreg.Problem(D, target, penalty=pen).loss
+    w_b = dqreg.solve(D, target, max_iter=100, tol=1e-14, primitives=A, action_damping=mu)
+    w_t = dqreg.solve(D, target, max_iter=100, tol=1e-14, primitives=A, action_damping=mu, solver="torch")
+    assert (loss(w_b) <= loss(w) + 1e-15).all() and (loss(w_b) < loss(w) - 1e-12).any()
+    assert (loss(w_b) <= loss(w_t) * (1 + 1e-6) + 1e-12).all()

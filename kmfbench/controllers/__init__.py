@@ -44,13 +44,17 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # it does not push the robot off a target it is about to reach), one exploration step
     # along that direction when a prediction fails, and positions first: the translations
     # alone are fitted (with a larger ridge) until every point has come within 0.2 m of its
-    # target, so that a large rotation does not lead the arm into the wrong solution; and an
-    # adaptive ridge, from 0.01 down to 1e-4 while the local model predicts well
+    # target, so that a large rotation does not lead the arm into the wrong solution; an
+    # adaptive ridge, from 0.01 down to 1e-4 while the local model predicts well; and a
+    # damping of the actuation's size (as damped least squares), so that near a target a
+    # redundant robot is not moved along its self-motion, which the model credits with a
+    # motion it does not make
     "kmf": (KMF, {"neighbours": "recent", "k_over_actuators": 3, "combine": "fused", "fused_loss": "squares",
                   "explore_steps": 0, "min_observations": 1, "excite": 0.02, "excite_taper": 0.15,
                   "exploration": "orthogonal",
                   "delta": 0.05, "reexplore_threshold": 0.05, "reexplore_steps": 1, "step": 0.15,
-                  "lbfgs_iters": 5, "proximal": 3.0, "position_first": 0.2, "ridge_min": 1e-4}),
+                  "lbfgs_iters": 5, "proximal": 3.0, "position_first": 0.2, "ridge_min": 1e-4,
+                  "action_damping": 0.01}),
     # the model-based references: inverse kinematics, then joint-space steps (the floor of
     # the step counts); the classic damped-least-squares servo with the true Jacobian
     "oracle": (Planner, {}),

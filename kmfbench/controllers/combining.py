@@ -6,9 +6,11 @@ which point ``S`` (R, n, m) (0 or 1), the desired displacements ``want`` (R, n, 
 kernel's ridge factors ``factor`` (R, n, k) or None, and ``fit``, :func:`kmfbench.dqreg.solve`
 with the fit's options bound, each episode's ``ridge`` (a number or (R,)), and
 ``rotation_weight`` (R, n) or None, the weight of each point's rotation in its DQdist^2
-(see :func:`kmfbench.dqreg.solve`). Both return the actuation ``b`` (R, m), scaled down to at most
-``max_action`` (rad or m) per actuator, and the weights ``W`` (R, n, k) whose DQLC of each
-point's neighbours predicts its displacement under ``b``.
+(see :func:`kmfbench.dqreg.solve`); ``fit`` is also handed the primitives over the
+actuators whose actuation its weights give (for its ``action_damping``). Both return the
+actuation ``b`` (R, m), scaled down to at most ``max_action`` (rad or m) per actuator, and
+the weights ``W`` (R, n, k) whose DQLC of each point's neighbours predicts its displacement
+under ``b``.
 """
 
 from __future__ import annotations
@@ -30,9 +32,10 @@ def fused(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, 
     the one listed last)."""
     R, n, k, _ = D.shape
     fk = None if factor is None else factor.sum(1) / n  # mean squared distance over the points
-    w = fit(D, want, ridge=ridge, ridge_factor=fk, rotation_weight=rotation_weight)  # (R, k)
     distal = n - 1 - S.sum(-1).flip(-1).argmax(-1)
-    b = (w.unsqueeze(-1) * A[:, 0]).sum(1) * S[torch.arange(R), distal]
+    prims = A[:, 0] * S[torch.arange(R), distal].unsqueeze(1)  # (R, k, m) over the actuators of n
+    w = fit(D, want, ridge=ridge, ridge_factor=fk, rotation_weight=rotation_weight, primitives=prims)  # (R, k)
+    b = (w.unsqueeze(-1) * prims).sum(1)
     W = w.unsqueeze(1).expand(R, n, k)
     scale = action_scale(b, max_action)  # (R,)
     return b * scale.unsqueeze(-1), W * scale.view(R, 1, 1)
@@ -49,9 +52,11 @@ def averaged(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | Non
     fk = None if factor is None else factor.reshape(R * n, k)
     omega = None if rotation_weight is None else rotation_weight.reshape(R * n, 1)
     ridge = ridge.repeat_interleave(n) if torch.is_tensor(ridge) else ridge
+    m = A.shape[-1]
+    prims = A * S.unsqueeze(2)  # (R, n, k, m): each point's primitives over its actuators
     W = fit(D.reshape(R * n, 1, k, 8), want.reshape(R * n, 1, 8), ridge=ridge, ridge_factor=fk,
-            rotation_weight=omega).view(R, n, k)
-    b_i = (W.unsqueeze(-1) * A).sum(2) * S  # (R, n, m): Z(A_i w_i)
+            rotation_weight=omega, primitives=prims.reshape(R * n, k, m)).view(R, n, k)
+    b_i = (W.unsqueeze(-1) * prims).sum(2)  # (R, n, m): Z(A_i w_i)
     if averaging == "per_point":
         den = eta.sum(1, keepdim=True)  # (R, 1)
     else:  # an actuator that moves no point gets 0 / 1

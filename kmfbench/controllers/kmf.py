@@ -54,7 +54,11 @@ distance has a local minimum: ``reports/robustness-10k``); ``ridge_min`` adapts 
 ridge as a Levenberg-Marquardt damping, halved after a control step that its local model
 predicted well and doubled after one it missed, between ``ridge_min`` and ``ridge`` (a small
 ridge lets the last steps to the target use the directions its neighbours span least, a
-large one keeps an unreliable model's steps short); ``min_observations`` starts control before k observations
+large one keeps an unreliable model's steps short); ``action_damping`` adds the size of the
+actuation the weights give to DQreg's objective, as damped least squares does: near a target a
+local model fitted to the recent moves credits moves along a redundant robot's self-motion
+with displacements they do not make (``benchmarks/near_target_steps.py``), and the damping
+keeps such moves small; ``min_observations`` starts control before k observations
 exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised DQreg (the
 start of L-BFGS) without refining it.
 
@@ -160,6 +164,12 @@ class KMFParams(Params):
     proximal: float = Field(0.0, ge=0, description="mu of the proximal term mu * s * |w - w_lin|^2 of the L-BFGS "
                                                    "solve (s: the neighbours' squared displacements, w_lin: the "
                                                    "linearised solution); 0: the paper's plain DQreg")
+    action_damping: float = Field(
+        0.0, ge=0, description="mu_b of the damping mu_b * (s / s_a) * |b|^2 added to DQreg, b the actuation "
+                               "that the weights give (s: the neighbours' squared displacements, s_a: their "
+                               "primitives' squared sizes): the damped least squares of a Jacobian controller, "
+                               "which keeps moves that the local model credits with motion they do not make "
+                               "(along the robot's self-motion, near a target) small; 0: none, as the paper")
     solver: Literal["batched", "torch"] = Field(
         "batched", description="batched: one L-BFGS history per problem; torch: torch.optim.LBFGS alone")
 
@@ -277,7 +287,7 @@ class KMF(Controller):
         if p.kernel is not None:  # (R, n, k): each neighbour's pose distance, per point
             factor = 1.0 + dq.dist_sq(poses, obs.unsqueeze(2)) / p.kernel ** 2
         fit = functools.partial(dqreg.solve, solver=p.solver, max_iter=p.lbfgs_iters,
-                                tol=p.lbfgs_tol, proximal=p.proximal)
+                                tol=p.lbfgs_tol, proximal=p.proximal, action_damping=p.action_damping)
         if p.combine == "fused":
             b, W = combining.fused(D, A, S, want, factor, functools.partial(fit, sum_of=p.fused_loss),
                                    p.max_action, ridge, omega)

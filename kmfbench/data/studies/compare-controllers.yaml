@@ -35,6 +35,7 @@ seed: 0
 robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]
 controllers:
   - {name: kmf}
+  - {name: kmf, label: kmf-undamped, params: {action_damping: 0.0}}
   - {name: kmf-paper}
   - {name: broyden}
   - {name: oracle}

@@ -42,6 +42,7 @@ seed: 0
 robots: [snake20, snake50]
 controllers:
   - {name: kmf}
+  - {name: kmf, label: kmf-undamped, params: {action_damping: 0.0}}
   - {name: broyden}
   - {name: oracle}
 tasks:

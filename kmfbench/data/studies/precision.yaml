@@ -43,6 +43,7 @@ robots: [kmf9, panda]
 controllers:
   - {name: kmf}
   - {name: kmf, label: kmf-untapered, params: {excite_taper: null}}
+  - {name: kmf, label: kmf-undamped, params: {action_damping: 0.0}}
   - {name: broyden}
   - {name: oracle}
 tasks:
