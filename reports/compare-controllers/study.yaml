@@ -73,6 +73,44 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: kmf
+  label: kmf-undamped
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.0
     solver: batched
 - name: kmf-paper
   params:
@@ -108,6 +146,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: broyden
   params:

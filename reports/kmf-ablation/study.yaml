@@ -95,6 +95,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: k=4
@@ -131,6 +132,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: k=m
@@ -167,6 +169,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: neighbours-by-pose
@@ -203,6 +206,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: averaged
@@ -239,6 +243,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: linearised-fit-only
@@ -275,6 +280,7 @@ controllers:
     lbfgs_iters: 0
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: lbfgs-without-proximal
@@ -311,6 +317,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: proximal=1
@@ -347,6 +354,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 1.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: proximal=10
@@ -383,6 +391,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 10.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: lbfgs-20-iterations
@@ -419,6 +428,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: random-exploration
@@ -455,6 +465,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: no-excitation
@@ -491,6 +502,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: untapered-excitation
@@ -527,6 +539,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: rotations-from-the-start
@@ -563,6 +576,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: positions-to-0.1
@@ -599,6 +613,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: position-ridge=0.01
@@ -635,6 +650,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: wait-for-k
@@ -671,6 +687,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: explore-2-first
@@ -707,6 +724,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: no-reexploration
@@ -743,6 +761,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: reexplore-2-steps
@@ -779,6 +798,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: reexplore-at-0.005
@@ -815,6 +835,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: delta=0.02
@@ -851,6 +872,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: step=0.1
@@ -887,6 +909,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: step=0.25
@@ -923,6 +946,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: fixed-ridge
@@ -959,6 +983,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: fixed-ridge=0.001
@@ -995,6 +1020,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: adaptive-ridge-from-0.1
@@ -1031,6 +1057,44 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: kmf
+  label: no-action-damping
+  params:
+    k: 4
+    k_over_actuators: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.0
     solver: batched
 - name: kmf-paper
   params:
@@ -1066,6 +1130,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: kmf-paper
   label: paper+k=m+3
@@ -1102,6 +1167,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: kmf-paper
   label: paper+fused
@@ -1138,6 +1204,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: kmf-paper
   label: paper+k=m+3+fused
@@ -1174,6 +1241,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 tasks:
 - name: random-3-points

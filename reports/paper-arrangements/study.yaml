@@ -67,6 +67,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: kmf-paper
   label: kmf-paper-fused
@@ -103,6 +104,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: kmf
   params:
@@ -138,6 +140,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: broyden
   params:

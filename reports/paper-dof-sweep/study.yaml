@@ -49,6 +49,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: kmf-paper
   label: kmf-paper-fused
@@ -85,6 +86,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: kmf
   params:
@@ -120,6 +122,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: broyden
   params:

@@ -45,6 +45,7 @@ controllers:
     lbfgs_iters: 5
     lbfgs_tol: 1.0e-10
     proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf-paper
   params:
@@ -80,6 +81,7 @@ controllers:
     lbfgs_iters: 20
     lbfgs_tol: 1.0e-10
     proximal: 0.0
+    action_damping: 0.0
     solver: batched
 - name: broyden
   params:
