@@ -1,9 +1,10 @@
 """What kmf's control steps near the target do in a report's end-effector cells, failed and successful episodes.
 
     python benchmarks/near_target_steps.py [--report reports/precision] [--sigma 0.003] [--near 0.03]
+                                           [--controllers kmf kmf-undamped]
     python benchmarks/near_target_steps.py --report reports/hyper-redundancy --sigma 0.03 --near 0.1
 
-The episodes of each end-effector cell of ``kmf`` at ``--sigma`` are run again (the same
+The episodes of each end-effector cell of the ``--controllers`` (labels) at ``--sigma`` are run again (the same
 episodes, the same results: checked against the report's results.csv). For each control
 step that starts within ``--near`` (DQdist) of the target, two things are measured with the
 true kinematics, which kmf itself never sees:
@@ -51,11 +52,17 @@ def median(x: list[float]) -> float:
     return float(torch.tensor(x, dtype=torch.float64).median()) if x else float("nan")
 
 
+def rounded(x: float) -> float | None:
+    """``x`` to 3 decimals, None for NaN (no such episode), for the JSON line."""
+    return None if x != x else round(x, 3)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--report", type=Path, default=Path("reports/precision"))
     ap.add_argument("--sigma", type=float, default=0.003)
     ap.add_argument("--near", type=float, default=0.03, help="DQdist to the target below which a step counts")
+    ap.add_argument("--controllers", nargs="+", default=["kmf", "kmf-undamped"], help="the cells' labels")
     args = ap.parse_args()
     torch.set_num_threads(1)
     p = plan(args.report / "study.yaml")
@@ -63,7 +70,7 @@ def main() -> None:
     res = pd.read_csv(args.report / name)
     out = {}
     for cell in p.cells:
-        if cell.label != "kmf" or cell.sigma != args.sigma or len(cell_points(cell)) != 1:
+        if cell.label not in args.controllers or cell.sigma != args.sigma or len(cell_points(cell)) != 1:
             continue
         ep, _ = episodes(cell)
         controller = cell.make_controller()
@@ -96,13 +103,15 @@ def main() -> None:
             key = "succeeded" if r.success[b] else "failed"
             per[key]["null"].append(median(frac.tolist()))
             per[key]["away"].append(float((d[s + 1] > d[s]).double().mean()))
-        row = {k: {"episodes": len(v["null"]), "median_null_part": round(median(v["null"]), 3),
-                   "median_share_away": round(median(v["away"]), 3)} for k, v in per.items()}
+        row = {k: {"episodes": len(v["null"]), "median_null_part": median(v["null"]),
+                   "median_share_away": median(v["away"])} for k, v in per.items()}
         m = len(ep.enabled)
         isotropic = ((m - median(ranks)) / m) ** 0.5
-        row["random_direction_null_part"] = round(isotropic, 3)
-        out[f"{cell.robot} {cell.label}"] = row
-        print(f"{cell.robot} (cell {cell.index}, {int((~r.success).sum())} failures of {len(r.success)}), "
+        out[f"{cell.robot} {cell.label}"] = {
+            **{k: {n: (rounded(x) if isinstance(x, float) else x) for n, x in v.items()} for k, v in row.items()},
+            "random_direction_null_part": rounded(isotropic)}
+        failures = int((~r.success).sum())
+        print(f"{cell.robot}, {cell.label} (cell {cell.index}, {failures} failures of {len(r.success)}), "
               f"control steps within {args.near} of the target:")
         for k, v in per.items():
             v = row[k]

@@ -13,23 +13,33 @@ description: 'KMF beside its two baselines on every bundled robot: kmf (the tune
   '
 notes: "**kmf against broyden** (success with its Wilson 95 % interval; median steps\
   \ over all\nepisodes, a failure counting 150):\n\n- kmf succeeds at least as often\
-  \ as broyden on every robot and arrangement but snake20's\n  end effector (80 %\
-  \ [71, 87] against 82 % [73, 88], inside the intervals), and more\n  often beyond\
-  \ the intervals on kmf9 (99 and 100 % against 87 and 88 %), on the Panda's\n  end\
-  \ effector (99 against 72 %), iiwa14's (99 against 89 %) and snake20 with three\n\
-  \  points (70 against 54 %).\n- Its median steps are at most 0.8 x broyden's only\
-  \ on the Panda's end effector (26\n  against 40); elsewhere they are 0.83 x (snake20,\
-  \ three points: 102 against 123) to\n  1.3 x (iiwa14, three points: 26 against 20),\
-  \ equal on kmf9 with three points and on\n  planar2's end effector, and 1.9 x on\
-  \ snake20's end effector (79 against 41.5).\n- What the traces show (the phase columns\
-  \ of results.csv): both spend the same discovery\n  steps, one per actuator. Where\
-  \ kmf takes more steps it takes more control steps (the\n  Panda with three points\
-  \ 12 against 10, iiwa14 with three points 19 against 13) or\n  explores (kmf9: 2\
-  \ or 3 exploration steps and 13 or 15 control steps against broyden's\n  16 or 17,\
-  \ in the median), and on snake20 it re-explores: a median 21\n  exploration steps\
-  \ with the end effector and 14.5 with three points, where its\n  predictions for\
-  \ 20 actuators miss. The goal (kmf's success at least broyden's and its\n  median\
-  \ steps at most 0.8 x broyden's on every robot) is not met.\n"
+  \ as broyden on every robot and arrangement, and more\n  often beyond the intervals\
+  \ on kmf9 (100 % with either arrangement against 87 and 88 %),\n  on snake20's end\
+  \ effector (94 % [88, 97] against 82 % [73, 88]) and with three points\n  (75 against\
+  \ 54 %), on the Panda's end effector (100 against 72 %) and iiwa14's (100\n  against\
+  \ 89 %).\n- Its median steps are at most 0.8 x broyden's on the Panda's end effector\
+  \ (24 against\n  40) and on snake20 with three points (96 against 123, 0.78 x);\
+  \ elsewhere they are 0.85\n  x (iiwa14's end effector: 29 against 34) to 1.3 x (iiwa14,\
+  \ three points: 26 against\n  20), equal on kmf9, on planar2's end effector and\
+  \ on ur5 with three points, and 1.6 x\n  on snake20's end effector (67.5 against\
+  \ 41.5).\n- What the traces show (the phase columns of results.csv): both spend\
+  \ the same discovery\n  steps, one per actuator. Where kmf takes more steps it takes\
+  \ more control steps (iiwa14\n  with three points 19 against 13, the Panda with\
+  \ three points 11 against 10) or\n  explores (kmf9: 3 exploration steps and 13 or\
+  \ 14 control steps against broyden's 16 or\n  17, in the median), and on snake20\
+  \ it re-explores: a median 17 exploration steps with\n  the end effector and 16\
+  \ with three points, where its predictions for 20 actuators\n  miss. The goal (kmf's\
+  \ success at least broyden's and its median steps at most 0.8 x\n  broyden's on\
+  \ every robot) is met for success, and for steps on two of the twelve\n  robot and\
+  \ arrangement pairs.\n\n**The action damping** (kmf-undamped: kmf without it). kmf\
+  \ adds the size of the actuation\nits weights give to DQreg's objective (0.01 relative),\
+  \ as damped least squares does with\na Jacobian. Without it kmf reaches 80 % [71,\
+  \ 87] of snake20's targets with the end\neffector and 70 % [60, 78] with three points\
+  \ (94 and 75 % with it), and 99 % on kmf9's,\nthe Panda's and iiwa14's end effector\
+  \ (100 % with it); on the other cells the two are\nwithin one target and 2.5 steps\
+  \ of each other. Near a target, a local model fitted to the\nrecent moves credits\
+  \ moves along a redundant robot's self-motion with displacements they\ndo not make;\
+  \ the damping keeps such moves small (`reports/precision`,\n`benchmarks/near_target_steps.py`).\n"
 seed: 0
 robots:
 - kmf9

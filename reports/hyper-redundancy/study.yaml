@@ -9,34 +9,36 @@ description: 'The robots the paper is about: the 20- and 50-joint snakes (the km
 
   '
 notes: "**Do more control points take fewer steps?** Success with its Wilson 95 %\
-  \ interval, then\nthe median steps [quartiles], end effector against three points:\n\
-  \n- snake20, kmf: 93 % [86, 97], 37 [31, 54] against 100 % [96, 100], 40 [31, 55]:\n\
-  \  three points reach more targets, in steps that overlap; broyden: 90 % [83, 94],\
-  \ 31\n  against 94 % [88, 97], 39.\n- snake50, kmf: 38 % [29, 48] against 33 % [25,\
-  \ 43], both at the 150-step budget in the\n  median; broyden 68 % [58, 76] against\
-  \ 55 % [45, 64]. 50 actuators cost 50 discovery\n  steps, and kmf then re-explores\
-  \ (a median 47 exploration steps with the end effector,\n  36.5 with three points):\
-  \ its predictions of the displacements miss by more than the\n  re-exploration threshold;\
-  \ with no re-exploration, a smaller discovery move, a larger\n  ridge or a larger\
-  \ local model (m + 10 to m + 50 observations) its end effector reached\n  30 to\
-  \ 44 % of these targets in one-off runs, no more.\n- The difference of the median\
-  \ steps, three points minus end effector, over all\n  episodes (a failure counting\
-  \ 150), with a percentile bootstrap 95 % interval (2,000\n  resamples, as `kmfbench\
-  \ compare`): snake20, kmf +3 [-2.5, +8] and broyden +8\n  [+4.5, +14]; snake50,\
-  \ kmf 0 [0, 0] (both at the budget) and broyden +50 [+24, +77].\n  No interval lies\
-  \ below zero.\n- The paper's claim does not show here: on snake20 three points reach\
-  \ more targets (100\n  against 93 %) in as many steps, on snake50 no more. The goal\
-  \ of 95 % for kmf is met on\n  snake20 with three points, not with its end effector\
-  \ (93 %; on 200 other targets of\n  this kind, in one-off runs, 88 % with the adaptive\
-  \ ridge and 89.5 % with the fixed\n  one), and not on snake50.\n- Where the end\
-  \ effector's failures stall (`python benchmarks/near_target_steps.py\n  --report\
-  \ reports/hyper-redundancy --sigma 0.03 --near 0.1`): on snake20, 5 of kmf's 7\n\
-  \  failures come within DQdist 0.1 of the target; there, a median 54 % of their\
-  \ control\n  steps take the end effector farther away (none in the successful episodes),\
-  \ and their\n  actuation lies mostly in the null space of the true Jacobian (a median\
-  \ part of 0.96,\n  against 0.78 in the successful episodes and 0.84 for a direction\
-  \ drawn at random). On\n  snake50, 52 of the 62 failures never come within 0.1 of\
-  \ the target.\n"
+  \ interval, then\nthe median steps [quartiles] over all episodes, end effector against\
+  \ three points:\n\n- snake20, kmf: 100 % [96, 100], 40 [32.75, 50] against 100 %\
+  \ [96, 100], 38.5 [32.75,\n  50]: the same success in steps that overlap; broyden:\
+  \ 90 % [83, 94], 31 against 94 %\n  [88, 97], 39.\n- snake50, kmf: 50 % [40, 60],\
+  \ 148 against 38 % [29, 48], 150 (the budget); broyden 68 %\n  [58, 76] against\
+  \ 55 % [45, 64]. 50 actuators cost 50 discovery steps, and kmf then\n  re-explores\
+  \ (a median 44.5 exploration steps with the end effector, 34.5 with three\n  points):\
+  \ its predictions of the displacements miss by more than the re-exploration\n  threshold;\
+  \ with no re-exploration, a smaller discovery move, a larger ridge or a larger\n\
+  \  local model (m + 10 to m + 50 observations) its end effector reached 30 to 44\
+  \ % of\n  these targets in one-off runs without the action damping, no more.\n-\
+  \ The difference of the median steps, three points minus end effector, over all\n\
+  \  episodes (a failure counting 150), with a percentile bootstrap 95 % interval\
+  \ (2,000\n  resamples, as `kmfbench compare`): snake20, kmf -1.5 [-5.5, +5.5] and\
+  \ broyden +8\n  [+4.5, +14]; snake50, kmf +2 [0, +15] and broyden +50 [+24, +77].\
+  \ No interval lies\n  below zero.\n- The paper's claim does not show here: on snake20\
+  \ three points reach as many targets in\n  as many steps, on snake50 fewer. The\
+  \ goal of 95 % for kmf is met on snake20 with both\n  arrangements (on 200 other\
+  \ targets of this kind, in one-off runs, its end effector\n  reached 98.5 %, 88\
+  \ % without the action damping), not on snake50.\n- **The action damping** (kmf-undamped:\
+  \ kmf without it): snake20's end effector 93 % [86,\n  97] without it, 100 % with\
+  \ it; snake50's 38 % and 50 %; with three points 100 % and\n  33 % without it (100\
+  \ and 38 % with it). Where the undamped end effector's failures stall\n  (`python\
+  \ benchmarks/near_target_steps.py --report reports/hyper-redundancy --sigma 0.03\n\
+  \  --near 0.1`): on snake20, 5 of its 7 failures come within DQdist 0.1 of the target;\n\
+  \  there, a median 54 % of their control steps take the end effector farther away\
+  \ (none\n  in the successful episodes), and their actuation lies mostly in the null\
+  \ space of the\n  true Jacobian (a median part of 0.96, against 0.78 in the successful\
+  \ episodes and 0.84\n  for a direction drawn at random). On snake50, 52 of kmf-undamped's\
+  \ 62 failures and 43\n  of kmf's 50 never come within 0.1 of the target.\n"
 seed: 0
 robots:
 - snake20

@@ -13,16 +13,15 @@ description: 'The paper''s second experiment (Section 5.2, Tables 3 and 4): kmf9
 notes: 'Against the goal of half the paper''s steps with at least 95 % success in
   every cell, the
 
-  tuned kmf misses one of the nine: task 2 with arrangement 3 (a median 18.5 steps;
-  half
+  tuned kmf meets all nine: every cell succeeds in all 20 episodes, and the closest
+  to the
 
-  the paper''s 35 is 17.5: 9 of the 18.5 are actuator discovery, 9.5 control). Every
-  cell of
+  bound is task 2 with arrangement 3 (a median 15 steps, 9 of them actuator discovery;
 
-  kmf succeeds in all 20 episodes but task 3 with arrangement 2, in 19 of 20 (95 %,
-  a
+  half the paper''s 35 is 17.5). Task 3 takes 28, 30.5 and 32 steps with arrangements
+  1, 2
 
-  median 32 steps, where the paper needed 147). kmf-paper reaches half the paper''s
+  and 3, where the paper needed 185, 147 and 92. kmf-paper reaches half the paper''s
   steps
 
   only with one point.

@@ -11,10 +11,10 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
 
   direction to every control actuation, to keep its local model excited. kmf-untapered
 
-  keeps that move at full size to the end: with three points it reaches 27 % [19,
-  36]
+  keeps that move at full size to the end: with three points it reaches 41 % [32,
+  51]
 
-  (kmf9) and 13 % [8, 21] (panda) at sigma 0.003 and none at 0.001, since near the
+  (kmf9) and 20 % [13, 29] (panda) at sigma 0.003 and none at 0.001, since near the
   target
 
   the move is larger than sigma. The default shrinks it in proportion to the distance
@@ -23,73 +23,83 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   within DQdist 0.15 of the target: then kmf reaches 100 % [96, 100] with three points
   at
 
-  every sigma on both robots (median 31 and 25.5 steps at 0.003). With the end effector
-
-  alone it reaches 90 % [83, 94] (kmf9) and 92 % [85, 96] (panda) at 0.003; its failures
-
-  there use up the budget, the Panda''s 7 of 8 close to the target (final DQdist 0.005
-  to
-
-  0.014, 7 to 22 mm). Each of those 8 ends with a joint at its limit (within 0.002
-  rad, in
-
-  a one-off rerun of the episodes): kmf knows no joint limits, and its local model,
-  fitted
-
-  to moves that the limit cut short, does not lead the joint off it. kmf9''s limits
-  (+-pi)
-
-  are not reached there. With the end effector alone the untapered move does better
-  on kmf9
-
-  (95 % [89, 98] at 0.003, in a median 58.5 steps against 37.5), not on the Panda
-  (77 %).
-
-  The goal of 95 % at sigma 0.003 is met with three points on both robots, not with
-  the
-
-  end effector alone. On 200 other targets of kmf9 (one-off runs) its end effector
-  reached
-
-  90.5 % at 0.003 with the adaptive ridge and 79 % with the fixed ridge of 0.01.
+  every sigma on both robots (median 31 and 23.5 steps at 0.003).
 
 
-  **What the failures near the target do.** `python benchmarks/near_target_steps.py`
+  **The end effector alone, and the action damping.** kmf adds the size of the actuation
+
+  its weights give to DQreg''s objective (0.01 relative), as damped least squares
+  does with
+
+  a Jacobian; kmf-undamped does not. At sigma 0.003 kmf''s end effector reaches 100
+  % [96,
+
+  100] on kmf9 (37 steps; 90 % [83, 94] undamped) and 92 % [85, 96] on the Panda (34
+  steps;
+
+  92 % undamped, in 41); at 0.001, 100 % and 91 % (87 and 90 % undamped). On 200 other
+
+  targets of each robot (one-off runs, sigma 0.003) it reached 99 % (kmf9) and 96
+  % (the
+
+  Panda), against 90.5 and 94 % undamped.
+
+
+  What the undamped failures near the target do: `python benchmarks/near_target_steps.py`
 
   measures kmf''s control steps that start within DQdist 0.03 of the target against
   the
 
-  true kinematics, which kmf never sees. In the failed episodes the actuation kmf
-  commands
+  true kinematics, which kmf never sees. In kmf-undamped''s failed episodes the actuation
 
-  lies almost wholly in the null space of the end effector''s true Jacobian (a median
-  part
-
-  of 0.94 on kmf9, 0.99 on the Panda), against 0.60 and 0.43 in the successful ones
+  it commands lies almost wholly in the null space of the end effector''s true Jacobian
   (a
 
-  direction drawn at random: 0.58 and 0.38), and 61 % (kmf9) and 50 % (Panda) of those
+  median part of 0.94 on kmf9, 0.99 on the Panda), against 0.60 and 0.43 in its successful
 
-  steps take the end effector farther from its target (14 % and 20 % in the successful
+  ones (a direction drawn at random: 0.58 and 0.38), and 61 % (kmf9) and 50 % (Panda)
+  of
 
-  ones). kmf''s local model, fitted to its recent moves, predicts that joint motions
-  which
+  those steps take the end effector farther from its target (14 % and 20 % in the
 
-  barely move the end effector will carry it to the target: it moves the arm along
-  its
+  successful ones). Its local model, fitted to the recent moves, credits joint motions
 
-  self-motion, which on the Panda runs a joint into its limit. On the failing steps
-  the
+  that barely move the end effector with displacements they do not make: it moves
+  the arm
 
-  observed displacement is a small part of the predicted one. Re-exploring after such
-  a
+  along its self-motion, and the observed displacement is a small part of the predicted
 
-  step (a one-off variant: the prediction missed by more than 0.8 of its size) raised
+  one. The damping makes such moves costly: kmf''s commands near the target lie 0.65
 
-  kmf9''s end effector at 0.003 from 90 % to 98 % on these targets, but only from
-  90.5 %
+  (kmf9) and 0.40 (Panda) in the null space in the median successful episode, about
+  as
 
-  to 92.5 % on 200 other targets (the Panda: 94 % to 93.5 %), so it is not the default.
+  much as a random direction, and kmf9''s end effector fails no target.
+
+
+  The Panda''s 8 failures (kmf at 0.003) are not of that kind (a median null-space
+  part of
+
+  0.24): they end 0.0036 to 0.0076 from the target (DQdist), each with a joint at
+  its limit
+
+  (within 0.0007 rad; seven of them panda_joint4 at its upper limit of -0.07 rad,
+  in a
+
+  one-off rerun): kmf knows no joint limits, and its local model, fitted to moves
+  that the
+
+  limit cut short, does not lead the joint off it. The goal of 95 % at sigma 0.003
+  is met
+
+  with three points on both robots and with kmf9''s end effector, not with the Panda''s.
+
+  Re-exploring after a step whose prediction missed by more than 0.8 of its size (a
+  one-off
+
+  variant without the damping) raised kmf9''s end effector from 90 % to 98 % on these
+
+  targets, but only from 90.5 % to 92.5 % on the 200 others.
 
   '
 seed: 0

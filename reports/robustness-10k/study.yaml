@@ -21,36 +21,39 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   downhill from the start is led there when the rotation to make is large: without
   the
 
-  positions-first phase (kmf-rotations-from-the-start) kmf fails 462 of the 10,000
+  positions-first phase (kmf-rotations-from-the-start) kmf fails 257 of the 10,000
 
-  targets, and `python benchmarks/failure_kinds.py` finds 397 of them (86 %) ending
+  targets, and `python benchmarks/failure_kinds.py` finds 215 of them (84 %) ending
   with a
 
-  segment in its other solution; 196 of the 361 targets whose worst point starts more
+  segment in its other solution; 167 of the 361 targets whose worst point starts more
   than
 
-  165 degrees off fail, 9 of the 4,889 that start within 90 degrees. The default kmf
-  fits
+  165 degrees off fail, none of the 4,889 that start within 90 degrees. The default
+  kmf fits
 
   the translations alone, toward intermediate targets that keep the current rotations,
 
   until every point has come within 0.2 m of its target''s position (the positions
   choose
 
-  the solution), then the whole pose: 17 failures, 99.83 % [99.73, 99.89], in a median
+  the solution), then the whole pose: 9 failures, 99.91 % [99.83, 99.95], in a median
   25
 
-  steps [quartiles 20, 30] (9 discovery, 2 exploration, 13 control in the median episode);
+  steps [quartiles 20, 29] (9 discovery, 2 exploration, 13 control in the median episode);
 
-  12 of the 17 end with a segment in its other solution. The goal of 99 % (Wilson
-  lower
+  7 of the 9 end with a segment in its other solution, 6 of them start more than 165
 
-  bound 98.7 %) is met; the median of 20 steps is not: the servo with the true Jacobian
+  degrees off. The goal of 99 % (Wilson lower bound 98.7 %) is met; the median of
+  20 steps
 
-  toward the same intermediate targets needs 7 steps, kmf''s local model 13 control
-  steps
+  is not: the servo with the true Jacobian toward the same intermediate targets needs
+  7
 
-  and 2 exploration steps, broyden''s 16 control steps.
+  steps, kmf''s local model 13 control steps and 2 exploration steps, broyden''s 16
+  control
+
+  steps.
 
 
   The same phase in broyden (broyden-positions-first) lifts it from 90.4 % to 92.8
@@ -60,27 +63,32 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   more than
 
   broyden; why is not measured here). The planning oracle, which solves inverse kinematics
+
   before it moves, reaches every target.
 
 
-  **The adaptive ridge.** kmf''s ridge starts at 0.01 and is halved, down to 1e-4,
-  after
+  **The adaptive ridge and the action damping.** kmf''s ridge starts at 0.01 and is
+  halved,
 
-  each control step whose displacement its local model predicted within 30 % (and
-  doubled
+  down to 1e-4, after each control step whose displacement its local model predicted
+  within
 
-  after a miss beyond 60 %): the last steps to the target may then use the directions
+  30 % (and doubled after a miss beyond 60 %): the last steps to the target may then
+  use
+
+  the directions the neighbours span least. With the fixed ridge of 0.01 and no action
+
+  damping, the same study gave 8 failures (99.92 % [99.84, 99.96]) in a median 28
+  steps;
+
+  with the adaptive ridge alone, 17 failures (99.83 % [99.73, 99.89]) in 25. The action
+
+  damping (the actuation''s size added to DQreg''s objective, 0.01 relative) brings
   the
 
-  neighbours span least. With the fixed ridge of 0.01, the same study gave 8 failures
+  failures back to 9 at the same 25 steps, and kmf-rotations-from-the-start from 462
 
-  (99.92 % [99.84, 99.96]) in a median 28 steps: the adaptive ridge saves 3 steps
-  in the
-
-  median episode (on the first 500 targets, one-off: the median episode''s steps from
-  DQdist
-
-  0.1 to 0.03 fall from 5 to 2) at the cost of 9 failures in 10,000.
+  failures to 257.
 
   '
 seed: 0

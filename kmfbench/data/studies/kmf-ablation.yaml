@@ -20,27 +20,27 @@ notes: |
     toward zero, the predicted "no motion" comes true, and nothing triggers exploration (median
     final DQdist 0.13 on the random targets, 0.25 on the arch).
   - **Two choices carry the success rate**: a local model of m + 3 observations instead of
-    4 (k=4 loses 29 points on the random targets and 55 on the arch) and one fit for all
-    points instead of averaged per-point fits (averaged loses 20 and 70; with the fixed
-    ridge, in one-off runs on the same episodes, it lost 9 and 25: the adaptive ridge suits
-    the fused fit, not the averaged one).
+    4 (k=4 loses 24 points on the random targets and 55 on the arch) and one fit for all
+    points instead of averaged per-point fits (averaged keeps 99 and 100 % but takes 49 and
+    45.5 steps against 25 and 31; without the action damping, with the adaptive ridge, it
+    lost 20 and 70 points: the damping holds the averaged fits' actuations in check).
     Added to the
     paper's controller together they lift it from 25 % to 95 % on the random targets and from
     10 % to 95 % on the arch (paper+k=m+3+fused).
   - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random
     targets, 26 of them exploring; kmf needs 25, 2 exploring. No single other choice moves
-    the success rate beyond its interval, except the two of positions first below.
+    the success rate by more than 3 points here.
   - **Positions first** (the translations alone fitted until every point is within 0.2 m of
     its target's position, with a ridge of 1 meanwhile): without it
-    (rotations-from-the-start) kmf reaches 94 % of the random targets in 24 steps, with it
-    100 % in 25; its ridge matters (position-ridge=0.01, the ordinary ridge: 94 %), its
-    radius costs steps when small (positions-to-0.1: 30 steps on the random targets and 83
-    on the arch, against 25 and 32). Its worth is measured at scale in
-    `reports/robustness-10k`: 95.4 % without, 99.83 % with, over 10,000 targets.
+    (rotations-from-the-start) kmf reaches 98 % of the random targets in 24 steps, with it
+    100 % in 25; its ridge matters (position-ridge=0.01, the ordinary ridge: 97 %), its
+    radius costs steps when small (positions-to-0.1: 30.5 steps on the random targets and
+    87 on the arch, against 25 and 31). Its worth is measured at scale in
+    `reports/robustness-10k`: 97.4 % without, 99.91 % with, over 10,000 targets.
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations
     and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term
-    (lbfgs-without-proximal) the exact optimum costs 2 steps on the random targets, 6.5 on
-    the arch and 3 on the 9-DoF target: it fits second-order
+    (lbfgs-without-proximal) the exact optimum costs 1 step on the random targets, 2.5 on
+    the arch and 5 on the 9-DoF target: it fits second-order
     cross terms of DQLC's ordered product, which come from the order of the neighbours,
     not from the robot. With the term, L-BFGS is as good as the linearised fit alone
     (linearised-fit-only: the same success and median steps within a step), for mu from 1
@@ -50,12 +50,20 @@ notes: |
     about to reach (`reports/precision`: kmf against kmf-untapered at sigma 0.003).
   - **The adaptive ridge** (from 0.01 down to 1e-4 while the local model predicts its
     displacements within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge
-    of 0.01 (fixed-ridge) kmf takes 28 steps on the random targets against 25, the same on
-    the arch and the 9-DoF target. A fixed small ridge (fixed-ridge=0.001) is as fast here
-    (25, 12 and 32 steps), but on snake20 (`compare-controllers`' setting, 100 targets
-    each) it reached 68 % and 56 % (end effector, three points) where the fixed ridge of
-    0.01 reached 73 % and 72 % and the adaptive one reaches 80 % and 70 %. Starting the
-    adaptive ridge at 0.1 (adaptive-ridge-from-0.1) costs 3 steps on the random targets.
+    of 0.01 (fixed-ridge) kmf takes 28.5 steps on the random targets against 25, 33 on the
+    arch against 31. A fixed small ridge (fixed-ridge=0.001) is as fast on the random
+    targets (24 steps) and slower on the 9-DoF target (19 against 16.5); on snake20
+    (`compare-controllers`' setting, 100 targets each, without the action damping) it
+    reached 68 % and 56 % (end effector, three points) where the fixed ridge of 0.01 reached
+    73 % and 72 % and the adaptive one 80 % and 70 %. Starting the adaptive ridge at 0.1
+    (adaptive-ridge-from-0.1) costs 3 steps on the random targets.
+  - **The action damping** (the size of the actuation that the weights give, 0.01
+    relative, added to DQreg's objective, as damped least squares) changes nothing here
+    beyond a step (no-action-damping: 25, 15.5 and 32 steps, all targets reached): kmf9
+    with three points has no self-motion to damp. Its worth shows where the robot is
+    redundant for its control points: on snake20 (`compare-controllers`: 94 against 80 %
+    with the end effector; `hyper-redundancy`: 100 against 93 %) and for precision with
+    the end effector (`precision`: kmf9 at sigma 0.003, 100 against 90 %).
   - Of the 9 + 2 + 13 steps of a median kmf episode on the random targets, 9 are actuator
     discovery, which no model-free controller here avoids (broyden probes the same 9).
 
