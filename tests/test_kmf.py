@@ -448,3 +448,28 @@ def test_the_action_damping_gives_the_damped_least_squares_of_the_true_jacobian_
     w_t = dqreg.solve(D, target, max_iter=100, tol=1e-14, primitives=A, action_damping=mu, solver="torch")
     assert (loss(w_b) <= loss(w) + 1e-15).all() and (loss(w_b) < loss(w) - 1e-12).any()
     assert (loss(w_b) <= loss(w_t) * (1 + 1e-6) + 1e-12).all()
+
+
+def test_each_fit_is_damped_over_the_actuators_whose_actuation_it_gives():
+    """The fused fit is handed the primitives over the actuators of the point that the most
+    actuators move; each averaged per-point fit those over its own point's actuators, so
+    that an actuator that does not move a point is not damped in that point's fit."""
+    from kmfbench.controllers import combining
+
+    g = torch.Generator().manual_seed(5)
+    R, n, k, m = 4, 3, 6, 5
+    D, _ = random_displacements(R, n, k, seed=51)
+    A = torch.randn(R, 1, k, m, generator=g, dtype=F64).expand(R, n, k, m)
+    S = torch.tensor([[1, 1, 0, 0, 0], [1, 1, 1, 1, 0], [1, 1, 1, 1, 1]], dtype=F64).expand(R, n, m)
+    want = random_displacements(R, n, 1, seed=52)[0][:, :, 0]
+    seen = []
+
+    def fit(D, g, primitives=None, **kw):
+        seen.append(primitives)
+        return dqreg.solve(D, g, max_iter=0, primitives=primitives, action_damping=0.1, **kw)
+
+    combining.fused(D, A, S, want, None, fit, 1.0, 0.01)
+    assert torch.equal(seen[0], A[:, 0] * S[:, 2].unsqueeze(1))
+    combining.averaged(D, A, S, want, None, fit, torch.ones(R, n, dtype=F64), "per_point", 1.0, 0.01)
+    assert torch.equal(seen[1], (A * S.unsqueeze(2)).reshape(R * n, k, m))
+    assert (seen[1].view(R, n, k, m)[:, 0, :, 2:] == 0).all()  # point 1 is moved by actuators 0 and 1 only
