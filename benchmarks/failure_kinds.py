@@ -22,10 +22,10 @@ import math
 from collections import Counter
 from pathlib import Path
 
-import pandas as pd
 import torch
 
 from kmfbench import dq, episode, seeding
+from kmfbench.report.loading import load_run
 from kmfbench.studies.build import episodes
 from kmfbench.studies.plan import plan
 
@@ -55,8 +55,7 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(1)
     p = plan(args.report / "study.yaml")
-    name = "results.csv" if (args.report / "results.csv").exists() else "results.csv.gz"
-    res = pd.read_csv(args.report / name)
+    res = load_run(args.report).results  # results.csv or its .gz, success as bool
     out = {}
     for cell in p.cells:
         if cell.label not in args.controllers:
@@ -65,7 +64,7 @@ def main() -> None:
         t = cell.task.targets
         g = seeding.generator(cell.seed, cell.task.name, "targets", t.random.seed)
         q_t = -1 + 2 * torch.rand(t.random.count, len(ep.enabled), generator=g, dtype=ep.robot.dtype)
-        failed = [int(s) for s in res[(res.cell == cell.index) & (res.success.astype(str) != "True")].seed]
+        failed = [int(s) for s in res[(res.cell == cell.index) & ~res.success].seed]
         rows = torch.tensor(failed, dtype=torch.long)
         again = episode.Episodes(robot=ep.robot, points=ep.points, q0=ep.q0[rows], targets=ep.targets[rows],
                                  seeds=[ep.seeds[i] for i in failed], enabled=ep.enabled, budget=ep.budget,

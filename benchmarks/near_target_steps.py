@@ -29,11 +29,11 @@ import argparse
 import json
 from pathlib import Path
 
-import pandas as pd
 import torch
 
 from kmfbench import episode
 from kmfbench.controllers import Phase
+from kmfbench.report.loading import load_run
 from kmfbench.studies.build import episodes
 from kmfbench.studies.plan import cell_points, plan
 
@@ -66,8 +66,7 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(1)
     p = plan(args.report / "study.yaml")
-    name = "results.csv" if (args.report / "results.csv").exists() else "results.csv.gz"
-    res = pd.read_csv(args.report / name)
+    res = load_run(args.report).results  # results.csv or its .gz, success as bool
     out = {}
     for cell in p.cells:
         if cell.label not in args.controllers or cell.sigma != args.sigma or len(cell_points(cell)) != 1:
@@ -85,7 +84,7 @@ def main() -> None:
         controller.act = recorded
         r = episode.run(ep, controller)
         cmds = torch.stack(commanded, 1)  # (B, T, m): step t + 1's command at t
-        committed = res[res.cell == cell.index].sort_values("seed").success.astype(str) == "True"
+        committed = res[res.cell == cell.index].sort_values("seed").success
         assert committed.tolist() == r.success.tolist(), "the episodes' outcomes differ from the report's"
         per = {"failed": {"null": [], "away": []}, "succeeded": {"null": [], "away": []}}
         ranks = []
