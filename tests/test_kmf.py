@@ -8,6 +8,7 @@ import torch
 from kmfbench import controllers, dq, dqreg, episode, lbfgs
 from kmfbench.controllers.base import Phase
 from kmfbench.controllers.kmf import KMF, KMFParams, adapted_ridge
+from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
 
 from .reference import paper_target, random_displacements
@@ -300,10 +301,10 @@ def test_the_papers_printed_target_starts_0_425_from_home():
 
 
 def test_the_excite_move_tapers_in_proportion_to_the_distance_left():
-    # the first control step (after the 9 discovery steps) of kmf, near its target: the
-    # excite move is excite * d / excite_taper there, d the worst point's DQdist
+    # the first control step (after min(9, 6) = 6 exploration steps) of kmf, near its target:
+    # the excite move is excite * d / excite_taper there, d the worst point's DQdist
     q_target = [0.01, -0.02, 0.015, 0.0, 0.01, -0.01, 0.02, 0.0, -0.015]
-    first_control = 10
+    first_control = 7
 
     def moved(**params):
         ep = config_episodes("kmf9", q_target, ["link_9"], [0], budget=first_control, sigma=1e-9)
@@ -330,8 +331,8 @@ def test_a_kernel_on_pose_neighbours_with_unfilled_slots_gives_finite_actuations
                          [0, 1], budget=40)
     res = episode.run(ep, controllers.make("kmf", {"neighbours": "pose", "kernel": 0.1}))
     assert res.phase_steps[:, Phase.CONTROL].min() > 0
-    last = res.steps.max()
-    assert torch.isfinite(res.trace_q[:, : last + 1]).all()
+    for b, last in enumerate(res.steps.tolist()):  # the traces end with each episode
+        assert torch.isfinite(res.trace_q[b, : last + 1]).all()
     assert (res.final_dist.amax(-1) < res.trace_dist[:, 0].amax(-1)).all()
 
 
@@ -473,3 +474,53 @@ def test_each_fit_is_damped_over_the_actuators_whose_actuation_it_gives():
     combining.averaged(D, A, S, want, None, fit, torch.ones(R, n, dtype=F64), "per_point", 1.0, 0.01)
     assert torch.equal(seen[1], (A * S.unsqueeze(2)).reshape(R * n, k, m))
     assert (seen[1].view(R, n, k, m)[:, 0, :, 2:] == 0).all()  # point 1 is moved by actuators 0 and 1 only
+
+
+def test_the_kmf_default_explores_min_m_6n_orthogonal_steps_and_no_discovery():
+    """No discovery moves; first min(m, 6 n) exploration steps of size delta along mutually
+    orthogonal directions (the primitives' Gram matrix delta^2 I, as discovery's axis moves
+    give), then control; k = min(m, 6 n) + 3."""
+    q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
+    for points, rank in ((["link_9"], 6), (["link_3", "link_6", "link_9"], 9)):
+        ep = config_episodes("kmf9", q_target, points, [0, 1], budget=30)
+        kmf = controllers.make("kmf")
+        res = episode.run(ep, kmf)
+        assert kmf.k == rank + 3
+        assert (res.phase_steps[:, Phase.DISCOVERY] == 0).all()
+        assert (res.trace_phase[:, 1:rank + 1] == Phase.EXPLORE).all()
+        assert (res.trace_phase[:, rank + 1] == Phase.CONTROL).all()
+        moves = res.trace_q[:, 1:rank + 1] - res.trace_q[:, :rank]  # (B, rank, 9): no limit in the way
+        gram = moves @ moves.transpose(1, 2)
+        assert torch.allclose(gram, 0.05 ** 2 * torch.eye(rank, dtype=F64).expand_as(gram), atol=1e-12)
+        # two seeds, two bases
+        assert (moves[0] - moves[1]).abs().max() > 1e-3
+
+
+def test_without_discovery_the_fused_fit_acts_as_with_the_simulators_structure():
+    """On a chain the fused fit's point is its last, which every actuator moves: S (given by
+    the simulator, or every actuator taken to move every point) changes no actuation."""
+    ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
+                         [0, 1, 2], budget=60)
+    none = episode.run(ep, controllers.make("kmf"))
+    given = episode.run(ep, controllers.make("kmf", {"discovery": "given"}))
+    # the simulator's S is not all ones
+    assert not episode.structure(ep.robot, ep.points, list(range(9))).all()
+    assert none.success.all() and torch.equal(none.steps, given.steps)
+    for b, last in enumerate(none.steps.tolist()):
+        assert torch.equal(none.trace_q[b, : last + 1], given.trace_q[b, : last + 1])
+
+
+def test_k_over_rank_overrides_k_and_k_over_actuators():
+    ep = config_episodes("kmf9", [0.1] * 9, ["link_9"], [0], budget=3)
+    kmf = controllers.make("kmf-paper", {"k": 4, "k_over_actuators": 3, "k_over_rank": 2})
+    episode.run(ep, kmf)
+    assert kmf.k == 6 + 2
+    kmf = controllers.make("kmf-paper", {"k": 4, "k_over_actuators": 3})
+    episode.run(ep, kmf)
+    assert kmf.k == 9 + 3
+
+
+@pytest.mark.parametrize("bad", [-1, "ranks", 2.5, True])
+def test_explore_steps_takes_a_count_or_rank_and_says_so(bad):
+    with pytest.raises(KmfbenchError, match=r"explore_steps is a number of steps .* or 'rank' \(got "):
+        controllers.params_for("kmf", {"explore_steps": bad})

@@ -6,7 +6,8 @@ Per episode, in lockstep over a batch:
    after another; a control point "moves" if its DQdist to its pose before exceeds
    ``discovery_threshold``. This gives S (n x m) and ``a_i = s_i . s_i``. It costs m
    steps, and one more for an actuator that a joint limit stops (it moves the other way
-   then). ``discovery: given`` takes S from the simulator instead (as the paper did).
+   then). ``discovery: given`` takes S from the simulator instead (as the paper did);
+   ``discovery: none`` makes no moves and takes every actuator to move every point.
 2. **Exploration** (eq. 18): ``explore_steps`` pseudo-random primitives, uniform in
    ``[-delta, delta]`` per actuator (joint-position increments, as in the paper).
 3. **Control**: every actuation, of any phase, is stored as an observation: each point's
@@ -40,7 +41,13 @@ projection of the episode's own random direction onto the whole eigenspace of th
 smallest eigenvalue (eigenvalues within ``1e-8`` of the largest count as equal).
 
 Beyond the paper (all off in ``kmf-paper``, measured in ``reports/kmf-ablation``):
-``k_over_actuators`` sizes k by the number of actuators; ``neighbours: recent`` takes the
+``k_over_actuators`` sizes k by the number of actuators, ``k_over_rank`` by min(m, 6 n), the
+largest rank the n points' displacements under m actuators can have (a 50-joint snake's
+end effector needs 9 neighbours, not 53, which span a path too long to be linear), and
+``explore_steps: rank`` explores as many steps at the start; ``discovery: none`` spends no
+steps on S, which the fused mode needs only to choose its point (on a chain the last point
+moves with every actuator, whatever S says), while its moves, one actuator at a time,
+identify no more than as many orthogonal exploration steps do; ``neighbours: recent`` takes the
 latest observations instead of the nearest; ``kernel`` weighs the neighbours by pose
 distance through their ridge penalties (locally weighted regression);
 ``exploration: orthogonal`` explores along the actuator direction the neighbours span
@@ -73,7 +80,7 @@ import functools
 from typing import Literal
 
 import torch
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from kmfbench import dq, dqreg, seeding
 from kmfbench.controllers import combining
@@ -95,10 +102,15 @@ class KMFParams(Params):
     k: int = Field(4, ge=1, description="neighbours in each local model (the paper: 4)")
     k_over_actuators: int | None = Field(
         None, ge=0, description="when set, k = the number of actuators + this (overrides k)")
+    k_over_rank: int | None = Field(
+        None, ge=0, description="when set, k = min(m, 6 n) + this (overrides k and k_over_actuators): m actuators, "
+                                "n points, min(m, 6 n) the largest rank the points' displacements can have")
     combine: Literal["averaged", "fused"] = Field(
         "averaged", description="averaged: eqs. 26-28, one fit per point; fused: eq. 29, one fit")
     delta: float = Field(0.02, gt=0, description="exploration primitive half-range (rad or m)")
-    explore_steps: int = Field(2, ge=0, description="exploration steps after discovery")
+    explore_steps: int | Literal["rank"] = Field(
+        2, description="exploration steps after discovery (rank: min(m, 6 n), as many as the local model's "
+                       "largest rank)")
     reexplore_steps: int = Field(2, ge=0, description="exploration steps on a failed prediction")
     reexplore_threshold: float = Field(
         0.005, gt=0, description="DQdist between predicted and observed displacement that re-explores")
@@ -131,7 +143,9 @@ class KMFParams(Params):
                                 "rotations and DQreg fits the displacements' translations alone, with the ridge "
                                 "position_ridge (default: rotations and translations from the start)")
     position_ridge: float = Field(1.0, ge=0, description="the ridge of DQreg while positions come first (see ridge)")
-    discovery: Literal["move", "given"] = Field("move", description="actuator discovery (eq. 17)")
+    discovery: Literal["move", "given", "none"] = Field(
+        "move", description="actuator discovery (eq. 17): move each actuator once; given: S from the simulator; "
+                            "none: no moves, every actuator taken to move every point")
     discovery_delta: float | None = Field(None, gt=0, description="discovery move (default: delta)")
     discovery_threshold: float | None = Field(
         None, gt=0, description="DQdist that counts as moved (default: discovery_delta / 4, half of "
@@ -174,6 +188,14 @@ class KMFParams(Params):
         "batched", description="batched: one L-BFGS history per problem; torch: torch.optim.LBFGS alone")
 
 
+    @field_validator("explore_steps", mode="before")
+    @classmethod
+    def _explore_steps(cls, v: object) -> object:
+        if v == "rank" or (isinstance(v, int) and not isinstance(v, bool) and v >= 0):
+            return v
+        raise ValueError("explore_steps is a number of steps (an integer >= 0) or 'rank'")
+
+
 class KMF(Controller):
     """The KMF multi-point controller (see the module docstring)."""
 
@@ -196,7 +218,11 @@ class KMF(Controller):
         B, n, _ = obs.shape
         m = ctx.n_actuators
         self.B, self.n, self.m, self.dtype = B, n, m, obs.dtype
+        rank = min(m, 6 * n)
         self.k = p.k if p.k_over_actuators is None else m + p.k_over_actuators
+        if p.k_over_rank is not None:
+            self.k = rank + p.k_over_rank
+        explore_steps = rank if p.explore_steps == "rank" else p.explore_steps
         self.min_obs = min(self.k, p.min_observations or self.k)
         self.targets = targets
         cap = ctx.budget + 1
@@ -211,11 +237,13 @@ class KMF(Controller):
         self.draws = torch.zeros(B, dtype=torch.long)
         disc_delta = p.discovery_delta or p.delta
         self.disc_threshold = p.discovery_threshold or disc_delta / 4
-        given = p.discovery == "given"
+        given = p.discovery != "move"
+        self.explore_steps = explore_steps
         self.probe = Probing(B, m, disc_delta, obs.dtype, done=given)
         if given:
-            self.S = ctx.structure.unsqueeze(0).expand(B, n, m).clone()
-            self.explore_left = torch.full((B,), p.explore_steps, dtype=torch.long)
+            structure = ctx.structure if p.discovery == "given" else torch.ones(n, m, dtype=torch.bool)
+            self.S = structure.unsqueeze(0).expand(B, n, m).clone()
+            self.explore_left = torch.full((B,), explore_steps, dtype=torch.long)
         else:
             self.S = torch.zeros(B, n, m, dtype=torch.bool)
             self.explore_left = torch.zeros(B, dtype=torch.long)
@@ -311,7 +339,7 @@ class KMF(Controller):
             moved = dq.dist(self.before[d], obs[d]) > self.disc_threshold  # (Rd, n)
             self.S[d, :, j] = moved
             finished = d[self.probe.next[d] == self.m]
-            self.explore_left[finished] = p.explore_steps
+            self.explore_left[finished] = self.explore_steps
 
         c = ph == Phase.CONTROL
         if c.any():

@@ -48,6 +48,7 @@ robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]
 controllers:
   - {name: kmf}
   - {name: kmf, label: kmf-undamped, params: {action_damping: 0.0}}
+  - {name: kmf, label: kmf-with-discovery, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
   - {name: kmf-paper}
   - {name: broyden}
   - {name: oracle}

@@ -71,8 +71,9 @@ seed: 1
 robots: [kmf9]
 controllers:
   - {name: kmf}
-  - {name: kmf, label: k=4, params: {k: 4, k_over_actuators: null}}
-  - {name: kmf, label: k=m, params: {k_over_actuators: 0}}
+  - {name: kmf, label: k=4, params: {k: 4, k_over_rank: null}}
+  - {name: kmf, label: k=m, params: {k_over_rank: null, k_over_actuators: 0}}
+  - {name: kmf, label: k=m+3, params: {k_over_rank: null, k_over_actuators: 3}}
   - {name: kmf, label: neighbours-by-pose, params: {neighbours: pose}}
   - {name: kmf, label: averaged, params: {combine: averaged}}
   - {name: kmf, label: linearised-fit-only, params: {lbfgs_iters: 0}}
@@ -88,6 +89,8 @@ controllers:
   - {name: kmf, label: position-ridge=0.01, params: {position_ridge: 0.01}}
   - {name: kmf, label: wait-for-k, params: {min_observations: null}}
   - {name: kmf, label: explore-2-first, params: {explore_steps: 2}}
+  - {name: kmf, label: discovery-moves, params: {discovery: move, explore_steps: 0}}
+  - {name: kmf, label: discovery-moves+k=m+3, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
   - {name: kmf, label: no-reexploration, params: {reexplore_threshold: 1.0}}
   - {name: kmf, label: reexplore-2-steps, params: {reexplore_steps: 2}}
   - {name: kmf, label: reexplore-at-0.005, params: {reexplore_threshold: 0.005}}
