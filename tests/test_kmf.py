@@ -476,24 +476,30 @@ def test_each_fit_is_damped_over_the_actuators_whose_actuation_it_gives():
     assert (seen[1].view(R, n, k, m)[:, 0, :, 2:] == 0).all()  # point 1 is moved by actuators 0 and 1 only
 
 
-def test_the_kmf_default_explores_min_m_6n_orthogonal_steps_and_no_discovery():
-    """No discovery moves; first min(m, 6 n) exploration steps of size delta along mutually
-    orthogonal directions (the primitives' Gram matrix delta^2 I, as discovery's axis moves
-    give), then control; k = min(m, 6 n) + 3."""
+def test_the_kmf_default_explores_min_m_6n_orthogonal_steps_where_m_exceeds_6n_and_discovers_elsewhere():
+    """kmf9's end effector (m = 9 > 6): no discovery moves, 6 exploration steps of size
+    delta along mutually orthogonal directions (their Gram matrix delta^2 I, as discovery's
+    axis moves give), then control, k = 6 + 3. Three points (m = 9 <= 18): the 9 discovery
+    moves, one joint at a time, then control, k = 9 + 3."""
     q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
-    for points, rank in ((["link_9"], 6), (["link_3", "link_6", "link_9"], 9)):
-        ep = config_episodes("kmf9", q_target, points, [0, 1], budget=30)
-        kmf = controllers.make("kmf")
-        res = episode.run(ep, kmf)
-        assert kmf.k == rank + 3
-        assert (res.phase_steps[:, Phase.DISCOVERY] == 0).all()
-        assert (res.trace_phase[:, 1:rank + 1] == Phase.EXPLORE).all()
-        assert (res.trace_phase[:, rank + 1] == Phase.CONTROL).all()
-        moves = res.trace_q[:, 1:rank + 1] - res.trace_q[:, :rank]  # (B, rank, 9): no limit in the way
-        gram = moves @ moves.transpose(1, 2)
-        assert torch.allclose(gram, 0.05 ** 2 * torch.eye(rank, dtype=F64).expand_as(gram), atol=1e-12)
-        # two seeds, two bases
-        assert (moves[0] - moves[1]).abs().max() > 1e-3
+    ep = config_episodes("kmf9", q_target, ["link_9"], [0, 1], budget=30)
+    kmf = controllers.make("kmf")
+    res = episode.run(ep, kmf)
+    assert kmf.k == 6 + 3
+    assert (res.phase_steps[:, Phase.DISCOVERY] == 0).all()
+    assert (res.trace_phase[:, 1:7] == Phase.EXPLORE).all() and (res.trace_phase[:, 7] == Phase.CONTROL).all()
+    moves = res.trace_q[:, 1:7] - res.trace_q[:, :6]  # (B, 6, 9): no limit in the way
+    gram = moves @ moves.transpose(1, 2)
+    assert torch.allclose(gram, 0.05 ** 2 * torch.eye(6, dtype=F64).expand_as(gram), atol=1e-12)
+    assert (moves[0] - moves[1]).abs().max() > 1e-3  # two seeds, two bases
+
+    ep = config_episodes("kmf9", q_target, ["link_3", "link_6", "link_9"], [0, 1], budget=30)
+    kmf = controllers.make("kmf")
+    res = episode.run(ep, kmf)
+    assert kmf.k == 9 + 3
+    assert (res.trace_phase[:, 1:10] == Phase.DISCOVERY).all() and (res.trace_phase[:, 10] == Phase.CONTROL).all()
+    moves = res.trace_q[:, 1:10] - res.trace_q[:, :9]
+    assert torch.equal(moves, 0.05 * torch.eye(9, dtype=F64).expand_as(moves))
 
 
 def test_without_discovery_the_fused_fit_acts_as_with_the_simulators_structure():
@@ -501,7 +507,7 @@ def test_without_discovery_the_fused_fit_acts_as_with_the_simulators_structure()
     the simulator, or every actuator taken to move every point) changes no actuation."""
     ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
                          [0, 1, 2], budget=60)
-    none = episode.run(ep, controllers.make("kmf"))
+    none = episode.run(ep, controllers.make("kmf", {"discovery": "none"}))
     given = episode.run(ep, controllers.make("kmf", {"discovery": "given"}))
     # the simulator's S is not all ones
     assert not episode.structure(ep.robot, ep.points, list(range(9))).all()

@@ -36,10 +36,11 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # the paper's structure: k = 4, one fit per point, averaged (eqs. 26 to 28); the values
     # the paper leaves open are the class defaults, chosen by measurement
     "kmf-paper": (KMF, {}),
-    # the tuned default (see reports/kmf-ablation): no discovery moves (the fused fit needs
-    # no S on a chain: its last point moves with every actuator) but min(m, 6 n) exploration
-    # steps, as many as the local model's largest rank; a local model from the latest
-    # min(m, 6 n) + 3 observations, one fit for all points (DQreg on the sum of squared DQdist by L-BFGS
+    # the tuned default (see reports/kmf-ablation): discovery moves where the local model
+    # needs every actuator's direction (m <= 6 n); where fewer suffice, no moves (the fused
+    # fit needs no S on a chain: its last point moves with every actuator) but min(m, 6 n)
+    # orthogonal exploration steps, as many as the local model's largest rank; a local model
+    # from the latest min(m, 6 n) + 3 observations, one fit for all points (DQreg on the sum of squared DQdist by L-BFGS
     # from the linearised solution, with a proximal term that keeps it near that solution),
     # control from the first observation on with a small move along the least explored
     # direction added to each actuation (shrinking within one step of the target, so that
@@ -51,7 +52,7 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # damping of the actuation's size (as damped least squares), so that near a target a
     # redundant robot is not moved along its self-motion, which the model credits with a
     # motion it does not make
-    "kmf": (KMF, {"discovery": "none", "explore_steps": "rank", "neighbours": "recent", "k_over_rank": 3,
+    "kmf": (KMF, {"discovery": "auto", "explore_steps": "rank", "neighbours": "recent", "k_over_rank": 3,
                   "combine": "fused", "fused_loss": "squares", "min_observations": 1,
                   "excite": 0.02, "excite_taper": 0.15, "exploration": "orthogonal",
                   "delta": 0.05, "reexplore_threshold": 0.05, "reexplore_steps": 1, "step": 0.15,

@@ -7,7 +7,8 @@ Per episode, in lockstep over a batch:
    ``discovery_threshold``. This gives S (n x m) and ``a_i = s_i . s_i``. It costs m
    steps, and one more for an actuator that a joint limit stops (it moves the other way
    then). ``discovery: given`` takes S from the simulator instead (as the paper did);
-   ``discovery: none`` makes no moves and takes every actuator to move every point.
+   ``discovery: none`` makes no moves and takes every actuator to move every point;
+   ``discovery: auto`` moves where m <= 6 n and makes no moves where m > 6 n.
 2. **Exploration** (eq. 18): ``explore_steps`` pseudo-random primitives, uniform in
    ``[-delta, delta]`` per actuator (joint-position increments, as in the paper).
 3. **Control**: every actuation, of any phase, is stored as an observation: each point's
@@ -44,10 +45,14 @@ Beyond the paper (all off in ``kmf-paper``, measured in ``reports/kmf-ablation``
 ``k_over_actuators`` sizes k by the number of actuators, ``k_over_rank`` by min(m, 6 n), the
 largest rank the n points' displacements under m actuators can have (a 50-joint snake's
 end effector needs 9 neighbours, not 53, which span a path too long to be linear), and
-``explore_steps: rank`` explores as many steps at the start; ``discovery: none`` spends no
-steps on S, which the fused mode needs only to choose its point (on a chain the last point
-moves with every actuator, whatever S says), while its moves, one actuator at a time,
-identify no more than as many orthogonal exploration steps do; ``neighbours: recent`` takes the
+``explore_steps: rank`` explores until that many observations exist; ``discovery: none``
+spends no steps on S, which the fused mode needs only to choose its point (on a chain the
+last point moves with every actuator, whatever S says), and ``discovery: auto`` makes the
+moves only where the local model needs every actuator's direction anyway (m <= 6 n): each
+move turns one joint, a screw whose powers DQLC reproduces exactly, so that the
+observations of the moves, in the chain's order, make DQLC the robot's product of
+exponentials at the start (where m > 6 n, min(m, 6 n) orthogonal exploration steps cost
+fewer steps than m moves); ``neighbours: recent`` takes the
 latest observations instead of the nearest; ``kernel`` weighs the neighbours by pose
 distance through their ridge penalties (locally weighted regression);
 ``exploration: orthogonal`` explores along the actuator direction the neighbours span
@@ -109,8 +114,8 @@ class KMFParams(Params):
         "averaged", description="averaged: eqs. 26-28, one fit per point; fused: eq. 29, one fit")
     delta: float = Field(0.02, gt=0, description="exploration primitive half-range (rad or m)")
     explore_steps: int | Literal["rank"] = Field(
-        2, description="exploration steps after discovery (rank: min(m, 6 n), as many as the local model's "
-                       "largest rank)")
+        2, description="exploration steps after discovery (rank: until the observations number min(m, 6 n), "
+                       "the local model's largest rank)")
     reexplore_steps: int = Field(2, ge=0, description="exploration steps on a failed prediction")
     reexplore_threshold: float = Field(
         0.005, gt=0, description="DQdist between predicted and observed displacement that re-explores")
@@ -143,9 +148,10 @@ class KMFParams(Params):
                                 "rotations and DQreg fits the displacements' translations alone, with the ridge "
                                 "position_ridge (default: rotations and translations from the start)")
     position_ridge: float = Field(1.0, ge=0, description="the ridge of DQreg while positions come first (see ridge)")
-    discovery: Literal["move", "given", "none"] = Field(
+    discovery: Literal["move", "given", "none", "auto"] = Field(
         "move", description="actuator discovery (eq. 17): move each actuator once; given: S from the simulator; "
-                            "none: no moves, every actuator taken to move every point")
+                            "none: no moves, every actuator taken to move every point; auto: move where m <= 6 n "
+                            "(the local model needs every actuator's direction), none where m > 6 n")
     discovery_delta: float | None = Field(None, gt=0, description="discovery move (default: delta)")
     discovery_threshold: float | None = Field(
         None, gt=0, description="DQdist that counts as moved (default: discovery_delta / 4, half of "
@@ -222,7 +228,13 @@ class KMF(Controller):
         self.k = p.k if p.k_over_actuators is None else m + p.k_over_actuators
         if p.k_over_rank is not None:
             self.k = rank + p.k_over_rank
-        explore_steps = rank if p.explore_steps == "rank" else p.explore_steps
+        discovery = p.discovery
+        if discovery == "auto":
+            discovery = "move" if m <= 6 * n else "none"
+        self.discovery = discovery
+        explore_steps = p.explore_steps
+        if explore_steps == "rank":  # until min(m, 6 n) observations exist
+            explore_steps = max(rank - (m if discovery == "move" else 0), 0)
         self.min_obs = min(self.k, p.min_observations or self.k)
         self.targets = targets
         cap = ctx.budget + 1
@@ -237,11 +249,11 @@ class KMF(Controller):
         self.draws = torch.zeros(B, dtype=torch.long)
         disc_delta = p.discovery_delta or p.delta
         self.disc_threshold = p.discovery_threshold or disc_delta / 4
-        given = p.discovery != "move"
+        given = discovery != "move"
         self.explore_steps = explore_steps
         self.probe = Probing(B, m, disc_delta, obs.dtype, done=given)
         if given:
-            structure = ctx.structure if p.discovery == "given" else torch.ones(n, m, dtype=torch.bool)
+            structure = ctx.structure if discovery == "given" else torch.ones(n, m, dtype=torch.bool)
             self.S = structure.unsqueeze(0).expand(B, n, m).clone()
             self.explore_left = torch.full((B,), explore_steps, dtype=torch.long)
         else:

@@ -89,7 +89,8 @@ controllers:
   - {name: kmf, label: position-ridge=0.01, params: {position_ridge: 0.01}}
   - {name: kmf, label: wait-for-k, params: {min_observations: null}}
   - {name: kmf, label: explore-2-first, params: {explore_steps: 2}}
-  - {name: kmf, label: discovery-moves, params: {discovery: move, explore_steps: 0}}
+  - {name: kmf, label: no-discovery, params: {discovery: none}}
+  - {name: kmf, label: discovery-moves, params: {discovery: move}}
   - {name: kmf, label: discovery-moves+k=m+3, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
   - {name: kmf, label: no-reexploration, params: {reexplore_threshold: 1.0}}
   - {name: kmf, label: reexplore-2-steps, params: {reexplore_steps: 2}}
