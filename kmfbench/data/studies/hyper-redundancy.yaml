@@ -10,35 +10,46 @@ notes: |
   **Do more control points take fewer steps?** Success with its Wilson 95 % interval, then
   the median steps [quartiles] over all episodes, end effector against three points:
 
-  - snake20, kmf: 100 % [96, 100], 40 [32.75, 50] against 100 % [96, 100], 38.5 [32.75,
-    50]: the same success in steps that overlap; broyden: 90 % [83, 94], 31 against 94 %
-    [88, 97], 39.
-  - snake50, kmf: 50 % [40, 60], 148 against 38 % [29, 48], 150 (the budget); broyden 68 %
-    [58, 76] against 55 % [45, 64]. 50 actuators cost 50 discovery steps, and kmf then
-    re-explores (a median 44.5 exploration steps with the end effector, 34.5 with three
-    points): its predictions of the displacements miss by more than the re-exploration
-    threshold; with no re-exploration, a smaller discovery move, a larger ridge or a larger
-    local model (m + 10 to m + 50 observations) its end effector reached 30 to 44 % of
-    these targets in one-off runs without the action damping, no more.
+  - snake20, kmf: 100 % [96, 100], 22 [14.75, 32] against 100 % [96, 100], 42 [31.5, 51];
+    broyden: 90 % [83, 94], 31 against 94 % [88, 97], 39.
+  - snake50, kmf: 90 % [83, 94], 57 [44, 85.25] against 68 % [58, 76], 120 [83.75, 150];
+    broyden 68 % [58, 76], 79.5 against 55 % [45, 64], 129.5.
+  - kmf explores min(m, 6 n) orthogonal steps at the start (6 for the end effector, 18 for
+    three points) and fits the latest min(m, 6 n) + 3 observations (9 or 21); it explores
+    again where a prediction misses (a median 9 and 21 exploration steps in all on snake20,
+    14 and 36 on snake50).
   - The difference of the median steps, three points minus end effector, over all
     episodes (a failure counting 150), with a percentile bootstrap 95 % interval (2,000
-    resamples, as `kmfbench compare`): snake20, kmf -1.5 [-5.5, +5.5] and broyden +8
-    [+4.5, +14]; snake50, kmf +2 [0, +15] and broyden +50 [+24, +77]. No interval lies
-    below zero.
-  - The paper's claim does not show here: on snake20 three points reach as many targets in
-    as many steps, on snake50 fewer. The goal of 95 % for kmf is met on snake20 with both
-    arrangements (on 200 other targets of this kind, in one-off runs, its end effector
-    reached 98.5 %, 88 % without the action damping), not on snake50.
-  - **The action damping** (kmf-undamped: kmf without it): snake20's end effector 93 % [86,
-    97] without it, 100 % with it; snake50's 38 % and 50 %; with three points 100 % and
-    33 % without it (100 and 38 % with it). Where the undamped end effector's failures stall
-    (`python benchmarks/near_target_steps.py --report reports/hyper-redundancy --sigma 0.03
-    --near 0.1`): on snake20, 5 of its 7 failures come within DQdist 0.1 of the target;
-    there, a median 54 % of their control steps take the end effector farther away (none
-    in the successful episodes), and their actuation lies mostly in the null space of the
-    true Jacobian (a median part of 0.96, against 0.78 in the successful episodes and 0.84
-    for a direction drawn at random). On snake50, 52 of kmf-undamped's 62 failures and 43
-    of kmf's 50 never come within 0.1 of the target.
+    resamples, as `kmfbench compare`): snake20, kmf +20 [+15, +23.5] and broyden +8 [+4.5,
+    +14]; snake50, kmf +63 [+43, +77.5] and broyden +50 [+24, +77]. Every interval lies
+    above zero.
+  - The paper's claim does not show here: three points take more steps than the end
+    effector alone on both snakes, with both model-free controllers (kmf's local model of
+    three points has 18 displacement dimensions to identify, the end effector's 6). The
+    goal of 95 % for kmf is met on snake20 with both arrangements, not on snake50 (90 and
+    68 %). On 100 other targets of this kind (one-off runs) snake50 reached 87 % with the
+    end effector and 66 % with three points.
+
+  **Exploration instead of discovery** (kmf-with-discovery: kmf as it was before, which moved
+  each actuator once and then fitted the latest m + 3 observations): on snake50 it reaches
+  50 % [40, 60] with the end effector and 38 % [29, 48] with three points, in 148 and 150
+  steps; on snake20 100 % with both, in 40 and 38.5 steps. Its 50 discovery moves cost a
+  third of the budget, and its 53 neighbours span a path too long for one linear model:
+  one-off runs with S given (no moves) but the same 53 neighbours reached 70 and 57 % of
+  snake50's targets, with 20 neighbours 88 and 63 %. kmf's fused fit needs S only to choose
+  its point, and on a chain the last point moves with every actuator: where m > 6 n it makes
+  no discovery moves.
+
+  **The action damping** (kmf-undamped: kmf without it): snake20's end effector 95 % [89,
+  98] without it, 100 % with it; snake50's 76 % [67, 83] and 90 %; with three points 99 and
+  57 % without it (100 and 68 % with it). Where the undamped end effector's
+  failures stall (`python benchmarks/near_target_steps.py --report reports/hyper-redundancy
+  --sigma 0.03 --near 0.1`): on snake20, all 5 of its failures come within DQdist 0.1 of the
+  target; there, a median 68 % of their control steps take the end effector farther away
+  (25 % in the successful episodes), and their actuation lies mostly in the null space of
+  the true Jacobian (a median part of 0.99, against 0.89 in the successful episodes and 0.84
+  for a direction drawn at random). On snake50, 16 of kmf-undamped's 24 failures and 6 of
+  kmf's 10 come within 0.1 of the target.
 
 seed: 0
 robots: [snake20, snake50]

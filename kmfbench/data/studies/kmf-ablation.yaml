@@ -19,8 +19,8 @@ notes: |
     weight vector over 4 neighbours cannot fit 18 pose equations, the fitted weights shrink
     toward zero, the predicted "no motion" comes true, and nothing triggers exploration (median
     final DQdist 0.13 on the random targets, 0.25 on the arch).
-  - **Two choices carry the success rate**: a local model of m + 3 observations instead of
-    4 (k=4 loses 24 points on the random targets and 55 on the arch) and one fit for all
+  - **Two choices carry the success rate**: a local model of min(m, 6 n) + 3 observations
+    (12 with kmf9's three points) instead of 4 (k=4 loses 24 points on the random targets and 55 on the arch) and one fit for all
     points instead of averaged per-point fits (averaged keeps 99 and 100 % but takes 49 and
     45.5 steps against 25 and 31; without the action damping, with the adaptive ridge, it
     lost 20 and 70 points: the damping holds the averaged fits' actuations in check).
@@ -40,7 +40,7 @@ notes: |
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations
     and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term
     (lbfgs-without-proximal) the exact optimum costs 1 step on the random targets, 2.5 on
-    the arch and 5 on the 9-DoF target: it fits second-order
+    the arch and half a step on the 9-DoF target: it fits second-order
     cross terms of DQLC's ordered product, which come from the order of the neighbours,
     not from the robot. With the term, L-BFGS is as good as the linearised fit alone
     (linearised-fit-only: the same success and median steps within a step), for mu from 1
@@ -52,20 +52,32 @@ notes: |
     displacements within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge
     of 0.01 (fixed-ridge) kmf takes 28.5 steps on the random targets against 25, 33 on the
     arch against 31. A fixed small ridge (fixed-ridge=0.001) is as fast on the random
-    targets (24 steps) and slower on the 9-DoF target (19 against 16.5); on snake20
-    (`compare-controllers`' setting, 100 targets each, without the action damping) it
-    reached 68 % and 56 % (end effector, three points) where the fixed ridge of 0.01 reached
+    targets (24 steps) and on the 9-DoF target (13 against 13.5); on snake20
+    (`compare-controllers`' setting, 100 targets each, an earlier kmf with discovery moves
+    and without the action damping) it reached 68 % and 56 % (end effector, three points) where the fixed ridge of 0.01 reached
     73 % and 72 % and the adaptive one 80 % and 70 %. Starting the adaptive ridge at 0.1
-    (adaptive-ridge-from-0.1) costs 3 steps on the random targets.
+    (adaptive-ridge-from-0.1) costs 3 steps on the random targets and 5.5 on the 9-DoF
+    target.
   - **The action damping** (the size of the actuation that the weights give, 0.01
-    relative, added to DQreg's objective, as damped least squares) changes nothing here
-    beyond a step (no-action-damping: 25, 15.5 and 32 steps, all targets reached): kmf9
-    with three points has no self-motion to damp. Its worth shows where the robot is
-    redundant for its control points: on snake20 (`compare-controllers`: 94 against 80 %
-    with the end effector; `hyper-redundancy`: 100 against 93 %) and for precision with
-    the end effector (`precision`: kmf9 at sigma 0.003, 100 against 90 %).
-  - Of the 9 + 2 + 13 steps of a median kmf episode on the random targets, 9 are actuator
-    discovery, which no model-free controller here avoids (broyden probes the same 9).
+    relative, added to DQreg's objective, as damped least squares) changes nothing with
+    three points beyond a step (no-action-damping: 25 and 32 steps on the random and arch
+    tasks, all targets reached): kmf9 with three points has no self-motion to damp. With the
+    end effector alone it saves 4.5 steps on the 9-DoF target (18 without it against 13.5).
+    Its worth shows where the robot is redundant for its control points: on snake20
+    (`compare-controllers`: 100 against 92 % with the end effector; `hyper-redundancy`: 100
+    against 95 %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,
+    100 against 78 %).
+  - **Discovery or exploration.** With three points kmf9's local model needs all 9 actuator
+    directions (m <= 6 n), and kmf moves each actuator once (9 of a median 25 steps on the
+    random targets, as broyden probes the same 9): one joint at a time,
+    each move is a screw whose powers DQLC reproduces exactly. The same number of orthogonal
+    exploration steps in random directions instead (no-discovery) costs 1.5 steps on the
+    random targets (and one target) and 5 on the arch (26.5 and 36 against 25 and 31). With
+    the end effector alone (the 9-DoF target, m = 9 > 6) the local model can use 6
+    directions: kmf explores 6 orthogonal steps and fits the latest 9 observations, in a
+    median 13.5 steps, where the 9 moves take 16 (discovery-moves) and, with the m + 3 = 12
+    neighbours kmf used before, 16.5 (discovery-moves+k=m+3); 12 neighbours after the 6
+    exploration steps (k=m+3) take 14.5.
 
 seed: 1
 robots: [kmf9]
