@@ -22,10 +22,11 @@ controllers:
 - name: kmf
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -40,7 +41,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null

@@ -18,53 +18,65 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ 4 neighbours cannot fit 18 pose equations, the fitted weights shrink\n  toward\
   \ zero, the predicted \"no motion\" comes true, and nothing triggers exploration\
   \ (median\n  final DQdist 0.13 on the random targets, 0.25 on the arch).\n- **Two\
-  \ choices carry the success rate**: a local model of m + 3 observations instead\
-  \ of\n  4 (k=4 loses 24 points on the random targets and 55 on the arch) and one\
-  \ fit for all\n  points instead of averaged per-point fits (averaged keeps 99 and\
-  \ 100 % but takes 49 and\n  45.5 steps against 25 and 31; without the action damping,\
-  \ with the adaptive ridge, it\n  lost 20 and 70 points: the damping holds the averaged\
-  \ fits' actuations in check).\n  Added to the\n  paper's controller together they\
-  \ lift it from 25 % to 95 % on the random targets and from\n  10 % to 95 % on the\
-  \ arch (paper+k=m+3+fused).\n- **The rest shaves steps**: paper+k=m+3+fused needs\
-  \ a median 48 steps on the random\n  targets, 26 of them exploring; kmf needs 25,\
-  \ 2 exploring. No single other choice moves\n  the success rate by more than 3 points\
-  \ here.\n- **Positions first** (the translations alone fitted until every point\
-  \ is within 0.2 m of\n  its target's position, with a ridge of 1 meanwhile): without\
-  \ it\n  (rotations-from-the-start) kmf reaches 98 % of the random targets in 24\
-  \ steps, with it\n  100 % in 25; its ridge matters (position-ridge=0.01, the ordinary\
-  \ ridge: 97 %), its\n  radius costs steps when small (positions-to-0.1: 30.5 steps\
-  \ on the random targets and\n  87 on the arch, against 25 and 31). Its worth is\
-  \ measured at scale in\n  `reports/robustness-10k`: 97.4 % without, 99.91 % with,\
-  \ over 10,000 targets.\n- **DQreg by L-BFGS**: the default refines the linearised\
-  \ fit with five L-BFGS iterations\n  and a proximal term mu * s * |w - w_lin|^2\
-  \ (mu = 3). Without the term\n  (lbfgs-without-proximal) the exact optimum costs\
-  \ 1 step on the random targets, 2.5 on\n  the arch and 5 on the 9-DoF target: it\
-  \ fits second-order\n  cross terms of DQLC's ordered product, which come from the\
-  \ order of the neighbours,\n  not from the robot. With the term, L-BFGS is as good\
-  \ as the linearised fit alone\n  (linearised-fit-only: the same success and median\
-  \ steps within a step), for mu from 1\n  to 10 and for 5 or 20 iterations.\n- **The\
-  \ excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03:\n\
-  \  it is for precision, where the full 0.02 rad move pushes the robot off a target\
-  \ it is\n  about to reach (`reports/precision`: kmf against kmf-untapered at sigma\
-  \ 0.003).\n- **The adaptive ridge** (from 0.01 down to 1e-4 while the local model\
-  \ predicts its\n  displacements within 30 %, doubled back after a miss beyond 60\
-  \ %): with the fixed ridge\n  of 0.01 (fixed-ridge) kmf takes 28.5 steps on the\
-  \ random targets against 25, 33 on the\n  arch against 31. A fixed small ridge (fixed-ridge=0.001)\
-  \ is as fast on the random\n  targets (24 steps) and slower on the 9-DoF target\
-  \ (19 against 16.5); on snake20\n  (`compare-controllers`' setting, 100 targets\
-  \ each, without the action damping) it\n  reached 68 % and 56 % (end effector, three\
-  \ points) where the fixed ridge of 0.01 reached\n  73 % and 72 % and the adaptive\
-  \ one 80 % and 70 %. Starting the adaptive ridge at 0.1\n  (adaptive-ridge-from-0.1)\
-  \ costs 3 steps on the random targets.\n- **The action damping** (the size of the\
-  \ actuation that the weights give, 0.01\n  relative, added to DQreg's objective,\
-  \ as damped least squares) changes nothing here\n  beyond a step (no-action-damping:\
-  \ 25, 15.5 and 32 steps, all targets reached): kmf9\n  with three points has no\
-  \ self-motion to damp. Its worth shows where the robot is\n  redundant for its control\
-  \ points: on snake20 (`compare-controllers`: 94 against 80 %\n  with the end effector;\
-  \ `hyper-redundancy`: 100 against 93 %) and for precision with\n  the end effector\
-  \ (`precision`: kmf9 at sigma 0.003, 100 against 90 %).\n- Of the 9 + 2 + 13 steps\
-  \ of a median kmf episode on the random targets, 9 are actuator\n  discovery, which\
-  \ no model-free controller here avoids (broyden probes the same 9).\n"
+  \ choices carry the success rate**: a local model of min(m, 6 n) + 3 observations\n\
+  \  (12 with kmf9's three points) instead of 4 (k=4 loses 24 points on the random\
+  \ targets and 55 on the arch) and one fit for all\n  points instead of averaged\
+  \ per-point fits (averaged keeps 99 and 100 % but takes 49 and\n  45.5 steps against\
+  \ 25 and 31; without the action damping, with the adaptive ridge, it\n  lost 20\
+  \ and 70 points: the damping holds the averaged fits' actuations in check).\n  Added\
+  \ to the\n  paper's controller together they lift it from 25 % to 95 % on the random\
+  \ targets and from\n  10 % to 95 % on the arch (paper+k=m+3+fused).\n- **The rest\
+  \ shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random\n  targets,\
+  \ 26 of them exploring; kmf needs 25, 2 exploring. No single other choice moves\n\
+  \  the success rate by more than 3 points here.\n- **Positions first** (the translations\
+  \ alone fitted until every point is within 0.2 m of\n  its target's position, with\
+  \ a ridge of 1 meanwhile): without it\n  (rotations-from-the-start) kmf reaches\
+  \ 98 % of the random targets in 24 steps, with it\n  100 % in 25; its ridge matters\
+  \ (position-ridge=0.01, the ordinary ridge: 97 %), its\n  radius costs steps when\
+  \ small (positions-to-0.1: 30.5 steps on the random targets and\n  87 on the arch,\
+  \ against 25 and 31). Its worth is measured at scale in\n  `reports/robustness-10k`:\
+  \ 97.4 % without, 99.91 % with, over 10,000 targets.\n- **DQreg by L-BFGS**: the\
+  \ default refines the linearised fit with five L-BFGS iterations\n  and a proximal\
+  \ term mu * s * |w - w_lin|^2 (mu = 3). Without the term\n  (lbfgs-without-proximal)\
+  \ the exact optimum costs 1 step on the random targets, 2.5 on\n  the arch and half\
+  \ a step on the 9-DoF target: it fits second-order\n  cross terms of DQLC's ordered\
+  \ product, which come from the order of the neighbours,\n  not from the robot. With\
+  \ the term, L-BFGS is as good as the linearised fit alone\n  (linearised-fit-only:\
+  \ the same success and median steps within a step), for mu from 1\n  to 10 and for\
+  \ 5 or 20 iterations.\n- **The excite move's taper** (untapered-excitation) changes\
+  \ nothing here, at sigma 0.03:\n  it is for precision, where the full 0.02 rad move\
+  \ pushes the robot off a target it is\n  about to reach (`reports/precision`: kmf\
+  \ against kmf-untapered at sigma 0.003).\n- **The adaptive ridge** (from 0.01 down\
+  \ to 1e-4 while the local model predicts its\n  displacements within 30 %, doubled\
+  \ back after a miss beyond 60 %): with the fixed ridge\n  of 0.01 (fixed-ridge)\
+  \ kmf takes 28.5 steps on the random targets against 25, 33 on the\n  arch against\
+  \ 31. A fixed small ridge (fixed-ridge=0.001) is as fast on the random\n  targets\
+  \ (24 steps) and on the 9-DoF target (13 against 13.5); on snake20\n  (`compare-controllers`'\
+  \ setting, 100 targets each, an earlier kmf with discovery moves\n  and without\
+  \ the action damping) it reached 68 % and 56 % (end effector, three points) where\
+  \ the fixed ridge of 0.01 reached\n  73 % and 72 % and the adaptive one 80 % and\
+  \ 70 %. Starting the adaptive ridge at 0.1\n  (adaptive-ridge-from-0.1) costs 3\
+  \ steps on the random targets and 5.5 on the 9-DoF\n  target.\n- **The action damping**\
+  \ (the size of the actuation that the weights give, 0.01\n  relative, added to DQreg's\
+  \ objective, as damped least squares) changes nothing with\n  three points beyond\
+  \ a step (no-action-damping: 25 and 32 steps on the random and arch\n  tasks, all\
+  \ targets reached): kmf9 with three points has no self-motion to damp. With the\n\
+  \  end effector alone it saves 4.5 steps on the 9-DoF target (18 without it against\
+  \ 13.5).\n  Its worth shows where the robot is redundant for its control points:\
+  \ on snake20\n  (`compare-controllers`: 100 against 92 % with the end effector;\
+  \ `hyper-redundancy`: 100\n  against 95 %) and for precision with the end effector\
+  \ (`precision`: kmf9 at sigma 0.003,\n  100 against 78 %).\n- **Discovery or exploration.**\
+  \ With three points kmf9's local model needs all 9 actuator\n  directions (m <=\
+  \ 6 n), and kmf moves each actuator once (9 of a median 25 steps on the\n  random\
+  \ targets, as broyden probes the same 9): one joint at a time,\n  each move is a\
+  \ screw whose powers DQLC reproduces exactly. The same number of orthogonal\n  exploration\
+  \ steps in random directions instead (no-discovery) costs 1.5 steps on the\n  random\
+  \ targets (and one target) and 5 on the arch (26.5 and 36 against 25 and 31). With\n\
+  \  the end effector alone (the 9-DoF target, m = 9 > 6) the local model can use\
+  \ 6\n  directions: kmf explores 6 orthogonal steps and fits the latest 9 observations,\
+  \ in a\n  median 13.5 steps, where the 9 moves take 16 (discovery-moves) and, with\
+  \ the m + 3 = 12\n  neighbours kmf used before, 16.5 (discovery-moves+k=m+3); 12\
+  \ neighbours after the 6\n  exploration steps (k=m+3) take 14.5.\n"
 seed: 1
 robots:
 - kmf9
@@ -72,10 +84,11 @@ controllers:
 - name: kmf
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -90,7 +103,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -110,9 +123,10 @@ controllers:
   params:
     k: 4
     k_over_actuators: null
+    k_over_rank: null
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -127,7 +141,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -147,9 +161,10 @@ controllers:
   params:
     k: 4
     k_over_actuators: 0
+    k_over_rank: null
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -164,7 +179,45 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: kmf
+  label: k=m+3
+  params:
+    k: 4
+    k_over_actuators: 3
+    k_over_rank: null
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -183,10 +236,11 @@ controllers:
   label: neighbours-by-pose
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -201,7 +255,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -220,10 +274,11 @@ controllers:
   label: averaged
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: averaged
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -238,7 +293,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -257,10 +312,11 @@ controllers:
   label: linearised-fit-only
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -275,7 +331,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -294,10 +350,11 @@ controllers:
   label: lbfgs-without-proximal
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -312,7 +369,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -331,10 +388,11 @@ controllers:
   label: proximal=1
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -349,7 +407,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -368,10 +426,11 @@ controllers:
   label: proximal=10
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -386,7 +445,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -405,10 +464,11 @@ controllers:
   label: lbfgs-20-iterations
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -423,7 +483,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -442,10 +502,11 @@ controllers:
   label: random-exploration
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -460,7 +521,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -479,10 +540,11 @@ controllers:
   label: no-excitation
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -497,7 +559,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -516,10 +578,11 @@ controllers:
   label: untapered-excitation
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -534,7 +597,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -553,10 +616,11 @@ controllers:
   label: rotations-from-the-start
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -571,7 +635,7 @@ controllers:
     min_observations: 1
     position_first: null
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -590,10 +654,11 @@ controllers:
   label: positions-to-0.1
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -608,7 +673,7 @@ controllers:
     min_observations: 1
     position_first: 0.1
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -627,10 +692,11 @@ controllers:
   label: position-ridge=0.01
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -645,7 +711,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 0.01
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -664,10 +730,11 @@ controllers:
   label: wait-for-k
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -682,7 +749,7 @@ controllers:
     min_observations: null
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -701,10 +768,125 @@ controllers:
   label: explore-2-first
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
     explore_steps: 2
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: kmf
+  label: no-discovery
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: none
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: kmf
+  label: discovery-moves
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: kmf
+  label: discovery-moves+k=m+3
+  params:
+    k: 4
+    k_over_actuators: 3
+    k_over_rank: null
+    combine: fused
+    delta: 0.05
+    explore_steps: 0
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -738,10 +920,11 @@ controllers:
   label: no-reexploration
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 1.0
     step: 0.15
@@ -756,7 +939,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -775,10 +958,11 @@ controllers:
   label: reexplore-2-steps
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 2
     reexplore_threshold: 0.05
     step: 0.15
@@ -793,7 +977,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -812,10 +996,11 @@ controllers:
   label: reexplore-at-0.005
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.005
     step: 0.15
@@ -830,7 +1015,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -849,10 +1034,11 @@ controllers:
   label: delta=0.02
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.02
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -867,7 +1053,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -886,10 +1072,11 @@ controllers:
   label: step=0.1
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.1
@@ -904,7 +1091,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -923,10 +1110,11 @@ controllers:
   label: step=0.25
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.25
@@ -941,7 +1129,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -960,10 +1148,11 @@ controllers:
   label: fixed-ridge
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -978,7 +1167,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -997,10 +1186,11 @@ controllers:
   label: fixed-ridge=0.001
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -1015,7 +1205,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -1034,10 +1224,11 @@ controllers:
   label: adaptive-ridge-from-0.1
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -1052,7 +1243,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -1071,10 +1262,11 @@ controllers:
   label: no-action-damping
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -1089,7 +1281,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -1108,6 +1300,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: null
+    k_over_rank: null
     combine: averaged
     delta: 0.02
     explore_steps: 2
@@ -1145,6 +1338,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: 3
+    k_over_rank: null
     combine: averaged
     delta: 0.02
     explore_steps: 2
@@ -1182,6 +1376,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: null
+    k_over_rank: null
     combine: fused
     delta: 0.02
     explore_steps: 2
@@ -1219,6 +1414,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: 3
+    k_over_rank: null
     combine: fused
     delta: 0.02
     explore_steps: 2

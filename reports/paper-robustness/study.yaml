@@ -40,6 +40,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: null
+    k_over_rank: null
     combine: averaged
     delta: 0.02
     explore_steps: 2
@@ -77,6 +78,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: null
+    k_over_rank: null
     combine: fused
     delta: 0.02
     explore_steps: 2
@@ -114,6 +116,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: null
+    k_over_rank: null
     combine: averaged
     delta: 0.02
     explore_steps: 2
@@ -151,6 +154,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: null
+    k_over_rank: null
     combine: averaged
     delta: 0.02
     explore_steps: 2
@@ -188,6 +192,7 @@ controllers:
   params:
     k: 4
     k_over_actuators: null
+    k_over_rank: null
     combine: averaged
     delta: 0.02
     explore_steps: 2
@@ -223,10 +228,11 @@ controllers:
 - name: kmf
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -241,7 +247,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null

@@ -31,18 +31,23 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   its weights give to DQreg''s objective (0.01 relative), as damped least squares
   does with
 
-  a Jacobian; kmf-undamped does not. At sigma 0.003 kmf''s end effector reaches 100
-  % [96,
+  a Jacobian; kmf-undamped does not. With the end effector alone kmf explores 6 orthogonal
 
-  100] on kmf9 (37 steps; 90 % [83, 94] undamped) and 92 % [85, 96] on the Panda (34
-  steps;
+  steps instead of moving each of its 9 or 7 actuators once, and fits the latest 9
 
-  92 % undamped, in 41); at 0.001, 100 % and 91 % (87 and 90 % undamped). On 200 other
+  observations (`reports/compare-controllers`). At sigma 0.003 kmf''s end effector
+  reaches
 
-  targets of each robot (one-off runs, sigma 0.003) it reached 99 % (kmf9) and 96
-  % (the
+  100 % [96, 100] on kmf9 (32 steps; 78 % [69, 85] undamped) and 91 % [84, 95] on
+  the Panda
 
-  Panda), against 90.5 and 94 % undamped.
+  (32.5 steps; 89 % undamped, in 35.5); at 0.001, 99 % and 89 % (74 and 83 % undamped).
+  On
+
+  200 other targets of each robot (one-off runs, sigma 0.003) it reached 99 % (kmf9)
+  and
+
+  96 % (the Panda).
 
 
   What the undamped failures near the target do: `python benchmarks/near_target_steps.py`
@@ -55,12 +60,12 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   it commands lies almost wholly in the null space of the end effector''s true Jacobian
   (a
 
-  median part of 0.94 on kmf9, 0.99 on the Panda), against 0.60 and 0.43 in its successful
+  median part of 0.98 on kmf9, 1.00 on the Panda), against 0.67 and 0.44 in its successful
 
-  ones (a direction drawn at random: 0.58 and 0.38), and 61 % (kmf9) and 50 % (Panda)
+  ones (a direction drawn at random: 0.58 and 0.38), and 55 % (kmf9) and 48 % (Panda)
   of
 
-  those steps take the end effector farther from its target (14 % and 20 % in the
+  those steps take the end effector farther from its target (20 % and 17 % in the
 
   successful ones). Its local model, fitted to the recent moves, credits joint motions
 
@@ -69,37 +74,42 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
 
   along its self-motion, and the observed displacement is a small part of the predicted
 
-  one. The damping makes such moves costly: kmf''s commands near the target lie 0.65
+  one. The damping makes such moves costly: kmf''s commands near the target lie 0.68
 
-  (kmf9) and 0.40 (Panda) in the null space in the median successful episode, about
+  (kmf9) and 0.36 (Panda) in the null space in the median successful episode, about
   as
 
   much as a random direction, and kmf9''s end effector fails no target.
 
 
-  The Panda''s 8 failures (kmf at 0.003) are not of that kind (a median null-space
+  The Panda''s 9 failures (kmf at 0.003) are not of that kind (a median null-space
   part of
 
-  0.24): they end 0.0036 to 0.0076 from the target (DQdist), each with a joint at
-  its limit
+  0.30): they end 0.0036 to 0.0148 from the target (DQdist), 8 of them with a joint
+  at its
 
-  (within 0.0007 rad; seven of them panda_joint4 at its upper limit of -0.07 rad,
-  in a
+  limit (within 0.0007 rad; seven of them panda_joint4 at its upper limit of -0.07
+  rad, one
 
-  one-off rerun): kmf knows no joint limits, and its local model, fitted to moves
-  that the
+  panda_joint6 at its lower) and the ninth with panda_joint4 1.8 mrad from it (a one-off
 
-  limit cut short, does not lead the joint off it. The goal of 95 % at sigma 0.003
-  is met
+  rerun): kmf knows no joint limits, and its local model, fitted to moves that the
+  limit
+
+  cut short, does not lead the joint off it. The goal of 95 % at sigma 0.003 is met
 
   with three points on both robots and with kmf9''s end effector, not with the Panda''s.
 
   Re-exploring after a step whose prediction missed by more than 0.8 of its size (a
   one-off
 
-  variant without the damping) raised kmf9''s end effector from 90 % to 98 % on these
+  variant of an earlier kmf, with discovery moves and without the damping) raised
+  kmf9''s end
 
-  targets, but only from 90.5 % to 92.5 % on the 200 others.
+  effector from 90 % to 98 % on these targets, but only from 90.5 % to 92.5 % on the
+  200
+
+  others.
 
   '
 seed: 0
@@ -110,10 +120,11 @@ controllers:
 - name: kmf
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -128,7 +139,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -147,10 +158,11 @@ controllers:
   label: kmf-untapered
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -165,7 +177,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
@@ -184,10 +196,11 @@ controllers:
   label: kmf-undamped
   params:
     k: 4
-    k_over_actuators: 3
+    k_over_actuators: null
+    k_over_rank: 3
     combine: fused
     delta: 0.05
-    explore_steps: 0
+    explore_steps: rank
     reexplore_steps: 1
     reexplore_threshold: 0.05
     step: 0.15
@@ -202,7 +215,7 @@ controllers:
     min_observations: 1
     position_first: 0.2
     position_ridge: 1.0
-    discovery: move
+    discovery: auto
     discovery_delta: null
     discovery_threshold: null
     eta: null
