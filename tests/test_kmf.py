@@ -5,7 +5,7 @@ import math
 import pytest
 import torch
 
-from kmfbench import controllers, dq, dqreg, episode, lbfgs
+from kmfbench import checks, controllers, dq, dqreg, episode, lbfgs
 from kmfbench.controllers.base import Phase
 from kmfbench.controllers.kmf import KMF, KMFParams, adapted_ridge
 from kmfbench.errors import KmfbenchError
@@ -530,3 +530,21 @@ def test_k_over_rank_overrides_k_and_k_over_actuators():
 def test_explore_steps_takes_a_count_or_rank_and_says_so(bad):
     with pytest.raises(KmfbenchError, match=r"explore_steps is a number of steps .* or 'rank' \(got "):
         controllers.params_for("kmf", {"explore_steps": bad})
+
+
+def test_the_exploring_start_is_batch_invariant():
+    """Where kmf explores instead of discovering (kmf9's end effector), each episode's
+    result alone equals its result in a batch with an episode done at the start."""
+    robot = registry.load("kmf9")
+    g = torch.Generator().manual_seed(5)
+    q_t = 1.2 * torch.rand(4, 9, generator=g, dtype=F64) - 0.6
+    q_t[1] = 0.0  # at its target from the start
+    ep = episode.Episodes(robot=robot, points=["link_9"], q0=torch.zeros(4, 9, dtype=F64),
+                          targets=robot.fk(q_t, ["link_9"]), seeds=[3, 9, 4, 8], budget=60)
+    batch = episode.run(ep, controllers.make("kmf"))
+    assert batch.success[[0, 2, 3]].all() and int(batch.steps[1]) == 0
+    for b in range(4):
+        one = episode.run(checks.rows(ep, [b]), controllers.make("kmf"))
+        last = int(batch.steps[b])
+        assert int(one.steps[0]) == last
+        assert torch.equal(one.trace_q[0, : last + 1], batch.trace_q[b, : last + 1])
