@@ -40,11 +40,11 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # needs every actuator's direction (m <= 6 n); where fewer suffice, no moves (the fused
     # fit needs no S on a chain: its last point moves with every actuator) but min(m, 6 n)
     # orthogonal exploration steps, as many as the local model's largest rank; a local model
-    # from the latest min(m, 6 n) + 3 observations, one fit for all points (DQreg on the sum of squared DQdist by L-BFGS
-    # from the linearised solution, with a proximal term that keeps it near that solution),
-    # control from the first observation on with a small move along the least explored
-    # direction added to each actuation (shrinking within one step of the target, so that
-    # it does not push the robot off a target it is about to reach), one exploration step
+    # from the latest min(m, 6 n) + 3 observations, one fit for all points (DQreg on the sum
+    # of squared DQdist by L-BFGS from the linearised solution, with a proximal term that
+    # keeps it near that solution), control from the first observation on with a small move
+    # along the least explored direction added to each actuation (shrinking within one step
+    # of the target, so that it does not push the robot off a target it is about to reach), one exploration step
     # along that direction when a prediction fails, and positions first: the translations
     # alone are fitted (with a larger ridge) until every point has come within 0.2 m of its
     # target, so that a large rotation does not lead the arm into the wrong solution; an

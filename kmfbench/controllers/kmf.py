@@ -193,7 +193,6 @@ class KMFParams(Params):
     solver: Literal["batched", "torch"] = Field(
         "batched", description="batched: one L-BFGS history per problem; torch: torch.optim.LBFGS alone")
 
-
     @field_validator("explore_steps", mode="before")
     @classmethod
     def _explore_steps(cls, v: object) -> object:
@@ -229,12 +228,11 @@ class KMF(Controller):
         if p.k_over_rank is not None:
             self.k = rank + p.k_over_rank
         discovery = p.discovery
-        if discovery == "auto":
-            discovery = "move" if m <= 6 * n else "none"
-        self.discovery = discovery
+        if discovery == "auto":  # the moves where the local model needs all m directions
+            discovery = "move" if rank == m else "none"
         explore_steps = p.explore_steps
-        if explore_steps == "rank":  # until min(m, 6 n) observations exist
-            explore_steps = max(rank - (m if discovery == "move" else 0), 0)
+        if explore_steps == "rank":  # until min(m, 6 n) observations exist: the m moves give as many
+            explore_steps = 0 if discovery == "move" else rank
         self.min_obs = min(self.k, p.min_observations or self.k)
         self.targets = targets
         cap = ctx.budget + 1
