@@ -6,7 +6,7 @@ import pytest
 import torch
 
 from kmfbench import checks, controllers, dq, dqreg, episode, lbfgs
-from kmfbench.controllers.base import Phase
+from kmfbench.controllers.base import Phase, PositionsFirst
 from kmfbench.controllers.kmf import KMF, KMFParams, adapted_ridge
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
@@ -376,13 +376,41 @@ def test_positions_first_ignores_the_targets_rotations_until_every_point_is_with
     def same(a, b, atol=0.0):
         return a.shape == b.shape and torch.allclose(a, b, rtol=0, atol=atol)
 
-    # never within 1 um: the same targets' positions give the same moves, whatever their rotations
-    # (to the rounding of the turned targets' translations, 1e-17 m)
-    assert same(run(target, position_first=1e-6), run(turned, position_first=1e-6), atol=1e-12)
+    # never within 1 um, and no end on a stall: the same targets' positions give the same moves,
+    # whatever their rotations (to the rounding of the turned targets' translations, 1e-17 m)
+    endless = {"position_first": 1e-6, "position_patience": None}
+    assert same(run(target, **endless), run(turned, **endless), atol=1e-12)
     assert not same(run(target, position_first=None), run(turned, position_first=None), atol=1e-3)
     # within reach from the start (10 m): the phase ends at once, as if it were not there
     assert same(run(target, position_first=10.0), run(target, position_first=None))
-    assert not same(run(target, position_first=1e-6), run(target, position_first=None), atol=1e-3)
+    assert not same(run(target, **endless), run(target, position_first=None), atol=1e-3)
+    # with the default end on a stall the phase ends once the positions stop nearing, well before
+    # the budget, and the rotations then move the arm
+    stalling = run(turned, position_first=1e-6)
+    assert stalling.shape[0] > 10 and not same(stalling, run(turned, **endless), atol=1e-3)
+
+
+def test_positions_first_ends_after_patience_steps_without_a_five_percent_gain():
+    target = dq.from_pose(torch.zeros(2, 1, 3, dtype=F64), dq.identity((2, 1), F64)[..., :4])
+
+    def at(gaps):  # poses at these distances from the targets' positions (rotations kept)
+        t = torch.zeros(len(gaps), 1, 3, dtype=F64)
+        t[:, 0, 0] = torch.tensor(gaps, dtype=F64)
+        return dq.from_pose(t, dq.identity((len(gaps), 1), F64)[..., :4])
+
+    # episode 0 gains 10 % once, then 1 % a step: its 4th step without a 5 % gain ends the phase;
+    # episode 1 gains 10 % every step and stays in it
+    gaps = [(1.0, 1.0), (0.9, 0.9), (0.89, 0.81), (0.88, 0.729), (0.87, 0.656), (0.86, 0.59), (0.85, 0.531)]
+    both = torch.arange(2)
+    for patience, far_expected in [(4, [[True, True]] * 5 + [[False, True]] * 2), (None, [[True, True]] * 7)]:
+        phase = PositionsFirst(2, 1e-3, patience=patience)
+        far = [phase.targets(at(g), target, both)[1].tolist() for g in gaps]
+        assert far == far_expected
+    # an episode's count moves only with its own steps (batch invariance): episode 0 alone
+    alone = PositionsFirst(2, 1e-3, patience=4)
+    one = torch.tensor([0])
+    far = [alone.targets(at(g[:1]), target[:1], one)[1].item() for g in gaps]
+    assert far == [True] * 5 + [False] * 2 and not alone.positioned[1]
 
 
 def test_the_adaptive_ridge_halves_after_a_good_prediction_and_doubles_after_a_miss():

@@ -47,7 +47,8 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # of the target, so that it does not push the robot off a target it is about to reach), one exploration step
     # along that direction when a prediction fails, and positions first: the translations
     # alone are fitted (with a larger ridge) until every point has come within 0.2 m of its
-    # target, so that a large rotation does not lead the arm into the wrong solution; an
+    # target, so that a large rotation does not lead the arm into the wrong solution, or
+    # until that phase stalls (4 steps without a 5 % gain: the class default); an
     # adaptive ridge, from 0.01 down to 1e-4 while the local model predicts well; and a
     # damping of the actuation's size (as damped least squares), so that near a target a
     # redundant robot is not moved along its self-motion, which the model credits with a

@@ -94,19 +94,37 @@ class PositionsFirst:
     into another solution for that rotation, where the distance has a local minimum
     (kmf9's segments: ``reports/robustness-10k``); the positions, reached first, choose
     the solution. ``reach`` None: no such phase.
+
+    The phase also ends once it stalls: when the worst point's distance to its target's
+    position has not fallen below ``1 - STALL_PROGRESS`` times its smallest value so far
+    for ``patience`` steps in a row (None: never). The positions alone may have no nearer
+    reachable arrangement than where the phase stands (the Panda's three points from its
+    ready pose: ``reports/panda-start``); rotations and positions together go on from there.
     """
 
-    def __init__(self, B: int, reach: float | None, device: torch.device | str = "cpu"):
-        self.reach = reach
+    STALL_PROGRESS = 0.05  #: the part of its best by which the gap must shrink to count as progress
+
+    def __init__(self, B: int, reach: float | None, device: torch.device | str = "cpu",
+                 patience: int | None = None, dtype: torch.dtype = torch.float64):
+        self.reach, self.patience = reach, patience
         self.positioned = torch.zeros(B, dtype=torch.bool, device=device)
+        self.best = torch.full((B,), float("inf"), dtype=dtype, device=device)
+        self.stalled = torch.zeros(B, dtype=torch.long, device=device)
 
     def targets(self, obs: Tensor, targets: Tensor, rows: Tensor) -> tuple[Tensor, Tensor | None]:
         """The targets (R, n, 8) of the rows (R,) at poses ``obs`` (R, n, 8): toward the
-        positions alone where still far, and which rows are (R,) bool (None without a phase)."""
+        positions alone where still far, and which rows are (R,) bool (None without a phase).
+        One call per control step of those rows."""
         if self.reach is None:
             return targets, None
         gap = (dq.translation(targets) - dq.translation(obs)).norm(dim=-1).amax(-1)
         self.positioned[rows] |= gap <= self.reach
+        if self.patience is not None:
+            best = self.best[rows]
+            better = gap < (1.0 - self.STALL_PROGRESS) * best
+            self.best[rows] = torch.where(better, gap, best)
+            self.stalled[rows] = torch.where(better, 0, self.stalled[rows] + 1)
+            self.positioned[rows] |= self.stalled[rows] >= self.patience
         far = ~self.positioned[rows]
         moved = dq.from_pose(dq.translation(targets), obs[..., :4])
         return torch.where(far.view(-1, 1, 1), moved, targets), far
@@ -116,6 +134,10 @@ class PositionsFirst:
 POSITION_FIRST = Field(None, gt=0, description="positions first (m), as kmf's: the rotations weigh nothing in the "
                                                "step until every point has come within this distance of its "
                                                "target's position")
+#: and its end on a stall (kmf's too)
+POSITION_PATIENCE = Field(4, ge=1, description="positions first also ends after this many steps in a row in which "
+                                               "the worst point's distance to its target's position has not fallen "
+                                               "below 0.95 times its best (a stalled phase; null: only within reach)")
 
 
 class Params(BaseModel):

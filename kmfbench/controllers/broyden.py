@@ -19,7 +19,15 @@ import torch
 from pydantic import Field
 
 from kmfbench import dq
-from kmfbench.controllers.base import POSITION_FIRST, Context, Controller, Params, Phase, PositionsFirst
+from kmfbench.controllers.base import (
+    POSITION_FIRST,
+    POSITION_PATIENCE,
+    Context,
+    Controller,
+    Params,
+    Phase,
+    PositionsFirst,
+)
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 from kmfbench.controllers.probing import Probing
 
@@ -35,6 +43,7 @@ class BroydenParams(Params):
     alpha: float = Field(1.0, gt=0, le=1, description="Broyden update gain")
     interpolation: Literal["decoupled", "screw"] = "decoupled"
     position_first: float | None = POSITION_FIRST
+    position_patience: int | None = POSITION_PATIENCE
 
 
 class Broyden(Controller):
@@ -47,7 +56,7 @@ class Broyden(Controller):
         self.J = torch.zeros(B, 6 * n, self.m, dtype=obs.dtype)
         self.probe = Probing(B, self.m, self.params.probe, obs.dtype)
         self.before = obs
-        self.first = PositionsFirst(B, self.params.position_first, obs.device)
+        self.first = PositionsFirst(B, self.params.position_first, obs.device, self.params.position_patience, obs.dtype)
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
         p: BroydenParams = self.params

@@ -62,7 +62,9 @@ least; ``excite`` adds a small move along that direction to every control actuat
 intermediate targets that keep the current rotations, until every point has come within
 that distance of its target's position (a large rotation to make otherwise leads a chain
 of three-joint segments into the segments' other solution for that rotation, where the
-distance has a local minimum: ``reports/robustness-10k``); ``ridge_min`` adapts each episode's
+distance has a local minimum: ``reports/robustness-10k``) or, with ``position_patience``,
+until the phase stalls (the positions alone may have no nearer reachable arrangement:
+``reports/panda-start``); ``ridge_min`` adapts each episode's
 ridge as a Levenberg-Marquardt damping, halved after a control step that its local model
 predicted well and doubled after one it missed, between ``ridge_min`` and ``ridge`` (a small
 ridge lets the last steps to the target use the directions its neighbours span least, a
@@ -89,7 +91,7 @@ from pydantic import Field, field_validator
 
 from kmfbench import dq, dqreg, seeding
 from kmfbench.controllers import combining
-from kmfbench.controllers.base import Context, Controller, Params, Phase, PositionsFirst
+from kmfbench.controllers.base import POSITION_PATIENCE, Context, Controller, Params, Phase, PositionsFirst
 from kmfbench.controllers.memory import Memory
 from kmfbench.controllers.probing import Probing
 
@@ -147,6 +149,7 @@ class KMFParams(Params):
                                 "(m) of its target's position, the intermediate targets keep the current "
                                 "rotations and DQreg fits the displacements' translations alone, with the ridge "
                                 "position_ridge (default: rotations and translations from the start)")
+    position_patience: int | None = POSITION_PATIENCE
     position_ridge: float = Field(1.0, ge=0, description="the ridge of DQreg while positions come first (see ridge)")
     discovery: Literal["move", "given", "none", "auto"] = Field(
         "move", description="actuator discovery (eq. 17): move each actuator once; given: S from the simulator; "
@@ -260,7 +263,7 @@ class KMF(Controller):
         self.before = obs
         self.phase = torch.full((B,), -1, dtype=torch.long)
         self.pred = dq.identity((B, n), obs.dtype)
-        self.first = PositionsFirst(B, p.position_first, obs.device)
+        self.first = PositionsFirst(B, p.position_first, obs.device, p.position_patience, obs.dtype)
         self.ridge = torch.full((B,), p.ridge, dtype=obs.dtype, device=obs.device)
 
     # -------------------------------------------------------------------- act

@@ -16,7 +16,15 @@ from typing import Literal
 import torch
 from pydantic import Field
 
-from kmfbench.controllers.base import POSITION_FIRST, Context, Controller, Params, Phase, PositionsFirst
+from kmfbench.controllers.base import (
+    POSITION_FIRST,
+    POSITION_PATIENCE,
+    Context,
+    Controller,
+    Params,
+    Phase,
+    PositionsFirst,
+)
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 
 Tensor = torch.Tensor
@@ -31,6 +39,7 @@ class OracleParams(Params):
     interpolation: Literal["decoupled", "screw"] = "decoupled"
     feedback: Literal["camera", "model"] = Field("camera", description="where the current poses come from")
     position_first: float | None = POSITION_FIRST
+    position_patience: int | None = POSITION_PATIENCE
 
 
 class Oracle(Controller):
@@ -42,7 +51,8 @@ class Oracle(Controller):
             raise ValueError("the oracle needs the model")
         self.model = ctx.model
         self.targets = targets
-        self.first = PositionsFirst(obs.shape[0], self.params.position_first, obs.device)
+        self.first = PositionsFirst(obs.shape[0], self.params.position_first, obs.device,
+                                    self.params.position_patience, obs.dtype)
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
         p: OracleParams = self.params

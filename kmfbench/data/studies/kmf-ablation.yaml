@@ -98,6 +98,7 @@ controllers:
   - {name: kmf, label: untapered-excitation, params: {excite_taper: null}}
   - {name: kmf, label: rotations-from-the-start, params: {position_first: null}}
   - {name: kmf, label: positions-to-0.1, params: {position_first: 0.1}}
+  - {name: kmf, label: positions-until-reach, params: {position_patience: null}}
   - {name: kmf, label: position-ridge=0.01, params: {position_ridge: 0.01}}
   - {name: kmf, label: wait-for-k, params: {min_observations: null}}
   - {name: kmf, label: explore-2-first, params: {explore_steps: 2}}
