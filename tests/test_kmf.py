@@ -391,7 +391,7 @@ def test_positions_first_ignores_the_targets_rotations_until_every_point_is_with
 
 
 def test_positions_first_ends_after_patience_steps_without_a_five_percent_gain():
-    target = dq.from_pose(torch.zeros(2, 1, 3, dtype=F64), dq.identity((2, 1), F64)[..., :4])
+    target = dq.from_pose(torch.zeros(3, 1, 3, dtype=F64), dq.identity((3, 1), F64)[..., :4])
 
     def at(gaps):  # poses at these distances from the targets' positions (rotations kept)
         t = torch.zeros(len(gaps), 1, 3, dtype=F64)
@@ -399,18 +399,28 @@ def test_positions_first_ends_after_patience_steps_without_a_five_percent_gain()
         return dq.from_pose(t, dq.identity((len(gaps), 1), F64)[..., :4])
 
     # episode 0 gains 10 % once, then 1 % a step: its 4th step without a 5 % gain ends the phase;
-    # episode 1 gains 10 % every step and stays in it
-    gaps = [(1.0, 1.0), (0.9, 0.9), (0.89, 0.81), (0.88, 0.729), (0.87, 0.656), (0.86, 0.59), (0.85, 0.531)]
-    both = torch.arange(2)
-    for patience, far_expected in [(4, [[True, True]] * 5 + [[False, True]] * 2), (None, [[True, True]] * 7)]:
-        phase = PositionsFirst(2, 1e-3, patience=patience)
-        far = [phase.targets(at(g), target, both)[1].tolist() for g in gaps]
+    # episode 1 gains 10 % every step, and episode 2 never 5 % (a phase that has not gained does
+    # not stall): both stay in it
+    gaps = [(1.0, 1.0, 1.0), (0.9, 0.9, 0.99), (0.89, 0.81, 0.98), (0.88, 0.729, 0.97),
+            (0.87, 0.656, 0.96), (0.86, 0.59, 0.95), (0.85, 0.531, 0.94)]
+    rows = torch.arange(3)
+    for patience, far_expected in [(4, [[True] * 3] * 5 + [[False, True, True]] * 2), (None, [[True] * 3] * 7)]:
+        phase = PositionsFirst(3, 1e-3, patience=patience)
+        far = [phase.targets(at(g), target, rows)[1].tolist() for g in gaps]
         assert far == far_expected
+    # a step the model mispredicted starts the count anew: episode 0 missed after its 4th step
+    phase = PositionsFirst(3, 1e-3, patience=4)
+    far = []
+    for i, g in enumerate(gaps):
+        far.append(phase.targets(at(g), target, rows)[1][0].item())
+        if i == 3:
+            phase.missed(torch.tensor([0]))
+    assert far == [True] * 7
     # an episode's count moves only with its own steps (batch invariance): episode 0 alone
-    alone = PositionsFirst(2, 1e-3, patience=4)
+    alone = PositionsFirst(3, 1e-3, patience=4)
     one = torch.tensor([0])
     far = [alone.targets(at(g[:1]), target[:1], one)[1].item() for g in gaps]
-    assert far == [True] * 5 + [False] * 2 and not alone.positioned[1]
+    assert far == [True] * 5 + [False] * 2 and not alone.positioned[1:].any()
 
 
 def test_the_adaptive_ridge_halves_after_a_good_prediction_and_doubles_after_a_miss():

@@ -95,11 +95,16 @@ class PositionsFirst:
     (kmf9's segments: ``reports/robustness-10k``); the positions, reached first, choose
     the solution. ``reach`` None: no such phase.
 
-    The phase also ends once it stalls: when the worst point's distance to its target's
-    position has not fallen below ``1 - STALL_PROGRESS`` times its smallest value so far
-    for ``patience`` steps in a row (None: never). The positions alone may have no nearer
-    reachable arrangement than where the phase stands (the Panda's three points from its
-    ready pose: ``reports/panda-start``); rotations and positions together go on from there.
+    The phase also ends once it stalls (``patience`` None: never): when, after it has once
+    brought the worst point's distance to its target's position below ``1 - STALL_PROGRESS``
+    times its value at the phase's first step, that distance has not fallen below
+    ``1 - STALL_PROGRESS`` times its smallest value so far for ``patience`` steps in a row.
+    The translations alone can stop nearing their targets well outside ``reach`` (the
+    Panda's three points from franka_ros's start pose: ``reports/panda-start``); rotations
+    and positions together go on from there. A phase that has not yet gained does not
+    stall: its controller's model may still be wrong (a robot changed under it:
+    ``reports/adaptation``). A controller that checks its predictions calls
+    :meth:`missed` after a step its model mispredicted, which starts the count anew.
     """
 
     STALL_PROGRESS = 0.05  #: the part of its best by which the gap must shrink to count as progress
@@ -109,6 +114,7 @@ class PositionsFirst:
         self.reach, self.patience = reach, patience
         self.positioned = torch.zeros(B, dtype=torch.bool, device=device)
         self.best = torch.full((B,), float("inf"), dtype=dtype, device=device)
+        self.gained = torch.zeros(B, dtype=torch.bool, device=device)
         self.stalled = torch.zeros(B, dtype=torch.long, device=device)
 
     def targets(self, obs: Tensor, targets: Tensor, rows: Tensor) -> tuple[Tensor, Tensor | None]:
@@ -122,12 +128,17 @@ class PositionsFirst:
         if self.patience is not None:
             best = self.best[rows]
             better = gap < (1.0 - self.STALL_PROGRESS) * best
+            self.gained[rows] |= better & torch.isfinite(best)
             self.best[rows] = torch.where(better, gap, best)
-            self.stalled[rows] = torch.where(better, 0, self.stalled[rows] + 1)
+            self.stalled[rows] = torch.where(better | ~self.gained[rows], 0, self.stalled[rows] + 1)
             self.positioned[rows] |= self.stalled[rows] >= self.patience
         far = ~self.positioned[rows]
         moved = dq.from_pose(dq.translation(targets), obs[..., :4])
         return torch.where(far.view(-1, 1, 1), moved, targets), far
+
+    def missed(self, rows: Tensor) -> None:
+        """The model of the episodes ``rows`` mispredicted their last step: no stall so far."""
+        self.stalled[rows] = 0
 
 
 #: the ``position_first`` parameter of the baselines that take kmf's phase as an option
@@ -137,7 +148,8 @@ POSITION_FIRST = Field(None, gt=0, description="positions first (m), as kmf's: t
 #: and its end on a stall (kmf's too)
 POSITION_PATIENCE = Field(4, ge=1, description="positions first also ends after this many steps in a row in which "
                                                "the worst point's distance to its target's position has not fallen "
-                                               "below 0.95 times its best (a stalled phase; null: only within reach)")
+                                               "below 0.95 times its best, once it has fallen below 0.95 times its "
+                                               "first (a stalled phase; null: only within reach)")
 
 
 class Params(BaseModel):

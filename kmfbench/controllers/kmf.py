@@ -63,8 +63,8 @@ intermediate targets that keep the current rotations, until every point has come
 that distance of its target's position (a large rotation to make otherwise leads a chain
 of three-joint segments into the segments' other solution for that rotation, where the
 distance has a local minimum: ``reports/robustness-10k``) or, with ``position_patience``,
-until the phase stalls (the positions alone may have no nearer reachable arrangement:
-``reports/panda-start``); ``ridge_min`` adapts each episode's
+until the phase stalls, its distance no longer falling while the local model predicts its
+steps (``reports/panda-start``); ``ridge_min`` adapts each episode's
 ridge as a Levenberg-Marquardt damping, halved after a control step that its local model
 predicted well and doubled after one it missed, between ``ridge_min`` and ``ridge`` (a small
 ridge lets the last steps to the target use the directions its neighbours span least, a
@@ -364,6 +364,7 @@ class KMF(Controller):
                 self.ridge[cr] = adapted_ridge(self.ridge[cr], err / size.clamp(min=1e-12), p)
             bad = cr[err > p.reexplore_threshold]
             self.explore_left[bad] = p.reexplore_steps
+            self.first.missed(bad)  # a positions-first phase stalls only where the model predicts
 
 
 def adapted_ridge(ridge: Tensor, miss: Tensor, p: KMFParams) -> Tensor:
