@@ -40,6 +40,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -65,6 +66,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: null
+    position_patience: 4
 - name: oracle
   params:
     restarts: 8
@@ -81,6 +83,7 @@ controllers:
     interpolation: decoupled
     feedback: camera
     position_first: null
+    position_patience: 4
 - name: oracle-servo
   label: oracle-model
   params:
@@ -90,6 +93,7 @@ controllers:
     interpolation: decoupled
     feedback: model
     position_first: null
+    position_patience: 4
 tasks:
 - name: nominal
   control_points:

@@ -17,46 +17,56 @@ notes: "**kmf against broyden** (success with its Wilson 95 % interval; median s
   \ on kmf9 (100 % with either arrangement against 87 and 88 %),\n  on the Panda's\
   \ end effector (100 against 72 %) and iiwa14's (100 against 89 %), and on\n  snake20's\
   \ end effector (100 % [96, 100] against 82 % [73, 88]) and with three points\n \
-  \ (79 % [70, 86] against 54 % [44, 63]).\n- Its median steps are at most 0.8 x broyden's\
-  \ on the Panda's end effector (22.5 against\n  40) and on snake20 with three points\
-  \ (91.5 against 123, 0.74 x); 0.88 x on kmf9's end\n  effector (23 against 26) and\
-  \ 0.9 x on iiwa14's (30.5 against 34); equal on kmf9 and ur5\n  with three points\
-  \ and on planar2's end effector; 1.06 to 1.17 x on the Panda with three\n  points\
-  \ (19 against 18), on ur5's end effector (19 against 17) and on planar2 with three\n\
-  \  points (7 against 6); 1.25 x on snake20's end effector (52 against 41.5) and\
-  \ 1.3 x on\n  iiwa14 with three points (26 against 20).\n- What the traces show\
-  \ (the phase columns of results.csv): broyden probes each actuator\n  once (m steps).\
-  \ kmf does so where its local model needs every actuator's direction (m\n  <= 6\
-  \ n: three points of these arms, planar2, ur5); where fewer suffice (an end effector\n\
-  \  of more than 6 joints, snake20 with three points) it explores min(m, 6 n) orthogonal\n\
-  \  steps instead, and it explores again after a prediction that missed. Where kmf\
-  \ takes\n  more steps it takes more control steps or re-explores: iiwa14 with three\
-  \ points, 7\n  probes, 1 exploration and 19 control steps against broyden's 7 probes\
-  \ and 13 control\n  steps; snake20's end effector, 14 exploration (6 at the start)\
-  \ and 38 control steps\n  against 20 probes and 22 control steps. The goal (kmf's\
-  \ success at least broyden's and\n  its median steps at most 0.8 x broyden's on\
-  \ every robot) is met for success, and for\n  steps on two of the twelve robot and\
-  \ arrangement pairs.\n\n**Exploration instead of discovery** (kmf-with-discovery:\
-  \ kmf as it was before, moving\neach actuator once to learn S, then fitting the\
-  \ latest m + 3 observations; it reproduces\nthat kmf's every episode). kmf's fused\
-  \ fit needs S only to choose the point whose\nactuators it moves, and on a chain\
-  \ the last point moves with every actuator: where m > 6 n\nkmf makes no discovery\
-  \ moves but explores min(m, 6 n) orthogonal steps (as many as a local\nmodel of\
-  \ n points' displacements can use) and fits the latest min(m, 6 n) + 3\nobservations.\
-  \ On snake20's end effector this lifts success from 94 % [88, 97] to 100 % and\n\
-  cuts the median steps from 67.5 to 52; with three points 75 to 79 % and 96 to 91.5\
-  \ steps;\nkmf9's end effector 26 to 23 steps, the Panda's 24 to 22.5; iiwa14's end\
-  \ effector takes 30.5\nsteps against 29. Where m <= 6 n nothing changes.\n\n**The\
-  \ action damping** (kmf-undamped: kmf without it). kmf adds the size of the actuation\n\
-  its weights give to DQreg's objective (0.01 relative), as damped least squares does\
-  \ with\na Jacobian. Without it kmf reaches 92 % [85, 96] of snake20's targets with\
-  \ the end\neffector and 72 % [63, 80] with three points (100 and 79 % with it),\
-  \ and 98 % on iiwa14's\nend effector (100 % with it); on the other cells the two\
-  \ are within a target of each\nother, the undamped one taking up to 3 steps more\
-  \ (kmf9's end effector: 26 against 23; on planar2 with three points half a step\
-  \ fewer).\nNear a target, a local model fitted to the recent moves credits moves\
-  \ along a redundant\nrobot's self-motion with displacements they do not make; the\
-  \ damping keeps such moves\nsmall (`reports/precision`, `benchmarks/near_target_steps.py`).\n"
+  \ (84 % [76, 90] against 54 % [44, 63]).\n- Its median steps are at most 0.8 x broyden's\
+  \ on three of the twelve pairs:\n  - the Panda's end effector: 22 against 40 (0.55\
+  \ x);\n  - snake20 with three points: 79 against 123 (0.64 x);\n  - iiwa14's end\
+  \ effector: 27 against 34 (0.79 x).\n\n  Elsewhere:\n  - 0.88 x on kmf9's end effector\
+  \ (23 against 26);\n  - equal on kmf9 and ur5 with three points and on planar2's\
+  \ end effector;\n  - 1.06 to 1.17 x on the Panda with three points (19 against 18),\
+  \ snake20's end effector\n    (45 against 41.5), iiwa14 with three points (22 against\
+  \ 20), ur5's end effector (19\n    against 17) and planar2 with three points (7\
+  \ against 6).\n- What the traces show (the phase columns of results.csv): broyden\
+  \ probes each actuator\n  once (m steps). kmf does so where its local model needs\
+  \ every actuator's direction (m\n  <= 6 n: three points of these arms, planar2,\
+  \ ur5); where fewer suffice (an end effector\n  of more than 6 joints, snake20 with\
+  \ three points) it explores min(m, 6 n) orthogonal\n  steps instead, and it explores\
+  \ again after a prediction that missed. Where kmf takes\n  more steps it takes more\
+  \ control steps or re-explores:\n  - iiwa14 with three points: 7 probes, 1 exploration\
+  \ and 14.5 control steps, against\n    broyden's 7 probes and 13 control steps;\n\
+  \  - ur5's end effector: 6 probes, 2 exploration and 11 control steps, against 6\
+  \ and 11;\n  - snake20's end effector: 14 exploration (6 at the start) and 31.5\
+  \ control steps,\n    against 20 probes and 21.5 control steps.\n\n  The goal (kmf's\
+  \ success at least broyden's and its median steps at most 0.8 x broyden's\n  on\
+  \ every robot) is met for success, and for steps on three of the twelve robot and\n\
+  \  arrangement pairs.\n\n**Positions first, ended on a stall.** kmf fits the translations\
+  \ alone until every point\nis within 0.2 m of its target's position, or until that\
+  \ phase stalls (its rule:\n`reports/panda-start`, its notes). In this study's previous\
+  \ run (commit ca5704b, the phase\nwithout that end), kmf took:\n\n- on iiwa14, 30.5\
+  \ steps with the end effector and 26 with three points (now 27 and 22);\n- on snake20,\
+  \ 52 with the end effector (at 100 %, as now: 45) and 91.5 with three points\n \
+  \ (at 79 %; now 79 steps at 84 %).\n\nElsewhere it moved by at most half a step.\
+  \ `reports/panda-start` and `reports/hyper-redundancy`\n(kmf-positions-until-reach)\
+  \ measure the same choice side by side.\n\n**Exploration instead of discovery**\
+  \ (kmf-with-discovery: kmf moving each actuator once to\nlearn S, then fitting the\
+  \ latest m + 3 observations). kmf's fused fit needs S only to\nchoose the point\
+  \ whose actuators it moves, and on a chain the last point moves with every\nactuator.\
+  \ Where m > 6 n kmf therefore makes no discovery moves but explores min(m, 6 n)\n\
+  orthogonal steps (as many as a local model of n points' displacements can use) and\
+  \ fits\nthe latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:\n\n\
+  - snake20's end effector: 100 % in 45 steps against 98 % in 67;\n- snake20 with\
+  \ three points: 84 against 79 %, 79 against 85.5 steps;\n- kmf9's end effector 23\
+  \ against 26 steps, the Panda's 22 against 23, iiwa14's 27 against\n  27.\n\nWhere\
+  \ m <= 6 n nothing changes.\n\n**The action damping** (kmf-undamped: kmf without\
+  \ it). kmf adds the size of the actuation\nits weights give to DQreg's objective\
+  \ (0.01 relative), as damped least squares does with\na Jacobian. Without it kmf\
+  \ reaches 92 % [85, 96] of snake20's targets with the end\neffector and 80 % [71,\
+  \ 87] with three points (100 and 84 % with it). On the other cells\nthe two reach\
+  \ the same targets, the undamped one taking up to 3 steps more (kmf9's, the\nPanda's\
+  \ and iiwa14's end effector: 26 against 23, 25 against 22, 30 against 27); on planar2\n\
+  with three points it takes half a step fewer. Near a target, a local model\nfitted\
+  \ to the recent moves credits moves along a redundant robot's self-motion with\n\
+  displacements they do not make; the damping keeps such moves small (`reports/precision`,\n\
+  `benchmarks/near_target_steps.py`).\n"
 seed: 0
 robots:
 - kmf9
@@ -87,6 +97,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -125,6 +136,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -163,6 +175,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -200,6 +213,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -225,6 +239,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: null
+    position_patience: 4
 - name: oracle
   params:
     restarts: 8
@@ -241,6 +256,7 @@ controllers:
     interpolation: decoupled
     feedback: camera
     position_first: null
+    position_patience: 4
 tasks:
 - name: random-targets
   targets:

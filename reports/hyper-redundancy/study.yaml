@@ -10,44 +10,50 @@ description: 'The robots the paper is about: the 20- and 50-joint snakes (the km
   '
 notes: "**Do more control points take fewer steps?** Success with its Wilson 95 %\
   \ interval, then\nthe median steps [quartiles] over all episodes, end effector against\
-  \ three points:\n\n- snake20, kmf: 100 % [96, 100], 22 [14.75, 32] against 100 %\
-  \ [96, 100], 42 [31.5, 51];\n  broyden: 90 % [83, 94], 31 against 94 % [88, 97],\
-  \ 39.\n- snake50, kmf: 90 % [83, 94], 57 [44, 85.25] against 68 % [58, 76], 120\
-  \ [83.75, 150];\n  broyden 68 % [58, 76], 79.5 against 55 % [45, 64], 129.5.\n-\
-  \ kmf explores min(m, 6 n) orthogonal steps at the start (6 for the end effector,\
-  \ 18 for\n  three points) and fits the latest min(m, 6 n) + 3 observations (9 or\
-  \ 21); it explores\n  again where a prediction misses (a median 9 and 21 exploration\
-  \ steps in all on snake20,\n  14 and 36 on snake50).\n- The difference of the median\
-  \ steps, three points minus end effector, over all\n  episodes (a failure counting\
-  \ 150), with a percentile bootstrap 95 % interval (2,000\n  resamples, as `kmfbench\
-  \ compare`): snake20, kmf +20 [+15, +23.5] and broyden +8 [+4.5,\n  +14]; snake50,\
-  \ kmf +63 [+43, +77.5] and broyden +50 [+24, +77]. Every interval lies\n  above\
-  \ zero.\n- The paper's claim does not show here: three points take more steps than\
-  \ the end\n  effector alone on both snakes, with both model-free controllers (kmf's\
-  \ local model of\n  three points has 18 displacement dimensions to identify, the\
-  \ end effector's 6). The\n  goal of 95 % for kmf is met on snake20 with both arrangements,\
-  \ not on snake50 (90 and\n  68 %). On 100 other targets of this kind (one-off runs)\
-  \ snake50 reached 87 % with the\n  end effector and 66 % with three points.\n\n\
-  **Exploration instead of discovery** (kmf-with-discovery: kmf as it was before,\
-  \ which moved\neach actuator once and then fitted the latest m + 3 observations):\
-  \ on snake50 it reaches\n50 % [40, 60] with the end effector and 38 % [29, 48] with\
-  \ three points, in 148 and 150\nsteps; on snake20 100 % with both, in 40 and 38.5\
-  \ steps. Its 50 discovery moves cost a\nthird of the budget, and its 53 neighbours\
-  \ span a path too long for one linear model:\none-off runs with S given (no moves)\
-  \ but the same 53 neighbours reached 70 and 57 % of\nsnake50's targets, with 20\
-  \ neighbours 88 and 63 %. kmf's fused fit needs S only to choose\nits point, and\
-  \ on a chain the last point moves with every actuator: where m > 6 n it makes\n\
-  no discovery moves.\n\n**The action damping** (kmf-undamped: kmf without it): snake20's\
-  \ end effector 95 % [89,\n98] without it, 100 % with it; snake50's 76 % [67, 83]\
-  \ and 90 %; with three points 99 and\n57 % without it (100 and 68 % with it). Where\
-  \ the undamped end effector's\nfailures stall (`python benchmarks/near_target_steps.py\
-  \ --report reports/hyper-redundancy\n--sigma 0.03 --near 0.1`): on snake20, all\
-  \ 5 of its failures come within DQdist 0.1 of the\ntarget; there, a median 68 %\
-  \ of their control steps take the end effector farther away\n(25 % in the successful\
-  \ episodes), and their actuation lies mostly in the null space of\nthe true Jacobian\
-  \ (a median part of 0.99, against 0.89 in the successful episodes and 0.84\nfor\
-  \ a direction drawn at random). On snake50, 16 of kmf-undamped's 24 failures and\
-  \ 6 of\nkmf's 10 come within 0.1 of the target.\n"
+  \ three points:\n\n- snake20, kmf: 100 % [96, 100], 22 [14.75, 31] against 100 %\
+  \ [96, 100], 41 [31.5, 49];\n  broyden: 90 % [83, 94], 31 against 94 % [88, 97],\
+  \ 39.\n- snake50, kmf: 91 % [84, 95], 52 [38.75, 75] against 75 % [66, 82], 95 [72,\
+  \ 149.25];\n  broyden 68 % [58, 76], 79.5 against 55 % [45, 64], 129.5.\n- kmf explores\
+  \ min(m, 6 n) orthogonal steps at the start (6 for the end effector, 18 for\n  three\
+  \ points) and fits the latest min(m, 6 n) + 3 observations (9 or 21); it explores\n\
+  \  again where a prediction misses (a median 9 and 21 exploration steps in all on\
+  \ snake20,\n  15 and 37 on snake50).\n- The difference of the median steps, three\
+  \ points minus end effector, over all\n  episodes (a failure counting 150), with\
+  \ a percentile bootstrap 95 % interval (2,000\n  resamples, as `kmfbench compare`):\
+  \ snake20, kmf +19 [+15.5, +23] and broyden +8 [+4.5,\n  +14]; snake50, kmf +43\
+  \ [+29, +58.5] and broyden +50 [+24, +77]. Every interval lies\n  above zero.\n\
+  - The paper's claim does not show here: three points take more steps than the end\n\
+  \  effector alone on both snakes, with both model-free controllers (kmf's local\
+  \ model of\n  three points has 18 displacement dimensions to identify, the end effector's\
+  \ 6). The\n  goal of 95 % for kmf is met on snake20 with both arrangements, not\
+  \ on snake50 (91 and\n  75 %). On 100 other targets of this kind (one-off runs)\
+  \ snake50 reached 92 % with the\n  end effector and 74 % with three points.\n\n\
+  **Positions first, ended on a stall** (kmf-positions-until-reach: kmf whose positions-first\n\
+  phase lasts until every point is within 0.2 m of its target's position; kmf also\
+  \ ends it\nwhen it stalls, `reports/panda-start`): on snake50 it reaches 90 % [83,\
+  \ 94] with the end\neffector and 68 % [58, 76] with three points, in 57 and 120\
+  \ steps (kmf: 91 and 75 %, in 52\nand 95). On snake20 the two are within a step\
+  \ of each other at the same success.\n\n**Exploration instead of discovery** (kmf-with-discovery:\
+  \ kmf moving each actuator once,\nthen fitting the latest m + 3 observations): on\
+  \ snake50 it reaches 50 % [40, 60] with the\nend effector and 47 % [38, 57] with\
+  \ three points, in 148 and 150 steps; on snake20 100 %\nwith both, in 40 and 38\
+  \ steps. Its 50 discovery moves cost a third of the budget, and its 53\nneighbours\
+  \ span a path too long for one linear model: one-off runs of an earlier kmf (its\n\
+  positions-first phase without the stall rule) with S given (no moves) but the same\
+  \ 53\nneighbours reached 70 and 57 % of snake50's targets, with 20 neighbours 88\
+  \ and 63 %. kmf's\nfused fit needs S only to choose its point, and on a chain the\
+  \ last point moves with every\nactuator: where m > 6 n it makes no discovery moves.\n\
+  \n**The action damping** (kmf-undamped: kmf without it): snake20's end effector\
+  \ 96 % [90,\n98] without it, 100 % with it; snake50's 78 % [69, 85] and 91 %; with\
+  \ three points 98 and\n55 % without it (100 and 75 % with it). Where the undamped\
+  \ end effector's failures stall\n(`python benchmarks/near_target_steps.py --report\
+  \ reports/hyper-redundancy --sigma 0.03\n--near 0.1`): on snake20, all 4 of its\
+  \ failures come within DQdist 0.1 of the target;\nthere, a median 64 % of their\
+  \ control steps take the end effector farther away (22 % in\nthe successful episodes),\
+  \ and their actuation lies mostly in the null space of the true\nJacobian (a median\
+  \ part of 0.99, against 0.89 in the successful episodes and 0.84 for a\ndirection\
+  \ drawn at random). On snake50, 14 of kmf-undamped's 22 failures and 6 of kmf's\
+  \ 9\ncome within 0.1 of the target.\n"
 seed: 0
 robots:
 - snake20
@@ -74,6 +80,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -112,6 +119,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -127,6 +135,45 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.0
+    solver: batched
+- name: kmf
+  label: kmf-positions-until-reach
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: null
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
     solver: batched
 - name: kmf
   label: kmf-with-discovery
@@ -150,6 +197,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -175,6 +223,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: null
+    position_patience: 4
 - name: oracle
   params:
     restarts: 8

@@ -19,9 +19,9 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ zero, the predicted \"no motion\" comes true, and nothing triggers exploration\
   \ (median\n  final DQdist 0.13 on the random targets, 0.25 on the arch).\n- **Two\
   \ choices carry the success rate**: a local model of min(m, 6 n) + 3 observations\n\
-  \  (12 with kmf9's three points) instead of 4 (k=4 loses 24 points on the random\
-  \ targets and 55 on the arch) and one fit for all\n  points instead of averaged\
-  \ per-point fits (averaged keeps 99 and 100 % but takes 49 and\n  45.5 steps against\
+  \  (12 with kmf9's three points) instead of 4 (k=4 loses 20 points on the random\
+  \ targets and 45 on the arch) and one fit for all\n  points instead of averaged\
+  \ per-point fits (averaged keeps 99 and 100 % but takes 48 and\n  45.5 steps against\
   \ 25 and 31; without the action damping, with the adaptive ridge, it\n  lost 20\
   \ and 70 points: the damping holds the averaged fits' actuations in check).\n  Added\
   \ to the\n  paper's controller together they lift it from 25 % to 95 % on the random\
@@ -33,11 +33,17 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ a ridge of 1 meanwhile): without it\n  (rotations-from-the-start) kmf reaches\
   \ 98 % of the random targets in 24 steps, with it\n  100 % in 25; its ridge matters\
   \ (position-ridge=0.01, the ordinary ridge: 97 %), its\n  radius costs steps when\
-  \ small (positions-to-0.1: 30.5 steps on the random targets and\n  87 on the arch,\
+  \ small (positions-to-0.1: 30 steps on the random targets and\n  49.5 on the arch,\
   \ against 25 and 31). Its worth is measured at scale in\n  `reports/robustness-10k`:\
-  \ 97.4 % without, 99.91 % with, over 10,000 targets.\n- **DQreg by L-BFGS**: the\
-  \ default refines the linearised fit with five L-BFGS iterations\n  and a proximal\
-  \ term mu * s * |w - w_lin|^2 (mu = 3). Without the term\n  (lbfgs-without-proximal)\
+  \ 97.4 % without, 99.91 % with, over 10,000 targets. The phase\n  also ends when\
+  \ it stalls (4 control steps in a row in which the worst point's distance\n  to\
+  \ its target's position stays above 0.95 times its smallest value so far, once the\n\
+  \  phase has gained 5 %, counting only steps the local model predicted): without\n\
+  \  that end (positions-until-reach) each of these 140 episodes is the same as kmf's;\
+  \ it\n  matters on the Panda from franka_ros's start pose, on iiwa14 and on\n  the\
+  \ snakes (`reports/panda-start`, `reports/compare-controllers`,\n  `reports/hyper-redundancy`).\n\
+  - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations\n\
+  \  and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term\n  (lbfgs-without-proximal)\
   \ the exact optimum costs 1 step on the random targets, 2.5 on\n  the arch and half\
   \ a step on the 9-DoF target: it fits second-order\n  cross terms of DQLC's ordered\
   \ product, which come from the order of the neighbours,\n  not from the robot. With\
@@ -102,6 +108,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -140,6 +147,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -178,6 +186,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -216,6 +225,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -254,6 +264,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -292,6 +303,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -330,6 +342,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -368,6 +381,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -406,6 +420,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -444,6 +459,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -482,6 +498,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -520,6 +537,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -558,6 +576,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -596,6 +615,7 @@ controllers:
     excite_taper: null
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -634,6 +654,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -672,6 +693,46 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.1
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: kmf
+  label: positions-until-reach
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: null
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -710,6 +771,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 0.01
     discovery: auto
     discovery_delta: null
@@ -748,6 +810,7 @@ controllers:
     excite_taper: 0.15
     min_observations: null
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -786,6 +849,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -824,6 +888,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: none
     discovery_delta: null
@@ -862,6 +927,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -900,6 +966,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -938,6 +1005,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -976,6 +1044,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1014,6 +1083,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1052,6 +1122,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1090,6 +1161,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1128,6 +1200,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1166,6 +1239,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1204,6 +1278,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1242,6 +1317,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1280,6 +1356,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -1317,6 +1394,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -1355,6 +1433,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -1393,6 +1472,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -1431,6 +1511,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null

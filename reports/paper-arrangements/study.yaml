@@ -53,6 +53,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -91,6 +92,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -128,6 +130,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -153,6 +156,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: null
+    position_patience: 4
 - name: oracle
   params:
     restarts: 8
@@ -169,6 +173,7 @@ controllers:
     interpolation: decoupled
     feedback: camera
     position_first: null
+    position_patience: 4
 tasks:
 - name: task1
   targets:

@@ -57,6 +57,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -95,6 +96,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -133,6 +135,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -171,6 +174,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: given
     discovery_delta: null
@@ -209,6 +213,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: given
     discovery_delta: null
@@ -246,6 +251,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -271,6 +277,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: null
+    position_patience: 4
 - name: oracle
   params:
     restarts: 8
@@ -287,6 +294,7 @@ controllers:
     interpolation: decoupled
     feedback: camera
     position_first: null
+    position_patience: 4
 tasks:
 - name: random-targets
   control_points:

@@ -14,7 +14,7 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   keeps that move at full size to the end: with three points it reaches 41 % [32,
   51]
 
-  (kmf9) and 20 % [13, 29] (panda) at sigma 0.003 and none at 0.001, since near the
+  (kmf9) and 17 % [11, 26] (panda) at sigma 0.003 and none at 0.001, since near the
   target
 
   the move is larger than sigma. The default shrinks it in proportion to the distance
@@ -23,7 +23,7 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   within DQdist 0.15 of the target: then kmf reaches 100 % [96, 100] with three points
   at
 
-  every sigma on both robots (median 31 and 23.5 steps at 0.003).
+  every sigma on both robots (median 31 and 23 steps at 0.003).
 
 
   **The end effector alone, and the action damping.** kmf adds the size of the actuation
@@ -38,13 +38,13 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   observations (`reports/compare-controllers`). At sigma 0.003 kmf''s end effector
   reaches
 
-  100 % [96, 100] on kmf9 (32 steps; 78 % [69, 85] undamped) and 91 % [84, 95] on
+  100 % [96, 100] on kmf9 (32 steps; 79 % [70, 86] undamped) and 89 % [81, 94] on
   the Panda
 
-  (32.5 steps; 89 % undamped, in 35.5); at 0.001, 99 % and 89 % (74 and 83 % undamped).
+  (31 steps; 91 % undamped, in 32.5); at 0.001, 99 % and 87 % (75 and 85 % undamped).
   On
 
-  200 other targets of each robot (one-off runs, sigma 0.003) it reached 99 % (kmf9)
+  200 other targets of each robot (one-off runs, sigma 0.003) it reached 98.5 % (kmf9)
   and
 
   96 % (the Panda).
@@ -65,7 +65,7 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   ones (a direction drawn at random: 0.58 and 0.38), and 55 % (kmf9) and 48 % (Panda)
   of
 
-  those steps take the end effector farther from its target (20 % and 17 % in the
+  those steps take the end effector farther from its target (20 % and 19 % in the
 
   successful ones). Its local model, fitted to the recent moves, credits joint motions
 
@@ -74,42 +74,54 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
 
   along its self-motion, and the observed displacement is a small part of the predicted
 
-  one. The damping makes such moves costly: kmf''s commands near the target lie 0.68
+  one. The damping makes such moves costly: kmf''s commands near the target lie 0.67
 
-  (kmf9) and 0.36 (Panda) in the null space in the median successful episode, about
+  (kmf9) and 0.34 (Panda) in the null space in the median successful episode, about
   as
 
   much as a random direction, and kmf9''s end effector fails no target.
 
 
-  The Panda''s 9 failures (kmf at 0.003) are not of that kind (a median null-space
+  The Panda''s 11 failures (kmf at 0.003) are not of that kind (a median null-space
   part of
 
-  0.30): they end 0.0036 to 0.0148 from the target (DQdist), 8 of them with a joint
-  at its
+  0.30): 10 of them end with panda_joint4 within 2 mrad of its upper limit, 7 to 29
+  mm from
 
-  limit (within 0.0007 rad; seven of them panda_joint4 at its upper limit of -0.07
-  rad, one
+  the target, and the eleventh with panda_joint6 at its lower limit (a one-off rerun).
+  The
 
-  panda_joint6 at its lower) and the ninth with panda_joint4 1.8 mrad from it (a one-off
+  Panda starts at its zero configuration brought within the limits, panda_joint4 at
+  -0.0698
 
-  rerun): kmf knows no joint limits, and its local model, fitted to moves that the
-  limit
+  rad, on the stretched side of the elbow''s fold: the shoulder-wrist distance is
+  largest at
 
-  cut short, does not lead the joint off it. The goal of 95 % at sigma 0.003 is met
+  panda_joint4 = -0.467 rad, and a target bent further than -0.868 rad needs a distance
+  that
 
-  with three points on both robots and with kmf9''s end effector, not with the Panda''s.
+  the stretched side gives only beyond the limit (`reports/panda-start`, its notes).
+  From
 
-  Re-exploring after a step whose prediction missed by more than 0.8 of its size (a
-  one-off
+  franka_ros''s start pose, on the bent side, kmf''s end effector reaches every one
+  of these
 
-  variant of an earlier kmf, with discovery moves and without the damping) raised
-  kmf9''s end
+  targets at 0.003 (100 % [96, 100], against broyden''s 83 %). The goal of 95 % at
+  sigma
 
-  effector from 90 % to 98 % on these targets, but only from 90.5 % to 92.5 % on the
-  200
+  0.003 is met with three points on both robots and with kmf9''s end effector; with
+  the
 
-  others.
+  Panda''s, from the start pose and not from home (89 %). Re-exploring after a step
+  whose
+
+  prediction missed by more than 0.8 of its size (a one-off variant of an earlier
+  kmf, with
+
+  discovery moves and without the damping) raised kmf9''s end effector from 90 % to
+  98 % on
+
+  these targets, but only from 90.5 % to 92.5 % on the 200 others.
 
   '
 seed: 0
@@ -138,6 +150,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -176,6 +189,7 @@ controllers:
     excite_taper: null
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -214,6 +228,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -239,6 +254,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: null
+    position_patience: 4
 - name: oracle
   params:
     restarts: 8

@@ -56,11 +56,13 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   steps.
 
 
-  The same phase in broyden (broyden-positions-first) lifts it from 90.4 % to 92.8
-  %: 536
+  The same phase in broyden (broyden-positions-first, which also ends it on a stall
+  as kmf
 
-  of its 717 failures still end in a segment''s other solution (the phase helps kmf
-  more than
+  does) lifts it from 90.4 % to 92.7 %: 541 of its 730 failures still end in a segment''s
+  other
+
+  solution (the phase helps kmf more than
 
   broyden; why is not measured here). The planning oracle, which solves inverse kinematics
 
@@ -116,6 +118,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -154,6 +157,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -179,6 +183,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: null
+    position_patience: 4
 - name: broyden
   label: broyden-positions-first
   params:
@@ -189,6 +194,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: 0.2
+    position_patience: 4
 - name: oracle
   params:
     restarts: 8

@@ -32,6 +32,7 @@ controllers:
     excite_taper: 0.15
     min_observations: 1
     position_first: 0.2
+    position_patience: 4
     position_ridge: 1.0
     discovery: auto
     discovery_delta: null
@@ -69,6 +70,7 @@ controllers:
     excite_taper: null
     min_observations: null
     position_first: null
+    position_patience: 4
     position_ridge: 1.0
     discovery: move
     discovery_delta: null
@@ -94,6 +96,7 @@ controllers:
     alpha: 1.0
     interpolation: decoupled
     position_first: null
+    position_patience: 4
 - name: oracle
   params:
     restarts: 8
@@ -110,6 +113,7 @@ controllers:
     interpolation: decoupled
     feedback: camera
     position_first: null
+    position_patience: 4
 tasks:
 - name: random-targets
   control_points:

@@ -17,46 +17,70 @@ notes: |
     often beyond the intervals on kmf9 (100 % with either arrangement against 87 and 88 %),
     on the Panda's end effector (100 against 72 %) and iiwa14's (100 against 89 %), and on
     snake20's end effector (100 % [96, 100] against 82 % [73, 88]) and with three points
-    (79 % [70, 86] against 54 % [44, 63]).
-  - Its median steps are at most 0.8 x broyden's on the Panda's end effector (22.5 against
-    40) and on snake20 with three points (91.5 against 123, 0.74 x); 0.88 x on kmf9's end
-    effector (23 against 26) and 0.9 x on iiwa14's (30.5 against 34); equal on kmf9 and ur5
-    with three points and on planar2's end effector; 1.06 to 1.17 x on the Panda with three
-    points (19 against 18), on ur5's end effector (19 against 17) and on planar2 with three
-    points (7 against 6); 1.25 x on snake20's end effector (52 against 41.5) and 1.3 x on
-    iiwa14 with three points (26 against 20).
+    (84 % [76, 90] against 54 % [44, 63]).
+  - Its median steps are at most 0.8 x broyden's on three of the twelve pairs:
+    - the Panda's end effector: 22 against 40 (0.55 x);
+    - snake20 with three points: 79 against 123 (0.64 x);
+    - iiwa14's end effector: 27 against 34 (0.79 x).
+
+    Elsewhere:
+    - 0.88 x on kmf9's end effector (23 against 26);
+    - equal on kmf9 and ur5 with three points and on planar2's end effector;
+    - 1.06 to 1.17 x on the Panda with three points (19 against 18), snake20's end effector
+      (45 against 41.5), iiwa14 with three points (22 against 20), ur5's end effector (19
+      against 17) and planar2 with three points (7 against 6).
   - What the traces show (the phase columns of results.csv): broyden probes each actuator
     once (m steps). kmf does so where its local model needs every actuator's direction (m
     <= 6 n: three points of these arms, planar2, ur5); where fewer suffice (an end effector
     of more than 6 joints, snake20 with three points) it explores min(m, 6 n) orthogonal
     steps instead, and it explores again after a prediction that missed. Where kmf takes
-    more steps it takes more control steps or re-explores: iiwa14 with three points, 7
-    probes, 1 exploration and 19 control steps against broyden's 7 probes and 13 control
-    steps; snake20's end effector, 14 exploration (6 at the start) and 38 control steps
-    against 20 probes and 22 control steps. The goal (kmf's success at least broyden's and
-    its median steps at most 0.8 x broyden's on every robot) is met for success, and for
-    steps on two of the twelve robot and arrangement pairs.
+    more steps it takes more control steps or re-explores:
+    - iiwa14 with three points: 7 probes, 1 exploration and 14.5 control steps, against
+      broyden's 7 probes and 13 control steps;
+    - ur5's end effector: 6 probes, 2 exploration and 11 control steps, against 6 and 11;
+    - snake20's end effector: 14 exploration (6 at the start) and 31.5 control steps,
+      against 20 probes and 21.5 control steps.
 
-  **Exploration instead of discovery** (kmf-with-discovery: kmf as it was before, moving
-  each actuator once to learn S, then fitting the latest m + 3 observations; it reproduces
-  that kmf's every episode). kmf's fused fit needs S only to choose the point whose
-  actuators it moves, and on a chain the last point moves with every actuator: where m > 6 n
-  kmf makes no discovery moves but explores min(m, 6 n) orthogonal steps (as many as a local
-  model of n points' displacements can use) and fits the latest min(m, 6 n) + 3
-  observations. On snake20's end effector this lifts success from 94 % [88, 97] to 100 % and
-  cuts the median steps from 67.5 to 52; with three points 75 to 79 % and 96 to 91.5 steps;
-  kmf9's end effector 26 to 23 steps, the Panda's 24 to 22.5; iiwa14's end effector takes 30.5
-  steps against 29. Where m <= 6 n nothing changes.
+    The goal (kmf's success at least broyden's and its median steps at most 0.8 x broyden's
+    on every robot) is met for success, and for steps on three of the twelve robot and
+    arrangement pairs.
+
+  **Positions first, ended on a stall.** kmf fits the translations alone until every point
+  is within 0.2 m of its target's position, or until that phase stalls (its rule:
+  `reports/panda-start`, its notes). In this study's previous run (commit ca5704b, the phase
+  without that end), kmf took:
+
+  - on iiwa14, 30.5 steps with the end effector and 26 with three points (now 27 and 22);
+  - on snake20, 52 with the end effector (at 100 %, as now: 45) and 91.5 with three points
+    (at 79 %; now 79 steps at 84 %).
+
+  Elsewhere it moved by at most half a step. `reports/panda-start` and `reports/hyper-redundancy`
+  (kmf-positions-until-reach) measure the same choice side by side.
+
+  **Exploration instead of discovery** (kmf-with-discovery: kmf moving each actuator once to
+  learn S, then fitting the latest m + 3 observations). kmf's fused fit needs S only to
+  choose the point whose actuators it moves, and on a chain the last point moves with every
+  actuator. Where m > 6 n kmf therefore makes no discovery moves but explores min(m, 6 n)
+  orthogonal steps (as many as a local model of n points' displacements can use) and fits
+  the latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:
+
+  - snake20's end effector: 100 % in 45 steps against 98 % in 67;
+  - snake20 with three points: 84 against 79 %, 79 against 85.5 steps;
+  - kmf9's end effector 23 against 26 steps, the Panda's 22 against 23, iiwa14's 27 against
+    27.
+
+  Where m <= 6 n nothing changes.
 
   **The action damping** (kmf-undamped: kmf without it). kmf adds the size of the actuation
   its weights give to DQreg's objective (0.01 relative), as damped least squares does with
   a Jacobian. Without it kmf reaches 92 % [85, 96] of snake20's targets with the end
-  effector and 72 % [63, 80] with three points (100 and 79 % with it), and 98 % on iiwa14's
-  end effector (100 % with it); on the other cells the two are within a target of each
-  other, the undamped one taking up to 3 steps more (kmf9's end effector: 26 against 23; on planar2 with three points half a step fewer).
-  Near a target, a local model fitted to the recent moves credits moves along a redundant
-  robot's self-motion with displacements they do not make; the damping keeps such moves
-  small (`reports/precision`, `benchmarks/near_target_steps.py`).
+  effector and 80 % [71, 87] with three points (100 and 84 % with it). On the other cells
+  the two reach the same targets, the undamped one taking up to 3 steps more (kmf9's, the
+  Panda's and iiwa14's end effector: 26 against 23, 25 against 22, 30 against 27); on planar2
+  with three points it takes half a step fewer. Near a target, a local model
+  fitted to the recent moves credits moves along a redundant robot's self-motion with
+  displacements they do not make; the damping keeps such moves small (`reports/precision`,
+  `benchmarks/near_target_steps.py`).
 
 seed: 0
 robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]

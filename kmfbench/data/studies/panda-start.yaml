@@ -7,7 +7,59 @@ description: >
   rad, within the limits), with the end effector alone and with three points along the
   chain, at sigma 0.03 and 0.003 (about 60 and 6 mm), within 150 steps.
 notes: |
-  Pending.
+  **Why the start matters.** kmfbench starts every robot at its zero configuration, brought
+  within its limits. On the Panda that puts panda_joint4 at its upper limit, -0.0698 rad,
+  with the elbow almost stretched. The distance from the shoulder (link_1's origin) to the
+  wrist (link_5's) depends on panda_joint4 alone. It is largest, 0.719 m, at -0.467 rad, so
+  home lies on the stretched side of that fold: there it is 0.705 m, as on the bent side at
+  -0.868 rad. A target whose elbow is bent further than -0.868 rad needs a shoulder-wrist
+  distance that the stretched side gives only beyond the joint limit. A controller that
+  follows the distance downhill from home can end with panda_joint4 pressed against the
+  limit, a few millimetres off.
+
+  - From home, kmf's end effector at sigma 0.003 reaches 89 % [81, 94] of the targets.
+  - 10 of its 11 failures end with panda_joint4 within 2 mrad of its upper limit (one-off
+    rerun of the cell), 7 to 29 mm from the target. Their targets' panda_joint4 lies
+    between -0.72 and -1.0 rad, 8 of the 10 beyond -0.868 (17 of the 100 targets are). The
+    eleventh ends with panda_joint6 at its lower limit.
+  - With three points kmf reaches every target from home at both sigmas.
+
+  **From franka_ros's start pose** (panda_joint4 at -3 pi / 4, on the bent side), kmf's end
+  effector reaches every target at sigma 0.003: 100 % [96, 100], in a median 37 steps.
+  broyden reaches 83 % [74, 89] there, in 27. The precision goal (95 % at sigma 0.003) is
+  met from this start and not from home (89 %).
+
+  **Steps from the start pose.** The targets lie farther from it: the oracle needs 9 steps,
+  against 5 to 6 from home. kmf takes more steps than broyden there:
+
+  | arrangement, sigma | kmf | broyden |
+  |---|---|---|
+  | end effector, 0.03 | 100 %, 28 | 96 %, 17 |
+  | three points, 0.03 | 99 %, 26 | 97 %, 19 |
+  | end effector, 0.003 | 100 %, 37 | 83 %, 27 |
+  | three points, 0.003 | 99 %, 29.5 | 97 %, 22.5 |
+
+  The median episode's phases (end effector, sigma 0.03):
+
+  - kmf: 11 exploration steps (6 at the start, the others after predictions that missed)
+    and 17.5 control steps;
+  - broyden: 7 probes and 10 control steps.
+
+  **Positions first, ended on a stall.** kmf fits the translations alone until every point is
+  within 0.2 m of its target's position, or until that phase stalls. It stalls after 4
+  control steps in a row in which the worst point's distance to its target's position stays
+  above 0.95 times its smallest value so far, once the phase has brought that distance below
+  0.95 times its first value. A step whose displacement kmf's local model mispredicted
+  starts the count anew: there the model stalls, not the phase (`reports/adaptation`: a robot
+  changed under kmf). kmf-positions-until-reach has no stall rule.
+
+  - From the start pose with three points, its phase can stall with a point 0.25 to 0.3 m
+    from its target's position for 10 to 20 steps (one-off traces of the first targets).
+  - It takes 34.5 steps against kmf's 26 at sigma 0.03, and 37.5 against 29.5 at 0.003, at
+    the same success.
+  - From home the two differ by at most half a step, and by two targets with the end
+    effector at sigma 0.003 (89 against 91 %).
+
 seed: 0
 robots: [panda]
 controllers:

@@ -9,19 +9,19 @@ notes: |
   **The excite move's taper.** kmf adds a 0.02 rad move along the least explored actuator
   direction to every control actuation, to keep its local model excited. kmf-untapered
   keeps that move at full size to the end: with three points it reaches 41 % [32, 51]
-  (kmf9) and 20 % [13, 29] (panda) at sigma 0.003 and none at 0.001, since near the target
+  (kmf9) and 17 % [11, 26] (panda) at sigma 0.003 and none at 0.001, since near the target
   the move is larger than sigma. The default shrinks it in proportion to the distance left
   within DQdist 0.15 of the target: then kmf reaches 100 % [96, 100] with three points at
-  every sigma on both robots (median 31 and 23.5 steps at 0.003).
+  every sigma on both robots (median 31 and 23 steps at 0.003).
 
   **The end effector alone, and the action damping.** kmf adds the size of the actuation
   its weights give to DQreg's objective (0.01 relative), as damped least squares does with
   a Jacobian; kmf-undamped does not. With the end effector alone kmf explores 6 orthogonal
   steps instead of moving each of its 9 or 7 actuators once, and fits the latest 9
   observations (`reports/compare-controllers`). At sigma 0.003 kmf's end effector reaches
-  100 % [96, 100] on kmf9 (32 steps; 78 % [69, 85] undamped) and 91 % [84, 95] on the Panda
-  (32.5 steps; 89 % undamped, in 35.5); at 0.001, 99 % and 89 % (74 and 83 % undamped). On
-  200 other targets of each robot (one-off runs, sigma 0.003) it reached 99 % (kmf9) and
+  100 % [96, 100] on kmf9 (32 steps; 79 % [70, 86] undamped) and 89 % [81, 94] on the Panda
+  (31 steps; 91 % undamped, in 32.5); at 0.001, 99 % and 87 % (75 and 85 % undamped). On
+  200 other targets of each robot (one-off runs, sigma 0.003) it reached 98.5 % (kmf9) and
   96 % (the Panda).
 
   What the undamped failures near the target do: `python benchmarks/near_target_steps.py`
@@ -30,25 +30,28 @@ notes: |
   it commands lies almost wholly in the null space of the end effector's true Jacobian (a
   median part of 0.98 on kmf9, 1.00 on the Panda), against 0.67 and 0.44 in its successful
   ones (a direction drawn at random: 0.58 and 0.38), and 55 % (kmf9) and 48 % (Panda) of
-  those steps take the end effector farther from its target (20 % and 17 % in the
+  those steps take the end effector farther from its target (20 % and 19 % in the
   successful ones). Its local model, fitted to the recent moves, credits joint motions
   that barely move the end effector with displacements they do not make: it moves the arm
   along its self-motion, and the observed displacement is a small part of the predicted
-  one. The damping makes such moves costly: kmf's commands near the target lie 0.68
-  (kmf9) and 0.36 (Panda) in the null space in the median successful episode, about as
+  one. The damping makes such moves costly: kmf's commands near the target lie 0.67
+  (kmf9) and 0.34 (Panda) in the null space in the median successful episode, about as
   much as a random direction, and kmf9's end effector fails no target.
 
-  The Panda's 9 failures (kmf at 0.003) are not of that kind (a median null-space part of
-  0.30): they end 0.0036 to 0.0148 from the target (DQdist), 8 of them with a joint at its
-  limit (within 0.0007 rad; seven of them panda_joint4 at its upper limit of -0.07 rad, one
-  panda_joint6 at its lower) and the ninth with panda_joint4 1.8 mrad from it (a one-off
-  rerun): kmf knows no joint limits, and its local model, fitted to moves that the limit
-  cut short, does not lead the joint off it. The goal of 95 % at sigma 0.003 is met
-  with three points on both robots and with kmf9's end effector, not with the Panda's.
-  Re-exploring after a step whose prediction missed by more than 0.8 of its size (a one-off
-  variant of an earlier kmf, with discovery moves and without the damping) raised kmf9's end
-  effector from 90 % to 98 % on these targets, but only from 90.5 % to 92.5 % on the 200
-  others.
+  The Panda's 11 failures (kmf at 0.003) are not of that kind (a median null-space part of
+  0.30): 10 of them end with panda_joint4 within 2 mrad of its upper limit, 7 to 29 mm from
+  the target, and the eleventh with panda_joint6 at its lower limit (a one-off rerun). The
+  Panda starts at its zero configuration brought within the limits, panda_joint4 at -0.0698
+  rad, on the stretched side of the elbow's fold: the shoulder-wrist distance is largest at
+  panda_joint4 = -0.467 rad, and a target bent further than -0.868 rad needs a distance that
+  the stretched side gives only beyond the limit (`reports/panda-start`, its notes). From
+  franka_ros's start pose, on the bent side, kmf's end effector reaches every one of these
+  targets at 0.003 (100 % [96, 100], against broyden's 83 %). The goal of 95 % at sigma
+  0.003 is met with three points on both robots and with kmf9's end effector; with the
+  Panda's, from the start pose and not from home (89 %). Re-exploring after a step whose
+  prediction missed by more than 0.8 of its size (a one-off variant of an earlier kmf, with
+  discovery moves and without the damping) raised kmf9's end effector from 90 % to 98 % on
+  these targets, but only from 90.5 % to 92.5 % on the 200 others.
 
 seed: 0
 robots: [kmf9, panda]

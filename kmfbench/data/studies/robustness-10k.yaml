@@ -26,8 +26,9 @@ notes: |
   steps, kmf's local model 13 control steps and 2 exploration steps, broyden's 16 control
   steps.
 
-  The same phase in broyden (broyden-positions-first) lifts it from 90.4 % to 92.8 %: 536
-  of its 717 failures still end in a segment's other solution (the phase helps kmf more than
+  The same phase in broyden (broyden-positions-first, which also ends it on a stall as kmf
+  does) lifts it from 90.4 % to 92.7 %: 541 of its 730 failures still end in a segment's other
+  solution (the phase helps kmf more than
   broyden; why is not measured here). The planning oracle, which solves inverse kinematics
   before it moves, reaches every target.
 

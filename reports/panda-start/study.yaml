@@ -1,0 +1,196 @@
+name: panda-start
+description: 'Where the Panda starts: kmfbench''s home (the zero configuration within
+  the limits, with panda_joint4 at its upper limit of -0.0698 rad, the elbow stretched)
+  against the start pose of franka_ros (its move_to_start: [0, -pi/4, 0, -3 pi/4,
+  0, pi/2, pi/4]), on the 100 random targets of the precision study (the poses at
+  joint vectors uniform in [-1, 1] rad, within the limits), with the end effector
+  alone and with three points along the chain, at sigma 0.03 and 0.003 (about 60 and
+  6 mm), within 150 steps.
+
+  '
+notes: "**Why the start matters.** kmfbench starts every robot at its zero configuration,\
+  \ brought\nwithin its limits. On the Panda that puts panda_joint4 at its upper limit,\
+  \ -0.0698 rad,\nwith the elbow almost stretched. The distance from the shoulder\
+  \ (link_1's origin) to the\nwrist (link_5's) depends on panda_joint4 alone. It is\
+  \ largest, 0.719 m, at -0.467 rad, so\nhome lies on the stretched side of that fold:\
+  \ there it is 0.705 m, as on the bent side at\n-0.868 rad. A target whose elbow\
+  \ is bent further than -0.868 rad needs a shoulder-wrist\ndistance that the stretched\
+  \ side gives only beyond the joint limit. A controller that\nfollows the distance\
+  \ downhill from home can end with panda_joint4 pressed against the\nlimit, a few\
+  \ millimetres off.\n\n- From home, kmf's end effector at sigma 0.003 reaches 89\
+  \ % [81, 94] of the targets.\n- 10 of its 11 failures end with panda_joint4 within\
+  \ 2 mrad of its upper limit (one-off\n  rerun of the cell), 7 to 29 mm from the\
+  \ target. Their targets' panda_joint4 lies\n  between -0.72 and -1.0 rad, 8 of the\
+  \ 10 beyond -0.868 (17 of the 100 targets are). The\n  eleventh ends with panda_joint6\
+  \ at its lower limit.\n- With three points kmf reaches every target from home at\
+  \ both sigmas.\n\n**From franka_ros's start pose** (panda_joint4 at -3 pi / 4, on\
+  \ the bent side), kmf's end\neffector reaches every target at sigma 0.003: 100 %\
+  \ [96, 100], in a median 37 steps.\nbroyden reaches 83 % [74, 89] there, in 27.\
+  \ The precision goal (95 % at sigma 0.003) is\nmet from this start and not from\
+  \ home (89 %).\n\n**Steps from the start pose.** The targets lie farther from it:\
+  \ the oracle needs 9 steps,\nagainst 5 to 6 from home. kmf takes more steps than\
+  \ broyden there:\n\n| arrangement, sigma | kmf | broyden |\n|---|---|---|\n| end\
+  \ effector, 0.03 | 100 %, 28 | 96 %, 17 |\n| three points, 0.03 | 99 %, 26 | 97\
+  \ %, 19 |\n| end effector, 0.003 | 100 %, 37 | 83 %, 27 |\n| three points, 0.003\
+  \ | 99 %, 29.5 | 97 %, 22.5 |\n\nThe median episode's phases (end effector, sigma\
+  \ 0.03):\n\n- kmf: 11 exploration steps (6 at the start, the others after predictions\
+  \ that missed)\n  and 17.5 control steps;\n- broyden: 7 probes and 10 control steps.\n\
+  \n**Positions first, ended on a stall.** kmf fits the translations alone until every\
+  \ point is\nwithin 0.2 m of its target's position, or until that phase stalls. It\
+  \ stalls after 4\ncontrol steps in a row in which the worst point's distance to\
+  \ its target's position stays\nabove 0.95 times its smallest value so far, once\
+  \ the phase has brought that distance below\n0.95 times its first value. A step\
+  \ whose displacement kmf's local model mispredicted\nstarts the count anew: there\
+  \ the model stalls, not the phase (`reports/adaptation`: a robot\nchanged under\
+  \ kmf). kmf-positions-until-reach has no stall rule.\n\n- From the start pose with\
+  \ three points, its phase can stall with a point 0.25 to 0.3 m\n  from its target's\
+  \ position for 10 to 20 steps (one-off traces of the first targets).\n- It takes\
+  \ 34.5 steps against kmf's 26 at sigma 0.03, and 37.5 against 29.5 at 0.003, at\n\
+  \  the same success.\n- From home the two differ by at most half a step, and by\
+  \ two targets with the end\n  effector at sigma 0.003 (89 against 91 %).\n"
+seed: 0
+robots:
+- panda
+controllers:
+- name: kmf
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: kmf
+  label: kmf-positions-until-reach
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: null
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    solver: batched
+- name: broyden
+  params:
+    probe: 0.02
+    step: 0.15
+    damping: 0.1
+    max_action: 0.2
+    alpha: 1.0
+    interpolation: decoupled
+    position_first: null
+    position_patience: 4
+- name: oracle
+  params:
+    restarts: 8
+    iterations: 30
+    tolerance: 1.0e-06
+    max_action: 0.2
+    step: 0.15
+    damping: 0.2
+tasks:
+- name: random-targets
+  targets:
+    random:
+      count: 100
+      low: -1.0
+      high: 1.0
+      seed: 0
+seeds: 1
+budget: 150
+sigma: 0.03
+noise:
+  mm: 0.0
+  deg: 0.0
+limits: auto
+sweep:
+  start:
+    path: tasks[0].start
+    values:
+      home: null
+      franka-ready:
+      - 0.0
+      - -0.7853981633974483
+      - 0.0
+      - -2.356194490192345
+      - 0.0
+      - 1.5707963267948966
+      - 0.7853981633974483
+  sigma:
+    path: sigma
+    values:
+    - 0.03
+    - 0.003
+  arrangement:
+    path: tasks[0].chain_fractions
+    values:
+      ee:
+      - 1.0
+      3-points:
+      - 0.34
+      - 0.67
+      - 1.0
+reference: []
+device: auto
+dtype: float64
+traces: summary
+shard_size: 1000
