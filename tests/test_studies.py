@@ -99,6 +99,17 @@ def test_report_rebuilds_the_same_report_from_the_files(tiny_run):
     assert (out / "report.md").read_text() == before
 
 
+def test_the_report_states_the_success_radius_and_a_swept_one_as_swept():
+    from kmfbench.report.assembly import success_radius
+
+    assert success_radius({}, 0.03) == "DQdist 0.03 of its target (about 60 mm or 3.4 degrees)"
+    swept = {"sweep": {"sigma": {"path": "sigma", "values": [0.03, 0.003]}}}
+    assert success_radius(swept, 0.03) == ("DQdist sigma of its target, sigma swept over 0.03 (about 60 mm or 3.4 "
+                                           "degrees), 0.003 (about 6 mm or 0.34 degrees)")
+    labelled = {"sweep": {"radius": {"path": "sigma", "values": {"wide": 0.01, "tight": 0.001}}}}
+    assert "swept over 0.01 (about 20 mm or 1.1 degrees), 0.001 (about 2 mm" in success_radius(labelled, 0.03)
+
+
 def test_the_same_study_twice_gives_the_same_results(tiny_run, tmp_path):
     study, out = tiny_run
     code, _, err = cli("run", study, "--out", tmp_path / "again")

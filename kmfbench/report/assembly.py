@@ -35,6 +35,20 @@ from kmfbench.report.tables import (
 from kmfbench.studies.plan import portable_name
 
 
+def success_radius(study: dict, sigma: float) -> str:
+    """The success radius in words: the study's sigma, or the values a sweep gives it."""
+    def about(v: float) -> str:
+        return f"about {contract.dqdist_mm(v):.0f} mm or {contract.dqdist_deg(v):.2g} degrees"
+
+    for axis in (study.get("sweep") or {}).values():
+        if isinstance(axis, dict) and axis.get("path") == "sigma":
+            values = axis.get("values")
+            values = list(values.values()) if isinstance(values, dict) else list(values or [])
+            return "DQdist sigma of its target, sigma swept over " + ", ".join(
+                f"{float(v):g} ({about(float(v))})" for v in values)
+    return f"DQdist {sigma:g} of its target ({about(sigma)})"
+
+
 def write_report(d: str | Path) -> Path:
     """Write ``report.md`` and its figures into ``d`` from the files there."""
     run = load_run(d)
@@ -53,8 +67,7 @@ def write_report(d: str | Path) -> Path:
         lines += [st["description"].strip(), ""]
     lines += [f"Regenerate the run: `{rerun}`. This report from its files: `kmfbench report {run.dir}`.", ""]
     lines += [f"{len(cells)} cells, {len(run.results)} episodes; budget {budget} steps, success when every "
-              f"control point is within DQdist {sigma} of its target (about {contract.dqdist_mm(sigma):.0f} mm or "
-              f"{contract.dqdist_deg(sigma):.1f} degrees).",
+              f"control point is within {success_radius(st, sigma)}.",
               ""]
     dirty = " (with uncommitted changes)" if meta.get("git_dirty") else ""
     prov = [f"commit {str(meta.get('git_commit'))[:10]}{dirty}" if meta.get("git_commit") else None,
