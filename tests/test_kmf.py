@@ -586,3 +586,32 @@ def test_the_exploring_start_is_batch_invariant():
         last = int(batch.steps[b])
         assert int(one.steps[0]) == last
         assert torch.equal(one.trace_q[0, : last + 1], batch.trace_q[b, : last + 1])
+
+
+def test_a_stall_pressed_against_a_joint_limit_escapes_away_from_it():
+    """The Panda from its home (panda_joint4 at its upper limit, -0.0698 rad) toward targets
+    that need the elbow folded past its fold (panda_joint4 near -1 rad: two of the targets
+    of reports/precision): without the escape kmf stalls with joint 4 pressed against the
+    limit; with it (the preset) it reaches them within 6 mm and 0.34 degrees."""
+    robot = registry.load("panda")
+    q_targets = torch.tensor([[-0.091, 0.707, 0.85, -0.936, 0.485, 0.691, -0.09],
+                              [0.961, -0.43, 0.921, -0.987, -0.37, 0.971, -0.66]], dtype=F64)
+    B = len(q_targets)
+    home = robot.clamp(torch.zeros(robot.n_joints, dtype=F64))
+    assert float(home[3]) == pytest.approx(-0.0698, abs=1e-4)
+    ep = episode.Episodes(robot=robot, points=["tool"], q0=home.expand(B, -1).clone(),
+                          targets=robot.fk(q_targets, ["tool"]), seeds=[39, 46], budget=150, sigma=0.003,
+                          limits=True)
+    stuck = episode.run(ep, controllers.make("kmf", {"limit_escape": None}))
+    assert not stuck.success.any()
+    q_end = torch.stack([stuck.trace_q[b, int(stuck.steps[b])] for b in range(B)])
+    assert ((robot.upper[3] - q_end[:, 3]).abs() < 2e-3).all()  # pressed against the limit
+    freed = episode.run(ep, controllers.make("kmf"))
+    assert freed.success.all(), freed.steps
+    # each escape moves joint 4 alone, 0.4 rad away from the limit the first time
+    q = freed.trace_q
+    for b in range(B):
+        T = int(freed.steps[b])
+        moves = q[b, 1:T + 1] - q[b, :T]
+        escapes = [t for t in range(T) if moves[t, 3] < -0.39 and moves[t, [0, 1, 2, 4, 5, 6]].abs().max() == 0]
+        assert escapes and float(moves[escapes[0], 3]) == pytest.approx(-0.4)

@@ -72,7 +72,13 @@ large one keeps an unreliable model's steps short); ``action_damping`` adds the 
 actuation the weights give to DQreg's objective, as damped least squares does: near a target a
 local model fitted to the recent moves credits moves along a redundant robot's self-motion
 with displacements they do not make (``benchmarks/near_target_steps.py``), and the damping
-keeps such moves small; ``min_observations`` starts control before k observations
+keeps such moves small; ``limit_escape`` moves an actuator that a joint limit stopped away
+from that limit, once the worst point has stalled there for ``escape_patience`` control steps
+(twice as far at each later escape): a controller that follows the distance downhill stalls
+where the way to the target leads through a joint limit, as the Panda's elbow does from
+its home (panda_joint4 at its limit, on the side of the elbow's fold away from targets that
+need it folded: ``reports/precision``), and the escape puts the joint where the
+descent may go the other way; ``min_observations`` starts control before k observations
 exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised DQreg (the
 start of L-BFGS) without refining it.
 
@@ -193,6 +199,13 @@ class KMFParams(Params):
                                "primitives' squared sizes): the damped least squares of a Jacobian controller, "
                                "which keeps moves that the local model credits with motion they do not make "
                                "(along the robot's self-motion, near a target) small; 0: none, as the paper")
+    limit_escape: float | None = Field(
+        None, gt=0, description="escape from a joint limit (rad or m): once the worst point's DQdist to its target "
+                                "has not fallen below 0.95 times its best for escape_patience control steps and "
+                                "the last control step was cut short by a limit, the next step moves the cut "
+                                "actuators this far away from their limits, twice as far at each later escape of "
+                                "the episode (default: no escape)")
+    escape_patience: int = Field(4, ge=1, description="control steps without a 5 % gain before a limit escape")
     solver: Literal["batched", "torch"] = Field(
         "batched", description="batched: one L-BFGS history per problem; torch: torch.optim.LBFGS alone")
 
@@ -265,6 +278,13 @@ class KMF(Controller):
         self.pred = dq.identity((B, n), obs.dtype)
         self.first = PositionsFirst(B, p.position_first, obs.device, p.position_patience, obs.dtype)
         self.ridge = torch.full((B,), p.ridge, dtype=obs.dtype, device=obs.device)
+        # the limit escape: the best worst-point distance, steps without gain, the actuators
+        # a limit cut in the last control step (+1: cut moving up, -1: down), escapes made
+        self.best = torch.full((B,), float("inf"), dtype=obs.dtype)
+        self.no_gain = torch.zeros(B, dtype=torch.long)
+        self.pressed = torch.zeros(B, m, dtype=obs.dtype)
+        self.escapes = torch.zeros(B, dtype=torch.long)
+        self.cmd = torch.zeros(B, m, dtype=obs.dtype)
 
     # -------------------------------------------------------------------- act
 
@@ -280,13 +300,27 @@ class KMF(Controller):
 
         self.probe.command(cmd, torch.nonzero(discovering & active).squeeze(-1))
 
-        rows = torch.nonzero(exploring & active).squeeze(-1)
+        escaping = torch.zeros(B, dtype=torch.bool)
+        if p.limit_escape is not None:  # a stall at a limit: away from it, in place of a control step
+            escaping = ~discovering & ~exploring & (self.no_gain >= p.escape_patience) & (self.pressed != 0).any(-1)
+            exploring = exploring | escaping
+            phase[escaping] = int(Phase.EXPLORE)
+        rows = torch.nonzero(exploring & active & ~escaping).squeeze(-1)
         if p.exploration == "orthogonal" and len(rows):
             cmd[rows] = p.delta * self._least_spanned(rows)
         else:
             cmd[rows] = p.delta * self.randoms[rows, self.draws[rows]]
         self.draws[rows] += 1
         self.explore_left[rows] = (self.explore_left[rows] - 1).clamp(min=0)
+
+        rows = torch.nonzero(escaping & active).squeeze(-1)
+        if len(rows):
+            size = p.limit_escape * 2.0 ** self.escapes[rows].to(self.dtype)
+            cmd[rows] = -self.pressed[rows] * size.unsqueeze(-1)
+            self.escapes[rows] += 1
+            self.no_gain[rows] = 0
+            self.best[rows] = float("inf")
+            self.pressed[rows] = 0
 
         rows = torch.nonzero((phase == Phase.CONTROL) & active).squeeze(-1)
         if len(rows):
@@ -303,6 +337,7 @@ class KMF(Controller):
                 self.draws[rows] += 1
         self.before = obs
         self.phase = phase
+        self.cmd = cmd
         return cmd, phase
 
     def _least_spanned(self, rows: Tensor) -> Tensor:
@@ -362,6 +397,13 @@ class KMF(Controller):
                 pred = self.pred[cr]  # the predicted displacements' own DQdist (from no motion)
                 size = dq.safe_sqrt(dq.rel_dist_sq(dq.qnormalize(pred[..., :4]), dq.translation(pred))).amax(-1)
                 self.ridge[cr] = adapted_ridge(self.ridge[cr], err / size.clamp(min=1e-12), p)
+            if p.limit_escape is not None:
+                cut = (self.cmd[cr] - applied[cr]).abs() > 1e-9 * self.cmd[cr].abs().clamp(min=1.0)
+                self.pressed[cr] = torch.where(cut, torch.sign(self.cmd[cr]), 0.0)
+                d = dq.dist(obs[cr], self.targets[cr]).amax(-1)
+                gain = d < 0.95 * self.best[cr]
+                self.best[cr] = torch.where(gain, d, self.best[cr])
+                self.no_gain[cr] = torch.where(gain, 0, self.no_gain[cr] + 1)
             bad = cr[err > p.reexplore_threshold]
             self.explore_left[bad] = p.reexplore_steps
             self.first.missed(bad)  # a positions-first phase stalls only where the model predicts
