@@ -608,10 +608,11 @@ def test_a_stall_pressed_against_a_joint_limit_escapes_away_from_it():
     assert ((robot.upper[3] - q_end[:, 3]).abs() < 2e-3).all()  # pressed against the limit
     freed = episode.run(ep, controllers.make("kmf"))
     assert freed.success.all(), freed.steps
-    # each escape moves joint 4 alone, 0.4 rad away from the limit the first time
+    # each escape moves joint 4 alone, 0.8 rad away from the limit the first time
     q = freed.trace_q
     for b in range(B):
         T = int(freed.steps[b])
         moves = q[b, 1:T + 1] - q[b, :T]
         escapes = [t for t in range(T) if moves[t, 3] < -0.39 and moves[t, [0, 1, 2, 4, 5, 6]].abs().max() == 0]
-        assert escapes and float(moves[escapes[0], 3]) == pytest.approx(-0.4)
+        assert escapes and float(moves[escapes[0], 3]) == pytest.approx(-0.8)
+        assert len(escapes) <= 3  # max_escapes

@@ -74,7 +74,7 @@ local model fitted to the recent moves credits moves along a redundant robot's s
 with displacements they do not make (``benchmarks/near_target_steps.py``), and the damping
 keeps such moves small; ``limit_escape`` moves an actuator that a joint limit stopped away
 from that limit, once the worst point has stalled there for ``escape_patience`` control steps
-(twice as far at each later escape): a controller that follows the distance downhill stalls
+(twice as far at each later escape, ``max_escapes`` at most): a controller that follows the distance downhill stalls
 where the way to the target leads through a joint limit, as the Panda's elbow does from
 its home (panda_joint4 at its limit, on the side of the elbow's fold away from targets that
 need it folded: ``reports/precision``), and the escape puts the joint where the
@@ -204,8 +204,9 @@ class KMFParams(Params):
                                 "has not fallen below 0.95 times its best for escape_patience control steps and "
                                 "the last control step was cut short by a limit, the next step moves the cut "
                                 "actuators this far away from their limits, twice as far at each later escape of "
-                                "the episode (default: no escape)")
+                                "the episode, max_escapes times at most (default: no escape)")
     escape_patience: int = Field(4, ge=1, description="control steps without a 5 % gain before a limit escape")
+    max_escapes: int = Field(3, ge=1, description="limit escapes in an episode at most")
     solver: Literal["batched", "torch"] = Field(
         "batched", description="batched: one L-BFGS history per problem; torch: torch.optim.LBFGS alone")
 
@@ -302,7 +303,8 @@ class KMF(Controller):
 
         escaping = torch.zeros(B, dtype=torch.bool)
         if p.limit_escape is not None:  # a stall at a limit: away from it, in place of a control step
-            escaping = ~discovering & ~exploring & (self.no_gain >= p.escape_patience) & (self.pressed != 0).any(-1)
+            escaping = (~discovering & ~exploring & (self.no_gain >= p.escape_patience) & (self.pressed != 0).any(-1)
+                        & (self.escapes < p.max_escapes))
             exploring = exploring | escaping
             phase[escaping] = int(Phase.EXPLORE)
         rows = torch.nonzero(exploring & active & ~escaping).squeeze(-1)
