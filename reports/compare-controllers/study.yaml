@@ -15,11 +15,11 @@ notes: "**kmf against broyden** (success with its Wilson 95 % interval; median s
   \ over all\nepisodes, a failure counting 150):\n\n- kmf succeeds at least as often\
   \ as broyden on every robot and arrangement, and more\n  often beyond the intervals\
   \ on kmf9 (100 % with either arrangement against 87 and 88 %),\n  on the Panda's\
-  \ end effector (100 against 72 %) and iiwa14's (100 against 89 %), and on\n  snake20's\
+  \ end effector (100 against 72 %) and iiwa14's (100 against 90 %), and on\n  snake20's\
   \ end effector (100 % [96, 100] against 82 % [73, 88]) and with three points\n \
-  \ (84 % [76, 90] against 54 % [44, 63]).\n- Its median steps are at most 0.8 x broyden's\
+  \ (84 % [76, 90] against 55 % [45, 64]).\n- Its median steps are at most 0.8 x broyden's\
   \ on three of the twelve pairs:\n  - the Panda's end effector: 22 against 40 (0.55\
-  \ x);\n  - snake20 with three points: 79 against 123 (0.64 x);\n  - iiwa14's end\
+  \ x);\n  - snake20 with three points: 79 against 122 (0.65 x);\n  - iiwa14's end\
   \ effector: 27 against 34 (0.79 x).\n\n  Elsewhere:\n  - 0.88 x on kmf9's end effector\
   \ (23 against 26);\n  - equal on kmf9 and ur5 with three points and on planar2's\
   \ end effector;\n  - 1.06 to 1.17 x on the Panda with three points (19 against 18),\
@@ -53,20 +53,20 @@ notes: "**kmf against broyden** (success with its Wilson 95 % interval; median s
   \ Where m > 6 n kmf therefore makes no discovery moves but explores min(m, 6 n)\n\
   orthogonal steps (as many as a local model of n points' displacements can use) and\
   \ fits\nthe latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:\n\n\
-  - snake20's end effector: 100 % in 45 steps against 98 % in 67;\n- snake20 with\
+  - snake20's end effector: 100 % in 45 steps against 97 % in 67;\n- snake20 with\
   \ three points: 84 against 79 %, 79 against 85.5 steps;\n- kmf9's end effector 23\
-  \ against 26 steps, the Panda's 22 against 23, iiwa14's 27 against\n  27.\n\nWhere\
-  \ m <= 6 n nothing changes.\n\n**The action damping** (kmf-undamped: kmf without\
+  \ against 26 steps, the Panda's 22 against 23.5, iiwa14's 27 against\n  27.\n\n\
+  Where m <= 6 n nothing changes.\n\n**The action damping** (kmf-undamped: kmf without\
   \ it). kmf adds the size of the actuation\nits weights give to DQreg's objective\
   \ (0.01 relative), as damped least squares does with\na Jacobian. Without it kmf\
-  \ reaches 92 % [85, 96] of snake20's targets with the end\neffector and 80 % [71,\
-  \ 87] with three points (100 and 84 % with it). On the other cells\nthe two reach\
-  \ the same targets, the undamped one taking up to 3 steps more (kmf9's, the\nPanda's\
-  \ and iiwa14's end effector: 26 against 23, 25 against 22, 30 against 27); on planar2\n\
-  with three points it takes half a step fewer. Near a target, a local model\nfitted\
-  \ to the recent moves credits moves along a redundant robot's self-motion with\n\
-  displacements they do not make; the damping keeps such moves small (`reports/precision`,\n\
-  `benchmarks/near_target_steps.py`).\n"
+  \ reaches 90 % [83, 95] of snake20's targets with the end\neffector and 78 % [69,\
+  \ 85] with three points (100 and 84 % with it). On the other cells\nthe two reach\
+  \ the same targets but one (iiwa14's end effector: 99 %), the undamped one taking\
+  \ up to 3 steps more (kmf9's, the\nPanda's and iiwa14's end effector: 26 against\
+  \ 23, 25 against 22, 30 against 27); on planar2\nwith three points it takes half\
+  \ a step fewer. Near a target, a local model\nfitted to the recent moves credits\
+  \ moves along a redundant robot's self-motion with\ndisplacements they do not make;\
+  \ the damping keeps such moves small (`reports/precision`,\n`benchmarks/near_target_steps.py`).\n"
 seed: 0
 robots:
 - kmf9
@@ -113,6 +113,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: kmf-undamped
@@ -152,6 +155,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.0
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: kmf-with-discovery
@@ -191,6 +197,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   params:
@@ -229,6 +238,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: broyden
   params:

@@ -13,7 +13,7 @@ notes: "**Do more control points take fewer steps?** Success with its Wilson 95 
   \ three points:\n\n- snake20, kmf: 100 % [96, 100], 22 [14.75, 31] against 100 %\
   \ [96, 100], 41 [31.5, 49];\n  broyden: 90 % [83, 94], 31 against 94 % [88, 97],\
   \ 39.\n- snake50, kmf: 91 % [84, 95], 52 [38.75, 75] against 75 % [66, 82], 95 [72,\
-  \ 149.25];\n  broyden 68 % [58, 76], 79.5 against 55 % [45, 64], 129.5.\n- kmf explores\
+  \ 149.25];\n  broyden 68 % [58, 76], 79.5 against 57 % [47, 66], 127.5.\n- kmf explores\
   \ min(m, 6 n) orthogonal steps at the start (6 for the end effector, 18 for\n  three\
   \ points) and fits the latest min(m, 6 n) + 3 observations (9 or 21); it explores\n\
   \  again where a prediction misses (a median 9 and 21 exploration steps in all on\
@@ -21,7 +21,7 @@ notes: "**Do more control points take fewer steps?** Success with its Wilson 95 
   \ points minus end effector, over all\n  episodes (a failure counting 150), with\
   \ a percentile bootstrap 95 % interval (2,000\n  resamples, as `kmfbench compare`):\
   \ snake20, kmf +19 [+15.5, +23] and broyden +8 [+4.5,\n  +14]; snake50, kmf +43\
-  \ [+29, +58.5] and broyden +50 [+24, +77]. Every interval lies\n  above zero.\n\
+  \ [+29, +58.5] and broyden +48 [+24, +75.5]. Every interval lies\n  above zero.\n\
   - The paper's claim does not show here: three points take more steps than the end\n\
   \  effector alone on both snakes, with both model-free controllers (kmf's local\
   \ model of\n  three points has 18 displacement dimensions to identify, the end effector's\
@@ -30,8 +30,8 @@ notes: "**Do more control points take fewer steps?** Success with its Wilson 95 
   \ snake50 reached 92 % with the\n  end effector and 74 % with three points.\n\n\
   **Positions first, ended on a stall** (kmf-positions-until-reach: kmf whose positions-first\n\
   phase lasts until every point is within 0.2 m of its target's position; kmf also\
-  \ ends it\nwhen it stalls, `reports/panda-start`): on snake50 it reaches 90 % [83,\
-  \ 94] with the end\neffector and 68 % [58, 76] with three points, in 57 and 120\
+  \ ends it\nwhen it stalls, `reports/panda-start`): on snake50 it reaches 91 % [84,\
+  \ 95] with the end\neffector and 68 % [58, 76] with three points, in 57 and 120\
   \ steps (kmf: 91 and 75 %, in 52\nand 95). On snake20 the two are within a step\
   \ of each other at the same success.\n\n**Exploration instead of discovery** (kmf-with-discovery:\
   \ kmf moving each actuator once,\nthen fitting the latest m + 3 observations): on\
@@ -96,6 +96,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: kmf-undamped
@@ -135,6 +138,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.0
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: kmf-positions-until-reach
@@ -174,6 +180,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: kmf-with-discovery
@@ -213,6 +222,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: broyden
   params:

@@ -19,8 +19,8 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ zero, the predicted \"no motion\" comes true, and nothing triggers exploration\
   \ (median\n  final DQdist 0.13 on the random targets, 0.25 on the arch).\n- **Two\
   \ choices carry the success rate**: a local model of min(m, 6 n) + 3 observations\n\
-  \  (12 with kmf9's three points) instead of 4 (k=4 loses 20 points on the random\
-  \ targets and 45 on the arch) and one fit for all\n  points instead of averaged\
+  \  (12 with kmf9's three points) instead of 4 (k=4 loses 19 points on the random\
+  \ targets and 40 on the arch) and one fit for all\n  points instead of averaged\
   \ per-point fits (averaged keeps 99 and 100 % but takes 48 and\n  45.5 steps against\
   \ 25 and 31; without the action damping, with the adaptive ridge, it\n  lost 20\
   \ and 70 points: the damping holds the averaged fits' actuations in check).\n  Added\
@@ -31,11 +31,11 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \  the success rate by more than 3 points here.\n- **Positions first** (the translations\
   \ alone fitted until every point is within 0.2 m of\n  its target's position, with\
   \ a ridge of 1 meanwhile): without it\n  (rotations-from-the-start) kmf reaches\
-  \ 98 % of the random targets in 24 steps, with it\n  100 % in 25; its ridge matters\
+  \ 99 % of the random targets in 24 steps, with it\n  100 % in 25; its ridge matters\
   \ (position-ridge=0.01, the ordinary ridge: 97 %), its\n  radius costs steps when\
   \ small (positions-to-0.1: 30 steps on the random targets and\n  49.5 on the arch,\
   \ against 25 and 31). Its worth is measured at scale in\n  `reports/robustness-10k`:\
-  \ 97.4 % without, 99.91 % with, over 10,000 targets. The phase\n  also ends when\
+  \ 97.7 % without, 99.91 % with, over 10,000 targets. The phase\n  also ends when\
   \ it stalls (4 control steps in a row in which the worst point's distance\n  to\
   \ its target's position stays above 0.95 times its smallest value so far, once the\n\
   \  phase has gained 5 %, counting only steps the local model predicted): without\n\
@@ -124,6 +124,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: k=4
@@ -163,6 +166,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: k=m
@@ -202,6 +208,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: k=m+3
@@ -241,6 +250,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: neighbours-by-pose
@@ -280,6 +292,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: averaged
@@ -319,6 +334,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: linearised-fit-only
@@ -358,6 +376,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: lbfgs-without-proximal
@@ -397,6 +418,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: proximal=1
@@ -436,6 +460,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 1.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: proximal=10
@@ -475,6 +502,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 10.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: lbfgs-20-iterations
@@ -514,6 +544,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: random-exploration
@@ -553,6 +586,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: no-excitation
@@ -592,6 +628,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: untapered-excitation
@@ -631,6 +670,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: rotations-from-the-start
@@ -670,6 +712,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: positions-to-0.1
@@ -709,6 +754,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: positions-until-reach
@@ -748,6 +796,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: position-ridge=0.01
@@ -787,6 +838,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: wait-for-k
@@ -826,6 +880,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: explore-2-first
@@ -865,6 +922,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: no-discovery
@@ -904,6 +964,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: discovery-moves
@@ -943,6 +1006,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: discovery-moves+k=m+3
@@ -982,6 +1048,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: no-reexploration
@@ -1021,6 +1090,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: reexplore-2-steps
@@ -1060,6 +1132,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: reexplore-at-0.005
@@ -1099,6 +1174,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: delta=0.02
@@ -1138,6 +1216,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: step=0.1
@@ -1177,6 +1258,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: step=0.25
@@ -1216,6 +1300,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: fixed-ridge
@@ -1255,6 +1342,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: fixed-ridge=0.001
@@ -1294,6 +1384,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: adaptive-ridge-from-0.1
@@ -1333,6 +1426,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: no-action-damping
@@ -1372,6 +1468,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.0
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   params:
@@ -1410,6 +1509,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   label: paper+k=m+3
@@ -1449,6 +1551,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   label: paper+fused
@@ -1488,6 +1593,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   label: paper+k=m+3+fused
@@ -1527,6 +1635,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 tasks:
 - name: random-3-points

@@ -17,37 +17,43 @@ notes: "**Why the start matters.** kmfbench starts every robot at its zero confi
   \ is bent further than -0.868 rad needs a shoulder-wrist\ndistance that the stretched\
   \ side gives only beyond the joint limit. A controller that\nfollows the distance\
   \ downhill from home can end with panda_joint4 pressed against the\nlimit, a few\
-  \ millimetres off.\n\n- From home, kmf's end effector at sigma 0.003 reaches 89\
-  \ % [81, 94] of the targets.\n- 10 of its 11 failures end with panda_joint4 within\
-  \ 2 mrad of its upper limit (one-off\n  rerun of the cell), 7 to 29 mm from the\
-  \ target. Their targets' panda_joint4 lies\n  between -0.72 and -1.0 rad, 8 of the\
-  \ 10 beyond -0.868 (17 of the 100 targets are). The\n  eleventh ends with panda_joint6\
-  \ at its lower limit.\n- With three points kmf reaches every target from home at\
-  \ both sigmas.\n\n**From franka_ros's start pose** (panda_joint4 at -3 pi / 4, on\
-  \ the bent side), kmf's end\neffector reaches every target at sigma 0.003: 100 %\
-  \ [96, 100], in a median 37 steps.\nbroyden reaches 83 % [74, 89] there, in 27.\
-  \ The precision goal (95 % at sigma 0.003) is\nmet from this start and not from\
-  \ home (89 %).\n\n**Steps from the start pose.** The targets lie farther from it:\
-  \ the oracle needs 9 steps,\nagainst 5 to 6 from home. kmf takes more steps than\
-  \ broyden there:\n\n| arrangement, sigma | kmf | broyden |\n|---|---|---|\n| end\
-  \ effector, 0.03 | 100 %, 28 | 96 %, 17 |\n| three points, 0.03 | 99 %, 26 | 97\
-  \ %, 19 |\n| end effector, 0.003 | 100 %, 37 | 83 %, 27 |\n| three points, 0.003\
-  \ | 99 %, 29.5 | 97 %, 22.5 |\n\nThe median episode's phases (end effector, sigma\
-  \ 0.03):\n\n- kmf: 11 exploration steps (6 at the start, the others after predictions\
-  \ that missed)\n  and 17.5 control steps;\n- broyden: 7 probes and 10 control steps.\n\
-  \n**Positions first, ended on a stall.** kmf fits the translations alone until every\
-  \ point is\nwithin 0.2 m of its target's position, or until that phase stalls. It\
-  \ stalls after 4\ncontrol steps in a row in which the worst point's distance to\
-  \ its target's position stays\nabove 0.95 times its smallest value so far, once\
-  \ the phase has brought that distance below\n0.95 times its first value. A step\
-  \ whose displacement kmf's local model mispredicted\nstarts the count anew: there\
-  \ the model stalls, not the phase (`reports/adaptation`: a robot\nchanged under\
-  \ kmf). kmf-positions-until-reach has no stall rule.\n\n- From the start pose with\
-  \ three points, its phase can stall with a point 0.25 to 0.3 m\n  from its target's\
-  \ position for 10 to 20 steps (one-off traces of the first targets).\n- It takes\
-  \ 34.5 steps against kmf's 26 at sigma 0.03, and 37.5 against 29.5 at 0.003, at\n\
-  \  the same success.\n- From home the two differ by at most half a step, and by\
-  \ two targets with the end\n  effector at sigma 0.003 (89 against 91 %).\n"
+  \ millimetres off.\n\n- Without its limit escape (this study's previous run, commit\
+  \ 2a628fd), kmf's end\n  effector at sigma 0.003 reached 89 % [81, 94] of the targets\
+  \ from home. 10 of its 11\n  failures ended with panda_joint4 within 2 mrad of its\
+  \ upper limit, 7 to 29 mm from the\n  target; their targets' panda_joint4 lies between\
+  \ -0.72 and -1.0 rad, 8 of the 10 beyond\n  -0.868 (17 of the 100 targets are).\
+  \ The eleventh ended with panda_joint6 at its lower\n  limit.\n- kmf now moves a\
+  \ joint that a limit stopped 0.8 rad away from it once it has stalled\n  there for\
+  \ 4 control steps (then 1.6 and 3.2 rad, three escapes at most:\n  `reports/precision`,\
+  \ its notes): from home its end effector reaches 96 % [90, 98] at\n  sigma 0.003.\n\
+  - With three points kmf reaches every target from home at both sigmas.\n\n**From\
+  \ franka_ros's start pose** (panda_joint4 at -3 pi / 4, on the bent side), kmf's\
+  \ end\neffector reaches 99 % [95, 100] of the targets at sigma 0.003, in a median\
+  \ 37 steps\n(every one without the limit escape, which throws one episode off here).\
+  \ broyden reaches\n83 % [74, 89] there, in 27. The precision goal (95 % at sigma\
+  \ 0.003) is met from both\nstarts.\n\n**Steps from the start pose.** The targets\
+  \ lie farther from it: the oracle needs 9 steps,\nagainst 5 to 6 from home. kmf\
+  \ takes more steps than broyden there:\n\n| arrangement, sigma | kmf | broyden |\n\
+  |---|---|---|\n| end effector, 0.03 | 100 %, 28 | 96 %, 17 |\n| three points, 0.03\
+  \ | 100 %, 26 | 97 %, 19 |\n| end effector, 0.003 | 99 %, 37 | 83 %, 27 |\n| three\
+  \ points, 0.003 | 100 %, 29.5 | 97 %, 22.5 |\n\nThe median episode's phases (end\
+  \ effector, sigma 0.03):\n\n- kmf: 11 exploration steps (6 at the start, the others\
+  \ after predictions that missed)\n  and 17.5 control steps;\n- broyden: 7 probes\
+  \ and 10 control steps.\n\n**Positions first, ended on a stall.** kmf fits the translations\
+  \ alone until every point is\nwithin 0.2 m of its target's position, or until that\
+  \ phase stalls. It stalls after 4\ncontrol steps in a row in which the worst point's\
+  \ distance to its target's position stays\nabove 0.95 times its smallest value so\
+  \ far, once the phase has brought that distance below\n0.95 times its first value.\
+  \ A step whose displacement kmf's local model mispredicted\nstarts the count anew:\
+  \ there the model stalls, not the phase (`reports/adaptation`: a robot\nchanged\
+  \ under kmf). kmf-positions-until-reach has no stall rule.\n\n- From the start pose\
+  \ with three points, its phase can stall with a point 0.25 to 0.3 m\n  from its\
+  \ target's position for 10 to 20 steps (one-off traces of the first targets).\n\
+  - It takes 35 steps against kmf's 26 at sigma 0.03, and 38.5 against 29.5 at 0.003,\n\
+  \  reaching one target fewer (99 against 100 %).\n- From home the two differ by\
+  \ at most half a step but with the end effector at sigma\n  0.003 (33 against 31\
+  \ steps, 97 against 96 %), and by one target with three points (99\n  against 100\
+  \ %).\n"
 seed: 0
 robots:
 - panda
@@ -89,6 +95,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: kmf-positions-until-reach
@@ -128,6 +137,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: broyden
   params:

@@ -73,6 +73,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-fused
@@ -112,6 +115,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-per-actuator
@@ -151,6 +157,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-given
@@ -190,6 +199,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-reading
@@ -229,6 +241,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   params:
@@ -267,6 +282,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: broyden
   params:

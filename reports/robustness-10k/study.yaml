@@ -21,12 +21,12 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   downhill from the start is led there when the rotation to make is large: without
   the
 
-  positions-first phase (kmf-rotations-from-the-start) kmf fails 257 of the 10,000
+  positions-first phase (kmf-rotations-from-the-start) kmf fails 234 of the 10,000
 
-  targets, and `python benchmarks/failure_kinds.py` finds 215 of them (84 %) ending
+  targets, and `python benchmarks/failure_kinds.py` finds 216 of them (92 %) ending
   with a
 
-  segment in its other solution; 167 of the 361 targets whose worst point starts more
+  segment in its other solution; 151 of the 361 targets whose worst point starts more
   than
 
   165 degrees off fail, none of the 4,889 that start within 90 degrees. The default
@@ -59,7 +59,7 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   The same phase in broyden (broyden-positions-first, which also ends it on a stall
   as kmf
 
-  does) lifts it from 90.4 % to 92.7 %: 541 of its 730 failures still end in a segment''s
+  does) lifts it from 90.3 % to 92.7 %: 543 of its 729 failures still end in a segment''s
   other
 
   solution (the phase helps kmf more than
@@ -90,7 +90,7 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
 
   failures back to 9 at the same 25 steps, and kmf-rotations-from-the-start from 462
 
-  failures to 257.
+  failures to 257 (234 in this run, whose last digits differ: see the README).
 
   '
 seed: 0
@@ -134,6 +134,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf
   label: kmf-rotations-from-the-start
@@ -173,6 +176,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: broyden
   params:

@@ -48,6 +48,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: kmf-paper
   params:
@@ -86,6 +89,9 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    limit_escape: null
+    escape_patience: 4
+    max_escapes: 3
     solver: batched
 - name: broyden
   params:

@@ -15,12 +15,12 @@ notes: |
 
   - kmf succeeds at least as often as broyden on every robot and arrangement, and more
     often beyond the intervals on kmf9 (100 % with either arrangement against 87 and 88 %),
-    on the Panda's end effector (100 against 72 %) and iiwa14's (100 against 89 %), and on
+    on the Panda's end effector (100 against 72 %) and iiwa14's (100 against 90 %), and on
     snake20's end effector (100 % [96, 100] against 82 % [73, 88]) and with three points
-    (84 % [76, 90] against 54 % [44, 63]).
+    (84 % [76, 90] against 55 % [45, 64]).
   - Its median steps are at most 0.8 x broyden's on three of the twelve pairs:
     - the Panda's end effector: 22 against 40 (0.55 x);
-    - snake20 with three points: 79 against 123 (0.64 x);
+    - snake20 with three points: 79 against 122 (0.65 x);
     - iiwa14's end effector: 27 against 34 (0.79 x).
 
     Elsewhere:
@@ -64,18 +64,18 @@ notes: |
   orthogonal steps (as many as a local model of n points' displacements can use) and fits
   the latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:
 
-  - snake20's end effector: 100 % in 45 steps against 98 % in 67;
+  - snake20's end effector: 100 % in 45 steps against 97 % in 67;
   - snake20 with three points: 84 against 79 %, 79 against 85.5 steps;
-  - kmf9's end effector 23 against 26 steps, the Panda's 22 against 23, iiwa14's 27 against
+  - kmf9's end effector 23 against 26 steps, the Panda's 22 against 23.5, iiwa14's 27 against
     27.
 
   Where m <= 6 n nothing changes.
 
   **The action damping** (kmf-undamped: kmf without it). kmf adds the size of the actuation
   its weights give to DQreg's objective (0.01 relative), as damped least squares does with
-  a Jacobian. Without it kmf reaches 92 % [85, 96] of snake20's targets with the end
-  effector and 80 % [71, 87] with three points (100 and 84 % with it). On the other cells
-  the two reach the same targets, the undamped one taking up to 3 steps more (kmf9's, the
+  a Jacobian. Without it kmf reaches 90 % [83, 95] of snake20's targets with the end
+  effector and 78 % [69, 85] with three points (100 and 84 % with it). On the other cells
+  the two reach the same targets but one (iiwa14's end effector: 99 %), the undamped one taking up to 3 steps more (kmf9's, the
   Panda's and iiwa14's end effector: 26 against 23, 25 against 22, 30 against 27); on planar2
   with three points it takes half a step fewer. Near a target, a local model
   fitted to the recent moves credits moves along a redundant robot's self-motion with

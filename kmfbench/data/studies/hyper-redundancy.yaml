@@ -13,7 +13,7 @@ notes: |
   - snake20, kmf: 100 % [96, 100], 22 [14.75, 31] against 100 % [96, 100], 41 [31.5, 49];
     broyden: 90 % [83, 94], 31 against 94 % [88, 97], 39.
   - snake50, kmf: 91 % [84, 95], 52 [38.75, 75] against 75 % [66, 82], 95 [72, 149.25];
-    broyden 68 % [58, 76], 79.5 against 55 % [45, 64], 129.5.
+    broyden 68 % [58, 76], 79.5 against 57 % [47, 66], 127.5.
   - kmf explores min(m, 6 n) orthogonal steps at the start (6 for the end effector, 18 for
     three points) and fits the latest min(m, 6 n) + 3 observations (9 or 21); it explores
     again where a prediction misses (a median 9 and 21 exploration steps in all on snake20,
@@ -21,7 +21,7 @@ notes: |
   - The difference of the median steps, three points minus end effector, over all
     episodes (a failure counting 150), with a percentile bootstrap 95 % interval (2,000
     resamples, as `kmfbench compare`): snake20, kmf +19 [+15.5, +23] and broyden +8 [+4.5,
-    +14]; snake50, kmf +43 [+29, +58.5] and broyden +50 [+24, +77]. Every interval lies
+    +14]; snake50, kmf +43 [+29, +58.5] and broyden +48 [+24, +75.5]. Every interval lies
     above zero.
   - The paper's claim does not show here: three points take more steps than the end
     effector alone on both snakes, with both model-free controllers (kmf's local model of
@@ -32,7 +32,7 @@ notes: |
 
   **Positions first, ended on a stall** (kmf-positions-until-reach: kmf whose positions-first
   phase lasts until every point is within 0.2 m of its target's position; kmf also ends it
-  when it stalls, `reports/panda-start`): on snake50 it reaches 90 % [83, 94] with the end
+  when it stalls, `reports/panda-start`): on snake50 it reaches 91 % [84, 95] with the end
   effector and 68 % [58, 76] with three points, in 57 and 120 steps (kmf: 91 and 75 %, in 52
   and 95). On snake20 the two are within a step of each other at the same success.
 

@@ -20,7 +20,7 @@ notes: |
     toward zero, the predicted "no motion" comes true, and nothing triggers exploration (median
     final DQdist 0.13 on the random targets, 0.25 on the arch).
   - **Two choices carry the success rate**: a local model of min(m, 6 n) + 3 observations
-    (12 with kmf9's three points) instead of 4 (k=4 loses 20 points on the random targets and 45 on the arch) and one fit for all
+    (12 with kmf9's three points) instead of 4 (k=4 loses 19 points on the random targets and 40 on the arch) and one fit for all
     points instead of averaged per-point fits (averaged keeps 99 and 100 % but takes 48 and
     45.5 steps against 25 and 31; without the action damping, with the adaptive ridge, it
     lost 20 and 70 points: the damping holds the averaged fits' actuations in check).
@@ -32,11 +32,11 @@ notes: |
     the success rate by more than 3 points here.
   - **Positions first** (the translations alone fitted until every point is within 0.2 m of
     its target's position, with a ridge of 1 meanwhile): without it
-    (rotations-from-the-start) kmf reaches 98 % of the random targets in 24 steps, with it
+    (rotations-from-the-start) kmf reaches 99 % of the random targets in 24 steps, with it
     100 % in 25; its ridge matters (position-ridge=0.01, the ordinary ridge: 97 %), its
     radius costs steps when small (positions-to-0.1: 30 steps on the random targets and
     49.5 on the arch, against 25 and 31). Its worth is measured at scale in
-    `reports/robustness-10k`: 97.4 % without, 99.91 % with, over 10,000 targets. The phase
+    `reports/robustness-10k`: 97.7 % without, 99.91 % with, over 10,000 targets. The phase
     also ends when it stalls (4 control steps in a row in which the worst point's distance
     to its target's position stays above 0.95 times its smallest value so far, once the
     phase has gained 5 %, counting only steps the local model predicted): without

@@ -17,17 +17,23 @@ notes: |
   follows the distance downhill from home can end with panda_joint4 pressed against the
   limit, a few millimetres off.
 
-  - From home, kmf's end effector at sigma 0.003 reaches 89 % [81, 94] of the targets.
-  - 10 of its 11 failures end with panda_joint4 within 2 mrad of its upper limit (one-off
-    rerun of the cell), 7 to 29 mm from the target. Their targets' panda_joint4 lies
-    between -0.72 and -1.0 rad, 8 of the 10 beyond -0.868 (17 of the 100 targets are). The
-    eleventh ends with panda_joint6 at its lower limit.
+  - Without its limit escape (this study's previous run, commit 2a628fd), kmf's end
+    effector at sigma 0.003 reached 89 % [81, 94] of the targets from home. 10 of its 11
+    failures ended with panda_joint4 within 2 mrad of its upper limit, 7 to 29 mm from the
+    target; their targets' panda_joint4 lies between -0.72 and -1.0 rad, 8 of the 10 beyond
+    -0.868 (17 of the 100 targets are). The eleventh ended with panda_joint6 at its lower
+    limit.
+  - kmf now moves a joint that a limit stopped 0.8 rad away from it once it has stalled
+    there for 4 control steps (then 1.6 and 3.2 rad, three escapes at most:
+    `reports/precision`, its notes): from home its end effector reaches 96 % [90, 98] at
+    sigma 0.003.
   - With three points kmf reaches every target from home at both sigmas.
 
   **From franka_ros's start pose** (panda_joint4 at -3 pi / 4, on the bent side), kmf's end
-  effector reaches every target at sigma 0.003: 100 % [96, 100], in a median 37 steps.
-  broyden reaches 83 % [74, 89] there, in 27. The precision goal (95 % at sigma 0.003) is
-  met from this start and not from home (89 %).
+  effector reaches 99 % [95, 100] of the targets at sigma 0.003, in a median 37 steps
+  (every one without the limit escape, which throws one episode off here). broyden reaches
+  83 % [74, 89] there, in 27. The precision goal (95 % at sigma 0.003) is met from both
+  starts.
 
   **Steps from the start pose.** The targets lie farther from it: the oracle needs 9 steps,
   against 5 to 6 from home. kmf takes more steps than broyden there:
@@ -35,9 +41,9 @@ notes: |
   | arrangement, sigma | kmf | broyden |
   |---|---|---|
   | end effector, 0.03 | 100 %, 28 | 96 %, 17 |
-  | three points, 0.03 | 99 %, 26 | 97 %, 19 |
-  | end effector, 0.003 | 100 %, 37 | 83 %, 27 |
-  | three points, 0.003 | 99 %, 29.5 | 97 %, 22.5 |
+  | three points, 0.03 | 100 %, 26 | 97 %, 19 |
+  | end effector, 0.003 | 99 %, 37 | 83 %, 27 |
+  | three points, 0.003 | 100 %, 29.5 | 97 %, 22.5 |
 
   The median episode's phases (end effector, sigma 0.03):
 
@@ -55,10 +61,11 @@ notes: |
 
   - From the start pose with three points, its phase can stall with a point 0.25 to 0.3 m
     from its target's position for 10 to 20 steps (one-off traces of the first targets).
-  - It takes 34.5 steps against kmf's 26 at sigma 0.03, and 37.5 against 29.5 at 0.003, at
-    the same success.
-  - From home the two differ by at most half a step, and by two targets with the end
-    effector at sigma 0.003 (89 against 91 %).
+  - It takes 35 steps against kmf's 26 at sigma 0.03, and 38.5 against 29.5 at 0.003,
+    reaching one target fewer (99 against 100 %).
+  - From home the two differ by at most half a step but with the end effector at sigma
+    0.003 (33 against 31 steps, 97 against 96 %), and by one target with three points (99
+    against 100 %).
 
 seed: 0
 robots: [panda]

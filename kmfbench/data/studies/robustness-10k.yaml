@@ -12,9 +12,9 @@ notes: |
   away (`tests/test_robots.py`): a second solution for the rotation, where the distance
   has a local minimum near DQdist 0.1. A controller that follows the pose distance
   downhill from the start is led there when the rotation to make is large: without the
-  positions-first phase (kmf-rotations-from-the-start) kmf fails 257 of the 10,000
-  targets, and `python benchmarks/failure_kinds.py` finds 215 of them (84 %) ending with a
-  segment in its other solution; 167 of the 361 targets whose worst point starts more than
+  positions-first phase (kmf-rotations-from-the-start) kmf fails 234 of the 10,000
+  targets, and `python benchmarks/failure_kinds.py` finds 216 of them (92 %) ending with a
+  segment in its other solution; 151 of the 361 targets whose worst point starts more than
   165 degrees off fail, none of the 4,889 that start within 90 degrees. The default kmf fits
   the translations alone, toward intermediate targets that keep the current rotations,
   until every point has come within 0.2 m of its target's position (the positions choose
@@ -27,7 +27,7 @@ notes: |
   steps.
 
   The same phase in broyden (broyden-positions-first, which also ends it on a stall as kmf
-  does) lifts it from 90.4 % to 92.7 %: 541 of its 730 failures still end in a segment's other
+  does) lifts it from 90.3 % to 92.7 %: 543 of its 729 failures still end in a segment's other
   solution (the phase helps kmf more than
   broyden; why is not measured here). The planning oracle, which solves inverse kinematics
   before it moves, reaches every target.
@@ -40,7 +40,7 @@ notes: |
   with the adaptive ridge alone, 17 failures (99.83 % [99.73, 99.89]) in 25. The action
   damping (the actuation's size added to DQreg's objective, 0.01 relative) brings the
   failures back to 9 at the same 25 steps, and kmf-rotations-from-the-start from 462
-  failures to 257.
+  failures to 257 (234 in this run, whose last digits differ: see the README).
 seed: 0
 robots: [kmf9]
 controllers:
