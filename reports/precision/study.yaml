@@ -115,8 +115,13 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   100 episodes escape at least once and 22 of them reach the target: 96 % [90, 98],
   against
 
-  89 % [81, 94] without. Of the 4 failures (a median null-space part of 0.37 near
-  the
+  kmf-no-escape''s 89 % [81, 94] (at 0.001, 94 against 87 %). Elsewhere on the Panda
+  the escape
+
+  changes the steps of 8 to 20 episodes per cell, no cell''s median, and no episode''s
+
+  success but one each way (the end effector at 0.01); kmf9''s episodes are the same.
+  Of the 4 failures (a median null-space part of 0.37 near the
 
   target, as the successes'' 0.34: not the self-motion above), 2 end at panda_joint4''s
   limit
@@ -290,6 +295,48 @@ controllers:
     proximal: 3.0
     action_damping: 0.0
     limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
+    solver: batched
+- name: kmf
+  label: kmf-no-escape
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    limit_escape: null
     escape_patience: 4
     max_escapes: 3
     solver: batched

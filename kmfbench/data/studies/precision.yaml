@@ -50,7 +50,9 @@ notes: |
   joint limit cut in the last step moves 0.8 rad away from that limit (1.6 and then 3.2 rad
   at later escapes, three at most), and kmf descends again from there. At 0.003, 26 of the
   100 episodes escape at least once and 22 of them reach the target: 96 % [90, 98], against
-  89 % [81, 94] without. Of the 4 failures (a median null-space part of 0.37 near the
+  kmf-no-escape's 89 % [81, 94] (at 0.001, 94 against 87 %). Elsewhere on the Panda the escape
+  changes the steps of 8 to 20 episodes per cell, no cell's median, and no episode's
+  success but one each way (the end effector at 0.01); kmf9's episodes are the same. Of the 4 failures (a median null-space part of 0.37 near the
   target, as the successes' 0.34: not the self-motion above), 2 end at panda_joint4's limit
   again after three escapes, 11 mm off, one 17 mm off, and one with panda_joint6 at its
   upper limit 285 mm off, where its 3.2 rad escape took it (a one-off rerun of the cell).
