@@ -102,8 +102,9 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   0.003
 
   ended with panda_joint4 within 2 mrad of its upper limit, 7 to 29 mm from the target.
+  kmf
 
-  kmf now escapes such a stall: after 4 control steps without a 5 % gain, an actuator
+  now escapes such a stall: after 4 control steps without a 5 % gain, an actuator
   that a
 
   joint limit cut in the last step moves 0.8 rad away from that limit (1.6 and then
@@ -116,44 +117,44 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   against
 
   kmf-no-escape''s 89 % [81, 94] (at 0.001, 94 against 87 %). Elsewhere on the Panda
-  the escape
+  the
 
-  changes the steps of 8 to 20 episodes per cell, no cell''s median, and no episode''s
+  escape changes the steps of 8 to 20 episodes per cell, no cell''s median, and no
+  episode''s
 
   success but one each way (the end effector at 0.01); kmf9''s episodes are the same.
-  Of the 4 failures (a median null-space part of 0.37 near the
+  Of the
 
-  target, as the successes'' 0.34: not the self-motion above), 2 end at panda_joint4''s
-  limit
+  4 failures (a median null-space part of 0.37 near the target, as the successes''
+  0.34: not
 
-  again after three escapes, 11 mm off, one 17 mm off, and one with panda_joint6 at
-  its
+  the self-motion above), 2 end at panda_joint4''s limit again after three escapes,
+  11 mm
 
-  upper limit 285 mm off, where its 3.2 rad escape took it (a one-off rerun of the
-  cell).
+  off, one 17 mm off, and one with panda_joint6 at its upper limit 285 mm off, where
+  its 3.2
 
-  On 200 other targets (one-off runs, sigma 0.003) the Panda''s end effector reaches
-  96 %
+  rad escape took it (a one-off rerun of the cell). On 200 other targets (one-off
+  runs,
 
-  with the escape and 91 % without; from franka_ros''s start pose, on the bent side,
-  99 % of
+  sigma 0.003) the Panda''s end effector reaches 96 % with the escape and 91 % without;
+  from
 
-  this study''s targets (`reports/panda-start`; 100 % without the escape, which throws
-  one
+  franka_ros''s start pose, on the bent side, 99 % of this study''s targets
 
-  episode off there). The escape''s size and count were chosen on these targets, the
-  200
+  (`reports/panda-start`; 100 % without the escape, which throws one episode off there).
+  The
 
-  others and the start pose''s, among 0.4 and 0.8 rad, one to three escapes or no
-  limit, and
+  escape''s size and count were chosen on these targets, the 200 others and the start
+  pose''s,
 
-  a patience of 4 or 8 steps. The goal of 95 % at sigma 0.003 is met with three points
-  on
+  among 0.4 and 0.8 rad, one to three escapes or no limit, and a patience of 4 or
+  8 steps.
 
-  both robots and with both end effectors (the Panda''s 96 %, its interval reaching
-  down to
+  The goal of 95 % at sigma 0.003 is met with three points on both robots and with
+  both end
 
-  90 %).
+  effectors (the Panda''s 96 %, its interval reaching down to 90 %).
 
 
   Re-exploring after a step whose prediction missed by more than 0.8 of its size (a

@@ -45,25 +45,25 @@ notes: |
   beyond the limit (`reports/panda-start`, its notes). A controller that follows the
   distance downhill stalls there, pressed against the limit: in this study's previous run
   (commit 2a628fd, kmf without the escape) 10 of the end effector's 11 failures at 0.003
-  ended with panda_joint4 within 2 mrad of its upper limit, 7 to 29 mm from the target.
-  kmf now escapes such a stall: after 4 control steps without a 5 % gain, an actuator that a
+  ended with panda_joint4 within 2 mrad of its upper limit, 7 to 29 mm from the target. kmf
+  now escapes such a stall: after 4 control steps without a 5 % gain, an actuator that a
   joint limit cut in the last step moves 0.8 rad away from that limit (1.6 and then 3.2 rad
   at later escapes, three at most), and kmf descends again from there. At 0.003, 26 of the
   100 episodes escape at least once and 22 of them reach the target: 96 % [90, 98], against
-  kmf-no-escape's 89 % [81, 94] (at 0.001, 94 against 87 %). Elsewhere on the Panda the escape
-  changes the steps of 8 to 20 episodes per cell, no cell's median, and no episode's
-  success but one each way (the end effector at 0.01); kmf9's episodes are the same. Of the 4 failures (a median null-space part of 0.37 near the
-  target, as the successes' 0.34: not the self-motion above), 2 end at panda_joint4's limit
-  again after three escapes, 11 mm off, one 17 mm off, and one with panda_joint6 at its
-  upper limit 285 mm off, where its 3.2 rad escape took it (a one-off rerun of the cell).
-  On 200 other targets (one-off runs, sigma 0.003) the Panda's end effector reaches 96 %
-  with the escape and 91 % without; from franka_ros's start pose, on the bent side, 99 % of
-  this study's targets (`reports/panda-start`; 100 % without the escape, which throws one
-  episode off there). The escape's size and count were chosen on these targets, the 200
-  others and the start pose's, among 0.4 and 0.8 rad, one to three escapes or no limit, and
-  a patience of 4 or 8 steps. The goal of 95 % at sigma 0.003 is met with three points on
-  both robots and with both end effectors (the Panda's 96 %, its interval reaching down to
-  90 %).
+  kmf-no-escape's 89 % [81, 94] (at 0.001, 94 against 87 %). Elsewhere on the Panda the
+  escape changes the steps of 8 to 20 episodes per cell, no cell's median, and no episode's
+  success but one each way (the end effector at 0.01); kmf9's episodes are the same. Of the
+  4 failures (a median null-space part of 0.37 near the target, as the successes' 0.34: not
+  the self-motion above), 2 end at panda_joint4's limit again after three escapes, 11 mm
+  off, one 17 mm off, and one with panda_joint6 at its upper limit 285 mm off, where its 3.2
+  rad escape took it (a one-off rerun of the cell). On 200 other targets (one-off runs,
+  sigma 0.003) the Panda's end effector reaches 96 % with the escape and 91 % without; from
+  franka_ros's start pose, on the bent side, 99 % of this study's targets
+  (`reports/panda-start`; 100 % without the escape, which throws one episode off there). The
+  escape's size and count were chosen on these targets, the 200 others and the start pose's,
+  among 0.4 and 0.8 rad, one to three escapes or no limit, and a patience of 4 or 8 steps.
+  The goal of 95 % at sigma 0.003 is met with three points on both robots and with both end
+  effectors (the Panda's 96 %, its interval reaching down to 90 %).
 
   Re-exploring after a step whose prediction missed by more than 0.8 of its size (a one-off
   variant of an earlier kmf, with discovery moves and without the damping) raised kmf9's
