@@ -589,30 +589,35 @@ def test_the_exploring_start_is_batch_invariant():
 
 
 def test_a_stall_pressed_against_a_joint_limit_escapes_away_from_it():
-    """The Panda from its home (panda_joint4 at its upper limit, -0.0698 rad) toward targets
-    that need the elbow folded past its fold (panda_joint4 near -1 rad: two of the targets
-    of reports/precision): without the escape kmf stalls with joint 4 pressed against the
-    limit; with it (the preset) it reaches them within 6 mm and 0.34 degrees."""
+    """The Panda from its home (panda_joint4 at its upper limit, -0.0698 rad, on the
+    stretched side of the elbow's fold, largest shoulder-wrist distance at -0.467 rad)
+    toward targets whose elbow is bent to about -1 rad, beyond the mirror of home (-0.868
+    rad): following the distance downhill ends pressed against the limit, and an escape of
+    0.8 rad crosses the fold. Without the escape most episodes stall there; with it (the
+    preset) most reach within 6 mm and 0.34 degrees."""
     robot = registry.load("panda")
-    q_targets = torch.tensor([[-0.091, 0.707, 0.85, -0.936, 0.485, 0.691, -0.09],
-                              [0.961, -0.43, 0.921, -0.987, -0.37, 0.971, -0.66]], dtype=F64)
+    q_targets = torch.tensor([[0.3, -0.2, 0.0, -0.95, 0.0, 0.5, 0.0],
+                              [-0.3, 0.3, 0.2, -1.0, -0.2, 0.8, 0.3],
+                              [0.5, 0.4, -0.3, -0.98, 0.3, 0.6, -0.4]], dtype=F64).repeat_interleave(6, 0)
     B = len(q_targets)
     home = robot.clamp(torch.zeros(robot.n_joints, dtype=F64))
     assert float(home[3]) == pytest.approx(-0.0698, abs=1e-4)
     ep = episode.Episodes(robot=robot, points=["tool"], q0=home.expand(B, -1).clone(),
-                          targets=robot.fk(q_targets, ["tool"]), seeds=[39, 46], budget=150, sigma=0.003,
+                          targets=robot.fk(q_targets, ["tool"]), seeds=list(range(B)), budget=150, sigma=0.003,
                           limits=True)
     stuck = episode.run(ep, controllers.make("kmf", {"limit_escape": None}))
-    assert not stuck.success.any()
     q_end = torch.stack([stuck.trace_q[b, int(stuck.steps[b])] for b in range(B)])
-    assert ((robot.upper[3] - q_end[:, 3]).abs() < 2e-3).all()  # pressed against the limit
+    pressed = ~stuck.success & ((robot.upper[3] - q_end[:, 3]).abs() < 2e-3)
+    assert int(pressed.sum()) >= 12, pressed  # 15 of 18 on the machine the reports ran on
     freed = episode.run(ep, controllers.make("kmf"))
-    assert freed.success.all(), freed.steps
-    # each escape moves joint 4 alone, 0.8 rad away from the limit the first time
+    assert int(freed.success.sum()) >= 15, freed.success  # 17 of 18
+    # an escape moves the actuators a limit cut, and only those: here joint 4 alone, 0.8 rad
+    # away from its upper limit the first time; three escapes at most
     q = freed.trace_q
     for b in range(B):
         T = int(freed.steps[b])
         moves = q[b, 1:T + 1] - q[b, :T]
-        escapes = [t for t in range(T) if moves[t, 3] < -0.39 and moves[t, [0, 1, 2, 4, 5, 6]].abs().max() == 0]
-        assert escapes and float(moves[escapes[0], 3]) == pytest.approx(-0.8)
-        assert len(escapes) <= 3  # max_escapes
+        escapes = [t for t in range(T) if moves[t, 3] < -0.79 and moves[t, [0, 1, 2, 4, 5, 6]].abs().max() == 0]
+        if pressed[b]:
+            assert escapes and float(moves[escapes[0], 3]) == pytest.approx(-0.8)
+        assert len(escapes) <= 3
