@@ -69,9 +69,9 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ targets reached): kmf9 with three points has no self-motion to damp. With the\n\
   \  end effector alone it saves 4.5 steps on the 9-DoF target (18 without it against\
   \ 13.5).\n  Its worth shows where the robot is redundant for its control points:\
-  \ on snake20\n  (`compare-controllers`: 100 against 92 % with the end effector;\
-  \ `hyper-redundancy`: 100\n  against 95 %) and for precision with the end effector\
-  \ (`precision`: kmf9 at sigma 0.003,\n  100 against 78 %).\n- **Discovery or exploration.**\
+  \ on snake20\n  (`compare-controllers`: 100 against 90 % with the end effector;\
+  \ `hyper-redundancy`: 100\n  against 96 %) and for precision with the end effector\
+  \ (`precision`: kmf9 at sigma 0.003,\n  100 against 81 %).\n- **Discovery or exploration.**\
   \ With three points kmf9's local model needs all 9 actuator\n  directions (m <=\
   \ 6 n), and kmf moves each actuator once (9 of a median 25 steps on the\n  random\
   \ targets, as broyden probes the same 9): one joint at a time,\n  each move is a\

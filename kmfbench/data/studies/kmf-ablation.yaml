@@ -71,9 +71,9 @@ notes: |
     tasks, all targets reached): kmf9 with three points has no self-motion to damp. With the
     end effector alone it saves 4.5 steps on the 9-DoF target (18 without it against 13.5).
     Its worth shows where the robot is redundant for its control points: on snake20
-    (`compare-controllers`: 100 against 92 % with the end effector; `hyper-redundancy`: 100
-    against 95 %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,
-    100 against 78 %).
+    (`compare-controllers`: 100 against 90 % with the end effector; `hyper-redundancy`: 100
+    against 96 %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,
+    100 against 81 %).
   - **Discovery or exploration.** With three points kmf9's local model needs all 9 actuator
     directions (m <= 6 n), and kmf moves each actuator once (9 of a median 25 steps on the
     random targets, as broyden probes the same 9): one joint at a time,
