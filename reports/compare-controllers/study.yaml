@@ -58,15 +58,15 @@ notes: "**kmf against broyden** (success with its Wilson 95 % interval; median s
   \ against 26 steps, the Panda's 22 against 23.5, iiwa14's 27 against\n  27.\n\n\
   Where m <= 6 n nothing changes.\n\n**The action damping** (kmf-undamped: kmf without\
   \ it). kmf adds the size of the actuation\nits weights give to DQreg's objective\
-  \ (0.01 relative), as damped least squares does with\na Jacobian. Without it kmf\
-  \ reaches 90 % [83, 95] of snake20's targets with the end\neffector and 78 % [69,\
-  \ 85] with three points (100 and 84 % with it). On the other cells\nthe two reach\
+  \ (0.01 relative), as damped least squares does with a\nJacobian. Without it kmf\
+  \ reaches 90 % [83, 95] of snake20's targets with the end effector\nand 78 % [69,\
+  \ 85] with three points (100 and 84 % with it). On the other cells the two\nreach\
   \ the same targets but one (iiwa14's end effector: 99 %), the undamped one taking\
-  \ up to 3 steps more (kmf9's, the\nPanda's and iiwa14's end effector: 26 against\
-  \ 23, 25 against 22, 30 against 27); on planar2\nwith three points it takes half\
-  \ a step fewer. Near a target, a local model\nfitted to the recent moves credits\
-  \ moves along a redundant robot's self-motion with\ndisplacements they do not make;\
-  \ the damping keeps such moves small (`reports/precision`,\n`benchmarks/near_target_steps.py`).\n"
+  \ up\nto 3 steps more (kmf9's, the Panda's and iiwa14's end effector: 26 against\
+  \ 23, 25 against\n22, 30 against 27); on planar2 with three points it takes half\
+  \ a step fewer. Near a\ntarget, a local model fitted to the recent moves credits\
+  \ moves along a redundant robot's\nself-motion with displacements they do not make;\
+  \ the damping keeps such moves small\n(`reports/precision`, `benchmarks/near_target_steps.py`).\n"
 seed: 0
 robots:
 - kmf9

@@ -72,15 +72,15 @@ notes: |
   Where m <= 6 n nothing changes.
 
   **The action damping** (kmf-undamped: kmf without it). kmf adds the size of the actuation
-  its weights give to DQreg's objective (0.01 relative), as damped least squares does with
-  a Jacobian. Without it kmf reaches 90 % [83, 95] of snake20's targets with the end
-  effector and 78 % [69, 85] with three points (100 and 84 % with it). On the other cells
-  the two reach the same targets but one (iiwa14's end effector: 99 %), the undamped one taking up to 3 steps more (kmf9's, the
-  Panda's and iiwa14's end effector: 26 against 23, 25 against 22, 30 against 27); on planar2
-  with three points it takes half a step fewer. Near a target, a local model
-  fitted to the recent moves credits moves along a redundant robot's self-motion with
-  displacements they do not make; the damping keeps such moves small (`reports/precision`,
-  `benchmarks/near_target_steps.py`).
+  its weights give to DQreg's objective (0.01 relative), as damped least squares does with a
+  Jacobian. Without it kmf reaches 90 % [83, 95] of snake20's targets with the end effector
+  and 78 % [69, 85] with three points (100 and 84 % with it). On the other cells the two
+  reach the same targets but one (iiwa14's end effector: 99 %), the undamped one taking up
+  to 3 steps more (kmf9's, the Panda's and iiwa14's end effector: 26 against 23, 25 against
+  22, 30 against 27); on planar2 with three points it takes half a step fewer. Near a
+  target, a local model fitted to the recent moves credits moves along a redundant robot's
+  self-motion with displacements they do not make; the damping keeps such moves small
+  (`reports/precision`, `benchmarks/near_target_steps.py`).
 
 seed: 0
 robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]
