@@ -73,14 +73,14 @@ actuation the weights give to DQreg's objective, as damped least squares does: n
 local model fitted to the recent moves credits moves along a redundant robot's self-motion
 with displacements they do not make (``benchmarks/near_target_steps.py``), and the damping
 keeps such moves small; ``limit_escape`` moves an actuator that a joint limit stopped away
-from that limit, once the worst point has stalled there for ``escape_patience`` control steps
-(twice as far at each later escape, ``max_escapes`` at most): a controller that follows the distance downhill stalls
-where the way to the target leads through a joint limit, as the Panda's elbow does from
-its home (panda_joint4 at its limit, on the side of the elbow's fold away from targets that
-need it folded: ``reports/precision``), and the escape puts the joint where the
-descent may go the other way; ``min_observations`` starts control before k observations
-exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised DQreg (the
-start of L-BFGS) without refining it.
+from that limit, once the worst point has stalled there for ``escape_patience`` control
+steps (twice as far at each later escape, ``max_escapes`` at most): a controller that
+follows the distance downhill stalls where the way to the target leads through a joint
+limit, as the Panda's elbow does from its home (panda_joint4 at its limit, on the side of
+the elbow's fold away from targets that need it folded: ``reports/precision``), and the
+escape puts the joint where the descent may go the other way; ``min_observations`` starts
+control before k observations exist; ``lbfgs_iters: 0`` keeps the least-squares solution
+of the linearised DQreg (the start of L-BFGS) without refining it.
 
 The pieces: the observations and the neighbour search in :mod:`~kmfbench.controllers.memory`,
 the discovery moves in :mod:`~kmfbench.controllers.probing` (shared with ``broyden``), the
@@ -305,9 +305,8 @@ class KMF(Controller):
         if p.limit_escape is not None:  # a stall at a limit: away from it, in place of a control step
             escaping = (~discovering & ~exploring & (self.no_gain >= p.escape_patience) & (self.pressed != 0).any(-1)
                         & (self.escapes < p.max_escapes))
-            exploring = exploring | escaping
             phase[escaping] = int(Phase.EXPLORE)
-        rows = torch.nonzero(exploring & active & ~escaping).squeeze(-1)
+        rows = torch.nonzero(exploring & active).squeeze(-1)
         if p.exploration == "orthogonal" and len(rows):
             cmd[rows] = p.delta * self._least_spanned(rows)
         else:
@@ -400,10 +399,11 @@ class KMF(Controller):
                 size = dq.safe_sqrt(dq.rel_dist_sq(dq.qnormalize(pred[..., :4]), dq.translation(pred))).amax(-1)
                 self.ridge[cr] = adapted_ridge(self.ridge[cr], err / size.clamp(min=1e-12), p)
             if p.limit_escape is not None:
-                cut = (self.cmd[cr] - applied[cr]).abs() > 1e-9 * self.cmd[cr].abs().clamp(min=1.0)
-                self.pressed[cr] = torch.where(cut, torch.sign(self.cmd[cr]), 0.0)
-                d = dq.dist(obs[cr], self.targets[cr]).amax(-1)
-                gain = d < 0.95 * self.best[cr]
+                cmd = self.cmd[cr]  # the escape's state lives with the commands, on the CPU
+                cut = (cmd - applied[cr].to(cmd.device)).abs() > 1e-9 * cmd.abs().clamp(min=1.0)
+                self.pressed[cr] = torch.where(cut, torch.sign(cmd), 0.0)
+                d = dq.dist(obs[cr], self.targets[cr]).amax(-1).to(cmd.device)
+                gain = d < (1.0 - PositionsFirst.STALL_PROGRESS) * self.best[cr]
                 self.best[cr] = torch.where(gain, d, self.best[cr])
                 self.no_gain[cr] = torch.where(gain, 0, self.no_gain[cr] + 1)
             bad = cr[err > p.reexplore_threshold]
