@@ -621,3 +621,42 @@ def test_a_stall_pressed_against_a_joint_limit_escapes_away_from_it():
         if pressed[b]:
             assert escapes and float(moves[escapes[0], 3]) == pytest.approx(-0.8)
         assert len(escapes) <= 3
+
+
+def test_the_rank_scaled_action_damping_damps_a_redundant_robot_as_much_as_an_arm():
+    """Displacements that a Jacobian with the same six singular values makes from 8 or from
+    24 orthogonal primitives of one size: with ``damping_scale: rank`` the damped fit moves
+    the points the same way for both (the same relative damping), with ``actuators`` the
+    24-actuator fit is damped a third as much and moves them further."""
+    g = torch.Generator().manual_seed(17)
+    sv = torch.tensor([3.0, 2.0, 1.0, 0.5, 0.3, 0.2], dtype=F64)
+    U = torch.linalg.qr(torch.randn(6, 6, generator=g, dtype=F64)).Q
+    y = 0.02 * torch.randn(6, generator=g, dtype=F64)
+    target = _linear_displacements(y).view(1, 1, 8)
+    moved = {}
+    for scale in ("actuators", "rank"):
+        p = KMFParams(action_damping=0.05, damping_scale=scale)
+        for m in (8, 24):
+            V = torch.linalg.qr(torch.randn(m, 6, generator=g, dtype=F64)).Q  # (m, 6) orthonormal columns
+            J = U @ torch.diag(sv) @ V.T  # (6, m)
+            A = 0.01 * torch.linalg.qr(torch.randn(m, m, generator=g, dtype=F64)).Q  # (k, m), k = m
+            D = _linear_displacements(A @ J.T).view(1, 1, m, 8)
+            mu = controllers.kmf.action_damping(p, m, 1)
+            w = dqreg.solve(D, target, max_iter=0, primitives=A.unsqueeze(0), action_damping=mu)
+            moved[scale, m] = J @ (w @ A).squeeze(0)  # J b, b = A^T w
+    assert torch.allclose(moved["rank", 8], moved["rank", 24], atol=1e-12)
+    assert (moved["actuators", 24] - moved["actuators", 8]).norm() > 0.05 * y.norm()
+    assert (moved["actuators", 24] - y).norm() < (moved["actuators", 8] - y).norm()
+
+
+def test_the_kmf_default_scales_its_action_damping_by_m_over_min_m_6n():
+    """kmf9's end effector (9 actuators, rank 6): the preset acts as the damping 1.5 times
+    as large relative to all actuators; with three points (rank 9) as the same damping."""
+    q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
+    for points, factor in ((["link_9"], 1.5), (["link_3", "link_6", "link_9"], 1.0)):
+        ep = config_episodes("kmf9", q_target, points, [0, 1], budget=40)
+        rank = episode.run(ep, controllers.make("kmf"))
+        same = episode.run(ep, controllers.make("kmf", {"damping_scale": "actuators", "action_damping": 0.01 * factor}))
+        plain = episode.run(ep, controllers.make("kmf", {"damping_scale": "actuators"}))
+        assert torch.equal(rank.trace_q.nan_to_num(), same.trace_q.nan_to_num())
+        assert torch.equal(rank.trace_q.nan_to_num(), plain.trace_q.nan_to_num()) == (factor == 1.0)

@@ -72,15 +72,18 @@ large one keeps an unreliable model's steps short); ``action_damping`` adds the 
 actuation the weights give to DQreg's objective, as damped least squares does: near a target a
 local model fitted to the recent moves credits moves along a redundant robot's self-motion
 with displacements they do not make (``benchmarks/near_target_steps.py``), and the damping
-keeps such moves small; ``limit_escape`` moves an actuator that a joint limit stopped away
-from that limit, once the worst point has stalled there for ``escape_patience`` control
-steps (twice as far at each later escape, ``max_escapes`` at most): a controller that
-follows the distance downhill stalls where the way to the target leads through a joint
-limit, as the Panda's elbow does from its home (panda_joint4 at its limit, on the side of
-the elbow's fold away from targets that need it folded: ``reports/precision``), and the
-escape puts the joint where the descent may go the other way; ``min_observations`` starts
-control before k observations exist; ``lbfgs_iters: 0`` keeps the least-squares solution
-of the linearised DQreg (the start of L-BFGS) without refining it.
+keeps such moves small (``damping_scale: rank`` makes it relative to the local model's mean
+squared gain over the directions that move the points, not over all actuators, so that a
+hyper-redundant robot is damped as much as an arm: ``reports/hyper-redundancy``);
+``limit_escape`` moves an actuator that a joint limit stopped away from that limit, once
+the worst point has stalled there for ``escape_patience`` control steps (twice as far at
+each later escape, ``max_escapes`` at most): a controller that follows the distance
+downhill stalls where the way to the target leads through a joint limit, as the Panda's
+elbow does from its home (panda_joint4 at its limit, on the side of the elbow's fold away
+from targets that need it folded: ``reports/precision``), and the escape puts the joint
+where the descent may go the other way; ``min_observations`` starts control before k
+observations exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised
+DQreg (the start of L-BFGS) without refining it.
 
 The pieces: the observations and the neighbour search in :mod:`~kmfbench.controllers.memory`,
 the discovery moves in :mod:`~kmfbench.controllers.probing` (shared with ``broyden``), the
@@ -199,6 +202,12 @@ class KMFParams(Params):
                                "primitives' squared sizes): the damped least squares of a Jacobian controller, "
                                "which keeps moves that the local model credits with motion they do not make "
                                "(along the robot's self-motion, near a target) small; 0: none, as the paper")
+    damping_scale: Literal["actuators", "rank"] = Field(
+        "actuators", description="what action_damping is relative to: actuators, s / s_a (the mean squared gain of "
+                                 "the local model over all m actuator directions); rank, m / min(m, 6 n) times "
+                                 "that, its mean squared gain over the min(m, 6 n) directions that move the points "
+                                 "(the mean of the nonzero squared singular values), the same relative damping on "
+                                 "every robot however redundant")
     limit_escape: float | None = Field(
         None, gt=0, description="escape from a joint limit (rad or m): once the worst point's DQdist to its target "
                                 "has not fallen below 0.95 times its best for escape_patience control steps and "
@@ -363,8 +372,8 @@ class KMF(Controller):
         factor = None
         if p.kernel is not None:  # (R, n, k): each neighbour's pose distance, per point
             factor = 1.0 + dq.dist_sq(poses, obs.unsqueeze(2)) / p.kernel ** 2
-        fit = functools.partial(dqreg.solve, solver=p.solver, max_iter=p.lbfgs_iters,
-                                tol=p.lbfgs_tol, proximal=p.proximal, action_damping=p.action_damping)
+        fit = functools.partial(dqreg.solve, solver=p.solver, max_iter=p.lbfgs_iters, tol=p.lbfgs_tol,
+                                proximal=p.proximal, action_damping=action_damping(p, self.m, self.n))
         if p.combine == "fused":
             b, W = combining.fused(D, A, S, want, factor, functools.partial(fit, sum_of=p.fused_loss),
                                    p.max_action, ridge, omega)
@@ -409,6 +418,18 @@ class KMF(Controller):
             bad = cr[err > p.reexplore_threshold]
             self.explore_left[bad] = p.reexplore_steps
             self.first.missed(bad)  # a positions-first phase stalls only where the model predicts
+
+
+def action_damping(p: KMFParams, m: int, n: int) -> float:
+    """The ``action_damping`` that DQreg is handed for m actuators and n points: relative to
+    the mean squared gain ``s / s_a`` over all m actuator directions, or (``damping_scale:
+    rank``) over the min(m, 6 n) that move the points. Where the displacements are a
+    Jacobian's images of isotropic primitives, ``s / s_a = |J|_F^2 / m`` while the mean
+    nonzero squared singular value is ``|J|_F^2 / min(m, 6 n)``: per actuator, the damping of
+    a 50-joint snake's end effector would be 6/50 of a 6-joint arm's for the same gains."""
+    if p.damping_scale == "rank":
+        return p.action_damping * (m / min(m, 6 * n))
+    return p.action_damping
 
 
 def adapted_ridge(ridge: Tensor, miss: Tensor, p: KMFParams) -> Tensor:

@@ -122,6 +122,7 @@ controllers:
   - {name: kmf, label: fixed-ridge=0.001, params: {ridge: 0.001, ridge_min: null}}
   - {name: kmf, label: adaptive-ridge-from-0.1, params: {ridge: 0.1}}
   - {name: kmf, label: no-action-damping, params: {action_damping: 0.0}}
+  - {name: kmf, label: action-damping-over-all-actuators, params: {damping_scale: actuators}}
   - {name: kmf-paper}
   - {name: kmf-paper, label: paper+k=m+3, params: {k_over_actuators: 3}}
   - {name: kmf-paper, label: paper+fused, params: {combine: fused, fused_loss: squares}}
