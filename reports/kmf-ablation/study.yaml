@@ -44,45 +44,51 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ snakes (`reports/panda-start`, `reports/compare-controllers`,\n  `reports/hyper-redundancy`).\n\
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations\n\
   \  and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term\n  (lbfgs-without-proximal)\
-  \ the exact optimum costs 1 step on the random targets, 2.5 on\n  the arch and half\
-  \ a step on the 9-DoF target: it fits second-order\n  cross terms of DQLC's ordered\
-  \ product, which come from the order of the neighbours,\n  not from the robot. With\
-  \ the term, L-BFGS is as good as the linearised fit alone\n  (linearised-fit-only:\
-  \ the same success and median steps within a step), for mu from 1\n  to 10 and for\
-  \ 5 or 20 iterations.\n- **The excite move's taper** (untapered-excitation) changes\
-  \ nothing here, at sigma 0.03:\n  it is for precision, where the full 0.02 rad move\
-  \ pushes the robot off a target it is\n  about to reach (`reports/precision`: kmf\
-  \ against kmf-untapered at sigma 0.003).\n- **The adaptive ridge** (from 0.01 down\
-  \ to 1e-4 while the local model predicts its\n  displacements within 30 %, doubled\
-  \ back after a miss beyond 60 %): with the fixed ridge\n  of 0.01 (fixed-ridge)\
-  \ kmf takes 28.5 steps on the random targets against 25, 33 on the\n  arch against\
-  \ 31. A fixed small ridge (fixed-ridge=0.001) is as fast on the random\n  targets\
-  \ (24 steps) and on the 9-DoF target (13 against 13.5); on snake20\n  (`compare-controllers`'\
+  \ the exact optimum costs 1 step on the random targets, 2.5 on\n  the arch and 1\
+  \ on the 9-DoF target: it fits second-order\n  cross terms of DQLC's ordered product,\
+  \ which come from the order of the neighbours,\n  not from the robot. With the term,\
+  \ L-BFGS is as good as the linearised fit alone\n  (linearised-fit-only: the same\
+  \ success and median steps within a step), for mu from 1\n  to 10 and for 5 or 20\
+  \ iterations.\n- **The excite move's taper** (untapered-excitation) changes nothing\
+  \ here, at sigma 0.03:\n  it is for precision, where the full 0.02 rad move pushes\
+  \ the robot off a target it is\n  about to reach (`reports/precision`: kmf against\
+  \ kmf-untapered at sigma 0.003).\n- **The adaptive ridge** (from 0.01 down to 1e-4\
+  \ while the local model predicts its\n  displacements within 30 %, doubled back\
+  \ after a miss beyond 60 %): with the fixed ridge\n  of 0.01 (fixed-ridge) kmf takes\
+  \ 28.5 steps on the random targets against 25, 33 on the\n  arch against 31. A fixed\
+  \ small ridge (fixed-ridge=0.001) is as fast on the random\n  targets (24 steps)\
+  \ and on the 9-DoF target (13 against 12.5); on snake20\n  (`compare-controllers`'\
   \ setting, 100 targets each, an earlier kmf with discovery moves\n  and without\
   \ the action damping) it reached 68 % and 56 % (end effector, three points) where\
   \ the fixed ridge of 0.01 reached\n  73 % and 72 % and the adaptive one 80 % and\
   \ 70 %. Starting the adaptive ridge at 0.1\n  (adaptive-ridge-from-0.1) costs 3\
-  \ steps on the random targets and 5.5 on the 9-DoF\n  target.\n- **The action damping**\
+  \ steps on the random targets and 7 on the 9-DoF\n  target.\n- **The action damping**\
   \ (the size of the actuation that the weights give, 0.01\n  relative, added to DQreg's\
   \ objective, as damped least squares) changes nothing with\n  three points beyond\
   \ a step (no-action-damping: 25 and 32 steps on the random and arch\n  tasks, all\
   \ targets reached): kmf9 with three points has no self-motion to damp. With the\n\
-  \  end effector alone it saves 4.5 steps on the 9-DoF target (18 without it against\
-  \ 13.5).\n  Its worth shows where the robot is redundant for its control points:\
-  \ on snake20\n  (`compare-controllers`: 100 against 90 % with the end effector;\
-  \ `hyper-redundancy`: 100\n  against 96 %) and for precision with the end effector\
-  \ (`precision`: kmf9 at sigma 0.003,\n  100 against 81 %).\n- **Discovery or exploration.**\
-  \ With three points kmf9's local model needs all 9 actuator\n  directions (m <=\
-  \ 6 n), and kmf moves each actuator once (9 of a median 25 steps on the\n  random\
-  \ targets, as broyden probes the same 9): one joint at a time,\n  each move is a\
-  \ screw whose powers DQLC reproduces exactly. The same number of orthogonal\n  exploration\
-  \ steps in random directions instead (no-discovery) costs 1.5 steps on the\n  random\
-  \ targets (and one target) and 5 on the arch (26.5 and 36 against 25 and 31). With\n\
-  \  the end effector alone (the 9-DoF target, m = 9 > 6) the local model can use\
-  \ 6\n  directions: kmf explores 6 orthogonal steps and fits the latest 9 observations,\
-  \ in a\n  median 13.5 steps, where the 9 moves take 16 (discovery-moves) and, with\
-  \ the m + 3 = 12\n  neighbours kmf used before, 16.5 (discovery-moves+k=m+3); 12\
-  \ neighbours after the 6\n  exploration steps (k=m+3) take 14.5.\n"
+  \  end effector alone it saves 5.5 steps on the 9-DoF target (18 without it against\
+  \ 12.5).\n  kmf makes it relative to the local model's gain over the min(m, 6 n)\
+  \ directions that\n  move the points (`damping_scale: rank`, for the end effector\
+  \ 9/6 of what it is relative\n  to the gain over all 9 actuators): over all actuators\n\
+  \  (action-damping-over-all-actuators) the 9-DoF target takes 13.5 steps, the three-point\n\
+  \  tasks are the same (m = min(m, 6 n)); on snake50 it reaches 91 and 75 % where\
+  \ kmf\n  reaches 99 and 82 % (`reports/hyper-redundancy`).\n  Its worth shows where\
+  \ the robot is redundant for its control points: on snake20\n  (`compare-controllers`:\
+  \ 100 against 90 % with the end effector; `hyper-redundancy`: 100\n  against 96\
+  \ %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,\n\
+  \  100 against 81 %).\n- **Discovery or exploration.** With three points kmf9's\
+  \ local model needs all 9 actuator\n  directions (m <= 6 n), and kmf moves each\
+  \ actuator once (9 of a median 25 steps on the\n  random targets, as broyden probes\
+  \ the same 9): one joint at a time,\n  each move is a screw whose powers DQLC reproduces\
+  \ exactly. The same number of orthogonal\n  exploration steps in random directions\
+  \ instead (no-discovery) costs 1.5 steps on the\n  random targets (and one target)\
+  \ and 5 on the arch (26.5 and 36 against 25 and 31). With\n  the end effector alone\
+  \ (the 9-DoF target, m = 9 > 6) the local model can use 6\n  directions: kmf explores\
+  \ 6 orthogonal steps and fits the latest 9 observations, in a\n  median 12.5 steps,\
+  \ where the 9 moves take 16 (discovery-moves) and, with the m + 3 = 12\n  neighbours\
+  \ kmf used before, 17.5 (discovery-moves+k=m+3); 12 neighbours after the 6\n  exploration\
+  \ steps (k=m+3) take 12.5 as well.\n"
 seed: 1
 robots:
 - kmf9
@@ -124,6 +130,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -166,6 +173,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -208,6 +216,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -250,6 +259,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -292,6 +302,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -334,6 +345,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -376,6 +388,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -418,6 +431,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -460,6 +474,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 1.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -502,6 +517,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 10.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -544,6 +560,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -586,6 +603,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -628,6 +646,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -670,6 +689,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -712,6 +732,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -754,6 +775,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -796,6 +818,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -838,6 +861,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -880,6 +904,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -922,6 +947,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -964,6 +990,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1006,6 +1033,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1048,6 +1076,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1090,6 +1119,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1132,6 +1162,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1174,6 +1205,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1216,6 +1248,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1258,6 +1291,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1300,6 +1334,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1342,6 +1377,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1384,6 +1420,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1426,6 +1463,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1468,6 +1506,50 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.0
+    damping_scale: rank
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
+    solver: batched
+- name: kmf
+  label: action-damping-over-all-actuators
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    damping_scale: actuators
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1509,6 +1591,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
@@ -1551,6 +1634,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
@@ -1593,6 +1677,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
@@ -1635,6 +1720,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3

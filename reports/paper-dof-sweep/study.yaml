@@ -52,6 +52,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
@@ -94,6 +95,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
@@ -135,6 +137,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3

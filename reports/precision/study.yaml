@@ -38,16 +38,25 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   observations (`reports/compare-controllers`). At sigma 0.003 kmf''s end effector
   reaches
 
-  100 % [96, 100] on kmf9 (32 steps; 81 % [72, 88] undamped) and 96 % [90, 98] on
+  100 % [96, 100] on kmf9 (33 steps; 81 % [72, 88] undamped) and 96 % [90, 98] on
   the Panda
 
-  (31 steps; 94 % undamped, in 32.5); at 0.001, 99 % and 94 % (77 and 89 % undamped).
+  (33 steps; 94 % undamped, in 32.5); at 0.001, 100 % and 96 % (77 and 89 % undamped).
   On
 
-  200 other targets of each robot (one-off runs, sigma 0.003) an earlier kmf (without
-  the
+  200 other targets of each robot (one-off runs, sigma 0.003) kmf reaches 98.5 % (kmf9)
+  and
 
-  limit escape below) reached 98.5 % (kmf9) and 96 % (the Panda).
+  96 % (the Panda). kmf''s damping is relative to the local model''s gain over the
+  6
+
+  directions that move an end effector, 9/6 (kmf9) and 7/6 (Panda) times what it is
+
+  relative to the gain over all actuators (`reports/hyper-redundancy`); against this
+
+  study''s previous run (commit e4718a2, the damping over all actuators) the end effectors''
+
+  medians moved by 2 steps at most and their success by 2 points at most, upward.
 
 
   What the undamped failures near the target do: `python benchmarks/near_target_steps.py`
@@ -74,9 +83,9 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
 
   along its self-motion, and the observed displacement is a small part of the predicted
 
-  one. The damping makes such moves costly: kmf''s commands near the target lie 0.67
+  one. The damping makes such moves costly: kmf''s commands near the target lie 0.64
 
-  (kmf9) and 0.34 (Panda) in the null space in the median successful episode, about
+  (kmf9) and 0.36 (Panda) in the null space in the median successful episode, about
   as
 
   much as a random direction, and kmf9''s end effector fails no target.
@@ -116,34 +125,34 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   100 episodes escape at least once and 22 of them reach the target: 96 % [90, 98],
   against
 
-  kmf-no-escape''s 89 % [81, 94] (at 0.001, 94 against 87 %). Elsewhere on the Panda
+  kmf-no-escape''s 90 % [83, 94] (at 0.001, 96 against 89 %). Elsewhere on the Panda
   the
 
-  escape changes the steps of 8 to 20 episodes per cell, no cell''s median, and no
+  escape changes the steps of 8 to 17 episodes per cell, no cell''s median, and no
   episode''s
 
-  success but one each way (the end effector at 0.01); kmf9''s episodes are the same.
-  Of the
+  success but three (the end effector at 0.01: one gained, two lost); kmf9''s episodes
+  are
 
-  4 failures (a median null-space part of 0.37 near the target, as the successes''
-  0.34: not
+  the same. Of the
 
-  the self-motion above), 2 end at panda_joint4''s limit again after three escapes,
-  11 mm
+  4 failures (a median null-space part of 0.27 near the target, against the successes''
 
-  off, one 17 mm off, and one with panda_joint6 at its upper limit 285 mm off, where
-  its 3.2
+  0.36: not the self-motion above), all after three escapes, 2 end at panda_joint4''s
+  upper
 
-  rad escape took it (a one-off rerun of the cell). On 200 other targets (one-off
-  runs,
+  limit again, 9 and 11 mm off, and 2 with panda_joint6 at its upper limit, 199 and
+  218 mm
 
-  sigma 0.003) the Panda''s end effector reaches 96 % with the escape and 91 % without;
+  off, where the 3.2 rad escapes took them (a one-off rerun of the cell). On 200 other
+  targets (one-off runs,
+
+  sigma 0.003) the Panda''s end effector reaches 96 % with the escape and 91.5 % without;
   from
 
-  franka_ros''s start pose, on the bent side, 99 % of this study''s targets
+  franka_ros''s start pose, on the bent side, 100 % of this study''s targets
 
-  (`reports/panda-start`; 100 % without the escape, which throws one episode off there).
-  The
+  (`reports/panda-start`). The
 
   escape''s size and count were chosen on these targets, the 200 others and the start
   pose''s,
@@ -211,6 +220,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -253,6 +263,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -295,6 +306,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.0
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -337,6 +349,7 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    damping_scale: rank
     limit_escape: null
     escape_patience: 4
     max_escapes: 3

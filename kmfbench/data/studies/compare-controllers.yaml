@@ -17,17 +17,17 @@ notes: |
     often beyond the intervals on kmf9 (100 % with either arrangement against 87 and 88 %),
     on the Panda's end effector (100 against 72 %) and iiwa14's (100 against 90 %), and on
     snake20's end effector (100 % [96, 100] against 82 % [73, 88]) and with three points
-    (84 % [76, 90] against 55 % [45, 64]).
+    (79 % [70, 86] against 55 % [45, 64]).
   - Its median steps are at most 0.8 x broyden's on three of the twelve pairs:
     - the Panda's end effector: 22 against 40 (0.55 x);
     - snake20 with three points: 79 against 122 (0.65 x);
-    - iiwa14's end effector: 27 against 34 (0.79 x).
+    - iiwa14's end effector: 26.5 against 34 (0.78 x).
 
     Elsewhere:
-    - 0.88 x on kmf9's end effector (23 against 26);
+    - 0.92 x on kmf9's end effector (24 against 26);
     - equal on kmf9 and ur5 with three points and on planar2's end effector;
     - 1.06 to 1.17 x on the Panda with three points (19 against 18), snake20's end effector
-      (45 against 41.5), iiwa14 with three points (22 against 20), ur5's end effector (19
+      (44 against 41.5), iiwa14 with three points (22 against 20), ur5's end effector (19
       against 17) and planar2 with three points (7 against 6).
   - What the traces show (the phase columns of results.csv): broyden probes each actuator
     once (m steps). kmf does so where its local model needs every actuator's direction (m
@@ -38,7 +38,7 @@ notes: |
     - iiwa14 with three points: 7 probes, 1 exploration and 14.5 control steps, against
       broyden's 7 probes and 13 control steps;
     - ur5's end effector: 6 probes, 2 exploration and 11 control steps, against 6 and 11;
-    - snake20's end effector: 14 exploration (6 at the start) and 31.5 control steps,
+    - snake20's end effector: 13 exploration (6 at the start) and 30 control steps,
       against 20 probes and 21.5 control steps.
 
     The goal (kmf's success at least broyden's and its median steps at most 0.8 x broyden's
@@ -50,9 +50,9 @@ notes: |
   `reports/panda-start`, its notes). In this study's previous run (commit ca5704b, the phase
   without that end), kmf took:
 
-  - on iiwa14, 30.5 steps with the end effector and 26 with three points (now 27 and 22);
-  - on snake20, 52 with the end effector (at 100 %, as now: 45) and 91.5 with three points
-    (at 79 %; now 79 steps at 84 %).
+  - on iiwa14, 30.5 steps with the end effector and 26 with three points (now 26.5 and 22);
+  - on snake20, 52 with the end effector (at 100 %, as now: 44) and 91.5 with three points
+    (at 79 %; now 79 steps at 79 %).
 
   Elsewhere it moved by at most half a step. `reports/panda-start` and `reports/hyper-redundancy`
   (kmf-positions-until-reach) measure the same choice side by side.
@@ -64,23 +64,30 @@ notes: |
   orthogonal steps (as many as a local model of n points' displacements can use) and fits
   the latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:
 
-  - snake20's end effector: 100 % in 45 steps against 97 % in 67;
-  - snake20 with three points: 84 against 79 %, 79 against 85.5 steps;
-  - kmf9's end effector 23 against 26 steps, the Panda's 22 against 23.5, iiwa14's 27 against
-    27.
+  - snake20's end effector: 100 % in 44 steps against 98 % in 70;
+  - snake20 with three points: 79 against 79 %, 79 against 87 steps;
+  - kmf9's end effector 24 against 27 steps, the Panda's 22 against 24, iiwa14's 26.5 against
+    26.5.
 
   Where m <= 6 n nothing changes.
 
   **The action damping** (kmf-undamped: kmf without it). kmf adds the size of the actuation
   its weights give to DQreg's objective (0.01 relative), as damped least squares does with a
   Jacobian. Without it kmf reaches 90 % [83, 95] of snake20's targets with the end effector
-  and 78 % [69, 85] with three points (100 and 84 % with it). On the other cells the two
+  and 78 % [69, 85] with three points (100 and 79 % with it). On the other cells the two
   reach the same targets but one (iiwa14's end effector: 99 %), the undamped one taking up
-  to 3 steps more (kmf9's, the Panda's and iiwa14's end effector: 26 against 23, 25 against
-  22, 30 against 27); on planar2 with three points it takes half a step fewer. Near a
+  to 3.5 steps more (kmf9's, the Panda's and iiwa14's end effector: 26 against 24, 25 against
+  22, 30 against 26.5); on planar2 with three points it takes half a step fewer. Near a
   target, a local model fitted to the recent moves credits moves along a redundant robot's
   self-motion with displacements they do not make; the damping keeps such moves small
-  (`reports/precision`, `benchmarks/near_target_steps.py`).
+  (`reports/precision`, `benchmarks/near_target_steps.py`). kmf makes it relative to the
+  local model's gain over the min(m, 6 n) directions that move the points, m / min(m, 6 n)
+  times what it is relative to the gain over all m actuators (`reports/hyper-redundancy`,
+  kmf-damped-over-all-actuators). Against this study's previous run (commit e4718a2, the
+  damping over all actuators) the end effectors of kmf9, snake20 and iiwa14 moved by a
+  step at most (24 against 23, 44 against 45, 26.5 against 27) and snake20 with three
+  points (20 / 18 times the damping) reached 79 % where it reached 84 %; on 100 other
+  targets of that cell (one-off runs, seed 11) both reach 85 %.
 
 seed: 0
 robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]

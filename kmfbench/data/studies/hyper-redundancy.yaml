@@ -10,36 +10,48 @@ notes: |
   **Do more control points take fewer steps?** Success with its Wilson 95 % interval, then
   the median steps [quartiles] over all episodes, end effector against three points:
 
-  - snake20, kmf: 100 % [96, 100], 22 [14.75, 31] against 100 % [96, 100], 41 [31.5, 49];
+  - snake20, kmf: 100 % [96, 100], 23 [17, 29.75] against 100 % [96, 100], 42 [32.75, 50];
     broyden: 90 % [83, 94], 31 against 94 % [88, 97], 39.
-  - snake50, kmf: 91 % [84, 95], 52 [38.75, 75] against 75 % [66, 82], 95 [72, 149.25];
+  - snake50, kmf: 99 % [95, 100], 48 [36, 66.25] against 82 % [73, 88], 91.5 [73.75, 129.75];
     broyden 68 % [58, 76], 79.5 against 57 % [47, 66], 127.5.
   - kmf explores min(m, 6 n) orthogonal steps at the start (6 for the end effector, 18 for
     three points) and fits the latest min(m, 6 n) + 3 observations (9 or 21); it explores
     again where a prediction misses (a median 9 and 21 exploration steps in all on snake20,
-    15 and 37 on snake50).
+    12 and 37.5 on snake50).
   - The difference of the median steps, three points minus end effector, over all
     episodes (a failure counting 150), with a percentile bootstrap 95 % interval (2,000
-    resamples, as `kmfbench compare`): snake20, kmf +19 [+15.5, +23] and broyden +8 [+4.5,
-    +14]; snake50, kmf +43 [+29, +58.5] and broyden +48 [+24, +75.5]. Every interval lies
+    resamples, as `kmfbench compare`): snake20, kmf +19 [+16.5, +22.5] and broyden +8 [+4.5,
+    +14]; snake50, kmf +43.5 [+36, +52.5] and broyden +48 [+24, +75.5]. Every interval lies
     above zero.
   - The paper's claim does not show here: three points take more steps than the end
     effector alone on both snakes, with both model-free controllers (kmf's local model of
     three points has 18 displacement dimensions to identify, the end effector's 6). The
-    goal of 95 % for kmf is met on snake20 with both arrangements, not on snake50 (91 and
-    75 %). On 100 other targets of this kind (one-off runs) snake50 reached 92 % with the
-    end effector and 74 % with three points.
+    goal of 95 % for kmf is met on snake20 with both arrangements and on snake50 with the
+    end effector (99 %), not with three points (82 %). On 100 other targets of this kind
+    (one-off runs, seed 11) snake50 reached 98 % with the end effector and 74 % with three
+    points.
+
+  **The damping relative to the directions that move the points** (kmf-damped-over-all-actuators:
+  kmf with `damping_scale: actuators`, its action damping relative to the local model's mean
+  squared gain over all m actuator directions, where kmf's is relative to the gain over the
+  min(m, 6 n) directions that move the points, m / min(m, 6 n) times as large): on snake50
+  it reaches 91 % [84, 95] with the end effector and 75 % [66, 82] with three points, in 52
+  and 95 steps (kmf: 99 and 82 %, in 48 and 91.5). Over all actuators, a 50-joint snake's end
+  effector is damped 6/50 as much as a 6-joint arm's with the same gains. On snake20 the
+  two are within a step of each other at the same success. On the 100 other targets
+  (seed 11) snake50 reached 92 and 75 % with the damping over all actuators, 98 and 74 %
+  with kmf's.
 
   **Positions first, ended on a stall** (kmf-positions-until-reach: kmf whose positions-first
   phase lasts until every point is within 0.2 m of its target's position; kmf also ends it
-  when it stalls, `reports/panda-start`): on snake50 it reaches 91 % [84, 95] with the end
-  effector and 68 % [58, 76] with three points, in 57 and 120 steps (kmf: 91 and 75 %, in 52
-  and 95). On snake20 the two are within a step of each other at the same success.
+  when it stalls, `reports/panda-start`): on snake50 it reaches 97 % [92, 99] with the end
+  effector and 72 % [63, 80] with three points, in 54.5 and 112 steps (kmf: 99 and 82 %, in
+  48 and 91.5). On snake20 the two are within a step of each other at the same success.
 
   **Exploration instead of discovery** (kmf-with-discovery: kmf moving each actuator once,
-  then fitting the latest m + 3 observations): on snake50 it reaches 50 % [40, 60] with the
-  end effector and 47 % [38, 57] with three points, in 148 and 150 steps; on snake20 100 %
-  with both, in 40 and 38 steps. Its 50 discovery moves cost a third of the budget, and its 53
+  then fitting the latest m + 3 observations): on snake50 it reaches 43 % [34, 53] with the
+  end effector and 53 % [43, 62] with three points, in 150 and 144 steps; on snake20 99 and
+  100 %, in 43 and 41 steps. Its 50 discovery moves cost a third of the budget, and its 53
   neighbours span a path too long for one linear model: one-off runs of an earlier kmf (its
   positions-first phase without the stall rule) with S given (no moves) but the same 53
   neighbours reached 70 and 57 % of snake50's targets, with 20 neighbours 88 and 63 %. kmf's
@@ -47,15 +59,15 @@ notes: |
   actuator: where m > 6 n it makes no discovery moves.
 
   **The action damping** (kmf-undamped: kmf without it): snake20's end effector 96 % [90,
-  98] without it, 100 % with it; snake50's 78 % [69, 85] and 91 %; with three points 98 and
-  55 % without it (100 and 75 % with it). Where the undamped end effector's failures stall
+  98] without it, 100 % with it; snake50's 78 % [69, 85] and 99 %; with three points 98 and
+  55 % without it (100 and 82 % with it). Where the undamped end effector's failures stall
   (`python benchmarks/near_target_steps.py --report reports/hyper-redundancy --sigma 0.03
   --near 0.1`): on snake20, all 4 of its failures come within DQdist 0.1 of the target;
   there, a median 64 % of their control steps take the end effector farther away (22 % in
   the successful episodes), and their actuation lies mostly in the null space of the true
   Jacobian (a median part of 0.99, against 0.89 in the successful episodes and 0.84 for a
-  direction drawn at random). On snake50, 14 of kmf-undamped's 22 failures and 6 of kmf's 9
-  come within 0.1 of the target.
+  direction drawn at random). On snake50, 14 of kmf-undamped's 22 failures and kmf's one
+  failure come within 0.1 of the target.
 
 seed: 0
 robots: [snake20, snake50]

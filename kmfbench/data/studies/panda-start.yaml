@@ -30,8 +30,10 @@ notes: |
   - With three points kmf reaches every target from home at both sigmas.
 
   **From franka_ros's start pose** (panda_joint4 at -3 pi / 4, on the bent side), kmf's end
-  effector reaches 99 % [95, 100] of the targets at sigma 0.003, in a median 37 steps
-  (every one without the limit escape, which throws one episode off here). broyden reaches
+  effector reaches 100 % [96, 100] of the targets at sigma 0.003, in a median 37 steps.
+  (In this study's previous run, commit e4718a2, with kmf's action damping relative to the
+  gain over all 7 actuators rather than over the 6 directions that move the end effector,
+  the limit escape threw one episode off here: 99 %.) broyden reaches
   83 % [74, 89] there, in 27. The precision goal (95 % at sigma 0.003) is met from both
   starts.
 
@@ -40,15 +42,15 @@ notes: |
 
   | arrangement, sigma | kmf | broyden |
   |---|---|---|
-  | end effector, 0.03 | 100 %, 28 | 96 %, 17 |
+  | end effector, 0.03 | 100 %, 27.5 | 96 %, 17 |
   | three points, 0.03 | 100 %, 26 | 97 %, 19 |
-  | end effector, 0.003 | 99 %, 37 | 83 %, 27 |
+  | end effector, 0.003 | 100 %, 37 | 83 %, 27 |
   | three points, 0.003 | 100 %, 29.5 | 97 %, 22.5 |
 
   The median episode's phases (end effector, sigma 0.03):
 
   - kmf: 11 exploration steps (6 at the start, the others after predictions that missed)
-    and 17.5 control steps;
+    and 17 control steps;
   - broyden: 7 probes and 10 control steps.
 
   **Positions first, ended on a stall.** kmf fits the translations alone until every point is
@@ -64,7 +66,7 @@ notes: |
   - It takes 35 steps against kmf's 26 at sigma 0.03, and 38.5 against 29.5 at 0.003,
     reaching one target fewer (99 against 100 %).
   - From home the two differ by at most half a step but with the end effector at sigma
-    0.003 (33 against 31 steps, 97 against 96 %), and by one target with three points (99
+    0.003 (35 against 33 steps, 97 against 96 %), and by one target with three points (99
     against 100 %).
 
 seed: 0

@@ -19,10 +19,14 @@ notes: |
   a Jacobian; kmf-undamped does not. With the end effector alone kmf explores 6 orthogonal
   steps instead of moving each of its 9 or 7 actuators once, and fits the latest 9
   observations (`reports/compare-controllers`). At sigma 0.003 kmf's end effector reaches
-  100 % [96, 100] on kmf9 (32 steps; 81 % [72, 88] undamped) and 96 % [90, 98] on the Panda
-  (31 steps; 94 % undamped, in 32.5); at 0.001, 99 % and 94 % (77 and 89 % undamped). On
-  200 other targets of each robot (one-off runs, sigma 0.003) an earlier kmf (without the
-  limit escape below) reached 98.5 % (kmf9) and 96 % (the Panda).
+  100 % [96, 100] on kmf9 (33 steps; 81 % [72, 88] undamped) and 96 % [90, 98] on the Panda
+  (33 steps; 94 % undamped, in 32.5); at 0.001, 100 % and 96 % (77 and 89 % undamped). On
+  200 other targets of each robot (one-off runs, sigma 0.003) kmf reaches 98.5 % (kmf9) and
+  96 % (the Panda). kmf's damping is relative to the local model's gain over the 6
+  directions that move an end effector, 9/6 (kmf9) and 7/6 (Panda) times what it is
+  relative to the gain over all actuators (`reports/hyper-redundancy`); against this
+  study's previous run (commit e4718a2, the damping over all actuators) the end effectors'
+  medians moved by 2 steps at most and their success by 2 points at most, upward.
 
   What the undamped failures near the target do: `python benchmarks/near_target_steps.py`
   measures kmf's control steps that start within DQdist 0.03 of the target against the
@@ -34,8 +38,8 @@ notes: |
   successful ones). Its local model, fitted to the recent moves, credits joint motions
   that barely move the end effector with displacements they do not make: it moves the arm
   along its self-motion, and the observed displacement is a small part of the predicted
-  one. The damping makes such moves costly: kmf's commands near the target lie 0.67
-  (kmf9) and 0.34 (Panda) in the null space in the median successful episode, about as
+  one. The damping makes such moves costly: kmf's commands near the target lie 0.64
+  (kmf9) and 0.36 (Panda) in the null space in the median successful episode, about as
   much as a random direction, and kmf9's end effector fails no target.
 
   **The Panda's elbow and the limit escape.** The Panda starts at its zero configuration
@@ -50,16 +54,17 @@ notes: |
   joint limit cut in the last step moves 0.8 rad away from that limit (1.6 and then 3.2 rad
   at later escapes, three at most), and kmf descends again from there. At 0.003, 26 of the
   100 episodes escape at least once and 22 of them reach the target: 96 % [90, 98], against
-  kmf-no-escape's 89 % [81, 94] (at 0.001, 94 against 87 %). Elsewhere on the Panda the
-  escape changes the steps of 8 to 20 episodes per cell, no cell's median, and no episode's
-  success but one each way (the end effector at 0.01); kmf9's episodes are the same. Of the
-  4 failures (a median null-space part of 0.37 near the target, as the successes' 0.34: not
-  the self-motion above), 2 end at panda_joint4's limit again after three escapes, 11 mm
-  off, one 17 mm off, and one with panda_joint6 at its upper limit 285 mm off, where its 3.2
-  rad escape took it (a one-off rerun of the cell). On 200 other targets (one-off runs,
-  sigma 0.003) the Panda's end effector reaches 96 % with the escape and 91 % without; from
-  franka_ros's start pose, on the bent side, 99 % of this study's targets
-  (`reports/panda-start`; 100 % without the escape, which throws one episode off there). The
+  kmf-no-escape's 90 % [83, 94] (at 0.001, 96 against 89 %). Elsewhere on the Panda the
+  escape changes the steps of 8 to 17 episodes per cell, no cell's median, and no episode's
+  success but three (the end effector at 0.01: one gained, two lost); kmf9's episodes are
+  the same. Of the
+  4 failures (a median null-space part of 0.27 near the target, against the successes'
+  0.36: not the self-motion above), all after three escapes, 2 end at panda_joint4's upper
+  limit again, 9 and 11 mm off, and 2 with panda_joint6 at its upper limit, 199 and 218 mm
+  off, where the 3.2 rad escapes took them (a one-off rerun of the cell). On 200 other targets (one-off runs,
+  sigma 0.003) the Panda's end effector reaches 96 % with the escape and 91.5 % without; from
+  franka_ros's start pose, on the bent side, 100 % of this study's targets
+  (`reports/panda-start`). The
   escape's size and count were chosen on these targets, the 200 others and the start pose's,
   among 0.4 and 0.8 rad, one to three escapes or no limit, and a patience of 4 or 8 steps.
   The goal of 95 % at sigma 0.003 is met with three points on both robots and with both end
