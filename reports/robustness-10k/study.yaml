@@ -56,6 +56,37 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   steps.
 
 
+  **Where the steps go** (`python benchmarks/model_miss.py`, the first 300 targets):
+  grouped
+
+  by the worst point''s DQdist to its target before a step, kmf spends 17.9 steps
+  per
+
+  episode beyond 0.3 (9 of them discovery), 4.35 between 0.1 and 0.3 and 3.55 within
+  0.1;
+
+  the servo with the true Jacobian 4.5, 1.9 and 1.2. Within 0.1 kmf''s local model
+  predicts
+
+  a control step''s displacement with a median relative miss of 0.77 (0.51 between
+  0.1 and
+
+  0.3, 0.19 beyond), the true Jacobian''s first order with 0.036: the steps are linear
+
+  enough, the model is not. A least-squares Jacobian fitted to the same 12 neighbours
+
+  misses by 0.52 there: the latest moves, made on the way to the target, hold too
+  little of
+
+  the directions the last steps need. A one-off variant that took the steps within
+  0.3 by
+
+  damped least squares on such a Jacobian (the latest 18 observations, older ones
+  weighed
+
+  less) took a median 24 steps against 25 on 500 targets.
+
+
   The same phase in broyden (broyden-positions-first, which also ends it on a stall
   as kmf
 
