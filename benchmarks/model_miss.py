@@ -1,9 +1,10 @@
 """How well kmf's local model predicts its control steps, far from the target and near it.
 
     python benchmarks/model_miss.py [--study robustness-10k] [--label kmf] [--episodes 300]
+    python benchmarks/model_miss.py --study hyper-redundancy --cell 21 --episodes 100
 
-Runs the first ``--episodes`` episodes of the study's cell of ``--label`` (its first such
-cell) and measures, for every control step, how far the observed displacement of the
+Runs the first ``--episodes`` episodes of the study's cell ``--cell`` (by default its first
+cell of ``--label``) and measures, for every control step, how far the observed displacement of the
 control points (their world-frame twists, stacked: translation in m, rotation vector in
 rad) lies from three predictions of it, relative to its size:
 
@@ -62,10 +63,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--study", default="robustness-10k")
     ap.add_argument("--label", default="kmf", help="the cell's controller label (a kmf controller)")
+    ap.add_argument("--cell", type=int, help="the cell's index (default: the first of --label)")
     ap.add_argument("--episodes", type=int, default=300)
     args = ap.parse_args()
     torch.set_num_threads(1)
-    cell = next(c for c in plan(args.study).cells if c.label == args.label)
+    cells = plan(args.study).cells
+    cell = cells[args.cell] if args.cell is not None else next(c for c in cells if c.label == args.label)
     ep, _ = episodes(cell, 0, args.episodes)
     kmf = cell.make_controller()
     kmf.needs_model = True  # for the true Jacobian's prediction only: kmf itself never reads it
@@ -109,7 +112,8 @@ def main() -> None:
     servo = episode.run(ep, make("oracle-servo", {"position_first": kmf.params.position_first}))
     rec = torch.cat(rows_out)
     q = torch.tensor([0.25, 0.5, 0.75], dtype=torch.float64)
-    print(f"{args.study}, {cell.label} on {cell.robot} ({args.episodes} episodes): kmf reaches "
+    print(f"{args.study}, cell {cell.index}: {cell.label} on {cell.robot} with {len(ep.points)} points "
+          f"({len(r.success)} episodes): kmf reaches "
           f"{float(r.success.double().mean()):.1%} in a median {float(r.steps.double().median()):.0f} steps, "
           f"oracle-servo {float(servo.success.double().mean()):.1%} in {float(servo.steps.double().median()):.0f}")
     out = {"kmf_success": float(r.success.double().mean()), "kmf_median_steps": float(r.steps.double().median()),

@@ -29,42 +29,51 @@ notes: "**Do more control points take fewer steps?** Success with its Wilson 95 
   \ with both arrangements and on snake50 with the\n  end effector (99 %), not with\
   \ three points (82 %). On 100 other targets of this kind\n  (one-off runs, seed\
   \ 11) snake50 reached 98 % with the end effector and 74 % with three\n  points.\n\
-  \n**The damping relative to the directions that move the points** (kmf-damped-over-all-actuators:\n\
-  kmf with `damping_scale: actuators`, its action damping relative to the local model's\
-  \ mean\nsquared gain over all m actuator directions, where kmf's is relative to\
-  \ the gain over the\nmin(m, 6 n) directions that move the points, m / min(m, 6 n)\
-  \ times as large): on snake50\nit reaches 91 % [84, 95] with the end effector and\
-  \ 75 % [66, 82] with three points, in 52\nand 95 steps (kmf: 99 and 82 %, in 48\
-  \ and 91.5). Over all actuators, a 50-joint snake's end\neffector is damped 6/50\
-  \ as much as a 6-joint arm's with the same gains. On snake20 the\ntwo are within\
-  \ a step of each other at the same success. On the 100 other targets\n(seed 11)\
-  \ snake50 reached 92 and 75 % with the damping over all actuators, 98 and 74 %\n\
-  with kmf's.\n\n**Positions first, ended on a stall** (kmf-positions-until-reach:\
-  \ kmf whose positions-first\nphase lasts until every point is within 0.2 m of its\
-  \ target's position; kmf also ends it\nwhen it stalls, `reports/panda-start`): on\
-  \ snake50 it reaches 97 % [92, 99] with the end\neffector and 72 % [63, 80] with\
-  \ three points, in 54.5 and 112 steps (kmf: 99 and 82 %, in\n48 and 91.5). On snake20\
-  \ the two are within a step of each other at the same success.\n\n**Exploration\
-  \ instead of discovery** (kmf-with-discovery: kmf moving each actuator once,\nthen\
-  \ fitting the latest m + 3 observations): on snake50 it reaches 43 % [34, 53] with\
-  \ the\nend effector and 53 % [43, 62] with three points, in 150 and 144 steps; on\
-  \ snake20 99 and\n100 %, in 43 and 41 steps. Its 50 discovery moves cost a third\
-  \ of the budget, and its 53\nneighbours span a path too long for one linear model:\
-  \ one-off runs of an earlier kmf (its\npositions-first phase without the stall rule)\
-  \ with S given (no moves) but the same 53\nneighbours reached 70 and 57 % of snake50's\
-  \ targets, with 20 neighbours 88 and 63 %. kmf's\nfused fit needs S only to choose\
-  \ its point, and on a chain the last point moves with every\nactuator: where m >\
-  \ 6 n it makes no discovery moves.\n\n**The action damping** (kmf-undamped: kmf\
-  \ without it): snake20's end effector 96 % [90,\n98] without it, 100 % with it;\
-  \ snake50's 78 % [69, 85] and 99 %; with three points 98 and\n55 % without it (100\
-  \ and 82 % with it). Where the undamped end effector's failures stall\n(`python\
-  \ benchmarks/near_target_steps.py --report reports/hyper-redundancy --sigma 0.03\n\
-  --near 0.1`): on snake20, all 4 of its failures come within DQdist 0.1 of the target;\n\
-  there, a median 64 % of their control steps take the end effector farther away (22\
-  \ % in\nthe successful episodes), and their actuation lies mostly in the null space\
-  \ of the true\nJacobian (a median part of 0.99, against 0.89 in the successful episodes\
-  \ and 0.84 for a\ndirection drawn at random). On snake50, 14 of kmf-undamped's 22\
-  \ failures and kmf's one\nfailure come within 0.1 of the target.\n"
+  - Where snake50's three-point steps go (`python benchmarks/model_miss.py --study\n\
+  \  hyper-redundancy --cell 21 --episodes 100`, its first 100 targets, grouped by\
+  \ the worst\n  point's DQdist before a step): kmf spends 58.7 steps per episode\
+  \ beyond 0.3, 19.8 between\n  0.1 and 0.3 and 21.9 within 0.1, the servo with the\
+  \ true Jacobian 10.9, 1.6 and 9.9 (93 %\n  reached). kmf's local model misses a\
+  \ control step's displacement by a median 0.52 of it\n  beyond 0.3 and 1.69 within\
+  \ 0.1; a least-squares Jacobian on the same 21 neighbours\n  misses as much (0.51\
+  \ and 1.62), the true Jacobian's first order 0.05: 21 observations\n  of 50 actuators\
+  \ do not hold the directions its steps take.\n\n**The damping relative to the directions\
+  \ that move the points** (kmf-damped-over-all-actuators:\nkmf with `damping_scale:\
+  \ actuators`, its action damping relative to the local model's mean\nsquared gain\
+  \ over all m actuator directions, where kmf's is relative to the gain over the\n\
+  min(m, 6 n) directions that move the points, m / min(m, 6 n) times as large): on\
+  \ snake50\nit reaches 91 % [84, 95] with the end effector and 75 % [66, 82] with\
+  \ three points, in 52\nand 95 steps (kmf: 99 and 82 %, in 48 and 91.5). Over all\
+  \ actuators, a 50-joint snake's end\neffector is damped 6/50 as much as a 6-joint\
+  \ arm's with the same gains. On snake20 the\ntwo are within a step of each other\
+  \ at the same success. On the 100 other targets\n(seed 11) snake50 reached 92 and\
+  \ 75 % with the damping over all actuators, 98 and 74 %\nwith kmf's.\n\n**Positions\
+  \ first, ended on a stall** (kmf-positions-until-reach: kmf whose positions-first\n\
+  phase lasts until every point is within 0.2 m of its target's position; kmf also\
+  \ ends it\nwhen it stalls, `reports/panda-start`): on snake50 it reaches 97 % [92,\
+  \ 99] with the end\neffector and 72 % [63, 80] with three points, in 54.5 and 112\
+  \ steps (kmf: 99 and 82 %, in\n48 and 91.5). On snake20 the two are within a step\
+  \ of each other at the same success.\n\n**Exploration instead of discovery** (kmf-with-discovery:\
+  \ kmf moving each actuator once,\nthen fitting the latest m + 3 observations): on\
+  \ snake50 it reaches 43 % [34, 53] with the\nend effector and 53 % [43, 62] with\
+  \ three points, in 150 and 144 steps; on snake20 99 and\n100 %, in 43 and 41 steps.\
+  \ Its 50 discovery moves cost a third of the budget, and its 53\nneighbours span\
+  \ a path too long for one linear model: one-off runs of an earlier kmf (its\npositions-first\
+  \ phase without the stall rule) with S given (no moves) but the same 53\nneighbours\
+  \ reached 70 and 57 % of snake50's targets, with 20 neighbours 88 and 63 %. kmf's\n\
+  fused fit needs S only to choose its point, and on a chain the last point moves\
+  \ with every\nactuator: where m > 6 n it makes no discovery moves.\n\n**The action\
+  \ damping** (kmf-undamped: kmf without it): snake20's end effector 96 % [90,\n98]\
+  \ without it, 100 % with it; snake50's 78 % [69, 85] and 99 %; with three points\
+  \ 98 and\n55 % without it (100 and 82 % with it). Where the undamped end effector's\
+  \ failures stall\n(`python benchmarks/near_target_steps.py --report reports/hyper-redundancy\
+  \ --sigma 0.03\n--near 0.1`): on snake20, all 4 of its failures come within DQdist\
+  \ 0.1 of the target;\nthere, a median 64 % of their control steps take the end effector\
+  \ farther away (22 % in\nthe successful episodes), and their actuation lies mostly\
+  \ in the null space of the true\nJacobian (a median part of 0.99, against 0.89 in\
+  \ the successful episodes and 0.84 for a\ndirection drawn at random). On snake50,\
+  \ 14 of kmf-undamped's 22 failures and kmf's one\nfailure come within 0.1 of the\
+  \ target.\n"
 seed: 0
 robots:
 - snake20

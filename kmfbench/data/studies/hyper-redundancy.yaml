@@ -30,6 +30,14 @@ notes: |
     end effector (99 %), not with three points (82 %). On 100 other targets of this kind
     (one-off runs, seed 11) snake50 reached 98 % with the end effector and 74 % with three
     points.
+  - Where snake50's three-point steps go (`python benchmarks/model_miss.py --study
+    hyper-redundancy --cell 21 --episodes 100`, its first 100 targets, grouped by the worst
+    point's DQdist before a step): kmf spends 58.7 steps per episode beyond 0.3, 19.8 between
+    0.1 and 0.3 and 21.9 within 0.1, the servo with the true Jacobian 10.9, 1.6 and 9.9 (93 %
+    reached). kmf's local model misses a control step's displacement by a median 0.52 of it
+    beyond 0.3 and 1.69 within 0.1; a least-squares Jacobian on the same 21 neighbours
+    misses as much (0.51 and 1.62), the true Jacobian's first order 0.05: 21 observations
+    of 50 actuators do not hold the directions its steps take.
 
   **The damping relative to the directions that move the points** (kmf-damped-over-all-actuators:
   kmf with `damping_scale: actuators`, its action damping relative to the local model's mean
