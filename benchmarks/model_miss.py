@@ -71,6 +71,8 @@ def main() -> None:
     cell = cells[args.cell] if args.cell is not None else next(c for c in cells if c.label == args.label)
     ep, _ = episodes(cell, 0, args.episodes)
     kmf = cell.make_controller()
+    if kmf.params.neighbours != "recent":
+        raise SystemExit("model_miss.py reads the latest k observations: a kmf with neighbours: recent")
     kmf.needs_model = True  # for the true Jacobian's prediction only: kmf itself never reads it
     rows_out: list[torch.Tensor] = []
     reset, act, observe = kmf.reset, kmf.act, kmf.observe
@@ -106,8 +108,6 @@ def main() -> None:
         observe(obs, applied, active)
 
     kmf.reset, kmf.act, kmf.observe = reset_, act_, observe_
-    if kmf.params.neighbours != "recent":
-        raise SystemExit("model_miss.py reads the latest k observations: a kmf with neighbours: recent")
     r = episode.run(ep, kmf)
     servo = episode.run(ep, make("oracle-servo", {"position_first": kmf.params.position_first}))
     rec = torch.cat(rows_out)

@@ -260,6 +260,7 @@ class KMF(Controller):
         if explore_steps == "rank":  # until min(m, 6 n) observations exist: the m moves give as many
             explore_steps = 0 if discovery == "move" else rank
         self.min_obs = min(self.k, p.min_observations or self.k)
+        self.damping = action_damping(p, m, n)
         self.targets = targets
         cap = ctx.budget + 1
         self.memory = Memory(B, cap, n, m, obs.dtype)
@@ -373,7 +374,7 @@ class KMF(Controller):
         if p.kernel is not None:  # (R, n, k): each neighbour's pose distance, per point
             factor = 1.0 + dq.dist_sq(poses, obs.unsqueeze(2)) / p.kernel ** 2
         fit = functools.partial(dqreg.solve, solver=p.solver, max_iter=p.lbfgs_iters, tol=p.lbfgs_tol,
-                                proximal=p.proximal, action_damping=action_damping(p, self.m, self.n))
+                                proximal=p.proximal, action_damping=self.damping)
         if p.combine == "fused":
             b, W = combining.fused(D, A, S, want, factor, functools.partial(fit, sum_of=p.fused_loss),
                                    p.max_action, ridge, omega)
