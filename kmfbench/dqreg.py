@@ -23,7 +23,9 @@ local linear model holds (``mu = 0``: the plain DQreg of the paper). ``action_da
 that the weights give, the damping of a damped-least-squares Jacobian controller. Where the
 k displacements are exactly linear in their primitives (``D_j = J a_j`` to first order) and
 k = m, the linearised solution's actuation is the damped least squares of J with damping
-``mu_b * s / s_a``.
+``mu_b * s / s_a``. ``posture`` (mu_p), given the robot's offset ``dq`` (m,) from where it
+started, adds ``mu_p * (s / s_a) * |A^T w + dq|^2``: the damping of where the actuation takes
+the robot, measured from its start, in place of the actuation's size.
 """
 
 from __future__ import annotations
@@ -56,13 +58,13 @@ def displacement_scale(D: Tensor) -> Tensor:
 
 def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Tensor | None = None,
                  proximal: Tensor | None = None, rotation_weight: Tensor | None = None,
-                 penalty: Tensor | None = None) -> tuple[Tensor, Tensor]:
-    """The linearised problem ``min_w sum_i c_i |M_i w - y_i|^2 + ridge |w|^2 + |L w|^2``.
+                 penalty: Tensor | None = None, penalty_target: Tensor | None = None) -> tuple[Tensor, Tensor]:
+    """The linearised problem ``min_w sum_i c_i |M_i w - y_i|^2 + ridge |w|^2 + |L w - t|^2``.
 
     D (P, n, k, 8), g (P, n, 8), point weights ``c`` (P, n) (default 1), ``ridge`` a number,
     (P,) or (P, k) (one penalty per weight), ``rotation_weight`` (P, n) the weight of each
     point's rotation rows (their squares: the weight of the rotation's part of DQdist^2),
-    ``penalty`` L (P, r, k) or None.
+    ``penalty`` L (P, r, k) or None, ``penalty_target`` t (P, r) (default 0).
     Returns its least-squares solution w (P, k) and the inverse of its Hessian
     (P, k, k), a preconditioner for the exact problem (with ``2 * proximal`` (P,) added to
     the Hessian's diagonal, the proximal term's).
@@ -81,7 +83,8 @@ def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Ten
         y = torch.cat((y, torch.zeros(P, k, 1, dtype=D.dtype)), dim=1)
     if penalty is not None:
         M = torch.cat((M, penalty), dim=1)
-        y = torch.cat((y, torch.zeros(P, penalty.shape[1], 1, dtype=D.dtype)), dim=1)
+        t = torch.zeros(P, penalty.shape[1], dtype=D.dtype) if penalty_target is None else penalty_target
+        y = torch.cat((y, t.unsqueeze(-1)), dim=1)
     w = torch.linalg.lstsq(M, y, driver="gelsd").solution.squeeze(-1)
     H = 2.0 * M.transpose(-1, -2) @ M
     if proximal is not None:
@@ -107,7 +110,8 @@ class Problem:
 
     def __init__(self, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, sum_of: str = "distances",
                  proximal: Tensor | None = None, center: Tensor | None = None,
-                 rotation_weight: Tensor | None = None, penalty: Tensor | None = None):
+                 rotation_weight: Tensor | None = None, penalty: Tensor | None = None,
+                 penalty_target: Tensor | None = None):
         t, r = dq.to_pose(D)
         r = dq.qcanon(dq.qnormalize(r))
         vn = dq.safe_norm(r[..., 1:])
@@ -120,7 +124,7 @@ class Problem:
         self.squares = D.shape[1] == 1 or sum_of == "squares"
         self.proximal, self.center = proximal, center  # (P,), (P, k): mu * s * |w - center|^2
         self.rotation_weight = rotation_weight  # (P, n) or None
-        self.penalty = penalty  # (P, r, k) or None: |L w|^2
+        self.penalty, self.penalty_target = penalty, penalty_target  # (P, r, k), (P, r) or None: |L w - t|^2
 
     def _take(self, name: str, rows: Tensor | None) -> Tensor | None:
         v = getattr(self, name)
@@ -153,7 +157,10 @@ class Problem:
         if self.proximal is not None:
             out = out + self._take("proximal", rows) * ((w - self._take("center", rows)) ** 2).sum(-1)
         if self.penalty is not None:
-            out = out + ((self._take("penalty", rows) @ w.unsqueeze(-1)) ** 2).sum((-2, -1))
+            res = self._take("penalty", rows) @ w.unsqueeze(-1)
+            if self.penalty_target is not None:
+                res = res - self._take("penalty_target", rows).unsqueeze(-1)
+            out = out + (res ** 2).sum((-2, -1))
         return out
 
 
@@ -170,11 +177,38 @@ def loss(w: Tensor, D: Tensor, g: Tensor, ridge: float | Tensor = 0.0,
     return out + (_per_weight(ridge, *w.shape, w.dtype) * w * w).sum(-1)
 
 
+def _actuation_terms(D: Tensor, scale: Tensor, primitives: Tensor | None, action_damping: float,
+                     posture: float | Tensor, offset: Tensor | None) -> tuple[Tensor | None, Tensor | None]:
+    """The rows L (P, r, k) and targets t (P, r) of the terms ``|L w - t|^2`` on the actuation
+    ``b = A^T w``: the action damping ``mu_b c |b|^2`` and the posture damping
+    ``mu_p c |b + dq|^2``, ``c = s / s_a`` (None, None: neither)."""
+    posture = torch.as_tensor(posture, dtype=D.dtype)
+    use_posture = offset is not None and bool((posture != 0).any())
+    if not action_damping and not use_posture:
+        return None, None
+    if primitives is None:
+        raise ValueError("action_damping and posture need the primitives")
+    s_a = (primitives * primitives).sum(-1).mean(-1)  # (P,)
+    At = primitives.transpose(-1, -2)  # (P, m, k)
+
+    def root(mu: float | Tensor) -> Tensor:  # (P,) sqrt(mu * s / s_a)
+        return torch.where(s_a > 0, mu * scale / torch.where(s_a > 0, s_a, 1.0), 0.0).sqrt()
+
+    damping = root(action_damping).view(-1, 1, 1) * At if action_damping else None
+    if not use_posture:
+        return damping, None
+    r = root(posture).view(-1, 1)
+    rows, target = r.unsqueeze(-1) * At, -r * offset
+    if damping is None:
+        return rows, target
+    return torch.cat((damping, rows), 1), torch.cat((torch.zeros(At.shape[:2], dtype=D.dtype), target), 1)
+
+
 def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Tensor | None = None,
           sum_of: str = "distances", proximal: float = 0.0, rotation_weight: Tensor | None = None,
           init: Literal["linear", "zeros"] = "linear", solver: Literal["batched", "torch"] = "batched",
           max_iter: int = 50, tol: float = 1e-12, primitives: Tensor | None = None,
-          action_damping: float = 0.0) -> Tensor:
+          action_damping: float = 0.0, posture: float | Tensor = 0.0, offset: Tensor | None = None) -> Tensor:
     """The DQreg weights of P independent problems: D (P, n, k, 8), g (P, n, 8) -> w (P, k).
 
     ``ridge`` (a number or (P,)) is relative: the penalty is ``ridge * displacement_scale(D) * sum_j f_j w_j^2``
@@ -186,6 +220,8 @@ def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Te
     (default 1; 0 fits the translations alone).
     ``action_damping`` (mu_b) with ``primitives`` A (P, k, m): the term
     ``mu_b * (s / s_a) * |A^T w|^2`` (see above; s_a the mean of the k primitives' squared sizes).
+    ``posture`` (mu_p, a number or (P,)) with ``primitives`` and ``offset`` dq (P, m): the term
+    ``mu_p * (s / s_a) * |A^T w + dq|^2``.
 
     ``solver="batched"``: :func:`kmfbench.lbfgs.minimize`, one history and line search
     per problem. ``solver="torch"``: ``torch.optim.LBFGS`` (strong Wolfe line search) on
@@ -196,24 +232,19 @@ def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Te
     if ridge_factor is not None:
         ridge = ridge.unsqueeze(-1) * ridge_factor
     prox = proximal * scale if proximal else None
-    pen = None
-    if action_damping:
-        if primitives is None:
-            raise ValueError("action_damping needs the primitives")
-        s_a = (primitives * primitives).sum(-1).mean(-1)  # (P,)
-        factor = torch.where(s_a > 0, action_damping * scale / torch.where(s_a > 0, s_a, 1.0), 0.0)
-        pen = factor.sqrt().view(-1, 1, 1) * primitives.transpose(-1, -2)  # (P, m, k)
-    w_lin, h0 = linear_model(D, g, ridge, proximal=prox, rotation_weight=rotation_weight, penalty=pen)
+    pen, target = _actuation_terms(D, scale, primitives, action_damping, posture, offset)
+    w_lin, h0 = linear_model(D, g, ridge, proximal=prox, rotation_weight=rotation_weight, penalty=pen,
+                             penalty_target=target)
     w0 = w_lin if init == "linear" else torch.zeros_like(w_lin)
     if max_iter == 0:
         return w0
     problem = Problem(D, g, ridge, sum_of, proximal=prox, center=w_lin, rotation_weight=rotation_weight,
-                      penalty=pen)
+                      penalty=pen, penalty_target=target)
     if solver == "batched":
         if not problem.squares:  # sum of distances: weigh each point by 1 / (2 dist) at the start
             d = problem.point_dist(w0).clamp(min=1e-6)
             h0 = linear_model(D, g, ridge, weights=0.5 / d, proximal=prox, rotation_weight=rotation_weight,
-                              penalty=pen)[1]
+                              penalty=pen, penalty_target=target)[1]
         return lbfgs.minimize(problem.loss, w0, max_iter=max_iter, tol_grad=tol, tol_change=tol * 1e-3,
                               h0=h0, rowwise=True).x
     if solver == "torch":
@@ -232,7 +263,8 @@ def solve(D: Tensor, g: Tensor, *, ridge: float | Tensor = 0.0, ridge_factor: Te
                 if prox is not None:
                     f = f + prox[p] * ((w - w_lin[p:p + 1]) ** 2).sum()
                 if pen is not None:
-                    f = f + ((pen[p] @ w[0]) ** 2).sum()
+                    res = pen[p] @ w[0] if target is None else pen[p] @ w[0] - target[p]
+                    f = f + (res ** 2).sum()
                 f.backward()
                 return f
 

@@ -655,8 +655,72 @@ def test_the_kmf_default_scales_its_action_damping_by_m_over_min_m_6n():
     q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
     for points, factor in ((["link_9"], 1.5), (["link_3", "link_6", "link_9"], 1.0)):
         ep = config_episodes("kmf9", q_target, points, [0, 1], budget=40)
-        rank = episode.run(ep, controllers.make("kmf"))
-        same = episode.run(ep, controllers.make("kmf", {"damping_scale": "actuators", "action_damping": 0.01 * factor}))
-        plain = episode.run(ep, controllers.make("kmf", {"damping_scale": "actuators"}))
+        rank = episode.run(ep, controllers.make("kmf", {"posture": 0.0}))
+        same = episode.run(ep, controllers.make("kmf", {"damping_scale": "actuators", "action_damping": 0.01 * factor,
+                                                        "posture": 0.0}))
+        plain = episode.run(ep, controllers.make("kmf", {"damping_scale": "actuators", "posture": 0.0}))
         assert torch.equal(rank.trace_q.nan_to_num(), same.trace_q.nan_to_num())
         assert torch.equal(rank.trace_q.nan_to_num(), plain.trace_q.nan_to_num()) == (factor == 1.0)
+
+
+def test_the_posture_damping_gives_the_damped_least_squares_toward_the_start_where_the_data_is_linear():
+    """As for the action damping: k = m neighbours whose displacements are exactly linear in
+    their primitives. With the action damping mu_b and the posture damping mu_p at an offset
+    dq from the start, the linearised DQreg's actuation is the closed form
+    b = (J^T J + c (mu_b + mu_p) I)^-1 (J^T y - c mu_p dq), c = s / s_a, whose part in the
+    Jacobian's null space undoes mu_p / (mu_b + mu_p) of the offset's; each episode's own
+    mu_p applies (0: the action damping alone). L-BFGS on the exact DQreg from there
+    lowers the loss, the batched solver as far as torch.optim.LBFGS, whose loop states the
+    term on its own."""
+    g = torch.Generator().manual_seed(43)
+    P, m = 30, 8
+    J = torch.randn(P, 6, m, generator=g, dtype=F64)
+    A = 0.01 * torch.randn(P, m, m, generator=g, dtype=F64)
+    lin = A @ J.transpose(-1, -2)
+    D = _linear_displacements(lin).unsqueeze(1)
+    y = 0.02 * torch.randn(P, 6, generator=g, dtype=F64)
+    target = _linear_displacements(y).unsqueeze(1)
+    offset = 0.02 * torch.randn(P, m, generator=g, dtype=F64)
+    mu_b = 0.01
+    mu_p = torch.where(torch.arange(P) % 3 == 0, 0.0, 0.05).to(F64)  # every third episode: none
+    w = dqreg.solve(D, target, max_iter=0, primitives=A, action_damping=mu_b, posture=mu_p, offset=offset)
+    b = (w.unsqueeze(-1) * A).sum(1)
+    c = ((lin ** 2).sum(-1).mean(-1) / (A ** 2).sum(-1).mean(-1)).view(P, 1, 1)
+    Jt = J.transpose(-1, -2)
+    lhs = Jt @ J + c * (mu_b + mu_p.view(P, 1, 1)) * torch.eye(m, dtype=F64)
+    rhs = Jt @ y.unsqueeze(-1) - c * mu_p.view(P, 1, 1) * offset.unsqueeze(-1)
+    assert torch.allclose(b, torch.linalg.solve(lhs, rhs).squeeze(-1), atol=1e-10)
+    null = torch.linalg.svd(J).Vh[:, 6:]  # (P, 2, m)
+    share = (mu_p / (mu_b + mu_p)).view(P, 1)
+    assert torch.allclose((null @ b.unsqueeze(-1)).squeeze(-1), -share * (null @ offset.unsqueeze(-1)).squeeze(-1),
+                          atol=1e-10)
+    plain = dqreg.solve(D, target, max_iter=0, primitives=A, action_damping=mu_b)
+    assert torch.allclose(w[::3], plain[::3], atol=1e-12) and not torch.allclose(w[1::3], plain[1::3])
+    kw = dict(max_iter=100, tol=1e-14, primitives=A, action_damping=mu_b, posture=mu_p, offset=offset)
+    root = (c.view(P, 1) * torch.stack((torch.full((P,), mu_b, dtype=F64), mu_p), 1)).sqrt()  # (P, 2)
+    pen = torch.cat((root[:, :1, None] * A.transpose(-1, -2), root[:, 1:, None] * A.transpose(-1, -2)), 1)
+    goal = torch.cat((torch.zeros(P, m, dtype=F64), -root[:, 1:] * offset), 1)
+    loss = dqreg.Problem(D, target, penalty=pen, penalty_target=goal).loss
+    w_b, w_t = dqreg.solve(D, target, **kw), dqreg.solve(D, target, solver="torch", **kw)
+    assert (loss(w_b) <= loss(w) + 1e-15).all() and (loss(w_b) < loss(w) - 1e-12).any()
+    assert (loss(w_b) <= loss(w_t) * (1 + 1e-6) + 1e-12).all()
+
+
+def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_without_self_motion_alone():
+    """kmf9 with three points (m = 9 <= 18: no self-motion, (m - r) / r = 0): the preset runs
+    as with no posture damping, trace for trace. snake20's end effector (m = 20, r = 6): the
+    joints end nearer their start with it than without, on average over the episodes."""
+    q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
+    ep = config_episodes("kmf9", q_target, ["link_3", "link_6", "link_9"], [0, 1], budget=40)
+    with_it = episode.run(ep, controllers.make("kmf"))
+    without = episode.run(ep, controllers.make("kmf", {"posture": 0.0}))
+    assert torch.equal(with_it.trace_q.nan_to_num(), without.trace_q.nan_to_num())
+    robot = registry.load("snake20")
+    q_target = torch.linspace(-0.4, 0.4, 20, dtype=F64).roll(7)
+    ep = config_episodes("snake20", q_target, [robot.end_link], list(range(6)), budget=60)
+    ends = []
+    for posture in (0.02, 0.0):
+        r = episode.run(ep, controllers.make("kmf", {"posture": posture}))
+        last = r.trace_q[torch.arange(6), r.steps]  # the joints after the last step
+        ends.append(last.norm(dim=-1).mean())
+    assert ends[0] < 0.9 * ends[1], ends

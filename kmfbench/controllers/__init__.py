@@ -55,13 +55,17 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # motion it does not make, relative to the model's gain over the directions that move
     # the points (not over all actuators: a snake's 50 joints would thin it out); and an
     # escape from a joint limit where it stalls pressed against one, 0.8 rad away, then
-    # 1.6 and 3.2 (the Panda's elbow from its home: reports/precision)
+    # 1.6 and 3.2 (the Panda's elbow from its home: reports/precision); and, on a redundant
+    # robot, a damping of its offset from where it started, so that a snake does not drift
+    # into coils along the self-motion its model misjudges (0 where m <= 6 n, fading within
+    # DQdist 0.15 of the target: reports/hyper-redundancy)
     "kmf": (KMF, {"discovery": "auto", "explore_steps": "rank", "neighbours": "recent", "k_over_rank": 3,
                   "combine": "fused", "fused_loss": "squares", "min_observations": 1,
                   "excite": 0.02, "excite_taper": 0.15, "exploration": "orthogonal",
                   "delta": 0.05, "reexplore_threshold": 0.05, "reexplore_steps": 1, "step": 0.15,
                   "lbfgs_iters": 5, "proximal": 3.0, "position_first": 0.2, "ridge_min": 1e-4,
-                  "action_damping": 0.01, "damping_scale": "rank", "limit_escape": 0.8}),
+                  "action_damping": 0.01, "damping_scale": "rank", "limit_escape": 0.8,
+                  "posture": 0.02, "posture_taper": 0.15}),
     # the model-based references: inverse kinematics, then joint-space steps (the floor of
     # the step counts); the classic damped-least-squares servo with the true Jacobian
     "oracle": (Planner, {}),

@@ -7,7 +7,9 @@ kernel's ridge factors ``factor`` (R, n, k) or None, and ``fit``, :func:`kmfbenc
 with the fit's options bound, each episode's ``ridge`` (a number or (R,)), and
 ``rotation_weight`` (R, n) or None, the weight of each point's rotation in its DQdist^2
 (see :func:`kmfbench.dqreg.solve`); ``fit`` is also handed the primitives over the
-actuators whose actuation its weights give (for its ``action_damping``). Both return the
+actuators whose actuation its weights give (for its ``action_damping``), and with
+``posture`` (R,) each episode's posture damping and ``offset`` (R, m) its joints' offset from
+where they started (see :func:`kmfbench.dqreg.solve`; None: none). Both return the
 actuation ``b`` (R, m), scaled down to at most ``max_action`` (rad or m) per actuator, and
 the weights ``W`` (R, n, k) whose DQLC of each point's neighbours predicts its displacement
 under ``b``.
@@ -26,7 +28,8 @@ Tensor = torch.Tensor
 
 
 def fused(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, fit: Callable[..., Tensor],
-          max_action: float, ridge: float | Tensor, rotation_weight: Tensor | None = None) -> tuple[Tensor, Tensor]:
+          max_action: float, ridge: float | Tensor, rotation_weight: Tensor | None = None,
+          posture: Tensor | None = None, offset: Tensor | None = None) -> tuple[Tensor, Tensor]:
     """Eq. 29: one w for the sum of all points' DQdist on the shared neighbours, ``b = A_n w``
     over the actuators of n, the point that the most actuators move (of several such points,
     the one listed last)."""
@@ -34,7 +37,9 @@ def fused(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, 
     fk = None if factor is None else factor.sum(1) / n  # mean squared distance over the points
     distal = n - 1 - S.sum(-1).flip(-1).argmax(-1)
     prims = A[:, 0] * S[torch.arange(R), distal].unsqueeze(1)  # (R, k, m) over the actuators of n
-    w = fit(D, want, ridge=ridge, ridge_factor=fk, rotation_weight=rotation_weight, primitives=prims)  # (R, k)
+    extra = {} if posture is None else {"posture": posture, "offset": offset}  # (R,), (R, m)
+    w = fit(D, want, ridge=ridge, ridge_factor=fk, rotation_weight=rotation_weight, primitives=prims,
+            **extra)  # (R, k)
     b = (w.unsqueeze(-1) * prims).sum(1)
     W = w.unsqueeze(1).expand(R, n, k)
     scale = action_scale(b, max_action)  # (R,)
@@ -43,7 +48,8 @@ def fused(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, 
 
 def averaged(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, fit: Callable[..., Tensor],
              eta: Tensor, averaging: Literal["per_point", "per_actuator"],
-             max_action: float, ridge: float | Tensor, rotation_weight: Tensor | None = None) -> tuple[Tensor, Tensor]:
+             max_action: float, ridge: float | Tensor, rotation_weight: Tensor | None = None,
+             posture: Tensor | None = None, offset: Tensor | None = None) -> tuple[Tensor, Tensor]:
     """Eqs. 26 to 28: one w_i per point, ``b = sum_r eta_r Z(A_r w_r) / den`` with the points'
     weights ``eta`` (R, n) and ``den`` the sum of all etas (``per_point``) or, per actuator,
     of the etas of the points it moves (``per_actuator``). The prediction weights are the
@@ -54,8 +60,10 @@ def averaged(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | Non
     ridge = ridge.repeat_interleave(n) if torch.is_tensor(ridge) else ridge
     m = A.shape[-1]
     prims = A * S.unsqueeze(2)  # (R, n, k, m): each point's primitives over its actuators
+    extra = {} if posture is None else {"posture": posture.repeat_interleave(n),
+                                        "offset": offset.repeat_interleave(n, dim=0)}  # each point's fit
     W = fit(D.reshape(R * n, 1, k, 8), want.reshape(R * n, 1, 8), ridge=ridge, ridge_factor=fk,
-            rotation_weight=omega, primitives=prims.reshape(R * n, k, m)).view(R, n, k)
+            rotation_weight=omega, primitives=prims.reshape(R * n, k, m), **extra).view(R, n, k)
     b_i = (W.unsqueeze(-1) * prims).sum(2)  # (R, n, m): Z(A_i w_i)
     if averaging == "per_point":
         den = eta.sum(1, keepdim=True)  # (R, 1)

@@ -74,7 +74,17 @@ local model fitted to the recent moves credits moves along a redundant robot's s
 with displacements they do not make (``benchmarks/near_target_steps.py``), and the damping
 keeps such moves small (``damping_scale: rank`` makes it relative to the local model's mean
 squared gain over the directions that move the points, not over all actuators, so that a
-hyper-redundant robot is damped as much as an arm: ``reports/hyper-redundancy``);
+hyper-redundant robot is damped as much as an arm: ``reports/hyper-redundancy``); ``posture``
+damps where the actuation takes the robot, measured from where it started (the sum of the
+increments it has made, which the controller knows; from where a limit escape took it, after
+one), beside the actuation's size: a
+hyper-redundant robot whose local model credits its self-motion with displacements it does
+not make otherwise drifts, step by small step, into coiled configurations far from its start,
+where the model from its recent moves fails (snake50's three points: ``reports/hyper-redundancy``);
+it is in proportion to the robot's self-motion dimensions per dimension of the points'
+displacements, (m - r) / r with r = min(m, 6 n), so 0 where the points take every direction,
+and ``posture_taper`` makes it vanish, in proportion to the square of the distance left, near
+the target, which it would otherwise hold the points off;
 ``limit_escape`` moves an actuator that a joint limit stopped away from that limit, once
 the worst point has stalled there for ``escape_patience`` control steps (twice as far at
 each later escape, ``max_escapes`` at most): a controller that follows the distance
@@ -202,6 +212,18 @@ class KMFParams(Params):
                                "primitives' squared sizes): the damped least squares of a Jacobian controller, "
                                "which keeps moves that the local model credits with motion they do not make "
                                "(along the robot's self-motion, near a target) small; 0: none, as the paper")
+    posture: float = Field(
+        0.0, ge=0, description="mu_p of the posture damping mu_p * ((m - r) / r) * (s / s_a) * |q + b - q_0|^2 added "
+                               "to DQreg (q - q_0: the sum of the increments the robot has made since its start or its "
+                               "last limit escape, r = min(m, 6 n)): "
+                               "it keeps a redundant robot near where it started, as far as the points' targets "
+                               "allow; (m - r) / r, the robot's self-motion dimensions per dimension of the points' "
+                               "displacements, makes it 0 where the points take every direction (m <= 6 n); "
+                               "0: none, as the paper")
+    posture_taper: float | None = Field(
+        None, gt=0, description="where the worst point's DQdist to its target d is below this, the posture damping "
+                                "is multiplied by (d / posture_taper)^2, so that it does not hold the points off "
+                                "their targets (default: it is not)")
     damping_scale: Literal["actuators", "rank"] = Field(
         "actuators", description="what action_damping is relative to: actuators, s / s_a (the mean squared gain of "
                                  "the local model over all m actuator directions); rank, m / min(m, 6 n) times "
@@ -261,6 +283,8 @@ class KMF(Controller):
             explore_steps = 0 if discovery == "move" else rank
         self.min_obs = min(self.k, p.min_observations or self.k)
         self.damping = action_damping(p, m, n)
+        self.posture = p.posture * (m - rank) / rank
+        self.offset = torch.zeros(B, m, dtype=obs.dtype)  # q - q_0: the sum of the increments made
         self.targets = targets
         cap = ctx.budget + 1
         self.memory = Memory(B, cap, n, m, obs.dtype)
@@ -296,6 +320,7 @@ class KMF(Controller):
         self.pressed = torch.zeros(B, m, dtype=obs.dtype)
         self.escapes = torch.zeros(B, dtype=torch.long)
         self.cmd = torch.zeros(B, m, dtype=obs.dtype)
+        self.escaping = torch.zeros(B, dtype=torch.bool)
 
     # -------------------------------------------------------------------- act
 
@@ -349,6 +374,7 @@ class KMF(Controller):
         self.before = obs
         self.phase = phase
         self.cmd = cmd
+        self.escaping = escaping
         return cmd, phase
 
     def _least_spanned(self, rows: Tensor) -> Tensor:
@@ -375,12 +401,19 @@ class KMF(Controller):
             factor = 1.0 + dq.dist_sq(poses, obs.unsqueeze(2)) / p.kernel ** 2
         fit = functools.partial(dqreg.solve, solver=p.solver, max_iter=p.lbfgs_iters, tol=p.lbfgs_tol,
                                 proximal=p.proximal, action_damping=self.damping)
+        posture, offset = None, None
+        if self.posture > 0:
+            posture = torch.full((len(rows),), self.posture, dtype=self.dtype)
+            if p.posture_taper is not None:
+                d = dq.dist(obs, self.targets[rows]).amax(-1)
+                posture = posture * (d.to(posture.device) / p.posture_taper).clamp(max=1.0) ** 2
+            offset = self.offset[rows]
         if p.combine == "fused":
             b, W = combining.fused(D, A, S, want, factor, functools.partial(fit, sum_of=p.fused_loss),
-                                   p.max_action, ridge, omega)
+                                   p.max_action, ridge, omega, posture, offset)
         else:
             b, W = combining.averaged(D, A, S, want, factor, fit, combining.eta_weights(S, p.eta), p.averaging,
-                                      p.max_action, ridge, omega)
+                                      p.max_action, ridge, omega, posture, offset)
         return b, dq.dqlc(D, W)
 
     # ---------------------------------------------------------------- observe
@@ -390,6 +423,9 @@ class KMF(Controller):
         rows = torch.nonzero(active).squeeze(-1)
         disp = dq.rel(self.before[rows], obs[rows])  # (R, n, 8)
         self.memory.store(rows, self.before[rows], disp, applied[rows])
+        self.offset[rows] += applied[rows].to(self.offset.device)
+        # after a limit escape the posture damping holds the robot where it escaped to, not at its start
+        self.offset[rows[self.escaping[rows]]] = 0.0
         ph = self.phase[rows]
 
         d = rows[ph == Phase.DISCOVERY]

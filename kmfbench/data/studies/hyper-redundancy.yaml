@@ -83,6 +83,7 @@ controllers:
   - {name: kmf}
   - {name: kmf, label: kmf-undamped, params: {action_damping: 0.0}}
   - {name: kmf, label: kmf-damped-over-all-actuators, params: {damping_scale: actuators}}
+  - {name: kmf, label: kmf-without-posture-damping, params: {posture: 0.0}}
   - {name: kmf, label: kmf-positions-until-reach, params: {position_patience: null}}
   - {name: kmf, label: kmf-with-discovery, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
   - {name: broyden}

@@ -129,6 +129,8 @@ controllers:
   - {name: kmf, label: adaptive-ridge-from-0.1, params: {ridge: 0.1}}
   - {name: kmf, label: no-action-damping, params: {action_damping: 0.0}}
   - {name: kmf, label: action-damping-over-all-actuators, params: {damping_scale: actuators}}
+  - {name: kmf, label: no-posture-damping, params: {posture: 0.0}}
+  - {name: kmf, label: untapered-posture-damping, params: {posture_taper: null}}
   - {name: kmf-paper}
   - {name: kmf-paper, label: paper+k=m+3, params: {k_over_actuators: 3}}
   - {name: kmf-paper, label: paper+fused, params: {combine: fused, fused_loss: squares}}
