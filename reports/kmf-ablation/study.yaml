@@ -44,7 +44,7 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ snakes (`reports/panda-start`, `reports/compare-controllers`,\n  `reports/hyper-redundancy`).\n\
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations\n\
   \  and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term\n  (lbfgs-without-proximal)\
-  \ the exact optimum costs 1 step on the random targets, 2.5 on\n  the arch and 1\
+  \ the exact optimum costs 1 step on the random targets, 2.5 on\n  the arch and 2\
   \ on the 9-DoF target: it fits second-order\n  cross terms of DQLC's ordered product,\
   \ which come from the order of the neighbours,\n  not from the robot. With the term,\
   \ L-BFGS is as good as the linearised fit alone\n  (linearised-fit-only: the same\
@@ -57,7 +57,7 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ after a miss beyond 60 %): with the fixed ridge\n  of 0.01 (fixed-ridge) kmf takes\
   \ 28.5 steps on the random targets against 25, 33 on the\n  arch against 31. A fixed\
   \ small ridge (fixed-ridge=0.001) is as fast on the random\n  targets (24 steps)\
-  \ and on the 9-DoF target (13 against 12.5); on snake20\n  (`compare-controllers`'\
+  \ and on the 9-DoF target (13 against 12); on snake20\n  (`compare-controllers`'\
   \ setting, 100 targets each, an earlier kmf with discovery moves\n  and without\
   \ the action damping) it reached 68 % and 56 % (end effector, three points) where\
   \ the fixed ridge of 0.01 reached\n  73 % and 72 % and the adaptive one 80 % and\
@@ -67,28 +67,38 @@ notes: "What the traces show (the phase columns of results.csv, the distance fig
   \ objective, as damped least squares) changes nothing with\n  three points beyond\
   \ a step (no-action-damping: 25 and 32 steps on the random and arch\n  tasks, all\
   \ targets reached): kmf9 with three points has no self-motion to damp. With the\n\
-  \  end effector alone it saves 5.5 steps on the 9-DoF target (18 without it against\
-  \ 12.5).\n  kmf makes it relative to the local model's gain over the min(m, 6 n)\
-  \ directions that\n  move the points (`damping_scale: rank`, for the end effector\
-  \ 9/6 of what it is relative\n  to the gain over all 9 actuators): over all actuators\n\
-  \  (action-damping-over-all-actuators) the 9-DoF target takes 13.5 steps, the three-point\n\
-  \  tasks are the same (m = min(m, 6 n)); on snake50 it reaches 91 and 75 % where\
-  \ kmf\n  reaches 99 and 82 % (`reports/hyper-redundancy`).\n  Its worth shows where\
-  \ the robot is redundant for its control points: on snake20\n  (`compare-controllers`:\
-  \ 100 against 90 % with the end effector; `hyper-redundancy`: 100\n  against 96\
-  \ %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,\n\
-  \  100 against 81 %).\n- **Discovery or exploration.** With three points kmf9's\
-  \ local model needs all 9 actuator\n  directions (m <= 6 n), and kmf moves each\
-  \ actuator once (9 of a median 25 steps on the\n  random targets, as broyden probes\
-  \ the same 9): one joint at a time,\n  each move is a screw whose powers DQLC reproduces\
-  \ exactly. The same number of orthogonal\n  exploration steps in random directions\
-  \ instead (no-discovery) costs 1.5 steps on the\n  random targets (and one target)\
-  \ and 5 on the arch (26.5 and 36 against 25 and 31). With\n  the end effector alone\
-  \ (the 9-DoF target, m = 9 > 6) the local model can use 6\n  directions: kmf explores\
-  \ 6 orthogonal steps and fits the latest 9 observations, in a\n  median 12.5 steps,\
-  \ where the 9 moves take 16 (discovery-moves) and, with the m + 3 = 12\n  neighbours\
-  \ kmf used before, 17.5 (discovery-moves+k=m+3); 12 neighbours after the 6\n  exploration\
-  \ steps (k=m+3) take 12.5 as well.\n"
+  \  end effector alone it saves 1.5 steps on the 9-DoF target (13.5 without it against\
+  \ 12;\n  5.5 steps, 18 against 12.5, in this study's previous run, commit e153928,\
+  \ without the\n  posture damping below).\n  kmf makes it relative to the local model's\
+  \ gain over the min(m, 6 n) directions that\n  move the points (`damping_scale:\
+  \ rank`, for the end effector 9/6 of what it is relative\n  to the gain over all\
+  \ 9 actuators): over all actuators\n  (action-damping-over-all-actuators) the 9-DoF\
+  \ target takes 12.5 steps, the three-point\n  tasks are the same (m = min(m, 6 n));\
+  \ on snake50 it reaches 99 and 96 % where kmf\n  reaches 99 and 98 % (`reports/hyper-redundancy`).\n\
+  \  Its worth shows where the robot is redundant for its control points: on snake20\n\
+  \  (`compare-controllers`: 100 against 90 % with the end effector; `hyper-redundancy`:\
+  \ 100\n  against 96 %) and for precision with the end effector (`precision`: kmf9\
+  \ at sigma 0.003,\n  100 against 81 %).\n- **Discovery or exploration.** With three\
+  \ points kmf9's local model needs all 9 actuator\n  directions (m <= 6 n), and kmf\
+  \ moves each actuator once (9 of a median 25 steps on the\n  random targets, as\
+  \ broyden probes the same 9): one joint at a time,\n  each move is a screw whose\
+  \ powers DQLC reproduces exactly. The same number of orthogonal\n  exploration steps\
+  \ in random directions instead (no-discovery) costs 1.5 steps on the\n  random targets\
+  \ (and one target) and 5 on the arch (26.5 and 36 against 25 and 31). With\n  the\
+  \ end effector alone (the 9-DoF target, m = 9 > 6) the local model can use 6\n \
+  \ directions: kmf explores 6 orthogonal steps and fits the latest 9 observations,\
+  \ in a\n  median 12 steps, where the 9 moves take 17 (discovery-moves) and, with\
+  \ the m + 3 = 12\n  neighbours kmf used before, 18 (discovery-moves+k=m+3); 12 neighbours\
+  \ after the 6\n  exploration steps (k=m+3) take 12 as well.\n- **The posture damping**\
+  \ (where the actuation takes the robot, measured from where it\n  started, damped\
+  \ beside its size: 0.02 times (m - r) / r, r = min(m, 6 n), fading in\n  proportion\
+  \ to the square of the distance left within DQdist 0.15 of the target) is 0\n  with\
+  \ kmf9's three points (m <= 6 n: no self-motion), so those tasks are the same\n\
+  \  without it (no-posture-damping). On the 9-DoF target (the end effector, 0.5 of\
+  \ it) it\n  takes 12 steps against 12.5 without it and 13.5 untapered (untapered-posture-damping:\n\
+  \  at full weight up to the target, which it then holds the end effector off). Its\
+  \ worth\n  is on the snakes (`reports/hyper-redundancy`: snake50 with three points,\
+  \ 82 -> 98 %).\n"
 seed: 1
 robots:
 - kmf9
@@ -130,6 +140,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -173,6 +185,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -216,6 +230,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -259,6 +275,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -302,6 +320,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -345,6 +365,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -388,6 +410,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -431,6 +455,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -474,6 +500,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 1.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -517,6 +545,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 10.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -560,6 +590,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -603,6 +635,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -646,6 +680,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -689,6 +725,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -732,6 +770,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -775,6 +815,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -818,6 +860,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -861,6 +905,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -904,6 +950,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -947,6 +995,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -990,6 +1040,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1033,6 +1085,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1076,6 +1130,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1119,6 +1175,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1162,6 +1220,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1205,6 +1265,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1248,6 +1310,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1291,6 +1355,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1334,6 +1400,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1377,6 +1445,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1420,6 +1490,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1463,6 +1535,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1506,6 +1580,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.0
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -1549,7 +1625,99 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: actuators
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
+    solver: batched
+- name: kmf
+  label: no-posture-damping
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    posture: 0.0
+    posture_taper: 0.15
+    damping_scale: rank
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
+    solver: batched
+- name: kmf
+  label: untapered-posture-damping
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: auto
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    posture: 0.02
+    posture_taper: null
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
@@ -1591,6 +1759,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
     damping_scale: actuators
     limit_escape: null
     escape_patience: 4
@@ -1634,6 +1804,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
     damping_scale: actuators
     limit_escape: null
     escape_patience: 4
@@ -1677,6 +1849,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
     damping_scale: actuators
     limit_escape: null
     escape_patience: 4
@@ -1720,6 +1894,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
     damping_scale: actuators
     limit_escape: null
     escape_patience: 4

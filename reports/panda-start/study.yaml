@@ -25,37 +25,42 @@ notes: "**Why the start matters.** kmfbench starts every robot at its zero confi
   \ The eleventh ended with panda_joint6 at its lower\n  limit.\n- kmf now moves a\
   \ joint that a limit stopped 0.8 rad away from it once it has stalled\n  there for\
   \ 4 control steps (then 1.6 and 3.2 rad, three escapes at most:\n  `reports/precision`,\
-  \ its notes): from home its end effector reaches 96 % [90, 98] at\n  sigma 0.003.\n\
-  - With three points kmf reaches every target from home at both sigmas.\n\n**From\
-  \ franka_ros's start pose** (panda_joint4 at -3 pi / 4, on the bent side), kmf's\
-  \ end\neffector reaches 100 % [96, 100] of the targets at sigma 0.003, in a median\
-  \ 37 steps.\n(In this study's previous run, commit e4718a2, with kmf's action damping\
-  \ relative to the\ngain over all 7 actuators rather than over the 6 directions that\
-  \ move the end effector,\nthe limit escape threw one episode off here: 99 %.) broyden\
-  \ reaches\n83 % [74, 89] there, in 27. The precision goal (95 % at sigma 0.003)\
-  \ is met from both\nstarts.\n\n**Steps from the start pose.** The targets lie farther\
-  \ from it: the oracle needs 9 steps,\nagainst 5 to 6 from home. kmf takes more steps\
-  \ than broyden there:\n\n| arrangement, sigma | kmf | broyden |\n|---|---|---|\n\
-  | end effector, 0.03 | 100 %, 27.5 | 96 %, 17 |\n| three points, 0.03 | 100 %, 26\
-  \ | 97 %, 19 |\n| end effector, 0.003 | 100 %, 37 | 83 %, 27 |\n| three points,\
-  \ 0.003 | 100 %, 29.5 | 97 %, 22.5 |\n\nThe median episode's phases (end effector,\
-  \ sigma 0.03):\n\n- kmf: 11 exploration steps (6 at the start, the others after\
-  \ predictions that missed)\n  and 17 control steps;\n- broyden: 7 probes and 10\
-  \ control steps.\n\n**Positions first, ended on a stall.** kmf fits the translations\
-  \ alone until every point is\nwithin 0.2 m of its target's position, or until that\
-  \ phase stalls. It stalls after 4\ncontrol steps in a row in which the worst point's\
-  \ distance to its target's position stays\nabove 0.95 times its smallest value so\
-  \ far, once the phase has brought that distance below\n0.95 times its first value.\
-  \ A step whose displacement kmf's local model mispredicted\nstarts the count anew:\
-  \ there the model stalls, not the phase (`reports/adaptation`: a robot\nchanged\
-  \ under kmf). kmf-positions-until-reach has no stall rule.\n\n- From the start pose\
-  \ with three points, its phase can stall with a point 0.25 to 0.3 m\n  from its\
-  \ target's position for 10 to 20 steps (one-off traces of the first targets).\n\
-  - It takes 35 steps against kmf's 26 at sigma 0.03, and 38.5 against 29.5 at 0.003,\n\
-  \  reaching one target fewer (99 against 100 %).\n- From home the two differ by\
-  \ at most half a step but with the end effector at sigma\n  0.003 (35 against 33\
-  \ steps, 97 against 96 %), and by one target with three points (99\n  against 100\
-  \ %).\n"
+  \ its notes): from home its end effector reaches 100 % [96, 100] at\n  sigma 0.003\
+  \ (96 % [90, 98] in this study's previous run, commit e153928, without the\n  posture\
+  \ damping, which now holds the arm near where an escape took it).\n- With three\
+  \ points kmf reaches every target from home at both sigmas.\n\n**From franka_ros's\
+  \ start pose** (panda_joint4 at -3 pi / 4, on the bent side), kmf's end\neffector\
+  \ reaches 100 % [96, 100] of the targets at sigma 0.003, in a median 36 steps.\n\
+  kmf's posture damping (`reports/hyper-redundancy`) holds the end effector's 7 joints\
+  \ near\nwhere they started, here the start pose, away from the targets' joint vectors\
+  \ (drawn\naround zero): it reaches every target in 27 and 36 steps at sigma 0.03\
+  \ and 0.003 (27.5\nand 37 without it, in the previous run).\n(In this study's previous\
+  \ run, commit e4718a2, with kmf's action damping relative to the\ngain over all\
+  \ 7 actuators rather than over the 6 directions that move the end effector,\nthe\
+  \ limit escape threw one episode off here: 99 %.) broyden reaches\n83 % [74, 89]\
+  \ there, in 27. The precision goal (95 % at sigma 0.003) is met from both\nstarts.\n\
+  \n**Steps from the start pose.** The targets lie farther from it: the oracle needs\
+  \ 9 steps,\nagainst 5 to 6 from home. kmf takes more steps than broyden there:\n\
+  \n| arrangement, sigma | kmf | broyden |\n|---|---|---|\n| end effector, 0.03 |\
+  \ 100 %, 27 | 96 %, 17 |\n| three points, 0.03 | 100 %, 26 | 97 %, 19 |\n| end effector,\
+  \ 0.003 | 100 %, 36 | 83 %, 27 |\n| three points, 0.003 | 100 %, 29.5 | 97 %, 22.5\
+  \ |\n\nThe median episode's phases (end effector, sigma 0.03):\n\n- kmf: 11 exploration\
+  \ steps (6 at the start, the others after predictions that missed)\n  and 17 control\
+  \ steps;\n- broyden: 7 probes and 10 control steps.\n\n**Positions first, ended\
+  \ on a stall.** kmf fits the translations alone until every point is\nwithin 0.2\
+  \ m of its target's position, or until that phase stalls. It stalls after 4\ncontrol\
+  \ steps in a row in which the worst point's distance to its target's position stays\n\
+  above 0.95 times its smallest value so far, once the phase has brought that distance\
+  \ below\n0.95 times its first value. A step whose displacement kmf's local model\
+  \ mispredicted\nstarts the count anew: there the model stalls, not the phase (`reports/adaptation`:\
+  \ a robot\nchanged under kmf). kmf-positions-until-reach has no stall rule.\n\n\
+  - From the start pose with three points, its phase can stall with a point 0.25 to\
+  \ 0.3 m\n  from its target's position for 10 to 20 steps (one-off traces of the\
+  \ first targets).\n- It takes 35 steps against kmf's 26 at sigma 0.03, and 38.5\
+  \ against 29.5 at 0.003,\n  reaching one target fewer (99 against 100 %).\n- From\
+  \ home the two differ by at most half a step but with the end effector at sigma\n\
+  \  0.003 (32.5 against 30.5 steps, both at 100 %), and by one target with three\
+  \ points (99\n  against 100 %).\n"
 seed: 0
 robots:
 - panda
@@ -97,6 +102,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
@@ -140,6 +147,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4

@@ -18,7 +18,7 @@ notes: 'Against the goal of half the paper''s steps with at least 95 % success i
 
   bound is task 2 with arrangement 3 (a median 15 steps, 9 of them actuator discovery;
 
-  half the paper''s 35 is 17.5). Task 3 takes 30, 30.5 and 32 steps with arrangements
+  half the paper''s 35 is 17.5). Task 3 takes 31, 30.5 and 32 steps with arrangements
   1, 2
 
   and 3, where the paper needed 185, 147 and 92. kmf-paper reaches half the paper''s
@@ -69,6 +69,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
     damping_scale: actuators
     limit_escape: null
     escape_patience: 4
@@ -112,6 +114,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
     damping_scale: actuators
     limit_escape: null
     escape_patience: 4
@@ -154,6 +158,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4

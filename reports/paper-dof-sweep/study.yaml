@@ -52,6 +52,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
     damping_scale: actuators
     limit_escape: null
     escape_patience: 4
@@ -95,6 +97,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
     damping_scale: actuators
     limit_escape: null
     escape_patience: 4
@@ -137,6 +141,8 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
     damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4

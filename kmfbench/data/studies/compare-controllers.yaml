@@ -17,17 +17,18 @@ notes: |
     often beyond the intervals on kmf9 (100 % with either arrangement against 87 and 88 %),
     on the Panda's end effector (100 against 72 %) and iiwa14's (100 against 90 %), and on
     snake20's end effector (100 % [96, 100] against 82 % [73, 88]) and with three points
-    (79 % [70, 86] against 55 % [45, 64]).
-  - Its median steps are at most 0.8 x broyden's on three of the twelve pairs:
+    (87 % [79, 92] against 55 % [45, 64]).
+  - Its median steps are at most 0.8 x broyden's on two of the twelve pairs:
     - the Panda's end effector: 22 against 40 (0.55 x);
-    - snake20 with three points: 79 against 122 (0.65 x);
-    - iiwa14's end effector: 26.5 against 34 (0.78 x).
+    - snake20 with three points: 77 against 122 (0.63 x).
 
     Elsewhere:
+    - 0.88 x on iiwa14's end effector (30 against 34; 26.5, 0.78 x, in this study's previous
+      run, commit e153928, without the posture damping);
     - 0.92 x on kmf9's end effector (24 against 26);
     - equal on kmf9 and ur5 with three points and on planar2's end effector;
     - 1.06 to 1.17 x on the Panda with three points (19 against 18), snake20's end effector
-      (44 against 41.5), iiwa14 with three points (22 against 20), ur5's end effector (19
+      (48 against 41.5), iiwa14 with three points (22 against 20), ur5's end effector (19
       against 17) and planar2 with three points (7 against 6).
   - What the traces show (the phase columns of results.csv): broyden probes each actuator
     once (m steps). kmf does so where its local model needs every actuator's direction (m
@@ -38,21 +39,25 @@ notes: |
     - iiwa14 with three points: 7 probes, 1 exploration and 14.5 control steps, against
       broyden's 7 probes and 13 control steps;
     - ur5's end effector: 6 probes, 2 exploration and 11 control steps, against 6 and 11;
-    - snake20's end effector: 13 exploration (6 at the start) and 30 control steps,
-      against 20 probes and 21.5 control steps.
+    - snake20's end effector: 12 exploration (6 at the start) and 35 control steps,
+      against 20 probes and 21.5 control steps;
+    - iiwa14's end effector: 9 exploration (6 at the start) and 20 control steps, against 7
+      probes and 27 control steps.
 
     The goal (kmf's success at least broyden's and its median steps at most 0.8 x broyden's
-    on every robot) is met for success, and for steps on three of the twelve robot and
-    arrangement pairs.
+    on every robot) is met for success, and for steps on two of the twelve robot and
+    arrangement pairs. On planar2 it cannot be: the oracle with the true model takes 4
+    steps, 0.67 x broyden's 6, and kmf's 2 discovery moves leave it 2.8 for 0.8 x.
 
   **Positions first, ended on a stall.** kmf fits the translations alone until every point
   is within 0.2 m of its target's position, or until that phase stalls (its rule:
   `reports/panda-start`, its notes). In this study's previous run (commit ca5704b, the phase
   without that end), kmf took:
 
-  - on iiwa14, 30.5 steps with the end effector and 26 with three points (now 26.5 and 22);
-  - on snake20, 52 with the end effector (at 100 %, as now: 44) and 91.5 with three points
-    (at 79 %; now 79 steps at 79 %).
+  - on iiwa14, 30.5 steps with the end effector and 26 with three points (26.5 and 22 in
+    the run before this one, commit e153928; now, with the posture damping, 30 and 22);
+  - on snake20, 52 with the end effector (at 100 %; 44 in commit e153928, now 48) and 91.5
+    with three points (at 79 %; 79 steps at 79 % in commit e153928, now 77 at 87 %).
 
   Elsewhere it moved by at most half a step. `reports/panda-start` and `reports/hyper-redundancy`
   (kmf-positions-until-reach) measure the same choice side by side.
@@ -64,20 +69,20 @@ notes: |
   orthogonal steps (as many as a local model of n points' displacements can use) and fits
   the latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:
 
-  - snake20's end effector: 100 % in 44 steps against 98 % in 70;
-  - snake20 with three points: 79 against 79 %, 79 against 87 steps;
-  - kmf9's end effector 24 against 27 steps, the Panda's 22 against 24, iiwa14's 26.5 against
-    26.5.
+  - snake20's end effector: 100 % in 48 steps against 99 % in 72.5;
+  - snake20 with three points: 87 against 82 %, 77 against 80 steps;
+  - kmf9's end effector 24 against 28 steps, the Panda's 22 against 24, iiwa14's 30 against
+    27.
 
   Where m <= 6 n nothing changes.
 
   **The action damping** (kmf-undamped: kmf without it). kmf adds the size of the actuation
   its weights give to DQreg's objective (0.01 relative), as damped least squares does with a
-  Jacobian. Without it kmf reaches 90 % [83, 95] of snake20's targets with the end effector
-  and 78 % [69, 85] with three points (100 and 79 % with it). On the other cells the two
-  reach the same targets but one (iiwa14's end effector: 99 %), the undamped one taking up
-  to 3.5 steps more (kmf9's, the Panda's and iiwa14's end effector: 26 against 24, 25 against
-  22, 30 against 26.5); on planar2 with three points it takes half a step fewer. Near a
+  Jacobian. Without it kmf reaches 99 % [95, 100] of snake20's targets with the end effector
+  and 84 % [76, 90] with three points (100 and 87 % with it; in this study's previous run,
+  commit e153928, without the posture damping, 90 and 78 % against 100 and 79 %). On the
+  other cells the two reach the same targets, within 1.5 steps of each other (the Panda's end
+  effector: 23 against 22; iiwa14's: 28.5 against 30). Near a
   target, a local model fitted to the recent moves credits moves along a redundant robot's
   self-motion with displacements they do not make; the damping keeps such moves small
   (`reports/precision`, `benchmarks/near_target_steps.py`). kmf makes it relative to the
@@ -88,6 +93,20 @@ notes: |
   step at most (24 against 23, 44 against 45, 26.5 against 27) and snake20 with three
   points (20 / 18 times the damping) reached 79 % where it reached 84 %; on 100 other
   targets of that cell (one-off runs, seed 11) both reach 85 %.
+
+  **The posture damping** (`reports/hyper-redundancy`: kmf damps where the actuation takes
+  the robot, measured from where it started, 0.02 times (m - r) / r, r = min(m, 6 n), fading
+  within DQdist 0.15 of the target). It is 0 where the points take every direction (three
+  points on every arm here, ur5's and planar2's end effectors: those cells are unchanged) and
+  1/6, 0.5 and 2.33 for the end effectors of the 7-joint arms, kmf9 and snake20. Against this
+  study's previous run (commit e153928, without it): snake20 with three points 79 -> 87 %,
+  79 -> 77 steps; snake20's end effector 44 -> 48 steps, iiwa14's 26.5 -> 30, kmf9's and the
+  Panda's the same medians (24, 22), all at 100 %. On 100 other targets (one-off runs, seed
+  11) with and without it: snake20's end effector 100 % in 55 steps against 96 % in 47,
+  with three points 86 % in 78 against 85 % in 85; kmf9's, the Panda's and iiwa14's end
+  effectors 25, 22 and 26 steps against 23, 22 and 25, all at 100 %. It costs the end
+  effectors of redundant arms up to 3.5 steps here, and buys the snakes' targets
+  (`reports/hyper-redundancy`: snake50 with three points 82 -> 98 %).
 
 seed: 0
 robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]

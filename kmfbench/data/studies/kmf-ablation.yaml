@@ -47,7 +47,7 @@ notes: |
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations
     and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term
     (lbfgs-without-proximal) the exact optimum costs 1 step on the random targets, 2.5 on
-    the arch and 1 on the 9-DoF target: it fits second-order
+    the arch and 2 on the 9-DoF target: it fits second-order
     cross terms of DQLC's ordered product, which come from the order of the neighbours,
     not from the robot. With the term, L-BFGS is as good as the linearised fit alone
     (linearised-fit-only: the same success and median steps within a step), for mu from 1
@@ -59,7 +59,7 @@ notes: |
     displacements within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge
     of 0.01 (fixed-ridge) kmf takes 28.5 steps on the random targets against 25, 33 on the
     arch against 31. A fixed small ridge (fixed-ridge=0.001) is as fast on the random
-    targets (24 steps) and on the 9-DoF target (13 against 12.5); on snake20
+    targets (24 steps) and on the 9-DoF target (13 against 12); on snake20
     (`compare-controllers`' setting, 100 targets each, an earlier kmf with discovery moves
     and without the action damping) it reached 68 % and 56 % (end effector, three points) where the fixed ridge of 0.01 reached
     73 % and 72 % and the adaptive one 80 % and 70 %. Starting the adaptive ridge at 0.1
@@ -69,13 +69,15 @@ notes: |
     relative, added to DQreg's objective, as damped least squares) changes nothing with
     three points beyond a step (no-action-damping: 25 and 32 steps on the random and arch
     tasks, all targets reached): kmf9 with three points has no self-motion to damp. With the
-    end effector alone it saves 5.5 steps on the 9-DoF target (18 without it against 12.5).
+    end effector alone it saves 1.5 steps on the 9-DoF target (13.5 without it against 12;
+    5.5 steps, 18 against 12.5, in this study's previous run, commit e153928, without the
+    posture damping below).
     kmf makes it relative to the local model's gain over the min(m, 6 n) directions that
     move the points (`damping_scale: rank`, for the end effector 9/6 of what it is relative
     to the gain over all 9 actuators): over all actuators
-    (action-damping-over-all-actuators) the 9-DoF target takes 13.5 steps, the three-point
-    tasks are the same (m = min(m, 6 n)); on snake50 it reaches 91 and 75 % where kmf
-    reaches 99 and 82 % (`reports/hyper-redundancy`).
+    (action-damping-over-all-actuators) the 9-DoF target takes 12.5 steps, the three-point
+    tasks are the same (m = min(m, 6 n)); on snake50 it reaches 99 and 96 % where kmf
+    reaches 99 and 98 % (`reports/hyper-redundancy`).
     Its worth shows where the robot is redundant for its control points: on snake20
     (`compare-controllers`: 100 against 90 % with the end effector; `hyper-redundancy`: 100
     against 96 %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,
@@ -88,9 +90,17 @@ notes: |
     random targets (and one target) and 5 on the arch (26.5 and 36 against 25 and 31). With
     the end effector alone (the 9-DoF target, m = 9 > 6) the local model can use 6
     directions: kmf explores 6 orthogonal steps and fits the latest 9 observations, in a
-    median 12.5 steps, where the 9 moves take 16 (discovery-moves) and, with the m + 3 = 12
-    neighbours kmf used before, 17.5 (discovery-moves+k=m+3); 12 neighbours after the 6
-    exploration steps (k=m+3) take 12.5 as well.
+    median 12 steps, where the 9 moves take 17 (discovery-moves) and, with the m + 3 = 12
+    neighbours kmf used before, 18 (discovery-moves+k=m+3); 12 neighbours after the 6
+    exploration steps (k=m+3) take 12 as well.
+  - **The posture damping** (where the actuation takes the robot, measured from where it
+    started, damped beside its size: 0.02 times (m - r) / r, r = min(m, 6 n), fading in
+    proportion to the square of the distance left within DQdist 0.15 of the target) is 0
+    with kmf9's three points (m <= 6 n: no self-motion), so those tasks are the same
+    without it (no-posture-damping). On the 9-DoF target (the end effector, 0.5 of it) it
+    takes 12 steps against 12.5 without it and 13.5 untapered (untapered-posture-damping:
+    at full weight up to the target, which it then holds the end effector off). Its worth
+    is on the snakes (`reports/hyper-redundancy`: snake50 with three points, 82 -> 98 %).
 
 seed: 1
 robots: [kmf9]

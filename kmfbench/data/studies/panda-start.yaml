@@ -25,12 +25,17 @@ notes: |
     limit.
   - kmf now moves a joint that a limit stopped 0.8 rad away from it once it has stalled
     there for 4 control steps (then 1.6 and 3.2 rad, three escapes at most:
-    `reports/precision`, its notes): from home its end effector reaches 96 % [90, 98] at
-    sigma 0.003.
+    `reports/precision`, its notes): from home its end effector reaches 100 % [96, 100] at
+    sigma 0.003 (96 % [90, 98] in this study's previous run, commit e153928, without the
+    posture damping, which now holds the arm near where an escape took it).
   - With three points kmf reaches every target from home at both sigmas.
 
   **From franka_ros's start pose** (panda_joint4 at -3 pi / 4, on the bent side), kmf's end
-  effector reaches 100 % [96, 100] of the targets at sigma 0.003, in a median 37 steps.
+  effector reaches 100 % [96, 100] of the targets at sigma 0.003, in a median 36 steps.
+  kmf's posture damping (`reports/hyper-redundancy`) holds the end effector's 7 joints near
+  where they started, here the start pose, away from the targets' joint vectors (drawn
+  around zero): it reaches every target in 27 and 36 steps at sigma 0.03 and 0.003 (27.5
+  and 37 without it, in the previous run).
   (In this study's previous run, commit e4718a2, with kmf's action damping relative to the
   gain over all 7 actuators rather than over the 6 directions that move the end effector,
   the limit escape threw one episode off here: 99 %.) broyden reaches
@@ -42,9 +47,9 @@ notes: |
 
   | arrangement, sigma | kmf | broyden |
   |---|---|---|
-  | end effector, 0.03 | 100 %, 27.5 | 96 %, 17 |
+  | end effector, 0.03 | 100 %, 27 | 96 %, 17 |
   | three points, 0.03 | 100 %, 26 | 97 %, 19 |
-  | end effector, 0.003 | 100 %, 37 | 83 %, 27 |
+  | end effector, 0.003 | 100 %, 36 | 83 %, 27 |
   | three points, 0.003 | 100 %, 29.5 | 97 %, 22.5 |
 
   The median episode's phases (end effector, sigma 0.03):
@@ -66,7 +71,7 @@ notes: |
   - It takes 35 steps against kmf's 26 at sigma 0.03, and 38.5 against 29.5 at 0.003,
     reaching one target fewer (99 against 100 %).
   - From home the two differ by at most half a step but with the end effector at sigma
-    0.003 (35 against 33 steps, 97 against 96 %), and by one target with three points (99
+    0.003 (32.5 against 30.5 steps, both at 100 %), and by one target with three points (99
     against 100 %).
 
 seed: 0

@@ -19,28 +19,38 @@ notes: |
   a Jacobian; kmf-undamped does not. With the end effector alone kmf explores 6 orthogonal
   steps instead of moving each of its 9 or 7 actuators once, and fits the latest 9
   observations (`reports/compare-controllers`). At sigma 0.003 kmf's end effector reaches
-  100 % [96, 100] on kmf9 (33 steps; 81 % [72, 88] undamped) and 96 % [90, 98] on the Panda
-  (33 steps; 94 % undamped, in 32.5); at 0.001, 100 % and 96 % (77 and 89 % undamped). On
-  200 other targets of each robot (one-off runs, sigma 0.003) kmf reaches 98.5 % (kmf9) and
-  96 % (the Panda). kmf's damping is relative to the local model's gain over the 6
+  100 % [96, 100] on kmf9 (37 steps; 90 % [83, 94] undamped) and 100 % [96, 100] on the
+  Panda (30.5 steps; 99 % undamped, in 32); at 0.001, 100 % and 97 % (86 and 93 % undamped).
+  On 200 other targets of each robot (one-off runs, sigma 0.003) kmf reaches 99 % (kmf9) and
+  97 % (the Panda). kmf's damping is relative to the local model's gain over the 6
   directions that move an end effector, 9/6 (kmf9) and 7/6 (Panda) times what it is
   relative to the gain over all actuators (`reports/hyper-redundancy`); against this
   study's previous run (commit e4718a2, the damping over all actuators) the end effectors'
   medians moved by 2 steps at most and their success by 2 points at most, upward.
 
+  The posture damping (`reports/hyper-redundancy`: where the actuation takes the robot,
+  measured from where it started, damped beside its size, 0.02 times (m - r) / r, r = min(m,
+  6 n), fading within DQdist 0.15 of the target) is 0 with three points on both robots
+  (those cells are unchanged) and 0.5 and 1/6 of that for kmf9's and the Panda's end
+  effectors. Against this study's previous run (commit e153928, without it): the Panda's end
+  effector at sigma 0.003 96 -> 100 %, 33 -> 30.5 steps, at 0.001 96 -> 97 %; kmf9's at
+  100 % throughout, its medians 2.5 to 4 steps higher at sigma 0.01 and below (37 against
+  33 steps at 0.003); kmf-undamped's end effector at 0.003 81 -> 90 % (kmf9) and 94 -> 99 %
+  (the Panda).
+
   What the undamped failures near the target do: `python benchmarks/near_target_steps.py`
   measures kmf's control steps that start within DQdist 0.03 of the target against the
-  true kinematics, which kmf never sees. In kmf-undamped's failed episodes the actuation
-  it commands lies almost wholly in the null space of the end effector's true Jacobian (a
-  median part of 0.98 on kmf9, 0.83 on the Panda), against 0.68 and 0.44 in its successful
-  ones (a direction drawn at random: 0.58 and 0.38), and 55 % (kmf9) and 42 % (Panda) of
-  those steps take the end effector farther from its target (20 % on both in the
-  successful ones). Its local model, fitted to the recent moves, credits joint motions
+  true kinematics, which kmf never sees. In kmf-undamped's 10 failed episodes on kmf9 the
+  actuation it commands lies almost wholly in the null space of the end effector's true
+  Jacobian (a median part of 0.94), against 0.74 in its successful ones (a direction drawn
+  at random: 0.58), and 61 % of those steps take the end effector farther from its target
+  (25 % in the successful ones); the Panda's one undamped failure does not show it (0.26,
+  against 0.42 and 0.38 at random). Its local model, fitted to the recent moves, credits joint motions
   that barely move the end effector with displacements they do not make: it moves the arm
   along its self-motion, and the observed displacement is a small part of the predicted
-  one. The damping makes such moves costly: kmf's commands near the target lie 0.64
-  (kmf9) and 0.36 (Panda) in the null space in the median successful episode, about as
-  much as a random direction, and kmf9's end effector fails no target.
+  one. The damping makes such moves costly: kmf's commands near the target lie 0.71
+  (kmf9) and 0.38 (Panda) in the null space in the median successful episode, about as
+  much as a random direction, and neither end effector fails a target.
 
   **The Panda's elbow and the limit escape.** The Panda starts at its zero configuration
   brought within the limits, panda_joint4 at -0.0698 rad, on the stretched side of the
@@ -52,23 +62,21 @@ notes: |
   ended with panda_joint4 within 2 mrad of its upper limit, 7 to 29 mm from the target. kmf
   now escapes such a stall: after 4 control steps without a 5 % gain, an actuator that a
   joint limit cut in the last step moves 0.8 rad away from that limit (1.6 and then 3.2 rad
-  at later escapes, three at most), and kmf descends again from there. At 0.003, 26 of the
-  100 episodes escape at least once and 22 of them reach the target: 96 % [90, 98], against
-  kmf-no-escape's 90 % [83, 94] (at 0.001, 96 against 89 %). Elsewhere on the Panda the
-  escape changes the steps of 8 to 17 episodes per cell, no cell's median, and no episode's
-  success but three (the end effector at 0.01: one gained, two lost); kmf9's episodes are
-  the same. Of the
-  4 failures (a median null-space part of 0.27 near the target, against the successes'
-  0.36: not the self-motion above), all after three escapes, 2 end at panda_joint4's upper
-  limit again, 9 and 11 mm off, and 2 with panda_joint6 at its upper limit, 199 and 218 mm
-  off, where the 3.2 rad escapes took them (a one-off rerun of the cell). On 200 other targets (one-off runs,
-  sigma 0.003) the Panda's end effector reaches 96 % with the escape and 91.5 % without; from
-  franka_ros's start pose, on the bent side, 100 % of this study's targets
+  at later escapes, three at most), and kmf descends again from there; the posture damping
+  then holds the arm near where the escape took it, not near its start. At 0.003, 26 of the
+  100 episodes escape at least once and all 26 reach the target: 100 % [96, 100], against
+  kmf-no-escape's 93 % [86, 97] (at 0.001, 97 against 87 %). In this study's previous run
+  (commit e153928, without the posture damping) 22 of 26 reached it, 96 % [90, 98] against
+  90 %: of its 4 failures, all after three escapes, 2 ended at panda_joint4's upper limit
+  again and 2 with panda_joint6 at its upper limit, where the 3.2 rad escapes took them.
+  With three points the escape changes no cell's median here. On 200 other targets (one-off
+  runs, sigma 0.003) the Panda's end effector reaches 97 % with the escape and 91 % without;
+  from franka_ros's start pose, on the bent side, 100 % of this study's targets
   (`reports/panda-start`). The
   escape's size and count were chosen on these targets, the 200 others and the start pose's,
   among 0.4 and 0.8 rad, one to three escapes or no limit, and a patience of 4 or 8 steps.
   The goal of 95 % at sigma 0.003 is met with three points on both robots and with both end
-  effectors (the Panda's 96 %, its interval reaching down to 90 %).
+  effectors (100 % [96, 100] each).
 
   Re-exploring after a step whose prediction missed by more than 0.8 of its size (a one-off
   variant of an earlier kmf, with discovery moves and without the damping) raised kmf9's
