@@ -58,44 +58,49 @@ notes: "**Do more control points take fewer steps?** Success with its Wilson 95 
   snake20's three points, 1.78 for snake50's and 7.3 for snake50's end effector. Its\
   \ weight\nand taper were chosen on snake50's three points, here and on the seed-11\
   \ targets, with\nkmf9's, the Panda's and snake20's end effectors (`reports/compare-controllers`,\n\
-  `reports/precision`) as the check that no other cell loses targets.\n\n**The damping\
-  \ relative to the directions that move the points** (kmf-damped-over-all-actuators:\n\
-  kmf with `damping_scale: actuators`, its action damping relative to the local model's\
-  \ mean\nsquared gain over all m actuator directions, where kmf's is relative to\
-  \ the gain over the\nmin(m, 6 n) directions that move the points, m / min(m, 6 n)\
-  \ times as large): on snake50\nit reaches 99 % [95, 100] with the end effector and\
-  \ 96 % [90, 98] with three points, in\n57.5 and 86 steps (kmf: 99 and 98 %, in 58\
-  \ and 81). Over all actuators, a 50-joint snake's\nend effector is damped 6/50 as\
-  \ much as a 6-joint arm's with the same gains. In this study's\nprevious run (commit\
-  \ e153928, without the posture damping) it reached 91 and 75 %, kmf 99\nand 82 %:\
-  \ with the posture damping, which holds the snake near its start, the action\ndamping's\
-  \ scale matters less. On snake20 the two are within a step of each other at the\n\
-  same success.\n\n**Positions first, ended on a stall** (kmf-positions-until-reach:\
-  \ kmf whose positions-first\nphase lasts until every point is within 0.2 m of its\
-  \ target's position; kmf also ends it\nwhen it stalls, `reports/panda-start`): on\
-  \ snake50 it reaches 95 % [89, 98] with the end\neffector and 91 % [84, 95] with\
-  \ three points, in 80.5 and 97.5 steps (kmf: 99 and 98 %, in\n58 and 81). On snake20\
-  \ the two are within a step of each other, at 99 and 100 %.\n\n**Exploration instead\
-  \ of discovery** (kmf-with-discovery: kmf moving each actuator once,\nthen fitting\
-  \ the latest m + 3 observations): on snake50 it reaches 23 % [16, 32] with the\n\
-  end effector and 50 % [40, 60] with three points, in 150 and 150 steps; on snake20\
-  \ 100 and\n100 %, in 47 and 40 steps. Its 50 discovery moves cost a third of the\
-  \ budget, and its 53\nneighbours span a path too long for one linear model: one-off\
-  \ runs of an earlier kmf (its\npositions-first phase without the stall rule) with\
-  \ S given (no moves) but the same 53\nneighbours reached 70 and 57 % of snake50's\
-  \ targets, with 20 neighbours 88 and 63 %. kmf's\nfused fit needs S only to choose\
-  \ its point, and on a chain the last point moves with every\nactuator: where m >\
-  \ 6 n it makes no discovery moves.\n\n**The action damping** (kmf-undamped: kmf\
-  \ without it, with the posture damping):\nsnake20's end effector 100 % without it\
-  \ and with it; snake50's 98 % [93, 99] and 99 %;\nwith three points 100 and 93 %\
-  \ [86, 97] without it (100 and 98 % with it). In this study's\nprevious run (commit\
-  \ e153928, without the posture damping) the undamped end effector\nreached 96 %\
-  \ on snake20 and 78 % on snake50, with three points 98 and 55 %: its failures\n\
-  then stalled near the target, moving the snake along its self-motion (`python\n\
-  benchmarks/near_target_steps.py --report reports/hyper-redundancy --sigma 0.03 --near\
-  \ 0.1`\nmeasures that part of the actuation against the true Jacobian). The posture\
-  \ damping keeps\nsuch moves small as well: kmf-undamped's end effector now fails\
-  \ 2 of snake50's targets,\none of them within 0.1 of it.\n"
+  `reports/precision`) as the check that no other cell loses targets. The damping\
+  \ holds the\nrobot near where it started, not near the targets' joint vectors: from\
+  \ a start pose drawn\nas the targets are (joints uniform in [-0.5, 0.5] rad, seed\
+  \ 5; one-off runs, 100 targets of\nseed 3), with and without it, snake50 reached\
+  \ 97 and 93 % with the end effector and 78 and\n55 % with three points, snake20\
+  \ 100 and 95 %, 100 and 99 % (targets farther from the start\nin joint space are\
+  \ harder for both).\n\n**The damping relative to the directions that move the points**\
+  \ (kmf-damped-over-all-actuators:\nkmf with `damping_scale: actuators`, its action\
+  \ damping relative to the local model's mean\nsquared gain over all m actuator directions,\
+  \ where kmf's is relative to the gain over the\nmin(m, 6 n) directions that move\
+  \ the points, m / min(m, 6 n) times as large): on snake50\nit reaches 99 % [95,\
+  \ 100] with the end effector and 96 % [90, 98] with three points, in\n57.5 and 86\
+  \ steps (kmf: 99 and 98 %, in 58 and 81). Over all actuators, a 50-joint snake's\n\
+  end effector is damped 6/50 as much as a 6-joint arm's with the same gains. In this\
+  \ study's\nprevious run (commit e153928, without the posture damping) it reached\
+  \ 91 and 75 %, kmf 99\nand 82 %: with the posture damping, which holds the snake\
+  \ near its start, the action\ndamping's scale matters less. On snake20 the two are\
+  \ within a step of each other at the\nsame success.\n\n**Positions first, ended\
+  \ on a stall** (kmf-positions-until-reach: kmf whose positions-first\nphase lasts\
+  \ until every point is within 0.2 m of its target's position; kmf also ends it\n\
+  when it stalls, `reports/panda-start`): on snake50 it reaches 95 % [89, 98] with\
+  \ the end\neffector and 91 % [84, 95] with three points, in 80.5 and 97.5 steps\
+  \ (kmf: 99 and 98 %, in\n58 and 81). On snake20 the two are within a step of each\
+  \ other, at 99 and 100 %.\n\n**Exploration instead of discovery** (kmf-with-discovery:\
+  \ kmf moving each actuator once,\nthen fitting the latest m + 3 observations): on\
+  \ snake50 it reaches 23 % [16, 32] with the\nend effector and 50 % [40, 60] with\
+  \ three points, in 150 and 150 steps; on snake20 100 and\n100 %, in 47 and 40 steps.\
+  \ Its 50 discovery moves cost a third of the budget, and its 53\nneighbours span\
+  \ a path too long for one linear model: one-off runs of an earlier kmf (its\npositions-first\
+  \ phase without the stall rule) with S given (no moves) but the same 53\nneighbours\
+  \ reached 70 and 57 % of snake50's targets, with 20 neighbours 88 and 63 %. kmf's\n\
+  fused fit needs S only to choose its point, and on a chain the last point moves\
+  \ with every\nactuator: where m > 6 n it makes no discovery moves.\n\n**The action\
+  \ damping** (kmf-undamped: kmf without it, with the posture damping):\nsnake20's\
+  \ end effector 100 % without it and with it; snake50's 98 % [93, 99] and 99 %;\n\
+  with three points 100 and 93 % [86, 97] without it (100 and 98 % with it). In this\
+  \ study's\nprevious run (commit e153928, without the posture damping) the undamped\
+  \ end effector\nreached 96 % on snake20 and 78 % on snake50, with three points 98\
+  \ and 55 %: its failures\nthen stalled near the target, moving the snake along its\
+  \ self-motion (`python\nbenchmarks/near_target_steps.py --report reports/hyper-redundancy\
+  \ --sigma 0.03 --near 0.1`\nmeasures that part of the actuation against the true\
+  \ Jacobian). The posture damping keeps\nsuch moves small as well: kmf-undamped's\
+  \ end effector now fails 2 of snake50's targets,\none of them within 0.1 of it.\n"
 seed: 0
 robots:
 - snake20

@@ -58,7 +58,12 @@ notes: |
   snake20's three points, 1.78 for snake50's and 7.3 for snake50's end effector. Its weight
   and taper were chosen on snake50's three points, here and on the seed-11 targets, with
   kmf9's, the Panda's and snake20's end effectors (`reports/compare-controllers`,
-  `reports/precision`) as the check that no other cell loses targets.
+  `reports/precision`) as the check that no other cell loses targets. The damping holds the
+  robot near where it started, not near the targets' joint vectors: from a start pose drawn
+  as the targets are (joints uniform in [-0.5, 0.5] rad, seed 5; one-off runs, 100 targets of
+  seed 3), with and without it, snake50 reached 97 and 93 % with the end effector and 78 and
+  55 % with three points, snake20 100 and 95 %, 100 and 99 % (targets farther from the start
+  in joint space are harder for both).
 
   **The damping relative to the directions that move the points** (kmf-damped-over-all-actuators:
   kmf with `damping_scale: actuators`, its action damping relative to the local model's mean
