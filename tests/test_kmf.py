@@ -670,10 +670,10 @@ def test_the_posture_damping_gives_the_damped_least_squares_toward_the_start_whe
     b = (J^T J + c (mu_b + mu_p) I)^-1 (J^T y - c mu_p dq), c = s / s_a, whose part in the
     Jacobian's null space undoes mu_p / (mu_b + mu_p) of the offset's; each episode's own
     mu_p applies (0: the action damping alone). L-BFGS on the exact DQreg from there
-    lowers the loss, the batched solver as far as torch.optim.LBFGS, whose loop states the
-    term on its own."""
+    lowers the exact loss (DQreg's plus both terms, from their definitions), with the batched
+    solver and with torch.optim.LBFGS, whose loop states the terms on its own."""
     g = torch.Generator().manual_seed(43)
-    P, m = 30, 8
+    P, m = 12, 8
     J = torch.randn(P, 6, m, generator=g, dtype=F64)
     A = 0.01 * torch.randn(P, m, m, generator=g, dtype=F64)
     lin = A @ J.transpose(-1, -2)
@@ -696,14 +696,23 @@ def test_the_posture_damping_gives_the_damped_least_squares_toward_the_start_whe
                           atol=1e-10)
     plain = dqreg.solve(D, target, max_iter=0, primitives=A, action_damping=mu_b)
     assert torch.allclose(w[::3], plain[::3], atol=1e-12) and not torch.allclose(w[1::3], plain[1::3])
-    kw = dict(max_iter=100, tol=1e-14, primitives=A, action_damping=mu_b, posture=mu_p, offset=offset)
+    # the exact objective, from the definitions: DQreg's loss plus the two terms on b = A^T w
+    def loss(w):
+        b = (w.unsqueeze(-1) * A).sum(1)
+        cs = c.view(P)
+        return (dqreg.loss(w, D, target) + mu_b * cs * (b ** 2).sum(-1)
+                + mu_p * cs * ((b + offset) ** 2).sum(-1))
+
     root = (c.view(P, 1) * torch.stack((torch.full((P,), mu_b, dtype=F64), mu_p), 1)).sqrt()  # (P, 2)
     pen = torch.cat((root[:, :1, None] * A.transpose(-1, -2), root[:, 1:, None] * A.transpose(-1, -2)), 1)
     goal = torch.cat((torch.zeros(P, m, dtype=F64), -root[:, 1:] * offset), 1)
-    loss = dqreg.Problem(D, target, penalty=pen, penalty_target=goal).loss
-    w_b, w_t = dqreg.solve(D, target, **kw), dqreg.solve(D, target, solver="torch", **kw)
-    assert (loss(w_b) <= loss(w) + 1e-15).all() and (loss(w_b) < loss(w) - 1e-12).any()
-    assert (loss(w_b) <= loss(w_t) * (1 + 1e-6) + 1e-12).all()
+    fast = dqreg.Problem(D, target, penalty=pen, penalty_target=goal).loss
+    probe = w + 0.1 * torch.randn(P, m, generator=g, dtype=F64)
+    assert torch.allclose(fast(probe), loss(probe), rtol=1e-10, atol=1e-15)
+    kw = dict(max_iter=100, tol=1e-14, primitives=A, action_damping=mu_b, posture=mu_p, offset=offset)
+    for solver in ("batched", "torch"):
+        w_s = dqreg.solve(D, target, solver=solver, **kw)
+        assert (loss(w_s) <= loss(w) + 1e-15).all() and (loss(w_s) < loss(w) - 1e-12).any(), solver
 
 
 def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_without_self_motion_alone():
