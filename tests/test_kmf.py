@@ -732,4 +732,10 @@ def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_w
         r = episode.run(ep, controllers.make("kmf", {"posture": posture}))
         last = r.trace_q[torch.arange(6), r.steps]  # the joints after the last step
         ends.append(last.norm(dim=-1).mean())
+        if posture:
+            batch = r
     assert ends[0] < 0.9 * ends[1], ends
+    # each episode's damping is its own: an episode alone runs as in the batch
+    alone = episode.run(config_episodes("snake20", q_target, [robot.end_link], [4], budget=60), controllers.make("kmf"))
+    assert int(alone.steps[0]) == int(batch.steps[4])
+    assert torch.allclose(alone.trace_q[0], batch.trace_q[4], atol=1e-9, equal_nan=True)
