@@ -360,14 +360,14 @@ class KMF(Controller):
 
         rows = torch.nonzero((phase == Phase.CONTROL) & active).squeeze(-1)
         if len(rows):
-            cmd[rows], self.pred[rows] = self._control(obs[rows], rows)
+            left = dq.dist(obs[rows], self.targets[rows]).amax(-1)  # (R,) the worst point's distance to go
+            cmd[rows], self.pred[rows] = self._control(obs[rows], rows, left)
             if p.dither > 0:
                 cmd[rows] += p.dither * self.randoms[rows, self.draws[rows]]
             if p.excite > 0:
                 size = p.excite
                 if p.excite_taper is not None:
-                    d = dq.dist(obs[rows], self.targets[rows]).amax(-1, keepdim=True)
-                    size = p.excite * (d / p.excite_taper).clamp(max=1.0)
+                    size = p.excite * (left.unsqueeze(-1) / p.excite_taper).clamp(max=1.0)
                 cmd[rows] += size * self._least_spanned(rows)
             if p.dither > 0 or p.excite > 0:
                 self.draws[rows] += 1
@@ -382,8 +382,9 @@ class KMF(Controller):
         each episode's next random direction (see :meth:`Memory.least_spanned`)."""
         return self.memory.least_spanned(rows, self.k, self.directions[rows, self.draws[rows]])
 
-    def _control(self, obs: Tensor, rows: Tensor) -> tuple[Tensor, Tensor]:
-        """Actuations (R, m) and predicted displacements (R, n, 8) for the control rows."""
+    def _control(self, obs: Tensor, rows: Tensor, left: Tensor) -> tuple[Tensor, Tensor]:
+        """Actuations (R, m) and predicted displacements (R, n, 8) for the control rows, whose
+        worst point is ``left`` (R,) from its target."""
         p: KMFParams = self.params
         targets, far = self.first.targets(obs, self.targets[rows], rows)
         ridge, omega = (p.ridge if p.ridge_min is None else self.ridge[rows]), None
@@ -405,8 +406,7 @@ class KMF(Controller):
         if self.posture > 0:
             posture = torch.full((len(rows),), self.posture, dtype=self.dtype)
             if p.posture_taper is not None:
-                d = dq.dist(obs, self.targets[rows]).amax(-1)
-                posture = posture * (d.to(posture.device) / p.posture_taper).clamp(max=1.0) ** 2
+                posture = posture * (left.to(posture.device) / p.posture_taper).clamp(max=1.0) ** 2
             offset = self.offset[rows]
         if p.combine == "fused":
             b, W = combining.fused(D, A, S, want, factor, functools.partial(fit, sum_of=p.fused_loss),
