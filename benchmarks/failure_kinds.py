@@ -50,8 +50,8 @@ def kind(q: list[float], qt: list[float]) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--report", type=Path, default=Path("reports/robustness-10k"))
-    ap.add_argument("--controllers", nargs="+", default=["kmf", "kmf-rotations-from-the-start", "broyden",
-                                                         "broyden-positions-first"])
+    ap.add_argument("--controllers", nargs="+", default=["kmf", "kmf-local", "kmf-local-rotations-from-the-start",
+                                                         "broyden", "broyden-positions-first"])
     args = ap.parse_args()
     torch.set_num_threads(1)
     p = plan(args.report / "study.yaml")

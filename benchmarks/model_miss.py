@@ -1,6 +1,6 @@
 """How well kmf's local model predicts its control steps, far from the target and near it.
 
-    python benchmarks/model_miss.py [--study robustness-10k] [--label kmf] [--episodes 300]
+    python benchmarks/model_miss.py [--study robustness-10k] [--label kmf-local] [--episodes 300]
     python benchmarks/model_miss.py --study hyper-redundancy --cell 21 --episodes 100
 
 Runs the first ``--episodes`` episodes of the study's cell ``--cell`` (by default its first
@@ -62,7 +62,8 @@ def steps_per_band(r: episode.Result) -> list[float]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--study", default="robustness-10k")
-    ap.add_argument("--label", default="kmf", help="the cell's controller label (a kmf controller)")
+    ap.add_argument("--label", default="kmf-local",
+                    help="the cell's controller label (a kmf controller on its local models)")
     ap.add_argument("--cell", type=int, help="the cell's index (default: the first of --label)")
     ap.add_argument("--episodes", type=int, default=300)
     args = ap.parse_args()

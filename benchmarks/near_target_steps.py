@@ -62,7 +62,7 @@ def main() -> None:
     ap.add_argument("--report", type=Path, default=Path("reports/precision"))
     ap.add_argument("--sigma", type=float, default=0.003)
     ap.add_argument("--near", type=float, default=0.03, help="DQdist to the target below which a step counts")
-    ap.add_argument("--controllers", nargs="+", default=["kmf", "kmf-undamped"], help="the cells' labels")
+    ap.add_argument("--controllers", nargs="+", default=["kmf-local", "kmf-local-undamped"], help="the cells' labels")
     args = ap.parse_args()
     torch.set_num_threads(1)
     p = plan(args.report / "study.yaml")

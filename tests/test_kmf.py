@@ -284,8 +284,8 @@ def test_the_proximal_solve_decreases_dqreg_from_the_linear_start_and_keeps_it_w
                               atol=1e-8)
 
 
-def test_the_kmf_default_solves_dqreg_with_lbfgs():
-    p = controllers.make("kmf").params
+def test_the_local_models_of_kmf_solve_dqreg_with_lbfgs():
+    p = controllers.make("kmf-local").params
     assert p.lbfgs_iters > 0 and p.proximal > 0 and controllers.make("kmf-paper").params.proximal == 0
 
 
@@ -308,7 +308,7 @@ def test_the_excite_move_tapers_in_proportion_to_the_distance_left():
 
     def moved(**params):
         ep = config_episodes("kmf9", q_target, ["link_9"], [0], budget=first_control, sigma=1e-9)
-        res = episode.run(ep, controllers.make("kmf", params))
+        res = episode.run(ep, controllers.make("kmf-local", params))
         assert int(res.trace_phase[0, first_control]) == Phase.CONTROL
         return res, res.trace_q[0, first_control] - res.trace_q[0, first_control - 1]
 
@@ -329,7 +329,7 @@ def test_a_kernel_on_pose_neighbours_with_unfilled_slots_gives_finite_actuations
     # weighs the unfilled slots too, which must not make the fit NaN
     ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
                          [0, 1], budget=40)
-    res = episode.run(ep, controllers.make("kmf", {"neighbours": "pose", "kernel": 0.1}))
+    res = episode.run(ep, controllers.make("kmf-local", {"neighbours": "pose", "kernel": 0.1}))
     assert res.phase_steps[:, Phase.CONTROL].min() > 0
     for b, last in enumerate(res.steps.tolist()):  # the traces end with each episode
         assert torch.isfinite(res.trace_q[b, : last + 1]).all()
@@ -370,7 +370,7 @@ def test_positions_first_ignores_the_targets_rotations_until_every_point_is_with
     def run(targets, **params):
         ep = episode.Episodes(robot=robot, points=points, q0=torch.zeros(1, 9, dtype=F64), targets=targets,
                               seeds=[4], budget=30)
-        res = episode.run(ep, controllers.make("kmf", params))
+        res = episode.run(ep, controllers.make("kmf-local", params))
         return res.trace_q[0, :int(res.steps[0]) + 1]  # (NaN after the episode ends)
 
     def same(a, b, atol=0.0):
@@ -434,10 +434,10 @@ def test_the_adaptive_ridge_halves_after_a_good_prediction_and_doubles_after_a_m
 def test_an_adaptive_ridge_pinned_to_one_value_is_the_fixed_ridge_and_the_preset_adapts_within_its_bounds():
     ep = config_episodes("kmf9", [0.4, -0.3, 0.5, 0.2, -0.4, 0.3, 0.6, -0.5, 0.2], ["link_3", "link_6", "link_9"],
                          [0, 1, 2], budget=60)
-    fixed = episode.run(ep, controllers.make("kmf", {"ridge_min": None, "ridge": 0.003}))
-    pinned = episode.run(ep, controllers.make("kmf", {"ridge_min": 0.003, "ridge": 0.003}))
+    fixed = episode.run(ep, controllers.make("kmf-local", {"ridge_min": None, "ridge": 0.003}))
+    pinned = episode.run(ep, controllers.make("kmf-local", {"ridge_min": 0.003, "ridge": 0.003}))
     assert torch.allclose(fixed.trace_q, pinned.trace_q, atol=0, rtol=0, equal_nan=True)
-    adaptive = controllers.make("kmf")
+    adaptive = controllers.make("kmf-local")
     res = episode.run(ep, adaptive)
     assert res.success.all()
     r = adaptive.ridge
@@ -514,14 +514,14 @@ def test_each_fit_is_damped_over_the_actuators_whose_actuation_it_gives():
     assert (seen[1].view(R, n, k, m)[:, 0, :, 2:] == 0).all()  # point 1 is moved by actuators 0 and 1 only
 
 
-def test_the_kmf_default_explores_min_m_6n_orthogonal_steps_where_m_exceeds_6n_and_discovers_elsewhere():
+def test_kmf_local_explores_min_m_6n_orthogonal_steps_where_m_exceeds_6n_and_discovers_elsewhere():
     """kmf9's end effector (m = 9 > 6): no discovery moves, 6 exploration steps of size
     delta along mutually orthogonal directions (their Gram matrix delta^2 I, as discovery's
     axis moves give), then control, k = 6 + 3. Three points (m = 9 <= 18): the 9 discovery
     moves, one joint at a time, then control, k = 9 + 3."""
     q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
     ep = config_episodes("kmf9", q_target, ["link_9"], [0, 1], budget=30)
-    kmf = controllers.make("kmf")
+    kmf = controllers.make("kmf-local")
     res = episode.run(ep, kmf)
     assert kmf.k == 6 + 3
     assert (res.phase_steps[:, Phase.DISCOVERY] == 0).all()
@@ -532,7 +532,7 @@ def test_the_kmf_default_explores_min_m_6n_orthogonal_steps_where_m_exceeds_6n_a
     assert (moves[0] - moves[1]).abs().max() > 1e-3  # two seeds, two bases
 
     ep = config_episodes("kmf9", q_target, ["link_3", "link_6", "link_9"], [0, 1], budget=30)
-    kmf = controllers.make("kmf")
+    kmf = controllers.make("kmf-local")
     res = episode.run(ep, kmf)
     assert kmf.k == 9 + 3
     assert (res.trace_phase[:, 1:10] == Phase.DISCOVERY).all() and (res.trace_phase[:, 10] == Phase.CONTROL).all()
@@ -545,8 +545,8 @@ def test_without_discovery_the_fused_fit_acts_as_with_the_simulators_structure()
     the simulator, or every actuator taken to move every point) changes no actuation."""
     ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
                          [0, 1, 2], budget=60)
-    none = episode.run(ep, controllers.make("kmf", {"discovery": "none"}))
-    given = episode.run(ep, controllers.make("kmf", {"discovery": "given"}))
+    none = episode.run(ep, controllers.make("kmf-local", {"discovery": "none"}))
+    given = episode.run(ep, controllers.make("kmf-local", {"discovery": "given"}))
     # the simulator's S is not all ones
     assert not episode.structure(ep.robot, ep.points, list(range(9))).all()
     assert none.success.all() and torch.equal(none.steps, given.steps)
@@ -567,7 +567,7 @@ def test_k_over_rank_overrides_k_and_k_over_actuators():
 @pytest.mark.parametrize("bad", [-1, "ranks", 2.5, True])
 def test_explore_steps_takes_a_count_or_rank_and_says_so(bad):
     with pytest.raises(KmfbenchError, match=r"explore_steps is a number of steps .* or 'rank' \(got "):
-        controllers.params_for("kmf", {"explore_steps": bad})
+        controllers.params_for("kmf-local", {"explore_steps": bad})
 
 
 def test_the_exploring_start_is_batch_invariant():
@@ -579,10 +579,10 @@ def test_the_exploring_start_is_batch_invariant():
     q_t[1] = 0.0  # at its target from the start
     ep = episode.Episodes(robot=robot, points=["link_9"], q0=torch.zeros(4, 9, dtype=F64),
                           targets=robot.fk(q_t, ["link_9"]), seeds=[3, 9, 4, 8], budget=60)
-    batch = episode.run(ep, controllers.make("kmf"))
+    batch = episode.run(ep, controllers.make("kmf-local"))
     assert batch.success[[0, 2, 3]].all() and int(batch.steps[1]) == 0
     for b in range(4):
-        one = episode.run(checks.rows(ep, [b]), controllers.make("kmf"))
+        one = episode.run(checks.rows(ep, [b]), controllers.make("kmf-local"))
         last = int(batch.steps[b])
         assert int(one.steps[0]) == last
         assert torch.equal(one.trace_q[0, : last + 1], batch.trace_q[b, : last + 1])
@@ -605,11 +605,11 @@ def test_a_stall_pressed_against_a_joint_limit_escapes_away_from_it():
     ep = episode.Episodes(robot=robot, points=["tool"], q0=home.expand(B, -1).clone(),
                           targets=robot.fk(q_targets, ["tool"]), seeds=list(range(B)), budget=150, sigma=0.003,
                           limits=True)
-    stuck = episode.run(ep, controllers.make("kmf", {"limit_escape": None}))
+    stuck = episode.run(ep, controllers.make("kmf-local", {"limit_escape": None}))
     q_end = torch.stack([stuck.trace_q[b, int(stuck.steps[b])] for b in range(B)])
     pressed = ~stuck.success & ((robot.upper[3] - q_end[:, 3]).abs() < 2e-3)
     assert int(pressed.sum()) >= 12, pressed  # 15 of 18 on the machine the reports ran on
-    freed = episode.run(ep, controllers.make("kmf"))
+    freed = episode.run(ep, controllers.make("kmf-local"))
     assert int(freed.success.sum()) >= 15, freed.success  # 17 of 18
     # an escape moves the actuators a limit cut, and only those: here joint 4 alone, 0.8 rad
     # away from its upper limit the first time; three escapes at most
@@ -649,16 +649,16 @@ def test_the_rank_scaled_action_damping_damps_a_redundant_robot_as_much_as_an_ar
     assert (moved["actuators", 24] - y).norm() < (moved["actuators", 8] - y).norm()
 
 
-def test_the_kmf_default_scales_its_action_damping_by_m_over_min_m_6n():
+def test_kmf_local_scales_its_action_damping_by_m_over_min_m_6n():
     """kmf9's end effector (9 actuators, rank 6): the preset acts as the damping 1.5 times
     as large relative to all actuators; with three points (rank 9) as the same damping."""
     q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
     for points, factor in ((["link_9"], 1.5), (["link_3", "link_6", "link_9"], 1.0)):
         ep = config_episodes("kmf9", q_target, points, [0, 1], budget=40)
-        rank = episode.run(ep, controllers.make("kmf", {"posture": 0.0}))
-        same = episode.run(ep, controllers.make("kmf", {"damping_scale": "actuators", "action_damping": 0.01 * factor,
-                                                        "posture": 0.0}))
-        plain = episode.run(ep, controllers.make("kmf", {"damping_scale": "actuators", "posture": 0.0}))
+        rank = episode.run(ep, controllers.make("kmf-local", {"posture": 0.0}))
+        same = episode.run(ep, controllers.make("kmf-local", {"damping_scale": "actuators",
+                                                              "action_damping": 0.01 * factor, "posture": 0.0}))
+        plain = episode.run(ep, controllers.make("kmf-local", {"damping_scale": "actuators", "posture": 0.0}))
         assert torch.equal(rank.trace_q.nan_to_num(), same.trace_q.nan_to_num())
         assert torch.equal(rank.trace_q.nan_to_num(), plain.trace_q.nan_to_num()) == (factor == 1.0)
 
@@ -721,21 +721,22 @@ def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_w
     joints end nearer their start with it than without, on average over the episodes."""
     q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
     ep = config_episodes("kmf9", q_target, ["link_3", "link_6", "link_9"], [0, 1], budget=40)
-    with_it = episode.run(ep, controllers.make("kmf"))
-    without = episode.run(ep, controllers.make("kmf", {"posture": 0.0}))
+    with_it = episode.run(ep, controllers.make("kmf-local"))
+    without = episode.run(ep, controllers.make("kmf-local", {"posture": 0.0}))
     assert torch.equal(with_it.trace_q.nan_to_num(), without.trace_q.nan_to_num())
     robot = registry.load("snake20")
     q_target = torch.linspace(-0.4, 0.4, 20, dtype=F64).roll(7)
     ep = config_episodes("snake20", q_target, [robot.end_link], list(range(6)), budget=60)
     ends = []
     for posture in (0.02, 0.0):
-        r = episode.run(ep, controllers.make("kmf", {"posture": posture}))
+        r = episode.run(ep, controllers.make("kmf-local", {"posture": posture}))
         last = r.trace_q[torch.arange(6), r.steps]  # the joints after the last step
         ends.append(last.norm(dim=-1).mean())
         if posture:
             batch = r
     assert ends[0] < 0.9 * ends[1], ends
     # each episode's damping is its own: an episode alone runs as in the batch
-    alone = episode.run(config_episodes("snake20", q_target, [robot.end_link], [4], budget=60), controllers.make("kmf"))
+    alone = episode.run(config_episodes("snake20", q_target, [robot.end_link], [4], budget=60),
+                        controllers.make("kmf-local"))
     assert int(alone.steps[0]) == int(batch.steps[4])
     assert torch.allclose(alone.trace_q[0], batch.trace_q[4], atol=1e-9, equal_nan=True)

@@ -35,10 +35,10 @@ PAIR = textwrap.dedent("""\
 
 @pytest.fixture(scope="module")
 def pair(tmp_path_factory):
-    """Two real runs of kmf: the default step, and step 0.01 (far slower)."""
+    """Two real runs of kmf: the default largest increment, and 0.02 rad per step (far slower)."""
     d = tmp_path_factory.mktemp("pair")
     (d / "a.yaml").write_text(PAIR)
-    (d / "b.yaml").write_text(PAIR.replace("{name: kmf}", "{name: kmf, params: {step: 0.01}}"))
+    (d / "b.yaml").write_text(PAIR.replace("{name: kmf}", "{name: kmf, params: {max_action: 0.02}}"))
     for name in ("a", "b"):
         code, _, err = cli("run", d / f"{name}.yaml", "--out", d / "reports" / name)
         assert code == 0, err
@@ -176,7 +176,7 @@ def test_compare_two_real_runs(pair, tmp_path):
     code, out, err = cli("compare", a, b, "--out", tmp_path / "cmp.md")
     assert code == 0, err
     assert (tmp_path / "cmp.md").read_text() == out
-    assert "`controllers[0].params.step`: 0.15 -> 0.01" in out
+    assert "`controllers[0].params.max_action`: 0.2 -> 0.02" in out
     rows = {r["task"]: r for r in table_rows(out)}
     assert set(rows) == {"random", "reach"}
     ra, rb = load_run(a).results, load_run(b).results
@@ -184,7 +184,7 @@ def test_compare_two_real_runs(pair, tmp_path):
         sa, sb = ra.loc[ra["task"] == task, "steps"], rb.loc[rb["task"] == task, "steps"]
         assert row["steps median A"] == f"{sa.median():.1f}" and row["steps median B"] == f"{sb.median():.1f}"
         assert row["n A / B"] == f"{len(sa)} / {len(sb)}"
-    # a step of 0.01 DQdist per intermediate target is far slower: more steps on both tasks
+    # at most 0.02 rad per joint and step is far slower: more steps on both tasks
     assert rows["reach"]["verdict"] == "worse" and rows["random"]["verdict"] == "worse"
     # a run against itself: no change, intervals about zero
     code, out, _ = cli("compare", a, a)

@@ -100,7 +100,9 @@ def test_summary_traces_keep_quartiles_and_a_few_episodes(whole, tmp_path):
     ours = summ[(summ["cell"] == cell) & (summ["point"] == "link_9")].sort_values("step")
     for col, q in (("dist_q25", 25), ("dist_median", 50), ("dist_q75", 75)):
         exact = np.percentile(piv, q, axis=0, method="inverted_cdf")
-        assert np.allclose(ours[col].to_numpy(), exact, rtol=0.025), col
+        low = exact < 10.0 ** cells_mod.HIST_LOW  # below the lowest bin (an exact arrival): that bin's value
+        assert np.allclose(ours[col].to_numpy()[~low], exact[~low], rtol=0.025), col
+        assert (ours[col].to_numpy()[low] <= 10.0 ** cells_mod.HIST_LOW).all(), col
     per_cell = res.groupby("cell").size()
     assert (summ["episodes"].to_numpy() == per_cell.loc[summ["cell"]].to_numpy()).all()
 

@@ -31,12 +31,21 @@ from kmfbench.inputs import did_you_mean, field_path, first_error
 
 ENTRY_POINTS = "kmfbench.controllers"  #: the entry-point group of users' controllers
 
+#: kmf-local's parameters (the local models at their best), on which kmf builds
+_KMF_LOCAL: dict[str, Any] = {"discovery": "auto", "explore_steps": "rank", "neighbours": "recent", "k_over_rank": 3,
+                               "combine": "fused", "fused_loss": "squares", "min_observations": 1,
+                               "excite": 0.02, "excite_taper": 0.15, "exploration": "orthogonal",
+                               "delta": 0.05, "reexplore_threshold": 0.05, "reexplore_steps": 1, "step": 0.15,
+                               "lbfgs_iters": 5, "proximal": 3.0, "position_first": 0.2, "ridge_min": 1e-4,
+                               "action_damping": 0.01, "damping_scale": "rank", "limit_escape": 0.8,
+                               "posture": 0.02, "posture_taper": 0.15}
+
 #: name -> (class, preset parameters)
 PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # the paper's structure: k = 4, one fit per point, averaged (eqs. 26 to 28); the values
     # the paper leaves open are the class defaults, chosen by measurement
     "kmf-paper": (KMF, {}),
-    # the tuned default (see reports/kmf-ablation): discovery moves where the local model
+    # the paper's local models at their best (see reports/kmf-ablation): discovery moves where the local model
     # needs every actuator's direction (m <= 6 n); where fewer suffice, no moves (the fused
     # fit needs no S on a chain: its last point moves with every actuator) but min(m, 6 n)
     # orthogonal exploration steps, as many as the local model's largest rank; a local model
@@ -59,13 +68,14 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # robot, a damping of its offset from where it started, so that a snake does not drift
     # into coils along the self-motion its model misjudges (0 where m <= 6 n, fading within
     # DQdist 0.15 of the target: reports/hyper-redundancy)
-    "kmf": (KMF, {"discovery": "auto", "explore_steps": "rank", "neighbours": "recent", "k_over_rank": 3,
-                  "combine": "fused", "fused_loss": "squares", "min_observations": 1,
-                  "excite": 0.02, "excite_taper": 0.15, "exploration": "orthogonal",
-                  "delta": 0.05, "reexplore_threshold": 0.05, "reexplore_steps": 1, "step": 0.15,
-                  "lbfgs_iters": 5, "proximal": 3.0, "position_first": 0.2, "ridge_min": 1e-4,
-                  "action_damping": 0.01, "damping_scale": "rank", "limit_escape": 0.8,
-                  "posture": 0.02, "posture_taper": 0.15}),
+    "kmf-local": (KMF, _KMF_LOCAL),
+    # the default: the discovery moves on every robot, and the product of exponentials of their
+    # screw displacements as the robot's model (exact for a chain of revolute and prismatic
+    # joints whose actuators are listed from its base); inverse kinematics on it, the straight
+    # line in joint space to the solution, planned anew at each joint limit met; new moves
+    # where the model mispredicts a step or stalls, and where it does so again, kmf-local's
+    # local models for the rest of the episode (reports/kmf-ablation)
+    "kmf": (KMF, {**_KMF_LOCAL, "model": "screws", "discovery": "move", "plan": True}),
     # the model-based references: inverse kinematics, then joint-space steps (the floor of
     # the step counts); the classic damped-least-squares servo with the true Jacobian
     "oracle": (Planner, {}),

@@ -39,8 +39,9 @@ def dls_step(J: Tensor, e: Tensor, damping: float, max_action: float) -> Tensor:
 
     J (B, 6n, m), e (B, 6n) -> (B, m).
     """
-    JJt = J @ J.transpose(-1, -2)
+    # products as elementwise sums, row by row: no matrix kernel chosen by the batch size
+    JJt = (J.unsqueeze(-2) * J.unsqueeze(-3)).sum(-1)
     eye = torch.eye(JJt.shape[-1], dtype=J.dtype)
     x = torch.linalg.solve(JJt + damping ** 2 * eye, e.unsqueeze(-1))
-    b = (J.transpose(-1, -2) @ x).squeeze(-1)
+    b = (J * x).sum(-2)
     return b * action_scale(b, max_action).unsqueeze(-1)

@@ -95,6 +95,23 @@ where the descent may go the other way; ``min_observations`` starts control befo
 observations exist; ``lbfgs_iters: 0`` keeps the least-squares solution of the linearised
 DQreg (the start of L-BFGS) without refining it.
 
+``model: screws`` (the ``kmf`` preset; ``kmf-local`` keeps the local models) reads the
+discovery moves differently: each turns one actuator, and the ordered product of powers of
+the moves' screw displacements (each point's pose after over its pose before, in the frame
+before) is the robot's product of exponentials, its forward kinematics at every joint
+vector, exact for a chain of revolute and prismatic joints whose actuators are listed from
+its base (:mod:`~kmfbench.controllers.screws`). The controller knows the increments it made
+(``q - q_0``) and so where it is on that model. With ``plan`` it solves inverse kinematics on
+the model (the oracle's Levenberg-Marquardt, point by point along the chain, with random
+restarts from its own stream) and moves along the straight line in joint space to the
+solution; it learns a joint limit where one cuts a step (the retry of a discovery move
+included) and plans anew within the limits met; arrived short of the target, or without
+``plan``, it takes the damped least-squares step on the model's Jacobian. Where the model
+mispredicts a control step (relative miss beyond ``screws_miss``), has no solution within
+``plan_tolerance``, or the distance stalls away from any limit, the moves are made again
+from there (``reidentify`` times: a robot that changed); where that happens again, the
+episode goes on with the local models above.
+
 The pieces: the observations and the neighbour search in :mod:`~kmfbench.controllers.memory`,
 the discovery moves in :mod:`~kmfbench.controllers.probing` (shared with ``broyden``), the
 two combining modes in :mod:`~kmfbench.controllers.combining`.
@@ -103,18 +120,30 @@ two combining modes in :mod:`~kmfbench.controllers.combining`.
 from __future__ import annotations
 
 import functools
+import math
 from typing import Literal
 
 import torch
 from pydantic import Field, field_validator
 
 from kmfbench import dq, dqreg, seeding
-from kmfbench.controllers import combining
-from kmfbench.controllers.base import POSITION_PATIENCE, Context, Controller, Params, Phase, PositionsFirst
+from kmfbench.controllers import combining, planner, screws
+from kmfbench.controllers.base import (
+    POSITION_PATIENCE,
+    Context,
+    Controller,
+    Params,
+    Phase,
+    PositionsFirst,
+    action_scale,
+)
+from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 from kmfbench.controllers.memory import Memory
 from kmfbench.controllers.probing import Probing
 
 Tensor = torch.Tensor
+
+PLAN_ITERATIONS = 30  #: Levenberg-Marquardt iterations per stage of the plan (as the oracle's)
 
 
 class KMFParams(Params):
@@ -238,6 +267,31 @@ class KMFParams(Params):
                                 "the episode, max_escapes times at most (default: no escape)")
     escape_patience: int = Field(4, ge=1, description="control steps without a 5 % gain before a limit escape")
     max_escapes: int = Field(3, ge=1, description="limit escapes in an episode at most")
+    model: Literal["local", "screws"] = Field(
+        "local", description="local: the paper's local models of the neighbours (eqs. 22 to 25); screws (with "
+                             "discovery moves): the product of exponentials of the moves' screw displacements "
+                             "(kmfbench.controllers.screws) and a damped least-squares step on its Jacobian")
+    screws_damping: float = Field(0.2, ge=0, description="damping of the least squares on the screws' Jacobian "
+                                                         "(m or rad, as oracle-servo's)")
+    plan: bool = Field(False, description="with the screws model: inverse kinematics on it (the oracle's, with "
+                                          "restarts from the episode's stream in +-pi about the start, within the "
+                                          "joint limits met so far), then the straight line in joint space to its "
+                                          "solution, max_action per step; a step that a joint limit cuts plans "
+                                          "anew with that limit; arrived short of the target, the least-squares "
+                                          "step")
+    plan_tolerance: float = Field(0.01, gt=0, description="plan: the DQdist at every point within which the "
+                                                          "inverse kinematics counts as solved (a model from noisy "
+                                                          "poses fits a multi-point target only so far)")
+    restarts: int = Field(8, ge=0, description="plan: random starts of the inverse kinematics where the "
+                                               "current joints lead to no solution")
+    reidentify: int = Field(1, ge=0, description="with the screws model: after a control step that it mispredicts "
+                                                 "by more than screws_miss, or escape_patience control steps without "
+                                                 "a 5 % gain away from any joint limit, the discovery moves are made "
+                                                 "again from there and the model rebuilt (the robot may have "
+                                                 "changed), at most this many times")
+    screws_miss: float = Field(0.3, gt=0, description="relative miss of the screws model (DQdist between the "
+                                                      "predicted and the observed pose after a control step over the "
+                                                      "step's, worst point) that calls for new discovery moves")
     solver: Literal["batched", "torch"] = Field(
         "batched", description="batched: one L-BFGS history per problem; torch: torch.optim.LBFGS alone")
 
@@ -321,12 +375,48 @@ class KMF(Controller):
         self.escapes = torch.zeros(B, dtype=torch.long)
         self.cmd = torch.zeros(B, m, dtype=obs.dtype)
         self.escaping = torch.zeros(B, dtype=torch.bool)
+        # the screws model: the start poses, each actuator's discovery displacements and increments
+        self.start = obs
+        self.joints = torch.zeros(B, m, dtype=obs.dtype)  # q - q_0 since the start (never reset)
+        self.screws = dq.identity((B, n, m), obs.dtype)
+        self.amounts = torch.zeros(B, m, dtype=obs.dtype)
+        self.origin = torch.zeros(B, m, dtype=obs.dtype)  # the joints (q - q_0) where the moves began
+        self.screwed = p.model == "screws" and not given
+        self.local = torch.full((B,), not self.screwed, dtype=torch.bool)  # the episodes on the local models
+        # the joint limits met so far (q - q_0), the plan's goal (q - q_0; nan: none yet)
+        self.lo = torch.full((B, m), -torch.inf, dtype=obs.dtype)
+        self.hi = torch.full((B, m), torch.inf, dtype=obs.dtype)
+        self.goal = torch.full((B, m), torch.nan, dtype=obs.dtype)
+        self.planning = torch.full((B,), self.screwed and p.plan, dtype=torch.bool)
+        self.reidentified = torch.zeros(B, dtype=torch.long)
+        self.missed = torch.zeros(B, dtype=torch.bool)  # the screws model mispredicted the last control step
+        self.seeds = ctx.seeds
 
     # -------------------------------------------------------------------- act
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
         p: KMFParams = self.params
         B, m = self.B, self.m
+        if self.screwed:  # a miss, or a stall away from the limits: the moves anew, from here; after
+            # reidentify of them, the local models (the robot is not a chain of screws that stays put)
+            stalled = ~self.planning & (self.no_gain >= p.escape_patience) & (self.pressed == 0).all(-1)
+            suspect = ~self.local & ~self.probe.probing() & (stalled | self.missed) & active
+            spent = suspect & (self.reidentified >= p.reidentify)
+            self.local |= spent
+            self.missed &= ~spent
+            rows = torch.nonzero(suspect & ~spent).squeeze(-1)
+            if len(rows):
+                self.probe.restart(rows)
+                self.start[rows] = obs[rows]
+                self.origin[rows] = self.joints[rows]
+                self.screws[rows] = dq.identity((len(rows), self.n, m), self.dtype)
+                self.amounts[rows] = 0.0
+                self.goal[rows] = torch.nan
+                self.planning[rows] = p.plan
+                self.reidentified[rows] += 1
+                self.missed[rows] = False
+                self.no_gain[rows] = 0
+                self.best[rows] = float("inf")
         discovering = self.probe.probing()
         exploring = ~discovering & ((self.explore_left > 0) | (self.memory.count < self.min_obs))
         phase = torch.full((B,), int(Phase.CONTROL), dtype=torch.long)
@@ -357,11 +447,19 @@ class KMF(Controller):
             self.no_gain[rows] = 0
             self.best[rows] = float("inf")
             self.pressed[rows] = 0
+            if self.screwed:  # a plan anew from where the escape goes
+                self.goal[rows] = torch.nan
+                self.planning[rows] = p.plan
 
         rows = torch.nonzero((phase == Phase.CONTROL) & active).squeeze(-1)
         if len(rows):
             left = dq.dist(obs[rows], self.targets[rows]).amax(-1)  # (R,) the worst point's distance to go
-            cmd[rows], self.pred[rows] = self._control(obs[rows], rows, left)
+            local = self.local[rows]
+            if (~local).any():  # the screws model knows every direction: no dither, no excitation
+                cmd[rows[~local]] = self._screws_control(obs[rows[~local]], rows[~local])
+            left, rows = left[local], rows[local]
+            if len(rows):
+                cmd[rows], self.pred[rows] = self._control(obs[rows], rows, left)
             if p.dither > 0:
                 cmd[rows] += p.dither * self.randoms[rows, self.draws[rows]]
             if p.excite > 0:
@@ -381,6 +479,67 @@ class KMF(Controller):
         """(R, m) unit actuator direction least represented in the last k primitives, from
         each episode's next random direction (see :meth:`Memory.least_spanned`)."""
         return self.memory.least_spanned(rows, self.k, self.directions[rows, self.draws[rows]])
+
+    def _model(self, rows: Tensor) -> screws.Model:
+        """The screws models of the rows, in joints from where their moves began."""
+        o = self.origin[rows]
+        return screws.Model(self.start[rows], self.screws[rows], self.amounts[rows], self.lo[rows] - o,
+                            self.hi[rows] - o)
+
+    def _plan(self, rows: Tensor) -> None:
+        """The goals of the rows' plans: inverse kinematics on their screws models, point by
+        point in the order of their own S, from their joints, else from random ones."""
+        p: KMFParams = self.params
+        model = self._model(rows)
+        x = self.joints[rows] - self.origin[rows]
+        goal, err = torch.empty_like(x), torch.empty(len(rows), dtype=x.dtype)
+        patterns, which = torch.unique(self.S[rows].flatten(1), dim=0, return_inverse=True)
+        for g in range(len(patterns)):  # the rows with the same S
+            sel = torch.nonzero(which == g).squeeze(-1)
+            S = patterns[g].view(self.n, self.m)
+            q, d = planner.staged_ik(model.rows(sel), self.targets[rows[sel]], x[sel].unsqueeze(1), S, PLAN_ITERATIONS)
+            goal[sel], err[sel] = q[:, 0], d[:, 0]
+            left = sel[d[:, 0] >= p.plan_tolerance]
+            if len(left) and p.restarts:
+                draws = torch.stack([torch.rand(p.restarts, self.m, dtype=x.dtype, device="cpu",
+                                                generator=seeding.generator(self.seeds[b], "kmf-restarts"))
+                                     for b in rows[left].tolist()])
+                q, d = planner.staged_ik(model.rows(left), self.targets[rows[left]], math.pi * (2 * draws - 1), S,
+                                         PLAN_ITERATIONS)
+                solved = d < p.plan_tolerance
+                reach = (q - x[left].unsqueeze(1)).abs().amax(-1)
+                # solved candidates by their largest joint move (of equals the first), else the smallest error
+                best = torch.where(solved.any(-1), torch.where(solved, reach, math.inf).argmin(-1), d.argmin(-1))
+                q, d = q[torch.arange(len(left)), best], d[torch.arange(len(left)), best]
+                take = d < err[left]
+                goal[left] = torch.where(take.unsqueeze(-1), q, goal[left])
+                err[left] = torch.where(take, d, err[left])
+        self.goal[rows] = goal + self.origin[rows]
+        # no solution on the model: the least-squares step, and the model is suspect (new moves)
+        unsolved = rows[err >= p.plan_tolerance]
+        self.planning[unsolved] = False
+        self.missed[unsolved] = True
+
+    def _screws_control(self, obs: Tensor, rows: Tensor) -> Tensor:
+        """Actuations (R, m) from the screws models: along the plan, else the damped least
+        squares on the model's Jacobian toward the intermediate targets."""
+        p: KMFParams = self.params
+        targets, far = self.first.targets(obs, self.targets[rows], rows)
+        model = self._model(rows)
+        J = model.jacobian_at((self.joints[rows] - self.origin[rows]).unsqueeze(1))[:, 0].flatten(1, 2)
+        J, e = without_rotations(J, stacked_error(obs, targets, p.step, p.interpolation), far)
+        b = dls_step(J, e, p.screws_damping, p.max_action)
+        fresh = self.planning[rows] & torch.isnan(self.goal[rows]).any(-1)
+        if fresh.any():
+            self._plan(rows[fresh])
+        along = self.planning[rows]  # (the plan may have found no solution)
+        if along.any():  # the straight line to the plan's goal, bounded
+            move = self.goal[rows[along]] - self.joints[rows[along]]
+            arrived = move.abs().amax(-1) < 1e-12
+            line = move * action_scale(move, p.max_action).unsqueeze(-1)
+            b[along] = torch.where(arrived.unsqueeze(-1), b[along], line)
+            self.planning[rows[along][arrived]] = False
+        return b
 
     def _control(self, obs: Tensor, rows: Tensor, left: Tensor) -> tuple[Tensor, Tensor]:
         """Actuations (R, m) and predicted displacements (R, n, 8) for the control rows, whose
@@ -424,19 +583,56 @@ class KMF(Controller):
         disp = dq.rel(self.before[rows], obs[rows])  # (R, n, 8)
         self.memory.store(rows, self.before[rows], disp, applied[rows])
         self.offset[rows] += applied[rows].to(self.offset.device)
+        x_before = self.joints[rows] - self.origin[rows]
+        self.joints[rows] += applied[rows]
         # after a limit escape the posture damping holds the robot where it escaped to, not at its start
         self.offset[rows[self.escaping[rows]]] = 0.0
         ph = self.phase[rows]
 
         d = rows[ph == Phase.DISCOVERY]
         if len(d):
+            j = self.probe.next[d]  # each move's screw (a retry at a limit turns the same joint)
+            X = dq.mul(dq.conj(self.before[d]), obs[d])  # (Rd, n, 8)
+            self.screws[d, :, j] = dq.mul(self.screws[d, :, j], X)
+            self.amounts[d, j] += applied[d, j]
             d, j, _ = self.probe.observe(d, applied)
             moved = dq.dist(self.before[d], obs[d]) > self.disc_threshold  # (Rd, n)
             self.S[d, :, j] = moved
             finished = d[self.probe.next[d] == self.m]
             self.explore_left[finished] = self.explore_steps
 
+        if self.screwed:  # the limits met: where a joint stopped short of its increment
+            cmd = self.cmd[rows]
+            cut = (cmd - applied[rows]).abs() > 1e-9 * cmd.abs().clamp(min=1.0)
+            x = self.joints[rows]
+            self.hi[rows] = torch.where(cut & (cmd > 0), torch.minimum(self.hi[rows], x), self.hi[rows])
+            self.lo[rows] = torch.where(cut & (cmd < 0), torch.maximum(self.lo[rows], x), self.lo[rows])
+            replan = rows[cut.any(-1) & self.planning[rows]]
+            self.goal[replan] = torch.nan
+
         c = ph == Phase.CONTROL
+        if (p.limit_escape is not None or self.screwed) and c.any():
+            cr = rows[c]
+            cmd = self.cmd[cr]  # the escape's state lives with the commands, on the CPU
+            cut = (cmd - applied[cr].to(cmd.device)).abs() > 1e-9 * cmd.abs().clamp(min=1.0)
+            self.pressed[cr] = torch.where(cut, torch.sign(cmd), 0.0)
+            d = dq.dist(obs[cr], self.targets[cr]).amax(-1).to(cmd.device)
+            gain = d < (1.0 - PositionsFirst.STALL_PROGRESS) * self.best[cr]
+            self.best[cr] = torch.where(gain, d, self.best[cr])
+            self.no_gain[cr] = torch.where(gain, 0, self.no_gain[cr] + 1)
+            if self.screwed:  # the stall counts from the plan's end
+                along = cr[self.planning[cr]]
+                self.no_gain[along] = 0
+                self.best[along] = float("inf")
+        sc = c & ~self.local[rows]
+        if sc.any():  # the screws model's prediction of the pose after the increments made
+            cr, xb = rows[sc], x_before[sc]
+            model = self._model(cr)
+            at = model.fk_at(torch.stack((xb, xb + applied[cr]), dim=1))
+            pred = dq.mul(self.before[cr], dq.mul(dq.conj(at[:, 0]), at[:, 1]))
+            miss = dq.dist(pred, obs[cr]).amax(-1) / dq.dist(self.before[cr], obs[cr]).amax(-1).clamp(min=1e-12)
+            self.missed[cr] = miss > p.screws_miss
+        c = c & self.local[rows]
         if c.any():
             cr = rows[c]
             err = dq.dist(self.pred[cr], disp[c]).amax(-1)
@@ -444,14 +640,6 @@ class KMF(Controller):
                 pred = self.pred[cr]  # the predicted displacements' own DQdist (from no motion)
                 size = dq.safe_sqrt(dq.rel_dist_sq(dq.qnormalize(pred[..., :4]), dq.translation(pred))).amax(-1)
                 self.ridge[cr] = adapted_ridge(self.ridge[cr], err / size.clamp(min=1e-12), p)
-            if p.limit_escape is not None:
-                cmd = self.cmd[cr]  # the escape's state lives with the commands, on the CPU
-                cut = (cmd - applied[cr].to(cmd.device)).abs() > 1e-9 * cmd.abs().clamp(min=1.0)
-                self.pressed[cr] = torch.where(cut, torch.sign(cmd), 0.0)
-                d = dq.dist(obs[cr], self.targets[cr]).amax(-1).to(cmd.device)
-                gain = d < (1.0 - PositionsFirst.STALL_PROGRESS) * self.best[cr]
-                self.best[cr] = torch.where(gain, d, self.best[cr])
-                self.no_gain[cr] = torch.where(gain, 0, self.no_gain[cr] + 1)
             bad = cr[err > p.reexplore_threshold]
             self.explore_left[bad] = p.reexplore_steps
             self.first.missed(bad)  # a positions-first phase stalls only where the model predicts

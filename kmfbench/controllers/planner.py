@@ -68,8 +68,8 @@ def solve_ik(model, targets: Tensor, q0: Tensor, iterations: int, points: Tensor
     eye = torch.eye(m, dtype=q.dtype)
     for _ in range(iterations):
         J = model.jacobian_at(q).flatten(2, 3) * rows.view(-1, 1)  # (B, R, 6n, m)
-        JtJ = J.transpose(-1, -2) @ J
-        g = (J.transpose(-1, -2) @ e.unsqueeze(-1)).squeeze(-1)
+        JtJ = (J.unsqueeze(-1) * J.unsqueeze(-2)).sum(-3)  # elementwise: no kernel chosen by the batch size
+        g = (J * e.unsqueeze(-1)).sum(-2)
         damp = lam.view(B, R, 1, 1) * (JtJ.diagonal(dim1=-2, dim2=-1).unsqueeze(-1) * eye + 1e-6 * eye)
         step = torch.linalg.solve(JtJ + damp, g.unsqueeze(-1)).squeeze(-1)
         trial = torch.maximum(torch.minimum(q + step, hi), lo)

@@ -29,6 +29,11 @@ class Probing:
         """(B,) bool: the episodes that still probe."""
         return self.next < self.m
 
+    def restart(self, rows: Tensor) -> None:
+        """The episodes ``rows`` probe every actuator again, from the first."""
+        self.next[rows] = 0
+        self.sign[rows] = 1.0
+
     def command(self, cmd: Tensor, rows: Tensor) -> None:
         """Write the probe of the R episodes ``rows`` into their actuations ``cmd`` (B, m)."""
         cmd[rows, self.next[rows]] = self.delta * self.sign[rows]

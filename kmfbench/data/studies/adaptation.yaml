@@ -17,6 +17,7 @@ seed: 0
 robots: [kmf9]
 controllers:
   - {name: kmf}
+  - {name: kmf-local}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}

@@ -28,11 +28,11 @@ notes: |
     paper's controller together they lift it from 25 % to 95 % on the random targets and from
     10 % to 95 % on the arch (paper+k=m+3+fused).
   - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random
-    targets, 26 of them exploring; kmf needs 25, 2 exploring. No single other choice moves
+    targets, 26 of them exploring; kmf-local needs 25, 2 exploring. No single other choice moves
     the success rate by more than 3 points here.
   - **Positions first** (the translations alone fitted until every point is within 0.2 m of
     its target's position, with a ridge of 1 meanwhile): without it
-    (rotations-from-the-start) kmf reaches 99 % of the random targets in 24 steps, with it
+    (rotations-from-the-start) kmf-local reaches 99 % of the random targets in 24 steps, with it
     100 % in 25; its ridge matters (position-ridge=0.01, the ordinary ridge: 97 %), its
     radius costs steps when small (positions-to-0.1: 30 steps on the random targets and
     49.5 on the arch, against 25 and 31). Its worth is measured at scale in
@@ -40,7 +40,7 @@ notes: |
     also ends when it stalls (4 control steps in a row in which the worst point's distance
     to its target's position stays above 0.95 times its smallest value so far, once the
     phase has gained 5 %, counting only steps the local model predicted): without
-    that end (positions-until-reach) each of these 140 episodes is the same as kmf's; it
+    that end (positions-until-reach) each of these 140 episodes is the same as kmf-local's; it
     matters on the Panda from franka_ros's start pose, on iiwa14 and on
     the snakes (`reports/panda-start`, `reports/compare-controllers`,
     `reports/hyper-redundancy`).
@@ -54,13 +54,13 @@ notes: |
     to 10 and for 5 or 20 iterations.
   - **The excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03:
     it is for precision, where the full 0.02 rad move pushes the robot off a target it is
-    about to reach (`reports/precision`: kmf against kmf-untapered at sigma 0.003).
+    about to reach (`reports/precision`: kmf-local against kmf-untapered at sigma 0.003).
   - **The adaptive ridge** (from 0.01 down to 1e-4 while the local model predicts its
     displacements within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge
-    of 0.01 (fixed-ridge) kmf takes 28.5 steps on the random targets against 25, 33 on the
+    of 0.01 (fixed-ridge) kmf-local takes 28.5 steps on the random targets against 25, 33 on the
     arch against 31. A fixed small ridge (fixed-ridge=0.001) is as fast on the random
     targets (24 steps) and on the 9-DoF target (13 against 12); on snake20
-    (`compare-controllers`' setting, 100 targets each, an earlier kmf with discovery moves
+    (`compare-controllers`' setting, 100 targets each, an earlier kmf-local with discovery moves
     and without the action damping) it reached 68 % and 56 % (end effector, three points) where the fixed ridge of 0.01 reached
     73 % and 72 % and the adaptive one 80 % and 70 %. Starting the adaptive ridge at 0.1
     (adaptive-ridge-from-0.1) costs 3 steps on the random targets and 7 on the 9-DoF
@@ -72,26 +72,26 @@ notes: |
     end effector alone it saves 1.5 steps on the 9-DoF target (13.5 without it against 12;
     5.5 steps, 18 against 12.5, in this study's previous run, commit e153928, without the
     posture damping below).
-    kmf makes it relative to the local model's gain over the min(m, 6 n) directions that
+    kmf-local makes it relative to the local model's gain over the min(m, 6 n) directions that
     move the points (`damping_scale: rank`, for the end effector 9/6 of what it is relative
     to the gain over all 9 actuators): over all actuators
     (action-damping-over-all-actuators) the 9-DoF target takes 12.5 steps, the three-point
-    tasks are the same (m = min(m, 6 n)); on snake50 it reaches 99 and 96 % where kmf
+    tasks are the same (m = min(m, 6 n)); on snake50 it reaches 99 and 96 % where kmf-local
     reaches 99 and 98 % (`reports/hyper-redundancy`).
     Its worth shows where the robot is redundant for its control points: on snake20
     (`compare-controllers`: 100 against 90 % with the end effector; `hyper-redundancy`: 100
     against 96 %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,
     100 against 81 %).
   - **Discovery or exploration.** With three points kmf9's local model needs all 9 actuator
-    directions (m <= 6 n), and kmf moves each actuator once (9 of a median 25 steps on the
+    directions (m <= 6 n), and kmf-local moves each actuator once (9 of a median 25 steps on the
     random targets, as broyden probes the same 9): one joint at a time,
     each move is a screw whose powers DQLC reproduces exactly. The same number of orthogonal
     exploration steps in random directions instead (no-discovery) costs 1.5 steps on the
     random targets (and one target) and 5 on the arch (26.5 and 36 against 25 and 31). With
     the end effector alone (the 9-DoF target, m = 9 > 6) the local model can use 6
-    directions: kmf explores 6 orthogonal steps and fits the latest 9 observations, in a
+    directions: kmf-local explores 6 orthogonal steps and fits the latest 9 observations, in a
     median 12 steps, where the 9 moves take 17 (discovery-moves) and, with the m + 3 = 12
-    neighbours kmf used before, 18 (discovery-moves+k=m+3); 12 neighbours after the 6
+    neighbours kmf-local used before, 18 (discovery-moves+k=m+3); 12 neighbours after the 6
     exploration steps (k=m+3) take 12 as well.
   - **The posture damping** (where the actuation takes the robot, measured from where it
     started, damped beside its size: 0.02 times (m - r) / r, r = min(m, 6 n), fading in
@@ -106,41 +106,45 @@ seed: 1
 robots: [kmf9]
 controllers:
   - {name: kmf}
-  - {name: kmf, label: k=4, params: {k: 4, k_over_rank: null}}
-  - {name: kmf, label: k=m, params: {k_over_rank: null, k_over_actuators: 0}}
-  - {name: kmf, label: k=m+3, params: {k_over_rank: null, k_over_actuators: 3}}
-  - {name: kmf, label: neighbours-by-pose, params: {neighbours: pose}}
-  - {name: kmf, label: averaged, params: {combine: averaged}}
-  - {name: kmf, label: linearised-fit-only, params: {lbfgs_iters: 0}}
-  - {name: kmf, label: lbfgs-without-proximal, params: {proximal: 0.0}}
-  - {name: kmf, label: proximal=1, params: {proximal: 1.0}}
-  - {name: kmf, label: proximal=10, params: {proximal: 10.0}}
-  - {name: kmf, label: lbfgs-20-iterations, params: {lbfgs_iters: 20}}
-  - {name: kmf, label: random-exploration, params: {exploration: random}}
-  - {name: kmf, label: no-excitation, params: {excite: 0.0}}
-  - {name: kmf, label: untapered-excitation, params: {excite_taper: null}}
-  - {name: kmf, label: rotations-from-the-start, params: {position_first: null}}
-  - {name: kmf, label: positions-to-0.1, params: {position_first: 0.1}}
-  - {name: kmf, label: positions-until-reach, params: {position_patience: null}}
-  - {name: kmf, label: position-ridge=0.01, params: {position_ridge: 0.01}}
-  - {name: kmf, label: wait-for-k, params: {min_observations: null}}
-  - {name: kmf, label: explore-2-first, params: {explore_steps: 2}}
-  - {name: kmf, label: no-discovery, params: {discovery: none}}
-  - {name: kmf, label: discovery-moves, params: {discovery: move}}
-  - {name: kmf, label: discovery-moves+k=m+3, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
-  - {name: kmf, label: no-reexploration, params: {reexplore_threshold: 1.0}}
-  - {name: kmf, label: reexplore-2-steps, params: {reexplore_steps: 2}}
-  - {name: kmf, label: reexplore-at-0.005, params: {reexplore_threshold: 0.005}}
-  - {name: kmf, label: delta=0.02, params: {delta: 0.02}}
-  - {name: kmf, label: step=0.1, params: {step: 0.1}}
-  - {name: kmf, label: step=0.25, params: {step: 0.25}}
-  - {name: kmf, label: fixed-ridge, params: {ridge_min: null}}
-  - {name: kmf, label: fixed-ridge=0.001, params: {ridge: 0.001, ridge_min: null}}
-  - {name: kmf, label: adaptive-ridge-from-0.1, params: {ridge: 0.1}}
-  - {name: kmf, label: no-action-damping, params: {action_damping: 0.0}}
-  - {name: kmf, label: action-damping-over-all-actuators, params: {damping_scale: actuators}}
-  - {name: kmf, label: no-posture-damping, params: {posture: 0.0}}
-  - {name: kmf, label: untapered-posture-damping, params: {posture_taper: null}}
+  - {name: kmf-local}
+  - {name: kmf, label: screws-servo, params: {plan: false}}
+  - {name: kmf, label: screws-without-new-moves, params: {reidentify: 0}}
+  - {name: kmf, label: screws-discovery-delta=0.15, params: {discovery_delta: 0.15}}
+  - {name: kmf-local, label: k=4, params: {k: 4, k_over_rank: null}}
+  - {name: kmf-local, label: k=m, params: {k_over_rank: null, k_over_actuators: 0}}
+  - {name: kmf-local, label: k=m+3, params: {k_over_rank: null, k_over_actuators: 3}}
+  - {name: kmf-local, label: neighbours-by-pose, params: {neighbours: pose}}
+  - {name: kmf-local, label: averaged, params: {combine: averaged}}
+  - {name: kmf-local, label: linearised-fit-only, params: {lbfgs_iters: 0}}
+  - {name: kmf-local, label: lbfgs-without-proximal, params: {proximal: 0.0}}
+  - {name: kmf-local, label: proximal=1, params: {proximal: 1.0}}
+  - {name: kmf-local, label: proximal=10, params: {proximal: 10.0}}
+  - {name: kmf-local, label: lbfgs-20-iterations, params: {lbfgs_iters: 20}}
+  - {name: kmf-local, label: random-exploration, params: {exploration: random}}
+  - {name: kmf-local, label: no-excitation, params: {excite: 0.0}}
+  - {name: kmf-local, label: untapered-excitation, params: {excite_taper: null}}
+  - {name: kmf-local, label: rotations-from-the-start, params: {position_first: null}}
+  - {name: kmf-local, label: positions-to-0.1, params: {position_first: 0.1}}
+  - {name: kmf-local, label: positions-until-reach, params: {position_patience: null}}
+  - {name: kmf-local, label: position-ridge=0.01, params: {position_ridge: 0.01}}
+  - {name: kmf-local, label: wait-for-k, params: {min_observations: null}}
+  - {name: kmf-local, label: explore-2-first, params: {explore_steps: 2}}
+  - {name: kmf-local, label: no-discovery, params: {discovery: none}}
+  - {name: kmf-local, label: discovery-moves, params: {discovery: move}}
+  - {name: kmf-local, label: discovery-moves+k=m+3, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
+  - {name: kmf-local, label: no-reexploration, params: {reexplore_threshold: 1.0}}
+  - {name: kmf-local, label: reexplore-2-steps, params: {reexplore_steps: 2}}
+  - {name: kmf-local, label: reexplore-at-0.005, params: {reexplore_threshold: 0.005}}
+  - {name: kmf-local, label: delta=0.02, params: {delta: 0.02}}
+  - {name: kmf-local, label: step=0.1, params: {step: 0.1}}
+  - {name: kmf-local, label: step=0.25, params: {step: 0.25}}
+  - {name: kmf-local, label: fixed-ridge, params: {ridge_min: null}}
+  - {name: kmf-local, label: fixed-ridge=0.001, params: {ridge: 0.001, ridge_min: null}}
+  - {name: kmf-local, label: adaptive-ridge-from-0.1, params: {ridge: 0.1}}
+  - {name: kmf-local, label: no-action-damping, params: {action_damping: 0.0}}
+  - {name: kmf-local, label: action-damping-over-all-actuators, params: {damping_scale: actuators}}
+  - {name: kmf-local, label: no-posture-damping, params: {posture: 0.0}}
+  - {name: kmf-local, label: untapered-posture-damping, params: {posture_taper: null}}
   - {name: kmf-paper}
   - {name: kmf-paper, label: paper+k=m+3, params: {k_over_actuators: 3}}
   - {name: kmf-paper, label: paper+fused, params: {combine: fused, fused_loss: squares}}

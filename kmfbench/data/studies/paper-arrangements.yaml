@@ -10,7 +10,7 @@ description: >
   the true model) and oracle-servo (damped least squares with the true Jacobian).
 notes: |
   Against the goal of half the paper's steps with at least 95 % success in every cell, the
-  tuned kmf meets all nine: every cell succeeds in all 20 episodes, and the closest to the
+  tuned kmf-local meets all nine: every cell succeeds in all 20 episodes, and the closest to the
   bound is task 2 with arrangement 3 (a median 15 steps, 9 of them actuator discovery;
   half the paper's 35 is 17.5). Task 3 takes 31, 30.5 and 32 steps with arrangements 1, 2
   and 3, where the paper needed 185, 147 and 92. kmf-paper reaches half the paper's steps
@@ -22,6 +22,7 @@ controllers:
   - {name: kmf-paper, label: kmf-paper-averaged, params: {combine: averaged}}
   - {name: kmf-paper, label: kmf-paper-fused, params: {combine: fused}}
   - {name: kmf}
+  - {name: kmf-local}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}

@@ -14,6 +14,7 @@ controllers:
   - {name: kmf-paper, label: kmf-paper-averaged, params: {combine: averaged}}
   - {name: kmf-paper, label: kmf-paper-fused, params: {combine: fused}}
   - {name: kmf}
+  - {name: kmf-local}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}

@@ -30,7 +30,7 @@ notes: |
   as kmf-paper) reaches 94 % [88, 97], above the paper's 82 %; kmf-paper-given at +-0.5 rad
   is the reading whose interval holds the paper's number. The fused mode (eq. 29) stays
   far below in every reading: one weight vector over 4 neighbours cannot fit three points.
-  The tuned kmf and the baselines do not depend on these readings (they are the same
+  The tuned kmf-local and the baselines do not depend on these readings (they are the same
   rows at every range but for the targets).
 
 seed: 0
@@ -44,6 +44,7 @@ controllers:
     label: kmf-paper-reading
     params: {combine: averaged, averaging: per_actuator, discovery: given}
   - {name: kmf}
+  - {name: kmf-local}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}

@@ -10,6 +10,7 @@ seed: 0
 robots: [kmf9]
 controllers:
   - {name: kmf}
+  - {name: kmf-local}
   - {name: kmf-paper}
   - {name: broyden}
   - {name: oracle}

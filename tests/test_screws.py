@@ -1,0 +1,165 @@
+"""The screws model of kmf: the discovery moves' screw displacements as the robot's product
+of exponentials, against the robot's own forward kinematics (pytorch-kinematics), and the
+default kmf that plans on it."""
+
+import numpy as np
+import pytest
+import torch
+import yaml
+
+from kmfbench import checks, controllers, dq, episode
+from kmfbench.controllers import screws
+from kmfbench.controllers.base import Phase
+from kmfbench.robots import dh, registry
+from kmfbench.robots.model import Robot
+
+from .test_robots import random_table
+
+F64 = torch.float64
+
+
+def discovery_moves(robot, q0, links, amounts):
+    """Each actuator turned by its amount, one after another from q0, as kmf's discovery
+    does: the start poses (B, n, 8) and the moves' screw displacements (B, n, m, 8)."""
+    q = q0.clone()
+    start = robot.fk(q, links)
+    moves = []
+    for j in range(robot.n_joints):
+        before = robot.fk(q, links)
+        q[:, j] += amounts[:, j]
+        moves.append(dq.mul(dq.conj(before), robot.fk(q, links)))
+    return start, torch.stack(moves, dim=-2)
+
+
+def dh_robot(tmp_path, seed):
+    spec = random_table(np.random.default_rng(seed), "standard", n=6)
+    path = tmp_path / "t.dh.yaml"
+    path.write_text(yaml.safe_dump(spec))
+    return Robot(dh.write_urdf(dh.load_table(path), tmp_path / "t.urdf")), spec
+
+
+@pytest.mark.parametrize("which", ["panda", "dh-0", "dh-1", "dh-2"])
+def test_the_discovery_moves_give_the_robots_forward_kinematics_and_jacobian(tmp_path, which):
+    """The Panda (Franka's URDF) and random DH chains with prismatic joints: the ordered
+    product of the moves' screw powers is the robot's pose at any joint vector, far from
+    where the moves were made, and its Jacobian the robot's geometric Jacobian."""
+    if which == "panda":
+        robot = registry.load("panda")
+        links = ["link_3", "link_5", "tool"]
+    else:
+        robot, spec = dh_robot(tmp_path, int(which[-1]))
+        assert any(j["type"] == "prismatic" for j in spec["joints"]) or which != "dh-0"
+        links = ["link_2", "link_4", "tool"]
+    g = torch.Generator().manual_seed(3)
+    B, m = 16, robot.n_joints
+    q0 = 0.6 * torch.rand(B, m, generator=g, dtype=F64) - 0.3
+    amounts = (0.03 + 0.1 * torch.rand(B, m, generator=g, dtype=F64)) * torch.where(
+        torch.rand(B, m, generator=g, dtype=F64) < 0.5, -1.0, 1.0)
+    start, moves = discovery_moves(robot, q0, links, amounts)
+    x = 2.0 * torch.rand(B, m, generator=g, dtype=F64) - 1.0  # up to 1 rad (or m) from the start
+    model = screws.poses(start, moves, amounts, x)
+    assert dq.dist(model, robot.fk(q0 + x, links)).max() < 1e-9
+    here, J = screws.jacobian(start, moves, amounts, x)
+    assert torch.allclose(J, robot.jacobian(q0 + x, links).flatten(1, 2), atol=1e-5)
+    # the order matters: the product from the tip (the moves listed the other way) is wrong
+    rev = screws.poses(start, moves.flip(-2), amounts.flip(-1), x.flip(-1))
+    assert dq.dist(rev, robot.fk(q0 + x, links)).max() > 1e-2
+
+
+def test_a_move_stopped_at_a_limit_and_its_retry_make_one_screw():
+    """A discovery move that a limit cuts short and its retry the other way turn the same
+    joint: their product is that joint's screw for the sum of the two increments."""
+    robot = registry.load("kmf9")
+    links = ["link_3", "link_9"]
+    q0 = torch.full((1, 9), 0.1, dtype=F64)
+    start = robot.fk(q0, links)
+    q1 = q0.clone()
+    q1[0, 4] += 0.01  # cut short
+    q2 = q1.clone()
+    q2[0, 4] -= 0.05  # the retry
+    X = dq.mul(dq.mul(dq.conj(start), robot.fk(q1, links)), dq.mul(dq.conj(robot.fk(q1, links)), robot.fk(q2, links)))
+    x = torch.tensor([[0.0, 0.0, 0.0, 0.0, 0.7, 0.0, 0.0, 0.0, 0.0]], dtype=F64)
+    one = screws.poses(start, X.unsqueeze(-2), torch.tensor([[-0.04]], dtype=F64), x[:, 4:5])
+    assert dq.dist(one, robot.fk(q0 + x, links)).max() < 1e-9
+
+
+def test_kmf_plans_on_its_screws_and_takes_the_oracles_steps_after_its_moves():
+    """kmf9 with three points: the nine discovery moves, then the straight line to the
+    inverse kinematics of its model, as many control steps as the largest joint move
+    needs at 0.2 rad per step (within one), and the targets reached."""
+    robot = registry.load("kmf9")
+    pts = ["link_3", "link_6", "link_9"]
+    g = torch.Generator().manual_seed(11)
+    q_t = 1.6 * torch.rand(8, 9, generator=g, dtype=F64) - 0.8
+    ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(8, 9, dtype=F64),
+                          targets=robot.fk(q_t, pts), seeds=list(range(8)), budget=60)
+    kmf = controllers.make("kmf")
+    res = episode.run(ep, kmf)
+    assert res.success.all()
+    assert (res.trace_phase[:, 1:10] == Phase.DISCOVERY).all()
+    ctl = res.phase_steps[:, Phase.CONTROL]
+    after = res.trace_q[:, 9]  # where the moves left it
+    for b in range(8):
+        goal = kmf.goal[b] if not torch.isnan(kmf.goal[b]).any() else None
+        if goal is None:
+            continue
+        line = int(torch.ceil((goal - after[b]).abs().max() / 0.2 - 1e-9))
+        assert line - 1 <= int(ctl[b]) <= line + 1  # one less where sigma is reached before the goal
+    assert int(res.phase_steps[:, Phase.EXPLORE].sum()) == 0
+
+
+def test_kmf_learns_a_joint_limit_it_meets_and_plans_anew_within_it():
+    """The Panda from home (panda_joint4 at its upper limit, -0.0698 rad): the retry of its
+    discovery move shows that limit, the plan keeps within it, and a plan that runs into
+    another limit is made anew, with that limit learned at its value."""
+    robot = registry.load("panda")
+    g = torch.Generator().manual_seed(2)
+    B = 12
+    q_t = robot.clamp(2.0 * torch.rand(B, 7, generator=g, dtype=F64) - 1.0)
+    home = robot.clamp(torch.zeros(7, dtype=F64)).expand(B, -1).clone()
+    ep = episode.Episodes(robot=robot, points=["tool"], q0=home, targets=robot.fk(q_t, ["tool"]),
+                          seeds=list(range(B)), budget=80, sigma=0.003, limits=True)
+    kmf = controllers.make("kmf")
+    res = episode.run(ep, kmf)
+    assert int(res.success.sum()) >= B - 1
+    assert res.phase_steps[:, Phase.DISCOVERY].eq(8).all()  # 7 moves and the retry of joint 4
+    assert torch.allclose(kmf.hi[:, 3], torch.zeros(B, dtype=F64), atol=1e-12)  # joint 4 at its limit
+    known = torch.isfinite(kmf.hi) | torch.isfinite(kmf.lo)
+    upper = robot.upper.to(F64) - home
+    lower = robot.lower.to(F64) - home
+    assert torch.allclose(kmf.hi[torch.isfinite(kmf.hi)], upper.expand(B, -1)[torch.isfinite(kmf.hi)], atol=1e-9)
+    assert torch.allclose(kmf.lo[torch.isfinite(kmf.lo)], lower.expand(B, -1)[torch.isfinite(kmf.lo)], atol=1e-9)
+    assert known.sum() >= B
+
+
+def test_a_robot_changed_during_the_moves_is_moved_anew_and_reached_and_alone_as_in_its_batch():
+    """kmf9's link 5 doubles at step 4, amid the discovery moves: the model made of moves
+    before and after the change mispredicts, the moves are made anew, and the changed
+    robot reaches its targets. Each episode alone runs as in its batch."""
+    robot = registry.load("kmf9")
+    changed = robot.modified(scale={"link_5": 2.0})
+    pts = ["link_3", "link_6", "link_9"]
+    g = torch.Generator().manual_seed(4)
+    B = 6
+    q_t = 1.6 * torch.rand(B, 9, generator=g, dtype=F64) - 0.8
+    ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(B, 9, dtype=F64),
+                          targets=changed.fk(q_t, pts), seeds=list(range(B)), budget=80)
+    ep.change = episode.Change(step=4, robot=changed)
+    kmf = controllers.make("kmf")
+    res = episode.run(ep, kmf)
+    assert res.success.all()
+    assert int((kmf.reidentified == 1).sum()) >= B // 2  # 4 of 6 (the other two reach with the model as it is)
+    assert torch.equal(res.phase_steps[:, Phase.DISCOVERY], 9 * (1 + kmf.reidentified))
+    for b in range(B):
+        one = episode.run(checks.rows(ep, [b]), controllers.make("kmf"))
+        last = int(res.steps[b])
+        assert int(one.steps[0]) == last
+        assert torch.equal(one.trace_q[0, : last + 1], res.trace_q[b, : last + 1])
+
+
+def test_kmf_builds_on_kmf_local_and_its_local_models_solve_dqreg_with_lbfgs():
+    kmf, local = controllers.make("kmf").params, controllers.make("kmf-local").params
+    assert kmf.model == "screws" and kmf.plan and local.model == "local"
+    differ = {k for k in type(kmf).model_fields if getattr(kmf, k) != getattr(local, k)}
+    assert differ == {"model", "discovery", "plan", "discovery_delta"} or differ == {"model", "discovery", "plan"}
+    assert kmf.lbfgs_iters > 0 and kmf.proximal > 0
