@@ -10,10 +10,19 @@ description: 'The paper''s second experiment (Section 5.2, Tables 3 and 4): kmf9
   (damped least squares with the true Jacobian).
 
   '
-notes: 'Against the goal of half the paper''s steps with at least 95 % success in
-  every cell, the
+notes: 'kmf (which plans on the screws of its discovery moves) reaches every target
+  of every cell,
 
-  tuned kmf meets all nine: every cell succeeds in all 20 episodes, and the closest
+  task 3 in 15, 14 and 14 steps with arrangements 1, 2 and 3 (the paper: 185, 147
+  and 92), in
+
+  at most 15 steps everywhere, 9 of them the moves. Against the goal of half the paper''s
+  steps
+
+  with at least 95 % success in every cell, kmf-local (the local models, the default
+  before
+
+  kmf) meets all nine as well: every cell succeeds in all 20 episodes, and the closest
   to the
 
   bound is task 2 with arrangement 3 (a median 15 steps, 9 of them actuator discovery;
@@ -75,6 +84,13 @@ controllers:
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-fused
@@ -120,8 +136,66 @@ controllers:
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: kmf
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
+    damping_scale: rank
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
+    model: screws
+    screws_damping: 0.2
+    plan: true
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
+    solver: batched
+- name: kmf-local
   params:
     k: 4
     k_over_actuators: null
@@ -164,6 +238,13 @@ controllers:
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: broyden
   params:

@@ -28,7 +28,8 @@ notes: "**Which reading of the paper reaches its 82 %.** Three choices the paper
   \ given, every other choice\nas kmf-paper) reaches 94 % [88, 97], above the paper's\
   \ 82 %; kmf-paper-given at +-0.5 rad\nis the reading whose interval holds the paper's\
   \ number. The fused mode (eq. 29) stays\nfar below in every reading: one weight\
-  \ vector over 4 neighbours cannot fit three points.\nThe tuned kmf and the baselines\
+  \ vector over 4 neighbours cannot fit three points.\nkmf (100 % at every range:\
+  \ 11, 12 and 14 steps at +-0.25, +-0.5 and +-1 rad), kmf-local and the baselines\
   \ do not depend on these readings (they are the same\nrows at every range but for\
   \ the targets).\n"
 seed: 0
@@ -73,9 +74,19 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-fused
@@ -115,9 +126,19 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-per-actuator
@@ -157,9 +178,19 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-given
@@ -199,9 +230,19 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: kmf-paper
   label: kmf-paper-reading
@@ -241,11 +282,72 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 0.0
     action_damping: 0.0
+    posture: 0.0
+    posture_taper: null
+    damping_scale: actuators
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: kmf
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
+    damping_scale: rank
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
+    model: screws
+    screws_damping: 0.2
+    plan: true
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
+    solver: batched
+- name: kmf-local
   params:
     k: 4
     k_over_actuators: null
@@ -282,9 +384,19 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: broyden
   params:

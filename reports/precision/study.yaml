@@ -6,10 +6,38 @@ description: 'How close is close: the success radius sigma swept over 0.03, 0.01
   the limits), within 150 steps from home.
 
   '
-notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least explored
+notes: '**kmf.** kmf makes the discovery moves (9 on kmf9; 7 and a retry on the Panda,
+  whose
+
+  panda_joint4 is at its limit at home), reads them as the robot''s product of exponentials,
+
+  solves inverse kinematics on it and moves along the straight line in joint space
+  to the
+
+  solution, then takes damped least-squares steps on the model''s Jacobian if it arrived
+  short:
+
+  its model is exact, so sigma costs it no steps. At every sigma down to 0.001 (about
+  2 mm):
+
+  kmf9 100 % [96, 100] with three points and with the end effector, in 14 steps; the
+  Panda
+
+  100 % [96, 100] with three points in 13, and 99 % [95, 100] with the end effector
+  in 15 (100 %
+
+  at 0.03). The goal of 95 % at sigma 0.003 is met on both robots with both arrangements.
+
+  The paragraphs below measure kmf-local (the local models kmf falls back on, the
+  default
+
+  before it).
+
+
+  **The excite move''s taper.** kmf-local adds a 0.02 rad move along the least explored
   actuator
 
-  direction to every control actuation, to keep its local model excited. kmf-untapered
+  direction to every control actuation, to keep its local model excited. kmf-local-untapered
 
   keeps that move at full size to the end: with three points it reaches 41 % [32,
   51]
@@ -17,25 +45,27 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   (kmf9) and 17 % [11, 26] (panda) at sigma 0.003 and none at 0.001, since near the
   target
 
-  the move is larger than sigma. The default shrinks it in proportion to the distance
+  the move is larger than sigma. kmf-local shrinks it in proportion to the distance
   left
 
-  within DQdist 0.15 of the target: then kmf reaches 100 % [96, 100] with three points
-  at
+  within DQdist 0.15 of the target: then kmf-local reaches 100 % [96, 100] with three
+  points at
 
   every sigma on both robots (median 31 and 23 steps at 0.003).
 
 
-  **The end effector alone, and the action damping.** kmf adds the size of the actuation
+  **The end effector alone, and the action damping.** kmf-local adds the size of the
+  actuation
 
   its weights give to DQreg''s objective (0.01 relative), as damped least squares
   does with
 
-  a Jacobian; kmf-undamped does not. With the end effector alone kmf explores 6 orthogonal
+  a Jacobian; kmf-local-undamped does not. With the end effector alone kmf-local explores
+  6 orthogonal
 
   steps instead of moving each of its 9 or 7 actuators once, and fits the latest 9
 
-  observations (`reports/compare-controllers`). At sigma 0.003 kmf''s end effector
+  observations (`reports/compare-controllers`). At sigma 0.003 kmf-local''s end effector
   reaches
 
   100 % [96, 100] on kmf9 (37 steps; 90 % [83, 94] undamped) and 100 % [96, 100] on
@@ -44,11 +74,11 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   Panda (30.5 steps; 99 % undamped, in 32); at 0.001, 100 % and 97 % (86 and 93 %
   undamped).
 
-  On 200 other targets of each robot (one-off runs, sigma 0.003) kmf reaches 99 %
-  (kmf9) and
+  On 200 other targets of each robot (one-off runs, sigma 0.003) kmf-local reaches
+  99 % (kmf9) and
 
-  97 % (the Panda). kmf''s damping is relative to the local model''s gain over the
-  6
+  97 % (the Panda). kmf-local''s damping is relative to the local model''s gain over
+  the 6
 
   directions that move an end effector, 9/6 (kmf9) and 7/6 (Panda) times what it is
 
@@ -78,19 +108,19 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   100 % throughout, its medians 2.5 to 4 steps higher at sigma 0.01 and below (37
   against
 
-  33 steps at 0.003); kmf-undamped''s end effector at 0.003 81 -> 90 % (kmf9) and
-  94 -> 99 %
+  33 steps at 0.003); kmf-local-undamped''s end effector at 0.003 81 -> 90 % (kmf9)
+  and 94 -> 99 %
 
   (the Panda).
 
 
   What the undamped failures near the target do: `python benchmarks/near_target_steps.py`
 
-  measures kmf''s control steps that start within DQdist 0.03 of the target against
-  the
+  measures kmf-local''s control steps that start within DQdist 0.03 of the target
+  against the
 
-  true kinematics, which kmf never sees. In kmf-undamped''s 10 failed episodes on
-  kmf9 the
+  true kinematics, which kmf-local never sees. In kmf-local-undamped''s 10 failed
+  episodes on kmf9 the
 
   actuation it commands lies almost wholly in the null space of the end effector''s
   true
@@ -112,7 +142,8 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
 
   along its self-motion, and the observed displacement is a small part of the predicted
 
-  one. The damping makes such moves costly: kmf''s commands near the target lie 0.71
+  one. The damping makes such moves costly: kmf-local''s commands near the target
+  lie 0.71
 
   (kmf9) and 0.38 (Panda) in the null space in the median successful episode, about
   as
@@ -136,11 +167,11 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   distance downhill stalls there, pressed against the limit: in this study''s previous
   run
 
-  (commit 2a628fd, kmf without the escape) 10 of the end effector''s 11 failures at
-  0.003
+  (commit 2a628fd, kmf-local without the escape) 10 of the end effector''s 11 failures
+  at 0.003
 
   ended with panda_joint4 within 2 mrad of its upper limit, 7 to 29 mm from the target.
-  kmf
+  kmf-local
 
   now escapes such a stall: after 4 control steps without a 5 % gain, an actuator
   that a
@@ -148,7 +179,7 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   joint limit cut in the last step moves 0.8 rad away from that limit (1.6 and then
   3.2 rad
 
-  at later escapes, three at most), and kmf descends again from there; the posture
+  at later escapes, three at most), and kmf-local descends again from there; the posture
   damping
 
   then holds the arm near where the escape took it, not near its start. At 0.003,
@@ -157,8 +188,8 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   100 episodes escape at least once and all 26 reach the target: 100 % [96, 100],
   against
 
-  kmf-no-escape''s 93 % [86, 97] (at 0.001, 97 against 87 %). In this study''s previous
-  run
+  kmf-local-no-escape''s 93 % [86, 97] (at 0.001, 97 against 87 %). In this study''s
+  previous run
 
   (commit e153928, without the posture damping) 22 of 26 reached it, 96 % [90, 98]
   against
@@ -194,7 +225,7 @@ notes: '**The excite move''s taper.** kmf adds a 0.02 rad move along the least e
   Re-exploring after a step whose prediction missed by more than 0.8 of its size (a
   one-off
 
-  variant of an earlier kmf, with discovery moves and without the damping) raised
+  variant of an earlier kmf-local, with discovery moves and without the damping) raised
   kmf9''s
 
   end effector from 90 % to 98 % on these targets, but only from 90.5 % to 92.5 %
@@ -209,6 +240,57 @@ robots:
 - panda
 controllers:
 - name: kmf
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
+    damping_scale: rank
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
+    model: screws
+    screws_damping: 0.2
+    plan: true
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
+    solver: batched
+- name: kmf-local
   params:
     k: 4
     k_over_actuators: null
@@ -251,9 +333,16 @@ controllers:
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
-- name: kmf
-  label: kmf-untapered
+- name: kmf-local
+  label: kmf-local-untapered
   params:
     k: 4
     k_over_actuators: null
@@ -296,9 +385,16 @@ controllers:
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
-- name: kmf
-  label: kmf-undamped
+- name: kmf-local
+  label: kmf-local-undamped
   params:
     k: 4
     k_over_actuators: null
@@ -341,9 +437,16 @@ controllers:
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
-- name: kmf
-  label: kmf-no-escape
+- name: kmf-local
+  label: kmf-local-no-escape
   params:
     k: 4
     k_over_actuators: null
@@ -386,6 +489,13 @@ controllers:
     limit_escape: null
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: broyden
   params:

@@ -8,8 +8,46 @@ description: 'The paper''s robustness setting at scale: kmf9 with three control 
   and figures.
 
   '
-notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the link
-  at its end the
+notes: '**kmf plans on its screws.** kmf makes the nine discovery moves, one joint
+  at a time, and
+
+  reads them as kmf9''s product of exponentials: the ordered product of powers of
+  the moves''
+
+  screw displacements is the pose of every point at any joint vector (`kmfbench/controllers/screws.py`;
+
+  `tests/test_screws.py` checks it against pytorch-kinematics). It solves inverse
+  kinematics on
+
+  that model (the oracle''s Levenberg-Marquardt, point by point along the chain) and
+  moves along
+
+  the straight line in joint space to the solution, at most 0.2 rad per joint and
+  step: all
+
+  10,000 targets, 100 % [99.96, 100], in a median 14 steps (quartiles 14 and 14, 11
+  to 15): 9
+
+  discovery and a median 5 control steps (2 to 6), where the planning oracle, which
+  has the
+
+  model without moving, takes 5. Both goals are met: success at least 99 % (Wilson
+  lower
+
+  bound at least 98.7 %) and a median of at most 20 steps. No episode fails, so no
+  failure
+
+  traits to list; positions first, which kmf keeps, plays no part on the plan''s straight
+  line.
+
+  The paragraphs below measure kmf-local, the local models that kmf falls back on
+  where its
+
+  model mispredicts (and the default before it): 99.91 % in 25 steps.
+
+
+  **Positions first.** Each of kmf9''s segments (three joints) gives the link at its
+  end the
 
   same rotation with the joint values (a + pi, -b, c + pi) as with (a, b, c), about
   0.2 m
@@ -21,7 +59,8 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   downhill from the start is led there when the rotation to make is large: without
   the
 
-  positions-first phase (kmf-rotations-from-the-start) kmf fails 234 of the 10,000
+  positions-first phase (kmf-local-rotations-from-the-start) kmf-local fails 234 of
+  the 10,000
 
   targets, and `python benchmarks/failure_kinds.py` finds 216 of them (92 %) ending
   with a
@@ -29,8 +68,8 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   segment in its other solution; 151 of the 361 targets whose worst point starts more
   than
 
-  165 degrees off fail, none of the 4,889 that start within 90 degrees. The default
-  kmf fits
+  165 degrees off fail, none of the 4,889 that start within 90 degrees. kmf-local
+  fits
 
   the translations alone, toward intermediate targets that keep the current rotations,
 
@@ -44,14 +83,14 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
 
   7 of the 9 end with a segment in its other solution, 6 of them start more than 165
 
-  degrees off. The goal of 99 % (Wilson lower bound 98.7 %) is met; the median of
-  20 steps
+  degrees off. For kmf-local the goal of 99 % (Wilson lower bound 98.7 %) is met;
+  the median of 20 steps
 
   is not: the servo with the true Jacobian toward the same intermediate targets needs
   7
 
-  steps, kmf''s local model 13 control steps and 2 exploration steps, broyden''s 16
-  control
+  steps, kmf-local''s local model 13 control steps and 2 exploration steps, broyden''s
+  16 control
 
   steps.
 
@@ -59,14 +98,14 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   **Where the steps go** (`python benchmarks/model_miss.py`, the first 300 targets):
   grouped
 
-  by the worst point''s DQdist to its target before a step, kmf spends 17.9 steps
-  per
+  by the worst point''s DQdist to its target before a step, kmf-local spends 17.9
+  steps per
 
   episode beyond 0.3 (9 of them discovery), 4.35 between 0.1 and 0.3 and 3.55 within
   0.1;
 
-  the servo with the true Jacobian 4.5, 1.9 and 1.2. Within 0.1 kmf''s local model
-  predicts
+  the servo with the true Jacobian 4.5, 1.9 and 1.2. Within 0.1 kmf-local''s local
+  model predicts
 
   a control step''s displacement with a median relative miss of 0.77 (0.51 between
   0.1 and
@@ -88,20 +127,23 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
 
 
   The same phase in broyden (broyden-positions-first, which also ends it on a stall
-  as kmf
+  as kmf-local
 
-  does) lifts it from 90.3 % to 92.7 %: 543 of its 729 failures still end in a segment''s
-  other
+  does) lifts it from 90.4 % to 92.7 % (728 failures; in the previous run, commit
+  fbd347a, whose
 
-  solution (the phase helps kmf more than
+  damped least squares differed in the last bits, 90.3 % and 729 failures, 543 of
+  them ending in
+
+  a segment''s other solution; the phase helps kmf-local more than
 
   broyden; why is not measured here). The planning oracle, which solves inverse kinematics
 
   before it moves, reaches every target.
 
 
-  **The adaptive ridge and the action damping.** kmf''s ridge starts at 0.01 and is
-  halved,
+  **The adaptive ridge and the action damping.** kmf-local''s ridge starts at 0.01
+  and is halved,
 
   down to 1e-4, after each control step whose displacement its local model predicted
   within
@@ -119,7 +161,8 @@ notes: '**Positions first.** Each of kmf9''s segments (three joints) gives the l
   damping (the actuation''s size added to DQreg''s objective, 0.01 relative) brings
   the
 
-  failures back to 9 at the same 25 steps, and kmf-rotations-from-the-start from 462
+  failures back to 9 at the same 25 steps, and kmf-local-rotations-from-the-start
+  from 462
 
   failures to 257 (234 in this run, whose last digits differ: see the README).
 
@@ -129,6 +172,57 @@ robots:
 - kmf9
 controllers:
 - name: kmf
+  params:
+    k: 4
+    k_over_actuators: null
+    k_over_rank: 3
+    combine: fused
+    delta: 0.05
+    explore_steps: rank
+    reexplore_steps: 1
+    reexplore_threshold: 0.05
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    neighbours: recent
+    kernel: null
+    exploration: orthogonal
+    dither: 0.0
+    excite: 0.02
+    excite_taper: 0.15
+    min_observations: 1
+    position_first: 0.2
+    position_patience: 4
+    position_ridge: 1.0
+    discovery: move
+    discovery_delta: null
+    discovery_threshold: null
+    eta: null
+    averaging: per_point
+    ridge: 0.01
+    ridge_min: 0.0001
+    ridge_good: 0.3
+    ridge_bad: 0.6
+    fused_loss: squares
+    lbfgs_iters: 5
+    lbfgs_tol: 1.0e-10
+    proximal: 3.0
+    action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
+    damping_scale: rank
+    limit_escape: 0.8
+    escape_patience: 4
+    max_escapes: 3
+    model: screws
+    screws_damping: 0.2
+    plan: true
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
+    solver: batched
+- name: kmf-local
   params:
     k: 4
     k_over_actuators: null
@@ -165,12 +259,22 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
-- name: kmf
-  label: kmf-rotations-from-the-start
+- name: kmf-local
+  label: kmf-local-rotations-from-the-start
   params:
     k: 4
     k_over_actuators: null
@@ -207,9 +311,19 @@ controllers:
     lbfgs_tol: 1.0e-10
     proximal: 3.0
     action_damping: 0.01
+    posture: 0.02
+    posture_taper: 0.15
+    damping_scale: rank
     limit_escape: 0.8
     escape_patience: 4
     max_escapes: 3
+    model: local
+    screws_damping: 0.2
+    plan: false
+    plan_tolerance: 0.01
+    restarts: 8
+    reidentify: 1
+    screws_miss: 0.3
     solver: batched
 - name: broyden
   params:

@@ -10,17 +10,38 @@ description: >
   vectors drawn uniformly in [-1, 1] rad per joint, within the joint limits, from the zero
   configuration (clamped into the limits). Budget 150 steps.
 notes: |
-  **kmf-local against broyden** (success with its Wilson 95 % interval; median steps over all
-  episodes, a failure counting 150):
+  **kmf against broyden.** kmf makes the discovery moves on every robot, reads them as the
+  robot's product of exponentials, solves inverse kinematics on it and moves along the
+  straight line in joint space to the solution (`kmfbench/controllers/kmf.py`, its docstring).
+  Success with its Wilson 95 % interval, median steps over all episodes (a failure counting 150):
+
+  - kmf reaches 100 % [96, 100] of the targets on every robot and arrangement but snake20 with
+    three points, 98 % [93, 99] (broyden 54 % [44, 63]): at least broyden's everywhere.
+  - Its median steps are at most 0.8 x broyden's on ten of the twelve pairs: kmf9 14 against
+    25 (three points) and 14 against 26 (end effector); the Panda 13 against 18 (0.72 x) and 15
+    against 40; ur5 11 against 14 (0.79 x) and 11 against 17; iiwa14 12 against 20 and 13
+    against 34; snake20 26 against 123.5 and 27 against 41.5 (0.65 x).
+  - The other two are planar2's, 6 against 6: both make the 2 discovery moves and then take
+    the planning oracle's 4 steps; 0.8 x broyden's is 4.8, fewer steps than the oracle's after
+    the two moves. The goal is met on every pair but planar2's, where no controller that
+    moves each actuator once before it knows the robot can meet it.
+  - Where kmf's steps go: m discovery moves (one more where a limit stops one), then a median
+    5 control steps on kmf9, the Panda's three points, ur5 and iiwa14 with three points, 6 or
+    7 on iiwa14's, the Panda's and snake20's end effectors and snake20's three points: the
+    largest joint move of the plan at 0.2 rad per step, as the oracle's 5.
+
+  **kmf-local against broyden** (the local models that kmf falls back on, the default before
+  it; success with its Wilson 95 % interval; median steps over all episodes, a failure
+  counting 150):
 
   - kmf-local succeeds at least as often as broyden on every robot and arrangement, and more
     often beyond the intervals on kmf9 (100 % with either arrangement against 87 and 88 %),
-    on the Panda's end effector (100 against 72 %) and iiwa14's (100 against 90 %), and on
-    snake20's end effector (100 % [96, 100] against 82 % [73, 88]) and with three points
-    (87 % [79, 92] against 55 % [45, 64]).
+    on the Panda's end effector (100 against 72 %) and iiwa14's (100 against 92 %), and on
+    snake20's end effector (100 % [96, 100] against 83 % [74, 89]) and with three points
+    (87 % [79, 92] against 54 % [44, 63]).
   - Its median steps are at most 0.8 x broyden's on two of the twelve pairs:
     - the Panda's end effector: 22 against 40 (0.55 x);
-    - snake20 with three points: 77 against 122 (0.63 x).
+    - snake20 with three points: 77 against 123.5 (0.62 x).
 
     Elsewhere:
     - 0.88 x on iiwa14's end effector (30 against 34; 26.5, 0.78 x, in this study's previous
@@ -60,7 +81,7 @@ notes: |
     with three points (at 79 %; 79 steps at 79 % in commit e153928, now 77 at 87 %).
 
   Elsewhere it moved by at most half a step. `reports/panda-start` and `reports/hyper-redundancy`
-  (kmf-positions-until-reach) measure the same choice side by side.
+  (kmf-local-positions-until-reach) measure the same choice side by side.
 
   **Exploration instead of discovery** (kmf-local-with-discovery: kmf-local moving each actuator once to
   learn S, then fitting the latest m + 3 observations). kmf-local's fused fit needs S only to
@@ -88,7 +109,7 @@ notes: |
   (`reports/precision`, `benchmarks/near_target_steps.py`). kmf-local makes it relative to the
   local model's gain over the min(m, 6 n) directions that move the points, m / min(m, 6 n)
   times what it is relative to the gain over all m actuators (`reports/hyper-redundancy`,
-  kmf-damped-over-all-actuators). Against this study's previous run (commit e4718a2, the
+  kmf-local-damped-over-all-actuators). Against this study's previous run (commit e4718a2, the
   damping over all actuators) the end effectors of kmf9, snake20 and iiwa14 moved by a
   step at most (24 against 23, 44 against 45, 26.5 against 27) and snake20 with three
   points (20 / 18 times the damping) reached 79 % where it reached 84 %; on 100 other

@@ -7,13 +7,30 @@ description: >
   steps (the paper's claim)? The table "Against" compares each controller with the study's
   first; the cells table gives each arrangement's steps with their quartiles.
 notes: |
+  **kmf: the screws of its discovery moves.** kmf moves each of the snake's joints once (20 or
+  50 steps), reads the moves as the snake's product of exponentials, solves inverse
+  kinematics on it and moves along the straight line in joint space to the solution. Success
+  with its Wilson 95 % interval, median steps [quartiles], end effector against three points:
+
+  - snake20: 100 % [96, 100], 24 [23, 25] against 100 % [96, 100], 23 [23, 23];
+  - snake50: 100 % [96, 100], 54 [53, 57.25] against 100 % [96, 100], 54 [54, 56].
+
+  The goal of 95 % is met on both snakes with both arrangements, every Wilson lower bound at
+  96 %. The control steps after the moves number a median 3 to 4 (the oracle's 2 and 3), so
+  the discovery moves are nearly all of it. Three points minus end effector (the difference of
+  the medians with a percentile bootstrap 95 % interval, 2,000 resamples): snake20 -1 [-1, 0],
+  snake50 0 [-1, +1]. More points do not take fewer steps, nor more: with a model of the
+  whole robot, kmf's steps are the moves and the largest joint move of the plan, whatever the
+  points. The paragraphs below measure kmf-local (the local models kmf falls back on, the
+  default before it).
+
   **Do more control points take fewer steps?** Success with its Wilson 95 % interval, then
   the median steps [quartiles] over all episodes, end effector against three points:
 
   - snake20, kmf-local: 100 % [96, 100], 23.5 [19, 31.25] against 100 % [96, 100], 42.5 [30.75,
-    50.25]; broyden: 90 % [83, 94], 31 against 94 % [88, 97], 39.
+    50.25]; broyden: 90 % [83, 94], 31 against 95 % [89, 98], 39.
   - snake50, kmf-local: 99 % [95, 100], 58 [48.75, 73] against 98 % [93, 99], 81 [72.75, 95];
-    broyden 68 % [58, 76], 79.5 against 57 % [47, 66], 127.5.
+    broyden 67 % [57, 75], 79.5 against 56 % [46, 65], 130.5.
   - kmf-local explores min(m, 6 n) orthogonal steps at the start (6 for the end effector, 18 for
     three points) and fits the latest min(m, 6 n) + 3 observations (9 or 21); it explores
     again where a prediction misses (a median 8 and 21 exploration steps in all on snake20,
@@ -21,7 +38,7 @@ notes: |
   - The difference of the median steps, three points minus end effector, over all
     episodes (a failure counting 150), with a percentile bootstrap 95 % interval (2,000
     resamples, as `kmfbench compare`): snake20, kmf-local +19 [+15, +22] and broyden +8 [+4.5,
-    +14]; snake50, kmf-local +23 [+18, +31] and broyden +48 [+24, +75.5]. Every interval lies
+    +14]; snake50, kmf-local +23 [+18, +31] and broyden +51 [+24, +75.5]. Every interval lies
     above zero.
   - The paper's claim does not show here: three points take more steps than the end
     effector alone on both snakes, with both model-free controllers (kmf-local's local model of
@@ -32,7 +49,7 @@ notes: |
     posture damping below), and 98.5 and 95.5 % (200 targets, seed 13; 99 and 82 % without
     it).
   - Where snake50's three-point steps go (`python benchmarks/model_miss.py --study
-    hyper-redundancy --cell 24 --episodes 100`, its first 100 targets, grouped by the worst
+    hyper-redundancy --cell 28 --episodes 100`, its first 100 targets, grouped by the worst
     point's DQdist before a step): kmf-local spends 51.1 steps per episode beyond 0.3, 14.9 between
     0.1 and 0.3 and 19.9 within 0.1, the servo with the true Jacobian 10.9, 1.6 and 9.9 (93 %
     reached). kmf-local's local model misses a control step's displacement by a median 0.48 of it

@@ -9,8 +9,27 @@ description: >
   paper's single-point target with all nine joints, and the curled arch of
   paper-arrangements (task 3) with three control points; 20 seeds for the fixed targets.
 notes: |
-  What the traces show (the phase columns of results.csv, the distance figure and the
-  failures table):
+  **kmf and its screws model.** kmf makes the discovery moves on every robot and reads them
+  as the robot's product of exponentials (`kmfbench/controllers/screws.py`); with `plan` it
+  solves inverse kinematics on that model and moves along the straight line in joint space to
+  the solution. Median steps on the random / 9-DoF target / arch tasks (every row here 100 %):
+
+  - kmf: 14 / 12 / 14 (9 of them the discovery moves; the 9-DoF target is near, 3 steps from
+    where the moves leave the robot);
+  - screws-servo (`plan: false`: damped least squares on the model's Jacobian toward the
+    intermediate targets, as oracle-servo with the true Jacobian): 16 / 12 / 17;
+  - screws-without-new-moves (`reidentify: 0`): the same episodes as kmf, since the model
+    never mispredicts a robot that stays put (`reports/adaptation` measures one that changes);
+  - screws-discovery-delta=0.15 (moves of 0.15 rad instead of 0.05): 14 / 13 / 15. Larger moves
+    give a model less hurt by tracking noise (one-off runs of `reports/tracking-noise`'s 3 mm
+    cell: 93 against 87 %), at the cost of a step here.
+  - kmf-local, the local models (below): 25 / 12 / 31.
+
+  kmf's local models, which it falls back on where its model mispredicts twice, are
+  kmf-local's, whose DQreg L-BFGS solves with the proximal term (the ablation rows below).
+
+  What the traces show for kmf-local and the paper's controller (the phase columns of
+  results.csv, the distance figure and the failures table):
 
   - **kmf-paper spends its budget exploring.** On the random and arch tasks its median
     episode is 94 exploration steps of 150: its local models of 4 observations span 4 of
@@ -54,7 +73,7 @@ notes: |
     to 10 and for 5 or 20 iterations.
   - **The excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03:
     it is for precision, where the full 0.02 rad move pushes the robot off a target it is
-    about to reach (`reports/precision`: kmf-local against kmf-untapered at sigma 0.003).
+    about to reach (`reports/precision`: kmf-local against kmf-local-untapered at sigma 0.003).
   - **The adaptive ridge** (from 0.01 down to 1e-4 while the local model predicts its
     displacements within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge
     of 0.01 (fixed-ridge) kmf-local takes 28.5 steps on the random targets against 25, 33 on the

@@ -7,6 +7,16 @@ description: >
   rad, within the limits), with the end effector alone and with three points along the
   chain, at sigma 0.03 and 0.003 (about 60 and 6 mm), within 150 steps.
 notes: |
+  **kmf.** kmf moves each joint once (from home a retry at panda_joint4's limit, whose value
+  it learns), reads the moves as the Panda's product of exponentials, plans on it within the
+  limits met and moves along the straight line in joint space: 100 % [96, 100] of the targets
+  from either start with either arrangement at sigma 0.03, and at 0.003 too but for the end
+  effector from home, 99 % [95, 100]. It takes 13 (three points) and 15 (end effector) steps
+  from home, 15 and 16 from franka_ros's start pose (16 at 0.003): the moves (8 or 7) and the
+  plan's largest joint move at 0.2 rad per step. A plan knows only the limits met so far,
+  so a plan through another limit is cut there and made anew. The paragraphs below measure
+  kmf-local (the local models kmf falls back on, the default before it).
+
   **Why the start matters.** kmfbench starts every robot at its zero configuration, brought
   within its limits. On the Panda that puts panda_joint4 at its upper limit, -0.0698 rad,
   with the elbow almost stretched. The distance from the shoulder (link_1's origin) to the

@@ -9,8 +9,11 @@ description: >
   kmf-paper in both combining modes, the tuned kmf, broyden, oracle (inverse kinematics with
   the true model) and oracle-servo (damped least squares with the true Jacobian).
 notes: |
-  Against the goal of half the paper's steps with at least 95 % success in every cell, the
-  tuned kmf-local meets all nine: every cell succeeds in all 20 episodes, and the closest to the
+  kmf (which plans on the screws of its discovery moves) reaches every target of every cell,
+  task 3 in 15, 14 and 14 steps with arrangements 1, 2 and 3 (the paper: 185, 147 and 92), in
+  at most 15 steps everywhere, 9 of them the moves. Against the goal of half the paper's steps
+  with at least 95 % success in every cell, kmf-local (the local models, the default before
+  kmf) meets all nine as well: every cell succeeds in all 20 episodes, and the closest to the
   bound is task 2 with arrangement 3 (a median 15 steps, 9 of them actuator discovery;
   half the paper's 35 is 17.5). Task 3 takes 31, 30.5 and 32 steps with arrangements 1, 2
   and 3, where the paper needed 185, 147 and 92. kmf-paper reaches half the paper's steps

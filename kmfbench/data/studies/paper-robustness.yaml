@@ -30,7 +30,7 @@ notes: |
   as kmf-paper) reaches 94 % [88, 97], above the paper's 82 %; kmf-paper-given at +-0.5 rad
   is the reading whose interval holds the paper's number. The fused mode (eq. 29) stays
   far below in every reading: one weight vector over 4 neighbours cannot fit three points.
-  The tuned kmf-local and the baselines do not depend on these readings (they are the same
+  kmf (100 % at every range: 11, 12 and 14 steps at +-0.25, +-0.5 and +-1 rad), kmf-local and the baselines do not depend on these readings (they are the same
   rows at every range but for the targets).
 
 seed: 0

@@ -6,11 +6,22 @@ description: >
   targets each (the poses at joint vectors uniform in [-1, 1] rad, within the limits),
   within 150 steps from home.
 notes: |
+  **kmf.** kmf makes the discovery moves (9 on kmf9; 7 and a retry on the Panda, whose
+  panda_joint4 is at its limit at home), reads them as the robot's product of exponentials,
+  solves inverse kinematics on it and moves along the straight line in joint space to the
+  solution, then takes damped least-squares steps on the model's Jacobian if it arrived short:
+  its model is exact, so sigma costs it no steps. At every sigma down to 0.001 (about 2 mm):
+  kmf9 100 % [96, 100] with three points and with the end effector, in 14 steps; the Panda
+  100 % [96, 100] with three points in 13, and 99 % [95, 100] with the end effector in 15 (100 %
+  at 0.03). The goal of 95 % at sigma 0.003 is met on both robots with both arrangements.
+  The paragraphs below measure kmf-local (the local models kmf falls back on, the default
+  before it).
+
   **The excite move's taper.** kmf-local adds a 0.02 rad move along the least explored actuator
   direction to every control actuation, to keep its local model excited. kmf-local-untapered
   keeps that move at full size to the end: with three points it reaches 41 % [32, 51]
   (kmf9) and 17 % [11, 26] (panda) at sigma 0.003 and none at 0.001, since near the target
-  the move is larger than sigma. The default shrinks it in proportion to the distance left
+  the move is larger than sigma. kmf-local shrinks it in proportion to the distance left
   within DQdist 0.15 of the target: then kmf-local reaches 100 % [96, 100] with three points at
   every sigma on both robots (median 31 and 23 steps at 0.003).
 

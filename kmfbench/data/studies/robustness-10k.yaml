@@ -7,6 +7,20 @@ description: >
   then joint-space steps). Success is reported with its Wilson interval; where the
   episodes start and where the failures stall are in the tables and figures.
 notes: |
+  **kmf plans on its screws.** kmf makes the nine discovery moves, one joint at a time, and
+  reads them as kmf9's product of exponentials: the ordered product of powers of the moves'
+  screw displacements is the pose of every point at any joint vector (`kmfbench/controllers/screws.py`;
+  `tests/test_screws.py` checks it against pytorch-kinematics). It solves inverse kinematics on
+  that model (the oracle's Levenberg-Marquardt, point by point along the chain) and moves along
+  the straight line in joint space to the solution, at most 0.2 rad per joint and step: all
+  10,000 targets, 100 % [99.96, 100], in a median 14 steps (quartiles 14 and 14, 11 to 15): 9
+  discovery and a median 5 control steps (2 to 6), where the planning oracle, which has the
+  model without moving, takes 5. Both goals are met: success at least 99 % (Wilson lower
+  bound at least 98.7 %) and a median of at most 20 steps. No episode fails, so no failure
+  traits to list; positions first, which kmf keeps, plays no part on the plan's straight line.
+  The paragraphs below measure kmf-local, the local models that kmf falls back on where its
+  model mispredicts (and the default before it): 99.91 % in 25 steps.
+
   **Positions first.** Each of kmf9's segments (three joints) gives the link at its end the
   same rotation with the joint values (a + pi, -b, c + pi) as with (a, b, c), about 0.2 m
   away (`tests/test_robots.py`): a second solution for the rotation, where the distance
@@ -15,13 +29,13 @@ notes: |
   positions-first phase (kmf-local-rotations-from-the-start) kmf-local fails 234 of the 10,000
   targets, and `python benchmarks/failure_kinds.py` finds 216 of them (92 %) ending with a
   segment in its other solution; 151 of the 361 targets whose worst point starts more than
-  165 degrees off fail, none of the 4,889 that start within 90 degrees. The default kmf-local fits
+  165 degrees off fail, none of the 4,889 that start within 90 degrees. kmf-local fits
   the translations alone, toward intermediate targets that keep the current rotations,
   until every point has come within 0.2 m of its target's position (the positions choose
   the solution), then the whole pose: 9 failures, 99.91 % [99.83, 99.95], in a median 25
   steps [quartiles 20, 29] (9 discovery, 2 exploration, 13 control in the median episode);
   7 of the 9 end with a segment in its other solution, 6 of them start more than 165
-  degrees off. The goal of 99 % (Wilson lower bound 98.7 %) is met; the median of 20 steps
+  degrees off. For kmf-local the goal of 99 % (Wilson lower bound 98.7 %) is met; the median of 20 steps
   is not: the servo with the true Jacobian toward the same intermediate targets needs 7
   steps, kmf-local's local model 13 control steps and 2 exploration steps, broyden's 16 control
   steps.
@@ -39,8 +53,9 @@ notes: |
   less) took a median 24 steps against 25 on 500 targets.
 
   The same phase in broyden (broyden-positions-first, which also ends it on a stall as kmf-local
-  does) lifts it from 90.3 % to 92.7 %: 543 of its 729 failures still end in a segment's other
-  solution (the phase helps kmf-local more than
+  does) lifts it from 90.4 % to 92.7 % (728 failures; in the previous run, commit fbd347a, whose
+  damped least squares differed in the last bits, 90.3 % and 729 failures, 543 of them ending in
+  a segment's other solution; the phase helps kmf-local more than
   broyden; why is not measured here). The planning oracle, which solves inverse kinematics
   before it moves, reaches every target.
 
