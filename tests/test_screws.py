@@ -40,7 +40,8 @@ def dh_robot(tmp_path, seed):
 
 @pytest.mark.parametrize("which", ["panda", "dh-0", "dh-1", "dh-2"])
 def test_the_discovery_moves_give_the_robots_forward_kinematics_and_jacobian(tmp_path, which):
-    """The Panda (Franka's URDF) and random DH chains with prismatic joints: the ordered
+    """The Panda (the maker's published DH parameters, checked against its URDF in
+    tests/test_urdf_makers.py) and random DH chains with prismatic joints: the ordered
     product of the moves' screw powers is the robot's pose at any joint vector, far from
     where the moves were made, and its Jacobian the robot's geometric Jacobian."""
     if which == "panda":
@@ -48,7 +49,7 @@ def test_the_discovery_moves_give_the_robots_forward_kinematics_and_jacobian(tmp
         links = ["link_3", "link_5", "tool"]
     else:
         robot, spec = dh_robot(tmp_path, int(which[-1]))
-        assert any(j["type"] == "prismatic" for j in spec["joints"]) or which != "dh-0"
+        assert any(j["type"] == "prismatic" for j in spec["joints"])  # each of the three has one or more
         links = ["link_2", "link_4", "tool"]
     g = torch.Generator().manual_seed(3)
     B, m = 16, robot.n_joints
