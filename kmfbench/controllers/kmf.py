@@ -506,11 +506,7 @@ class KMF(Controller):
                                      for b in rows[left].tolist()])
                 q, d = planner.staged_ik(model.rows(left), self.targets[rows[left]], math.pi * (2 * draws - 1), S,
                                          PLAN_ITERATIONS)
-                solved = d < p.plan_tolerance
-                reach = (q - x[left].unsqueeze(1)).abs().amax(-1)
-                # solved candidates by their largest joint move (of equals the first), else the smallest error
-                best = torch.where(solved.any(-1), torch.where(solved, reach, math.inf).argmin(-1), d.argmin(-1))
-                q, d = q[torch.arange(len(left)), best], d[torch.arange(len(left)), best]
+                q, d = planner.nearest_solution(q, d, x[left], p.plan_tolerance)
                 take = d < err[left]
                 goal[left] = torch.where(take.unsqueeze(-1), q, goal[left])
                 err[left] = torch.where(take, d, err[left])
@@ -524,21 +520,24 @@ class KMF(Controller):
         """Actuations (R, m) from the screws models: along the plan, else the damped least
         squares on the model's Jacobian toward the intermediate targets."""
         p: KMFParams = self.params
-        targets, far = self.first.targets(obs, self.targets[rows], rows)
-        model = self._model(rows)
-        J = model.jacobian_at((self.joints[rows] - self.origin[rows]).unsqueeze(1))[:, 0].flatten(1, 2)
-        J, e = without_rotations(J, stacked_error(obs, targets, p.step, p.interpolation), far)
-        b = dls_step(J, e, p.screws_damping, p.max_action)
+        targets, far = self.first.targets(obs, self.targets[rows], rows)  # once per control step
         fresh = self.planning[rows] & torch.isnan(self.goal[rows]).any(-1)
         if fresh.any():
             self._plan(rows[fresh])
+        b = torch.empty(len(rows), self.m, dtype=self.dtype)
+        move = self.goal[rows] - self.joints[rows]
+        arrived = move.abs().amax(-1) < 1e-12
+        self.planning[rows[arrived]] = False
         along = self.planning[rows]  # (the plan may have found no solution)
-        if along.any():  # the straight line to the plan's goal, bounded
-            move = self.goal[rows[along]] - self.joints[rows[along]]
-            arrived = move.abs().amax(-1) < 1e-12
-            line = move * action_scale(move, p.max_action).unsqueeze(-1)
-            b[along] = torch.where(arrived.unsqueeze(-1), b[along], line)
-            self.planning[rows[along][arrived]] = False
+        # the straight line to the plan's goal, bounded
+        b[along] = move[along] * action_scale(move[along], p.max_action).unsqueeze(-1)
+        s = ~along
+        if s.any():  # the damped least squares on the model's Jacobian
+            x = (self.joints[rows[s]] - self.origin[rows[s]]).unsqueeze(1)
+            J = self._model(rows[s]).jacobian_at(x)[:, 0].flatten(1, 2)
+            sf = None if far is None else far[s]
+            J, e = without_rotations(J, stacked_error(obs[s], targets[s], p.step, p.interpolation), sf)
+            b[s] = dls_step(J, e, p.screws_damping, p.max_action)
         return b
 
     def _control(self, obs: Tensor, rows: Tensor, left: Tensor) -> tuple[Tensor, Tensor]:
@@ -601,21 +600,19 @@ class KMF(Controller):
             finished = d[self.probe.next[d] == self.m]
             self.explore_left[finished] = self.explore_steps
 
+        c = ph == Phase.CONTROL
+        if p.limit_escape is not None or self.screwed:
+            cmd = self.cmd[rows]  # the escape's state lives with the commands, on the CPU
+            cut = (cmd - applied[rows].to(cmd.device)).abs() > 1e-9 * cmd.abs().clamp(min=1.0)  # stopped short
         if self.screwed:  # the limits met: where a joint stopped short of its increment
-            cmd = self.cmd[rows]
-            cut = (cmd - applied[rows]).abs() > 1e-9 * cmd.abs().clamp(min=1.0)
             x = self.joints[rows]
             self.hi[rows] = torch.where(cut & (cmd > 0), torch.minimum(self.hi[rows], x), self.hi[rows])
             self.lo[rows] = torch.where(cut & (cmd < 0), torch.maximum(self.lo[rows], x), self.lo[rows])
             replan = rows[cut.any(-1) & self.planning[rows]]
             self.goal[replan] = torch.nan
-
-        c = ph == Phase.CONTROL
         if (p.limit_escape is not None or self.screwed) and c.any():
             cr = rows[c]
-            cmd = self.cmd[cr]  # the escape's state lives with the commands, on the CPU
-            cut = (cmd - applied[cr].to(cmd.device)).abs() > 1e-9 * cmd.abs().clamp(min=1.0)
-            self.pressed[cr] = torch.where(cut, torch.sign(cmd), 0.0)
+            self.pressed[cr] = torch.where(cut[c], torch.sign(cmd[c]), 0.0)
             d = dq.dist(obs[cr], self.targets[cr]).amax(-1).to(cmd.device)
             gain = d < (1.0 - PositionsFirst.STALL_PROGRESS) * self.best[cr]
             self.best[cr] = torch.where(gain, d, self.best[cr])

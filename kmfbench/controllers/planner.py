@@ -99,6 +99,18 @@ def staged_ik(model, targets: Tensor, q0: Tensor, structure: Tensor, iterations:
     return q, d
 
 
+def nearest_solution(q: Tensor, d: Tensor, q_from: Tensor, tolerance: float) -> tuple[Tensor, Tensor]:
+    """Of the candidates q (B, R, m) with errors d (B, R), the one each episode takes (B, m),
+    with its error (B,): of those within ``tolerance``, the one with the smallest largest
+    joint move from ``q_from`` (B, m) (the fewest steps; of equals, the first), else the one
+    with the smallest error."""
+    solved = d < tolerance
+    reach = (q - q_from.unsqueeze(1)).abs().amax(-1)
+    best = torch.where(solved.any(-1), torch.where(solved, reach, math.inf).argmin(-1), d.argmin(-1))
+    i = torch.arange(q.shape[0])
+    return q[i, best], d[i, best]
+
+
 class Planner(Controller):
     Params = PlannerParams
     needs_model = True
@@ -122,11 +134,7 @@ class Planner(Controller):
                                  for b in rows.tolist()]).to(obs.device)
             sub = _Rows(self.model, rows)
             q, d = staged_ik(sub, targets[rows], lo + (hi - lo) * draws, S, p.iterations)
-            solved = d < p.tolerance
-            reach = (q - q_start[rows].unsqueeze(1)).abs().amax(-1)
-            # solved candidates by their largest joint move (of equals the first), else the smallest error
-            best = torch.where(solved.any(-1), torch.where(solved, reach, math.inf).argmin(-1), d.argmin(-1))
-            q_best, d_best = q[torch.arange(len(rows)), best], d[torch.arange(len(rows)), best]
+            q_best, d_best = nearest_solution(q, d, q_start[rows], p.tolerance)
             take = d_best < err[rows]
             goal[rows] = torch.where(take.unsqueeze(-1), q_best, goal[rows])
             err[rows] = torch.where(take, d_best, err[rows])
