@@ -9,8 +9,9 @@ A controller (a preset, ``package.module:Class`` or an entry point) passes when
   (B, m) increments with valid phases and the joints stay within the limits;
 - **phases**: the phases of an episode's steps add up to its steps;
 - **determinism**: the same episodes (same seeds) twice give identical results;
-- **no model**: unless it declares ``needs_model``, it runs without a model in its
-  context and its module holds no robot model (``kmfbench.robots``, pytorch-kinematics).
+- **sealed**: unless it declares ``needs_model``, it runs in a child process that cannot
+  import the robot, world or kinematics modules (:mod:`kmfbench.sealed`), handed only
+  what the seal allows, and acts there as in process.
 
 :func:`check` runs every check and returns one :class:`Outcome` each.
 """
@@ -18,8 +19,6 @@ A controller (a preset, ``package.module:Class`` or an entry point) passes when
 from __future__ import annotations
 
 import dataclasses
-import sys
-import types
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -28,7 +27,9 @@ import torch
 
 from kmfbench import controllers, episode
 from kmfbench.controllers.base import Controller, Phase
+from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
+from kmfbench.sealed import SealedController
 
 F64 = torch.float64
 POINTS = ["link_3", "link_6", "link_9"]
@@ -168,33 +169,28 @@ def determinism(make: Callable[[], Controller]) -> tuple[Outcome, list[episode.R
     return Outcome("determinism", True, "the same seeds twice gave identical results"), [a, b]
 
 
-_MODEL_MODULES = ("kmfbench.robots", "pytorch_kinematics")
-
-
-def _model_references(cls: type) -> list[str]:
-    """Names in the class's module that hold a robot model module or object."""
-    module = sys.modules.get(cls.__module__)
-    found = []
-    for name, value in vars(module).items() if module is not None else ():
-        origin = value.__name__ if isinstance(value, types.ModuleType) else getattr(value, "__module__", "") or ""
-        if any(origin == m or origin.startswith(m + ".") for m in _MODEL_MODULES):
-            found.append(name)
-    return found
-
-
-def no_model(cls: type[Controller], make: Callable[[], Controller]) -> Outcome:
+def sealed(name: str, overrides: dict[str, Any] | None, cls: type[Controller],
+           make: Callable[[], Controller]) -> Outcome:
+    """The controller in a child process that cannot import the robot, world or kinematics
+    modules (:mod:`kmfbench.sealed`), driven with what the seal allows: it runs, and gives
+    the results it gives in process."""
     if cls.needs_model:
-        return Outcome("no model", True, "declares needs_model: it is given the model")
-    refs = _model_references(cls)
-    if refs:
-        return Outcome("no model", False, f"declares no needs_model, but module {cls.__module__} holds "
-                                          f"{', '.join(refs)} (a robot model)")
-    ep, _ = mixed_batch(budget=5)
+        return Outcome("sealed", True, "declares needs_model: it is handed the model by design (not sealed)")
+    ep, _ = mixed_batch(budget=20)
     try:
-        episode.run(ep, make())  # the context has no model
-    except Exception as e:
-        return Outcome("no model", False, f"fails without a model ({type(e).__name__}: {e})")
-    return Outcome("no model", True, "runs on poses alone, without a model")
+        ctrl = SealedController(name, overrides)
+        try:
+            res = episode.run(ep, ctrl)
+        finally:
+            ctrl.close()
+    except KmfbenchError as e:
+        return Outcome("sealed", False, str(e))
+    ref = episode.run(ep, make())
+    problems = [f"episode {b}: {d}" for b in range(len(ep.seeds)) for d in _differences(res, b, ref, b)]
+    if problems:
+        return Outcome("sealed", False, "sealed, it acts otherwise than in process: " + "; ".join(problems[:3]))
+    return Outcome("sealed", True, "runs in a process that cannot import a robot, world or kinematics module, "
+                                   "as in process")
 
 
 def check(name: str, overrides: dict[str, Any] | None = None, field: str | None = None) -> list[Outcome]:
@@ -219,11 +215,11 @@ def check(name: str, overrides: dict[str, Any] | None = None, field: str | None 
 
     out.append(_guarded(determinism_and_keep, out))
     out.append(_guarded(lambda: phases(det) if det else Outcome("phases", False, "no results to check"), out))
-    out.append(_guarded(lambda: no_model(cls, make), out))
+    out.append(_guarded(lambda: sealed(name, overrides, cls, make), out))
     return out
 
 
-_NAMES = ["batch invariance", "joint limits", "determinism", "phases", "no model"]
+_NAMES = ["batch invariance", "joint limits", "determinism", "phases", "sealed"]
 
 
 def _guarded(run: Callable[[], Outcome], done: list[Outcome]) -> Outcome:

@@ -156,7 +156,8 @@ def check_controller(
                                                     "'{probe: 0.01}'")] = None,
 ) -> None:
     """Run the controller contract checks (batch invariance, joint limits, phases, determinism,
-    no model unless declared) on a controller; exit 1 when one fails."""
+    sealed: in a process that cannot import a robot or its model) on a controller; exit 1 when
+    one fails."""
     import yaml
 
     from kmfbench import checks

@@ -66,6 +66,11 @@ RESULT_COLUMNS_DOC: tuple[Column, ...] = (
     Column("ee_rot_err_deg", "deg", "the last control point's final rotation error"),
     Column("start_dist", "DQdist", "the worst control point's distance to its target at the start"),
     Column("ee_start_dist", "DQdist", "the last control point's distance to its target at the start"),
+    Column("handed", "", "what the simulator handed the controller beyond the seal: model (the model-based "
+                         "references), structure (which actuator moves which point: discovery given, as the "
+                         "paper's simulator did) or none"),
+    Column("end", "", "how the episode ended: reached, stopped (its observed poses within sigma, its true ones "
+                      "not), budget (every step spent) or diverged (its simulation failed)"),
 )
 STEP_COLUMNS_DOC: tuple[Column, ...] = (
     Column("cell", "", "the cell's index"),

@@ -18,7 +18,6 @@ from __future__ import annotations
 import math
 
 import torch
-from pytorch_kinematics.transforms import rotation_conversions as _rc
 
 Tensor = torch.Tensor
 
@@ -131,23 +130,53 @@ def qslerp(a: Tensor, b: Tensor, s: Tensor | float) -> Tensor:
 
 
 def matrix_to_quat(R: Tensor) -> Tensor:
-    """Rotation matrices (..., 3, 3) to canonical unit quaternions (..., 4)."""
-    return qcanon(_rc.matrix_to_quaternion(R))
+    """Rotation matrices (..., 3, 3) to canonical unit quaternions (..., 4), by Shepperd's
+    method: of the four ways to read q from R, the one whose divisor (4 |q_c|, c the largest
+    of |w|, |x|, |y|, |z|; of equals, the first) is largest, which is exact to rounding."""
+    m = R
+    trace = m[..., 0, 0] + m[..., 1, 1] + m[..., 2, 2]
+    four = torch.stack((1 + trace, 1 + m[..., 0, 0] - m[..., 1, 1] - m[..., 2, 2],
+                        1 - m[..., 0, 0] + m[..., 1, 1] - m[..., 2, 2],
+                        1 - m[..., 0, 0] - m[..., 1, 1] + m[..., 2, 2]), -1)  # 4 q_c^2
+    d21, d02, d10 = m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]
+    s21, s02, s10 = m[..., 2, 1] + m[..., 1, 2], m[..., 0, 2] + m[..., 2, 0], m[..., 1, 0] + m[..., 0, 1]
+    # each candidate times 4 q_c (rows: c = w, x, y, z)
+    cand = torch.stack((torch.stack((four[..., 0], d21, d02, d10), -1),
+                        torch.stack((d21, four[..., 1], s10, s02), -1),
+                        torch.stack((d02, s10, four[..., 2], s21), -1),
+                        torch.stack((d10, s02, s21, four[..., 3]), -1)), -2)
+    c = four.argmax(-1, keepdim=True)  # the first of equal largest
+    best = cand.gather(-2, c.unsqueeze(-1).expand(*c.shape[:-1], 1, 4)).squeeze(-2)
+    q = best / (2 * four.gather(-1, c).clamp(min=1e-300).sqrt())
+    return qcanon(q / q.norm(dim=-1, keepdim=True))
 
 
 def quat_to_matrix(q: Tensor) -> Tensor:
     """Unit quaternions (..., 4) to rotation matrices (..., 3, 3)."""
-    return _rc.quaternion_to_matrix(q)
+    w, x, y, z = q.unbind(-1)
+    two = 2.0 / (q * q).sum(-1)
+    return torch.stack((1 - two * (y * y + z * z), two * (x * y - z * w), two * (x * z + y * w),
+                        two * (x * y + z * w), 1 - two * (x * x + z * z), two * (y * z - x * w),
+                        two * (x * z - y * w), two * (y * z + x * w), 1 - two * (x * x + y * y)),
+                       -1).unflatten(-1, (3, 3))
 
 
 def quat_to_euler_zyx(q: Tensor) -> Tensor:
     """ZYX Euler angles ``(z, y, x)`` in radians, ``R = Rz(z) Ry(y) Rx(x)``: (..., 3)."""
-    return _rc.matrix_to_euler_angles(quat_to_matrix(q), "ZYX")
+    R = quat_to_matrix(q)
+    return torch.stack((torch.atan2(R[..., 1, 0], R[..., 0, 0]), torch.asin((-R[..., 2, 0]).clamp(-1.0, 1.0)),
+                        torch.atan2(R[..., 2, 1], R[..., 2, 2])), -1)
 
 
 def euler_zyx_to_quat(zyx: Tensor) -> Tensor:
-    """Inverse of :func:`quat_to_euler_zyx`."""
-    return matrix_to_quat(_rc.euler_angles_to_matrix(zyx, "ZYX"))
+    """Inverse of :func:`quat_to_euler_zyx`: ``Rz(z) Ry(y) Rx(x)`` as a quaternion."""
+    half = 0.5 * zyx
+    c, s = torch.cos(half), torch.sin(half)
+    zero = torch.zeros_like(half[..., 0])
+    qz = torch.stack((c[..., 0], zero, zero, s[..., 0]), -1)
+    qy = torch.stack((c[..., 1], zero, s[..., 1], zero), -1)
+    qx = torch.stack((c[..., 2], s[..., 2], zero, zero), -1)
+    return qcanon(qmul(qmul(qz, qy), qx))
 
 
 # ------------------------------------------------------------------ dual quaternions

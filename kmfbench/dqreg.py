@@ -94,11 +94,6 @@ def linear_model(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0, weights: Ten
     return w, h0
 
 
-def linear_init(D: Tensor, g: Tensor, ridge: float | Tensor = 0.0) -> Tensor:
-    """Least-squares weights of the linearised problem: (P, n, k, 8), (P, n, 8) -> (P, k)."""
-    return linear_model(D, g, ridge)[0]
-
-
 class Problem:
     """P DQreg problems with their constants precomputed: D (P, n, k, 8), g (P, n, 8).
 

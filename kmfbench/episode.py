@@ -13,13 +13,12 @@ plant (a clamped step is still a step) when ``limits`` is on.
 from __future__ import annotations
 
 import dataclasses
-import math
 import time
 from dataclasses import dataclass
 
 import torch
 
-from kmfbench import dq, seeding
+from kmfbench import dq, seeding, worlds
 from kmfbench.contract import DEFAULT_BUDGET, DEFAULT_SIGMA
 from kmfbench.controllers.base import Context, Controller, Phase
 from kmfbench.robots.model import Robot
@@ -53,6 +52,13 @@ class Episodes:
     limits: bool = True  #: clamp to the robot's joint limits
     change: Change | None = None
     model_robot: Robot | None = None  #: a model-based controller's model (default: robot)
+    world: str = "kinematic"  #: the world's name (:mod:`kmfbench.worlds`)
+    world_settings: dict = dataclasses.field(default_factory=dict)  #: its settings
+    gain_error: float = 0.0  #: the nuisances (:mod:`kmfbench.worlds.nuisances`)
+    actuation_noise: float = 0.0
+    backlash: float = 0.0
+    camera: str = "world"
+    actuators: str = "listed"
 
     def __post_init__(self):
         if self.enabled is None:
@@ -79,97 +85,14 @@ class Result:
     trace_phase: Tensor  #: (B, T + 1) long, -1 where no step (index 0 and after the end)
     trace_q: Tensor  #: (B, T + 1, M) joint values
     wall_s: float = 0.0
+    handed: str = "none"  #: what the simulator handed the controller beyond the seal: none, structure, model
+    diverged: Tensor | None = None  #: (B,) bool: the simulation failed (the episode ended, failed)
+    model_kind: str | None = None  #: the model the references were handed: true or nominal
 
     def cpu(self) -> Result:
         """The same result with every tensor on the CPU."""
         return dataclasses.replace(self, **{f.name: getattr(self, f.name).cpu() for f in dataclasses.fields(self)
                                             if isinstance(getattr(self, f.name), torch.Tensor)})
-
-
-class _PlantModel:
-    """The model access of a model-based controller: true joints, its own model's Jacobian."""
-
-    def __init__(self, plant: _Plant, robot: Robot):
-        self.plant, self.robot = plant, robot
-
-    def joints(self) -> Tensor:
-        return self.plant.q[:, self.plant.enabled]
-
-    def poses(self) -> Tensor:
-        return self.robot.fk(self.plant.q, self.plant.points)
-
-    def jacobian(self) -> Tensor:
-        J = self.robot.jacobian(self.plant.q, self.plant.points)
-        return J[..., self.plant.enabled]
-
-    def _full_at(self, q: Tensor) -> Tensor:
-        """(B, R, m) enabled-joint values -> (B * R, M) every joint's value."""
-        B, R, _ = q.shape
-        full = self.plant.q.unsqueeze(1).expand(B, R, -1).clone()
-        full[..., self.plant.enabled] = q
-        return full.reshape(B * R, -1)
-
-    def fk_at(self, q: Tensor) -> Tensor:
-        B, R, _ = q.shape
-        return self.robot.fk(self._full_at(q), self.plant.points).view(B, R, len(self.plant.points), 8)
-
-    def jacobian_at(self, q: Tensor) -> Tensor:
-        B, R, m = q.shape
-        J = self.robot.jacobian(self._full_at(q), self.plant.points)[..., self.plant.enabled]
-        return J.view(B, R, len(self.plant.points), 6, m)
-
-    def limits(self) -> tuple[Tensor, Tensor]:
-        lo, hi = self.robot.lower[self.plant.enabled], self.robot.upper[self.plant.enabled]
-        if not self.plant.ep.limits:
-            return torch.full_like(lo, -torch.inf), torch.full_like(hi, torch.inf)
-        return lo, hi
-
-
-class _Plant:
-    """The simulated robot and camera."""
-
-    def __init__(self, ep: Episodes):
-        self.ep = ep
-        self.robot = ep.robot
-        self.points = ep.points
-        self.enabled = torch.tensor(ep.enabled, dtype=torch.long)
-        self.q = ep.robot.check_joints(ep.q0).clone()
-        if ep.limits:
-            self.q = ep.robot.clamp(self.q)
-        n, T = len(ep.points), ep.budget
-        if ep.noise_mm > 0 or ep.noise_deg > 0:
-            noise = torch.stack([torch.randn(T + 1, n, 6, generator=seeding.generator(s, "noise"),
-                                             dtype=self.q.dtype, device="cpu") for s in ep.seeds]).to(self.q.device)
-            self.noise = noise * torch.tensor([ep.noise_mm / 1000] * 3 + [math.radians(ep.noise_deg)] * 3,
-                                              dtype=self.q.dtype)
-        else:
-            self.noise = None
-        self.t = 0
-        if ep.change is not None and ep.change.step == 0:
-            self.robot = ep.change.robot
-        self.true = self.robot.fk(self.q, self.points)
-
-    def observe(self) -> Tensor:
-        if self.noise is None:
-            return self.true
-        e = self.noise[:, self.t]  # (B, n, 6)
-        return dq.apply_rel(self.true, dq.from_pose(e[..., :3], dq.from_rotvec(e[..., 3:])))
-
-    def actuate(self, dq_cmd: Tensor, active: Tensor) -> Tensor:
-        """Move the active episodes' enabled joints; returns the increments made (B, m)."""
-        q_new = self.q.clone()
-        q_new[:, self.enabled] = q_new[:, self.enabled] + dq_cmd
-        if self.ep.limits:
-            q_new = self.robot.clamp(q_new)
-        q_new = torch.where(active.unsqueeze(-1), q_new, self.q)
-        applied = (q_new - self.q)[:, self.enabled]
-        self.q = q_new
-        self.t += 1
-        ch = self.ep.change
-        if ch is not None and self.t == ch.step:
-            self.robot = ch.robot
-        self.true = self.robot.fk(self.q, self.points)
-        return applied
 
 
 def structure(robot: Robot, points: list[str], enabled: list[int]) -> Tensor:
@@ -180,62 +103,86 @@ def structure(robot: Robot, points: list[str], enabled: list[int]) -> Tensor:
 def run(ep: Episodes, controller: Controller) -> Result:
     """Run the episodes to the end with ``controller``."""
     t_start = time.perf_counter()
-    plant = _Plant(ep)
+    world = worlds.build(ep, calibrated=controller.needs_model)
     B, n, T = len(ep.seeds), len(ep.points), ep.budget
-    dtype = plant.q.dtype
+    q = world.state()
+    dtype = q.dtype
     targets = ep.targets.to(dtype)
-    ctx = Context(n_actuators=len(ep.enabled), n_points=n, seeds=list(ep.seeds), budget=T,
-                  structure=structure(ep.robot, ep.points, ep.enabled))
+    seen = world.targets(targets)  # as the controller is given them
+    ctx = Context(n_actuators=len(ep.enabled), n_points=n, budget=T,
+                  streams=[seeding.controller_seed(s) for s in ep.seeds])
+    if controller.needs_model or controller.wants_structure:  # the simulator hands S over
+        ctx.structure = world.structure()
     if controller.needs_model:
-        ctx.model = _PlantModel(plant, ep.model_robot or ep.robot)
+        ctx.model = world.model()
 
     nan = float("nan")
     tr_dist = torch.full((B, T + 1, n), nan, dtype=dtype)
     tr_pos, tr_rot = tr_dist.clone(), tr_dist.clone()
     tr_phase = torch.full((B, T + 1), -1, dtype=torch.long)
-    tr_q = torch.full((B, T + 1, plant.q.shape[1]), nan, dtype=dtype)
+    tr_q = torch.full((B, T + 1, q.shape[1]), nan, dtype=dtype)
     steps = torch.zeros(B, dtype=torch.long)
     phase_steps = torch.zeros(B, 3, dtype=torch.long)
     success = torch.zeros(B, dtype=torch.bool)
     done = torch.zeros(B, dtype=torch.bool)
 
-    def record(t: int, rows: Tensor) -> None:
-        d = dq.dist(plant.true, targets)
-        pos, rot = dq.pose_error(plant.true, targets)
-        tr_dist[rows, t], tr_pos[rows, t], tr_rot[rows, t] = d[rows], pos[rows], rot[rows]
-        tr_q[rows, t] = plant.q[rows]
+    diverged = torch.zeros(B, dtype=torch.bool)
 
-    def check(active: Tensor) -> None:
-        reached = (dq.dist(plant.observe(), targets) < ep.sigma).all(-1) & active
-        truly = (dq.dist(plant.true, targets) < ep.sigma).all(-1)
+    def record(t: int, rows: Tensor) -> None:
+        true = world.poses()
+        d = dq.dist(true, targets)
+        pos, rot = dq.pose_error(true, targets)
+        tr_dist[rows, t], tr_pos[rows, t], tr_rot[rows, t] = d[rows], pos[rows], rot[rows]
+        tr_q[rows, t] = world.state()[rows]
+
+    def check(active: Tensor, obs: Tensor) -> None:
+        reached = (dq.dist(obs, seen) < ep.sigma).all(-1) & active
+        truly = (dq.dist(world.poses(), targets) < ep.sigma).all(-1)
         success[reached] = truly[reached]
         done[reached] = True
+        failed = world.diverged().cpu() & active
+        diverged[failed] = True
+        success[failed] = False
+        done[failed] = True
 
     all_rows = torch.ones(B, dtype=torch.bool)
     record(0, all_rows)
-    check(all_rows)
-    obs = plant.observe()
-    controller.reset(obs, targets, ctx)
+    obs = world.observe()
+    check(all_rows, obs)
+    controller.reset(obs, seen, ctx)
     for t in range(1, T + 1):
         active = ~done
         if not active.any():
             break
         cmd, phase = controller.act(obs, active)
         cmd = torch.where(active.unsqueeze(-1), cmd.to(dtype), torch.zeros_like(cmd, dtype=dtype))
-        applied = plant.actuate(cmd, active)
-        obs = plant.observe()
+        applied = world.actuate(cmd, active)
+        obs = world.observe()
         controller.observe(obs, applied, active)
         steps += active.long()
         phase_steps[active, phase[active]] += 1
         tr_phase[active, t] = phase[active]
         record(t, active)
-        check(active)
-    d_end = dq.dist(plant.true, targets)
-    pos_end, rot_end = dq.pose_error(plant.true, targets)
+        check(active, obs)
+    true = world.poses()
+    d_end = dq.dist(true, targets)
+    pos_end, rot_end = dq.pose_error(true, targets)
     return Result(success=success, steps=steps, phase_steps=phase_steps, final_dist=d_end,
                   final_pos_mm=pos_end, final_rot_deg=rot_end, trace_dist=tr_dist,
                   trace_pos_mm=tr_pos, trace_rot_deg=tr_rot, trace_phase=tr_phase, trace_q=tr_q,
-                  wall_s=time.perf_counter() - t_start)
+                  wall_s=time.perf_counter() - t_start,
+                  handed="model" if ctx.model is not None else "structure" if ctx.structure is not None else "none",
+                  diverged=diverged, model_kind=world.model_kind if ctx.model is not None else None)
+
+
+def end_reason(res: Result, b: int) -> str:
+    """How episode b ended: reached (success), stopped (its observed poses were within sigma,
+    its true ones not), budget (every step spent) or diverged (its simulation failed)."""
+    if res.diverged is not None and bool(res.diverged[b]):
+        return "diverged"
+    if bool(res.success[b]):
+        return "reached"
+    return "stopped" if int(res.steps[b]) < res.trace_dist.shape[1] - 1 else "budget"
 
 
 def result_rows(res: Result) -> list[dict]:
@@ -256,5 +203,7 @@ def result_rows(res: Result) -> list[dict]:
             "control_steps": int(res.phase_steps[b, Phase.CONTROL]),
             "start_dist": float(res.trace_dist[b, 0].max()),
             "ee_start_dist": float(res.trace_dist[b, 0, -1]),
+            "handed": res.handed,
+            "end": end_reason(res, b),
         })
     return rows

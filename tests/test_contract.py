@@ -50,7 +50,7 @@ def test_the_least_spanned_direction_does_not_rest_on_an_arbitrary_basis():
     ctrl = controllers.make("kmf")
     obs = torch.zeros(B, 1, 8, dtype=F64)
     obs[..., 0] = 1
-    ctx = Context(n_actuators=m, n_points=1, seeds=[4, 4, 9], budget=30,
+    ctx = Context(n_actuators=m, n_points=1, streams=[4, 4, 9], budget=30,
                   structure=torch.ones(1, m, dtype=torch.bool))
     ctrl.reset(obs, obs, ctx)
     g = torch.Generator().manual_seed(0)
@@ -59,14 +59,14 @@ def test_the_least_spanned_direction_does_not_rest_on_an_arbitrary_basis():
     prim[2] = prim[1]
     ctrl.memory.prim[:, :m] = prim
     ctrl.memory.count[:] = m
-    d = ctrl._least_spanned(torch.arange(B))
+    d = ctrl.explore.least_spanned(ctrl.memory, torch.arange(B))
     assert torch.allclose(d.norm(dim=-1), torch.ones(B, dtype=F64))
     assert torch.allclose(d[0], d[1], atol=1e-9)  # same seed: the same direction
     assert not torch.allclose(d[1], d[2], atol=1e-3)  # its own seed's direction
     # with one direction spanned least, that direction (up to its sign) is the answer
     prim[:, 3] *= 0.1
     ctrl.memory.prim[:, :m] = prim
-    d = ctrl._least_spanned(torch.arange(B))
+    d = ctrl.explore.least_spanned(ctrl.memory, torch.arange(B))
     assert torch.allclose(d.abs(), torch.eye(m, dtype=F64)[3].expand(B, m), atol=1e-9)
 
 
@@ -74,7 +74,7 @@ def test_the_least_spanned_direction_does_not_rest_on_an_arbitrary_basis():
 README_RESULT_COLUMNS = """study, cell, robot, controller, arrangement,
   control_points, dof, task, seed, success, steps, final_dist, pos_err_mm, rot_err_deg,
   explore_steps, wall_s, discovery_steps, control_steps, ee_pos_err_mm, ee_rot_err_deg,
-  start_dist, ee_start_dist"""
+  start_dist, ee_start_dist, handed, end"""
 README_STEP_COLUMNS = "cell, seed, step, point, dist, pos_err_mm, rot_err_deg, phase"
 README_JOINT_COLUMNS = "cell, seed, step, joint, value"
 README_SUMMARY_COLUMNS = """cell, step, point, episodes, dist_q25,

@@ -249,3 +249,21 @@ def test_safe_sqrt_has_a_zero_gradient_at_zero():
     y = dq.safe_sqrt(x)
     y.sum().backward()
     assert y.tolist() == [0.0, 2.0] and x.grad.tolist() == [0.0, 0.25]
+
+
+def test_the_rotation_conversions_agree_with_pytorch_kinematics():
+    """dq's own conversions (no kinematics library imported, so that a sealed controller can
+    use them) against pytorch-kinematics' (pytorch3d's), on random and edge rotations."""
+    from pytorch_kinematics.transforms import rotation_conversions as rc
+
+    g = torch.Generator().manual_seed(0)
+    q = torch.randn(500, 4, generator=g, dtype=torch.float64)
+    q = torch.cat([q / q.norm(dim=-1, keepdim=True), torch.eye(4, dtype=torch.float64),
+                   torch.tensor([[0.0, 0.5 ** 0.5, 0.5 ** 0.5, 0.0]], dtype=torch.float64)])
+    R = rc.quaternion_to_matrix(q)
+    assert torch.allclose(dq.quat_to_matrix(q), R, atol=1e-15, rtol=0)
+    assert torch.allclose(dq.matrix_to_quat(R), dq.qcanon(rc.matrix_to_quaternion(R)), atol=1e-14, rtol=0)
+    zyx = rc.matrix_to_euler_angles(R, "ZYX")
+    assert torch.allclose(dq.quat_to_euler_zyx(q), zyx, atol=1e-13, rtol=0)
+    want = dq.qcanon(rc.matrix_to_quaternion(rc.euler_angles_to_matrix(zyx, "ZYX")))
+    assert torch.allclose(dq.euler_zyx_to_quat(zyx), want, atol=1e-14, rtol=0)

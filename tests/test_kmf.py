@@ -5,9 +5,11 @@ import math
 import pytest
 import torch
 
-from kmfbench import checks, controllers, dq, dqreg, episode, lbfgs
+from kmfbench import checks, controllers, dq, dqreg, episode, lbfgs, worlds
 from kmfbench.controllers.base import Phase, PositionsFirst
-from kmfbench.controllers.kmf import KMF, KMFParams, adapted_ridge
+from kmfbench.controllers.damping import action_damping, adapted_ridge
+from kmfbench.controllers.kmf import KMF
+from kmfbench.controllers.kmf_params import Damping, Fit
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
 
@@ -154,13 +156,13 @@ def test_batch_equals_one_by_one_and_same_seed_same_result():
     ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
                          seeds, budget=60)
     for combine in ("averaged", "fused"):
-        batch = episode.run(ep, controllers.make("kmf-paper", {"combine": combine}))
-        again = episode.run(ep, controllers.make("kmf-paper", {"combine": combine}))
+        batch = episode.run(ep, controllers.make("kmf-paper", {"model": {"combine": combine}}))
+        again = episode.run(ep, controllers.make("kmf-paper", {"model": {"combine": combine}}))
         assert torch.equal(batch.steps, again.steps) and torch.equal(batch.trace_q, again.trace_q, )
         for i, s in enumerate(seeds if combine == "fused" else []):
             one = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3],
                                   ["link_3", "link_6", "link_9"], [s], budget=60)
-            alone = episode.run(one, controllers.make("kmf-paper", {"combine": combine}))
+            alone = episode.run(one, controllers.make("kmf-paper", {"model": {"combine": combine}}))
             assert int(alone.steps[0]) == int(batch.steps[i])
             assert bool(alone.success[0]) == bool(batch.success[i])
             assert torch.allclose(alone.trace_q[0], batch.trace_q[i], atol=1e-9, equal_nan=True)
@@ -234,17 +236,17 @@ def test_kmf_is_handed_only_poses_and_its_own_increments():
 def test_tracking_noise_is_seeded_and_has_the_requested_size():
     ep = paper_episodes(2, [5, 6], budget=5)
     ep.noise_mm, ep.noise_deg = 1.0, 0.5
-    plant = episode._Plant(ep)
+    plant = worlds.build(ep)
     obs = torch.stack([(plant.observe(), setattr(plant, "t", t))[0] for t in range(1, 6)])
-    pos, rot = dq.pose_error(obs, plant.true.expand_as(obs))
+    pos, rot = dq.pose_error(obs, plant.poses().expand_as(obs))
     assert 0.3 < float(pos.mean()) < 3.0 and 0.1 < float(rot.mean()) < 1.5  # ~ sqrt(3) sigma
-    assert torch.equal(episode._Plant(ep).noise, plant.noise)
+    assert torch.equal(worlds.build(ep).noise, plant.noise)
 
 
 def test_joint_limits_are_never_exceeded():
     ep = config_episodes("panda", [0.0, 0.0, 0.0, -0.1, 0.0, 0.1, 0.0], ["tool"], range(4), budget=40)
     ep.q0 = ep.robot.clamp(ep.q0)
-    res = episode.run(ep, controllers.make("kmf-paper", {"delta": 0.3, "max_action": 0.5}))
+    res = episode.run(ep, controllers.make("kmf-paper", {"explore": {"delta": 0.3}, "max_action": 0.5}))
     q = res.trace_q[~res.trace_q.isnan().any(-1)]
     assert (q >= ep.robot.lower - 1e-12).all() and (q <= ep.robot.upper + 1e-12).all()
     assert math.isclose(float(q[:, 3].max()), -0.0698, abs_tol=1e-9)  # it did press against a limit
@@ -285,8 +287,8 @@ def test_the_proximal_solve_decreases_dqreg_from_the_linear_start_and_keeps_it_w
 
 
 def test_the_local_models_of_kmf_solve_dqreg_with_lbfgs():
-    p = controllers.make("kmf-local").params
-    assert p.lbfgs_iters > 0 and p.proximal > 0 and controllers.make("kmf-paper").params.proximal == 0
+    p = controllers.make("kmf").params.fit
+    assert p.lbfgs_iters > 0 and p.proximal > 0 and controllers.make("kmf-paper").params.fit.proximal == 0
 
 
 def test_the_papers_printed_target_starts_0_425_from_home():
@@ -308,11 +310,11 @@ def test_the_excite_move_tapers_in_proportion_to_the_distance_left():
 
     def moved(**params):
         ep = config_episodes("kmf9", q_target, ["link_9"], [0], budget=first_control, sigma=1e-9)
-        res = episode.run(ep, controllers.make("kmf-local", params))
+        res = episode.run(ep, controllers.make("kmf", {"explore": params}))
         assert int(res.trace_phase[0, first_control]) == Phase.CONTROL
         return res, res.trace_q[0, first_control] - res.trace_q[0, first_control - 1]
 
-    res, plain = moved(excite=0.0)
+    res, plain = moved(excite=0.0, excite_taper=None)
     _, full = moved(excite_taper=None)
     _, tapered = moved()  # the preset's taper: 0.15
     d = float(res.trace_dist[0, first_control - 1].max())
@@ -329,7 +331,7 @@ def test_a_kernel_on_pose_neighbours_with_unfilled_slots_gives_finite_actuations
     # weighs the unfilled slots too, which must not make the fit NaN
     ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
                          [0, 1], budget=40)
-    res = episode.run(ep, controllers.make("kmf-local", {"neighbours": "pose", "kernel": 0.1}))
+    res = episode.run(ep, controllers.make("kmf", {"model": {"neighbours": "pose", "kernel": 0.1}}))
     assert res.phase_steps[:, Phase.CONTROL].min() > 0
     for b, last in enumerate(res.steps.tolist()):  # the traces end with each episode
         assert torch.isfinite(res.trace_q[b, : last + 1]).all()
@@ -370,7 +372,7 @@ def test_positions_first_ignores_the_targets_rotations_until_every_point_is_with
     def run(targets, **params):
         ep = episode.Episodes(robot=robot, points=points, q0=torch.zeros(1, 9, dtype=F64), targets=targets,
                               seeds=[4], budget=30)
-        res = episode.run(ep, controllers.make("kmf-local", params))
+        res = episode.run(ep, controllers.make("kmf", {"positions": params}))
         return res.trace_q[0, :int(res.steps[0]) + 1]  # (NaN after the episode ends)
 
     def same(a, b, atol=0.0):
@@ -378,15 +380,15 @@ def test_positions_first_ignores_the_targets_rotations_until_every_point_is_with
 
     # never within 1 um, and no end on a stall: the same targets' positions give the same moves,
     # whatever their rotations (to the rounding of the turned targets' translations, 1e-17 m)
-    endless = {"position_first": 1e-6, "position_patience": None}
+    endless = {"first": 1e-6, "patience": None}
     assert same(run(target, **endless), run(turned, **endless), atol=1e-12)
-    assert not same(run(target, position_first=None), run(turned, position_first=None), atol=1e-3)
+    assert not same(run(target, first=None), run(turned, first=None), atol=1e-3)
     # within reach from the start (10 m): the phase ends at once, as if it were not there
-    assert same(run(target, position_first=10.0), run(target, position_first=None))
-    assert not same(run(target, **endless), run(target, position_first=None), atol=1e-3)
+    assert same(run(target, first=10.0), run(target, first=None))
+    assert not same(run(target, **endless), run(target, first=None), atol=1e-3)
     # with the default end on a stall the phase ends once the positions stop nearing, well before
     # the budget, and the rotations then move the arm
-    stalling = run(turned, position_first=1e-6)
+    stalling = run(turned, first=1e-6)
     assert stalling.shape[0] > 10 and not same(stalling, run(turned, **endless), atol=1e-3)
 
 
@@ -424,7 +426,7 @@ def test_positions_first_ends_after_patience_steps_without_a_five_percent_gain()
 
 
 def test_the_adaptive_ridge_halves_after_a_good_prediction_and_doubles_after_a_miss():
-    p = KMFParams(ridge=0.01, ridge_min=1e-4, ridge_good=0.3, ridge_bad=0.6)
+    p = Fit(ridge=0.01, ridge_min=1e-4, ridge_good=0.3, ridge_bad=0.6)
     ridge = torch.tensor([0.01, 0.01, 2e-4, 0.004, 0.004, 0.004], dtype=F64)
     miss = torch.tensor([0.1, 0.9, 0.1, 0.45, 0.29, 0.61], dtype=F64)
     want = torch.tensor([0.005, 0.01, 1e-4, 0.004, 0.002, 0.008], dtype=F64)  # capped at ridge, floored at ridge_min
@@ -434,10 +436,10 @@ def test_the_adaptive_ridge_halves_after_a_good_prediction_and_doubles_after_a_m
 def test_an_adaptive_ridge_pinned_to_one_value_is_the_fixed_ridge_and_the_preset_adapts_within_its_bounds():
     ep = config_episodes("kmf9", [0.4, -0.3, 0.5, 0.2, -0.4, 0.3, 0.6, -0.5, 0.2], ["link_3", "link_6", "link_9"],
                          [0, 1, 2], budget=60)
-    fixed = episode.run(ep, controllers.make("kmf-local", {"ridge_min": None, "ridge": 0.003}))
-    pinned = episode.run(ep, controllers.make("kmf-local", {"ridge_min": 0.003, "ridge": 0.003}))
+    fixed = episode.run(ep, controllers.make("kmf", {"fit": {"ridge_min": None, "ridge": 0.003}}))
+    pinned = episode.run(ep, controllers.make("kmf", {"fit": {"ridge_min": 0.003, "ridge": 0.003}}))
     assert torch.allclose(fixed.trace_q, pinned.trace_q, atol=0, rtol=0, equal_nan=True)
-    adaptive = controllers.make("kmf-local")
+    adaptive = controllers.make("kmf")
     res = episode.run(ep, adaptive)
     assert res.success.all()
     r = adaptive.ridge
@@ -521,7 +523,7 @@ def test_kmf_local_explores_min_m_6n_orthogonal_steps_where_m_exceeds_6n_and_dis
     moves, one joint at a time, then control, k = 9 + 3."""
     q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
     ep = config_episodes("kmf9", q_target, ["link_9"], [0, 1], budget=30)
-    kmf = controllers.make("kmf-local")
+    kmf = controllers.make("kmf")
     res = episode.run(ep, kmf)
     assert kmf.k == 6 + 3
     assert (res.phase_steps[:, Phase.DISCOVERY] == 0).all()
@@ -532,7 +534,7 @@ def test_kmf_local_explores_min_m_6n_orthogonal_steps_where_m_exceeds_6n_and_dis
     assert (moves[0] - moves[1]).abs().max() > 1e-3  # two seeds, two bases
 
     ep = config_episodes("kmf9", q_target, ["link_3", "link_6", "link_9"], [0, 1], budget=30)
-    kmf = controllers.make("kmf-local")
+    kmf = controllers.make("kmf")
     res = episode.run(ep, kmf)
     assert kmf.k == 9 + 3
     assert (res.trace_phase[:, 1:10] == Phase.DISCOVERY).all() and (res.trace_phase[:, 10] == Phase.CONTROL).all()
@@ -545,8 +547,8 @@ def test_without_discovery_the_fused_fit_acts_as_with_the_simulators_structure()
     the simulator, or every actuator taken to move every point) changes no actuation."""
     ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
                          [0, 1, 2], budget=60)
-    none = episode.run(ep, controllers.make("kmf-local", {"discovery": "none"}))
-    given = episode.run(ep, controllers.make("kmf-local", {"discovery": "given"}))
+    none = episode.run(ep, controllers.make("kmf", {"discovery": "none"}))
+    given = episode.run(ep, controllers.make("kmf", {"discovery": "given"}))
     # the simulator's S is not all ones
     assert not episode.structure(ep.robot, ep.points, list(range(9))).all()
     assert none.success.all() and torch.equal(none.steps, given.steps)
@@ -556,18 +558,18 @@ def test_without_discovery_the_fused_fit_acts_as_with_the_simulators_structure()
 
 def test_k_over_rank_overrides_k_and_k_over_actuators():
     ep = config_episodes("kmf9", [0.1] * 9, ["link_9"], [0], budget=3)
-    kmf = controllers.make("kmf-paper", {"k": 4, "k_over_actuators": 3, "k_over_rank": 2})
+    kmf = controllers.make("kmf-paper", {"model": {"k": 4, "k_over_rank": 2}})
     episode.run(ep, kmf)
     assert kmf.k == 6 + 2
-    kmf = controllers.make("kmf-paper", {"k": 4, "k_over_actuators": 3})
+    kmf = controllers.make("kmf-paper", {"model": {"k": 4, "k_over_actuators": 3}})
     episode.run(ep, kmf)
     assert kmf.k == 9 + 3
 
 
 @pytest.mark.parametrize("bad", [-1, "ranks", 2.5, True])
 def test_explore_steps_takes_a_count_or_rank_and_says_so(bad):
-    with pytest.raises(KmfbenchError, match=r"explore_steps is a number of steps .* or 'rank' \(got "):
-        controllers.params_for("kmf-local", {"explore_steps": bad})
+    with pytest.raises(KmfbenchError, match=r"steps is a number of steps .* or 'rank' \(got "):
+        controllers.params_for("kmf", {"explore": {"steps": bad}})
 
 
 def test_the_exploring_start_is_batch_invariant():
@@ -579,10 +581,10 @@ def test_the_exploring_start_is_batch_invariant():
     q_t[1] = 0.0  # at its target from the start
     ep = episode.Episodes(robot=robot, points=["link_9"], q0=torch.zeros(4, 9, dtype=F64),
                           targets=robot.fk(q_t, ["link_9"]), seeds=[3, 9, 4, 8], budget=60)
-    batch = episode.run(ep, controllers.make("kmf-local"))
+    batch = episode.run(ep, controllers.make("kmf"))
     assert batch.success[[0, 2, 3]].all() and int(batch.steps[1]) == 0
     for b in range(4):
-        one = episode.run(checks.rows(ep, [b]), controllers.make("kmf-local"))
+        one = episode.run(checks.rows(ep, [b]), controllers.make("kmf"))
         last = int(batch.steps[b])
         assert int(one.steps[0]) == last
         assert torch.equal(one.trace_q[0, : last + 1], batch.trace_q[b, : last + 1])
@@ -605,11 +607,11 @@ def test_a_stall_pressed_against_a_joint_limit_escapes_away_from_it():
     ep = episode.Episodes(robot=robot, points=["tool"], q0=home.expand(B, -1).clone(),
                           targets=robot.fk(q_targets, ["tool"]), seeds=list(range(B)), budget=150, sigma=0.003,
                           limits=True)
-    stuck = episode.run(ep, controllers.make("kmf-local", {"limit_escape": None}))
+    stuck = episode.run(ep, controllers.make("kmf", {"escape": {"distance": None}}))
     q_end = torch.stack([stuck.trace_q[b, int(stuck.steps[b])] for b in range(B)])
     pressed = ~stuck.success & ((robot.upper[3] - q_end[:, 3]).abs() < 2e-3)
     assert int(pressed.sum()) >= 12, pressed  # 15 of 18 on the machine the reports ran on
-    freed = episode.run(ep, controllers.make("kmf-local"))
+    freed = episode.run(ep, controllers.make("kmf"))
     assert int(freed.success.sum()) >= 15, freed.success  # 17 of 18
     # an escape moves the actuators a limit cut, and only those: here joint 4 alone, 0.8 rad
     # away from its upper limit the first time; three escapes at most
@@ -635,13 +637,13 @@ def test_the_rank_scaled_action_damping_damps_a_redundant_robot_as_much_as_an_ar
     target = _linear_displacements(y).view(1, 1, 8)
     moved = {}
     for scale in ("actuators", "rank"):
-        p = KMFParams(action_damping=0.05, damping_scale=scale)
+        p = Damping(action=0.05, scale=scale)
         for m in (8, 24):
             V = torch.linalg.qr(torch.randn(m, 6, generator=g, dtype=F64)).Q  # (m, 6) orthonormal columns
             J = U @ torch.diag(sv) @ V.T  # (6, m)
             A = 0.01 * torch.linalg.qr(torch.randn(m, m, generator=g, dtype=F64)).Q  # (k, m), k = m
             D = _linear_displacements(A @ J.T).view(1, 1, m, 8)
-            mu = controllers.kmf.action_damping(p, m, 1)
+            mu = action_damping(p, m, 1)
             w = dqreg.solve(D, target, max_iter=0, primitives=A.unsqueeze(0), action_damping=mu)
             moved[scale, m] = J @ (w @ A).squeeze(0)  # J b, b = A^T w
     assert torch.allclose(moved["rank", 8], moved["rank", 24], atol=1e-12)
@@ -649,16 +651,17 @@ def test_the_rank_scaled_action_damping_damps_a_redundant_robot_as_much_as_an_ar
     assert (moved["actuators", 24] - y).norm() < (moved["actuators", 8] - y).norm()
 
 
-def test_kmf_local_scales_its_action_damping_by_m_over_min_m_6n():
+def test_kmf_scales_its_action_damping_by_m_over_min_m_6n():
     """kmf9's end effector (9 actuators, rank 6): the preset acts as the damping 1.5 times
     as large relative to all actuators; with three points (rank 9) as the same damping."""
     q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
     for points, factor in ((["link_9"], 1.5), (["link_3", "link_6", "link_9"], 1.0)):
         ep = config_episodes("kmf9", q_target, points, [0, 1], budget=40)
-        rank = episode.run(ep, controllers.make("kmf-local", {"posture": 0.0}))
-        same = episode.run(ep, controllers.make("kmf-local", {"damping_scale": "actuators",
-                                                              "action_damping": 0.01 * factor, "posture": 0.0}))
-        plain = episode.run(ep, controllers.make("kmf-local", {"damping_scale": "actuators", "posture": 0.0}))
+        rank = episode.run(ep, controllers.make("kmf", {"damping": {"posture": 0.0, "posture_taper": None}}))
+        same = episode.run(ep, controllers.make("kmf", {"damping": {
+            "scale": "actuators", "action": 0.01 * factor, "posture": 0.0, "posture_taper": None}}))
+        plain = episode.run(ep, controllers.make("kmf", {"damping": {"scale": "actuators", "posture": 0.0,
+                                                                                    "posture_taper": None}}))
         assert torch.equal(rank.trace_q.nan_to_num(), same.trace_q.nan_to_num())
         assert torch.equal(rank.trace_q.nan_to_num(), plain.trace_q.nan_to_num()) == (factor == 1.0)
 
@@ -721,15 +724,16 @@ def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_w
     joints end nearer their start with it than without, on average over the episodes."""
     q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
     ep = config_episodes("kmf9", q_target, ["link_3", "link_6", "link_9"], [0, 1], budget=40)
-    with_it = episode.run(ep, controllers.make("kmf-local"))
-    without = episode.run(ep, controllers.make("kmf-local", {"posture": 0.0}))
+    with_it = episode.run(ep, controllers.make("kmf"))
+    without = episode.run(ep, controllers.make("kmf", {"damping": {"posture": 0.0, "posture_taper": None}}))
     assert torch.equal(with_it.trace_q.nan_to_num(), without.trace_q.nan_to_num())
     robot = registry.load("snake20")
     q_target = torch.linspace(-0.4, 0.4, 20, dtype=F64).roll(7)
     ep = config_episodes("snake20", q_target, [robot.end_link], list(range(6)), budget=60)
     ends = []
     for posture in (0.02, 0.0):
-        r = episode.run(ep, controllers.make("kmf-local", {"posture": posture}))
+        damping = {"posture": posture, "posture_taper": 0.15 if posture else None}
+        r = episode.run(ep, controllers.make("kmf", {"damping": damping}))
         last = r.trace_q[torch.arange(6), r.steps]  # the joints after the last step
         ends.append(last.norm(dim=-1).mean())
         if posture:
@@ -737,6 +741,6 @@ def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_w
     assert ends[0] < 0.9 * ends[1], ends
     # each episode's damping is its own: an episode alone runs as in the batch
     alone = episode.run(config_episodes("snake20", q_target, [robot.end_link], [4], budget=60),
-                        controllers.make("kmf-local"))
+                        controllers.make("kmf"))
     assert int(alone.steps[0]) == int(batch.steps[4])
     assert torch.allclose(alone.trace_q[0], batch.trace_q[4], atol=1e-9, equal_nan=True)

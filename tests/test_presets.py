@@ -15,14 +15,27 @@ def test_kmf_paper_keeps_the_papers_structure():
     ctrl = controllers.make("kmf-paper")
     p = ctrl.params
     assert isinstance(ctrl, KMF)
-    assert p.k == 4 and p.k_over_actuators is None  # "k = 4 nearest neighbours" (Section 5)
-    assert p.neighbours == "pose"  # nearest observations, not the latest
-    assert p.combine == "averaged" and p.eta is None  # eqs. 26-28 with equal weights
+    assert p.model.k == 4 and p.model.k_over_actuators is None  # "k = 4 nearest neighbours" (Section 5)
+    assert p.model.neighbours == "pose"  # nearest observations, not the latest
+    assert p.model.combine == "averaged" and p.model.averaging in (None, "per_point")  # eqs. 26-28, equal weights
     assert p.discovery == "move"  # eq. 17, counted as steps
-    assert p.exploration == "random" and p.excite == 0 and p.dither == 0  # eq. 18 primitives only
-    assert p.fused_loss == "distances"  # eq. 29 sums DQdist when fused
-    assert p.solver == "batched" and p.lbfgs_iters > 0  # DQreg by L-BFGS
-    assert controllers.make("kmf-paper", {"combine": "fused"}).params.combine == "fused"
+    assert p.explore.kind == "random" and p.explore.excite == 0  # eq. 18 primitives only
+    assert p.fit.lbfgs_iters > 0 and p.fit.proximal == 0  # DQreg by L-BFGS, as printed
+    assert p.damping.action == 0 and p.damping.posture == 0 and p.escape.distance is None
+    assert controllers.make("kmf-paper", {"model": {"combine": "fused"}}).params.model.combine == "fused"
+
+
+def test_the_presets_have_their_true_names_and_the_old_name_warns():
+    assert set(controllers.PRESETS) == {"kmf", "kmf-paper", "screws", "broyden", "oracle", "oracle-servo"}
+    import pytest
+
+    with pytest.warns(FutureWarning, match="'kmf-local' is now called 'kmf'"):
+        old = controllers.make("kmf-local")
+    assert old.params == controllers.make("kmf").params and isinstance(old, KMF)
+    from kmfbench.controllers.screws import Screws
+
+    screws = controllers.make("screws")
+    assert isinstance(screws, Screws) and not isinstance(screws, KMF)
 
 
 def one_sided_fisher(k1: int, k2: int, n: int) -> float:

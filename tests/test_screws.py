@@ -1,6 +1,9 @@
-"""The screws model of kmf: the discovery moves' screw displacements as the robot's product
-of exponentials, against the robot's own forward kinematics (pytorch-kinematics), and the
-default kmf that plans on it."""
+"""The screws planner: the moves' screw displacements as the robot's product of exponentials,
+against the robot's own forward kinematics (pytorch-kinematics), in any listing order, and
+the planner that plans on it and hands an episode to kmf where it fails."""
+
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -8,8 +11,9 @@ import torch
 import yaml
 
 from kmfbench import checks, controllers, dq, episode
-from kmfbench.controllers import screws
+from kmfbench.controllers import poe
 from kmfbench.controllers.base import Phase
+from kmfbench.controllers.screws import chain_orders
 from kmfbench.robots import dh, registry
 from kmfbench.robots.model import Robot
 
@@ -58,12 +62,12 @@ def test_the_discovery_moves_give_the_robots_forward_kinematics_and_jacobian(tmp
         torch.rand(B, m, generator=g, dtype=F64) < 0.5, -1.0, 1.0)
     start, moves = discovery_moves(robot, q0, links, amounts)
     x = 2.0 * torch.rand(B, m, generator=g, dtype=F64) - 1.0  # up to 1 rad (or m) from the start
-    model = screws.poses(start, moves, amounts, x)
+    model = poe.poses(start, moves, amounts, x)
     assert dq.dist(model, robot.fk(q0 + x, links)).max() < 1e-9
-    here, J = screws.jacobian(start, moves, amounts, x)
+    here, J = poe.jacobian(start, moves, amounts, x)
     assert torch.allclose(J, robot.jacobian(q0 + x, links).flatten(1, 2), atol=1e-5)
     # the order matters: the product from the tip (the moves listed the other way) is wrong
-    rev = screws.poses(start, moves.flip(-2), amounts.flip(-1), x.flip(-1))
+    rev = poe.poses(start, moves.flip(-2), amounts.flip(-1), x.flip(-1))
     assert dq.dist(rev, robot.fk(q0 + x, links)).max() > 1e-2
 
 
@@ -80,12 +84,12 @@ def test_a_move_stopped_at_a_limit_and_its_retry_make_one_screw():
     q2[0, 4] -= 0.05  # the retry
     X = dq.mul(dq.mul(dq.conj(start), robot.fk(q1, links)), dq.mul(dq.conj(robot.fk(q1, links)), robot.fk(q2, links)))
     x = torch.tensor([[0.0, 0.0, 0.0, 0.0, 0.7, 0.0, 0.0, 0.0, 0.0]], dtype=F64)
-    one = screws.poses(start, X.unsqueeze(-2), torch.tensor([[-0.04]], dtype=F64), x[:, 4:5])
+    one = poe.poses(start, X.unsqueeze(-2), torch.tensor([[-0.04]], dtype=F64), x[:, 4:5])
     assert dq.dist(one, robot.fk(q0 + x, links)).max() < 1e-9
 
 
-def test_kmf_plans_on_its_screws_and_takes_the_oracles_steps_after_its_moves():
-    """kmf9 with three points: the nine discovery moves, then the straight line to the
+def test_screws_plans_on_its_screws_and_takes_the_oracles_steps_after_its_moves():
+    """kmf9 with three points: the nine moves, then the straight line to the
     inverse kinematics of its model, as many control steps as the largest joint move
     needs at 0.2 rad per step (within one), and the targets reached."""
     robot = registry.load("kmf9")
@@ -94,7 +98,7 @@ def test_kmf_plans_on_its_screws_and_takes_the_oracles_steps_after_its_moves():
     q_t = 1.6 * torch.rand(8, 9, generator=g, dtype=F64) - 0.8
     ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(8, 9, dtype=F64),
                           targets=robot.fk(q_t, pts), seeds=list(range(8)), budget=60)
-    kmf = controllers.make("kmf")
+    kmf = controllers.make("screws")
     res = episode.run(ep, kmf)
     assert res.success.all()
     assert (res.trace_phase[:, 1:10] == Phase.DISCOVERY).all()
@@ -109,7 +113,7 @@ def test_kmf_plans_on_its_screws_and_takes_the_oracles_steps_after_its_moves():
     assert int(res.phase_steps[:, Phase.EXPLORE].sum()) == 0
 
 
-def test_kmf_learns_a_joint_limit_it_meets_and_plans_anew_within_it():
+def test_screws_learns_a_joint_limit_it_meets_and_plans_anew_within_it():
     """The Panda from home (panda_joint4 at its upper limit, -0.0698 rad): the retry of its
     discovery move shows that limit, the plan keeps within it, and a plan that runs into
     another limit is made anew, with that limit learned at its value."""
@@ -120,7 +124,7 @@ def test_kmf_learns_a_joint_limit_it_meets_and_plans_anew_within_it():
     home = robot.clamp(torch.zeros(7, dtype=F64)).expand(B, -1).clone()
     ep = episode.Episodes(robot=robot, points=["tool"], q0=home, targets=robot.fk(q_t, ["tool"]),
                           seeds=list(range(B)), budget=80, sigma=0.003, limits=True)
-    kmf = controllers.make("kmf")
+    kmf = controllers.make("screws")
     res = episode.run(ep, kmf)
     assert int(res.success.sum()) >= B - 1
     assert res.phase_steps[:, Phase.DISCOVERY].eq(8).all()  # 7 moves and the retry of joint 4
@@ -146,21 +150,99 @@ def test_a_robot_changed_during_the_moves_is_moved_anew_and_reached_and_alone_as
     ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(B, 9, dtype=F64),
                           targets=changed.fk(q_t, pts), seeds=list(range(B)), budget=80)
     ep.change = episode.Change(step=4, robot=changed)
-    kmf = controllers.make("kmf")
+    kmf = controllers.make("screws")
     res = episode.run(ep, kmf)
     assert res.success.all()
     assert int((kmf.reidentified == 1).sum()) >= B // 2  # 4 of 6 (the other two reach with the model as it is)
     assert torch.equal(res.phase_steps[:, Phase.DISCOVERY], 9 * (1 + kmf.reidentified))
     for b in range(B):
-        one = episode.run(checks.rows(ep, [b]), controllers.make("kmf"))
+        one = episode.run(checks.rows(ep, [b]), controllers.make("screws"))
         last = int(res.steps[b])
         assert int(one.steps[0]) == last
         assert torch.equal(one.trace_q[0, : last + 1], res.trace_q[b, : last + 1])
 
 
-def test_kmf_builds_on_kmf_local_and_its_local_models_solve_dqreg_with_lbfgs():
-    kmf, local = controllers.make("kmf").params, controllers.make("kmf-local").params
-    assert kmf.model == "screws" and kmf.plan and local.model == "local"
-    differ = {k for k in type(kmf).model_fields if getattr(kmf, k) != getattr(local, k)}
-    assert differ == {"model", "discovery", "plan", "discovery_delta"} or differ == {"model", "discovery", "plan"}
-    assert kmf.lbfgs_iters > 0 and kmf.proximal > 0
+def kmf9_moves(order):
+    """kmf9's three points, its joints moved by 0.05 one after another in ``order`` (listing
+    order = the order of the moves): the start, the moves' screws (1, 3, 9, 8), S."""
+    robot = registry.load("kmf9")
+    pts = ["link_3", "link_6", "link_9"]
+    q = torch.zeros(1, 9, dtype=F64)
+    start = robot.fk(q, pts)
+    raw, S = dq.identity((1, 3, 9), F64), torch.zeros(1, 3, 9, dtype=torch.bool)
+    for t, j in enumerate(order):
+        before = robot.fk(q, pts)
+        q[0, j] += 0.05
+        after = robot.fk(q, pts)
+        raw[:, :, t] = dq.mul(dq.conj(before), after)
+        S[0, :, t] = dq.dist(before, after) > 0.05 / 4
+    return robot, pts, start, raw, S
+
+
+@pytest.mark.parametrize("order", [list(range(9))[::-1], [4, 0, 6, 5, 7, 2, 8, 3, 1]])
+def test_the_moves_as_at_the_start_give_the_robots_fk_in_the_chains_order_and_only_in_it(order):
+    """Moves of kmf9's joints listed in another order than from the base: conjugated by the
+    moves made before them of joints beyond them (poe.at_start), the screws in the chain's
+    true order reproduce pytorch-kinematics' FK within 1e-9 at random joint offsets up to
+    1 rad; the listing order, taken as the chain's, misses by more than 1e-2."""
+    robot, pts, start, raw, S = kmf9_moves(order)
+    listed = torch.tensor(order)
+    true_order = listed.argsort().view(1, 9)  # the actuators (by listing index) from the base
+    g = torch.Generator().manual_seed(3)
+    x = 2 * torch.rand(1, 5, 9, generator=g, dtype=F64) - 1  # per actuator, as listed
+    q = torch.zeros(5, 9, dtype=F64)
+    q[:, listed] = x[0]
+    truth = robot.fk(q, pts)
+    amounts = torch.full((1, 9), 0.05, dtype=F64)
+    inf = torch.full((1, 9), torch.inf, dtype=F64)
+    for chain, good in ((true_order, True), (torch.arange(9).view(1, 9), False)):
+        model = poe.Model(start, poe.at_start(raw, chain), amounts, -inf, inf, chain)
+        miss = float(dq.dist(model.fk_at(x)[0], truth).max())
+        assert (miss < 1e-9) if good else (miss > 1e-2), miss
+    if order == list(range(9))[::-1]:  # S and the reversed hypothesis give the true order
+        assert torch.equal(chain_orders(S)[0, 1], true_order[0])
+
+
+def test_screws_finds_a_chain_listed_from_its_tip_within_a_step_of_from_its_base():
+    """kmf9, three points, 12 random targets: listed tip to base, the median steps are at
+    most one above those listed base to tip, every target is reached, and no episode makes
+    its moves anew (the reversed hypothesis predicts the first step and plans)."""
+    robot = registry.load("kmf9")
+    pts = ["link_3", "link_6", "link_9"]
+    g = torch.Generator().manual_seed(5)
+    q_t = 2 * torch.rand(12, 9, generator=g, dtype=F64) - 1
+    medians = []
+    for enabled in (list(range(9)), list(range(9))[::-1]):
+        ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(12, 9, dtype=F64), targets=robot.fk(q_t, pts),
+                              seeds=list(range(12)), budget=80, enabled=enabled)
+        ctrl = controllers.make("screws")
+        res = episode.run(ep, ctrl)
+        assert res.success.all()
+        assert (ctrl.reidentified == 0).all() and not ctrl.local.any()
+        medians.append(float(res.steps.double().median()))
+    assert medians[1] <= medians[0] + 1, medians
+
+
+def test_a_coupled_robot_that_is_no_chain_of_screws_is_moved_anew_and_reached():
+    """kmf9 with joint_5 = joint_4 and joint_8 = joint_7 (mimic couplings: seven actuators, two
+    of which turn two joints each, no screw): the model of the moves mispredicts, most episodes
+    make their moves anew, and every target is reached within the budget."""
+    text = registry.resolve("kmf9").read_text()
+    for follower, leader in (("joint_5", "joint_4"), ("joint_8", "joint_7")):
+        head = f'<joint name="{follower}" type="revolute">'
+        assert head in text
+        text = text.replace(head, head + f'<mimic joint="{leader}" multiplier="1.0" offset="0.0"/>')
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "kmf9mimic.urdf"
+        path.write_text(text)
+        robot = Robot(path)
+    assert robot.n_joints == 7
+    pts = ["link_3", "link_6", "link_9"]
+    g = torch.Generator().manual_seed(6)
+    q_t = 2 * torch.rand(10, 7, generator=g, dtype=F64) - 1
+    ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(10, 7, dtype=F64), targets=robot.fk(q_t, pts),
+                          seeds=list(range(10)), budget=150)
+    ctrl = controllers.make("screws")
+    res = episode.run(ep, ctrl)
+    assert res.success.all()
+    assert int((ctrl.reidentified > 0).sum()) >= 5, ctrl.reidentified  # 6 of 10 here

@@ -24,7 +24,7 @@ TINY = textwrap.dedent("""\
     robots: [planar2]
     controllers:
       - {name: kmf-paper}
-      - {name: kmf-paper, label: fused, params: {combine: fused}}
+      - {name: kmf-paper, label: fused, params: {model: {combine: fused}}}
     tasks:
       - name: reach
         targets: {config: [0.9, -0.7]}
@@ -35,7 +35,7 @@ TINY = textwrap.dedent("""\
     budget: 40
     sweep:
       k:
-        path: controllers[*].params.k
+        path: controllers[*].params.model.k
         values: [3, 4]
     reference:
       - source: a made-up table
@@ -148,10 +148,12 @@ BAD = [
      "unknown robot 'planar3'"),
     ("unknown controller", lambda t: edit(t, "- {name: kmf-paper}", "- {name: kmf-papr}"), "controllers[0].name",
      "unknown controller 'kmf-papr'"),
-    ("unknown parameter", lambda t: edit(t, "params: {combine: fused}", "params: {combine: fused, kk: 3}"),
-     "controllers[1].params", "unknown parameter 'kk'"),
-    ("bad parameter value", lambda t: edit(t, "params: {combine: fused}", "params: {combine: fusion}"),
-     "controllers[1].params.combine", "fused"),
+    ("unknown parameter", lambda t: edit(t, "params: {model: {combine: fused}}",
+                                         "params: {model: {combine: fused, kk: 3}}"),
+     "controllers[1].params", "unknown parameter 'model.kk'"),
+    ("bad parameter value", lambda t: edit(t, "params: {model: {combine: fused}}",
+                                           "params: {model: {combine: fusion}}"),
+     "controllers[1].params.model.combine", "fused"),
     ("unknown link", lambda t: edit(t, "control_points: [link_1, link_2]", "control_points: [link_1, link_12]"),
      "tasks[1].control_points[1]", "unknown link 'link_12' (planar2 has link_0..link_2)"),
     ("nan target", lambda t: edit(t, "config: [0.9, -0.7]", "config: [.nan, -0.7]"), "tasks[0].targets.config[0]",
@@ -160,12 +162,13 @@ BAD = [
      "planar2 has 2 joints, got 1"),
     ("empty sweep", lambda t: edit(t, "values: [3, 4]", "values: []"), "sweep.k.values", "empty sweep"),
     ("bad sweep value", lambda t: edit(t, "values: [3, 4]", "values: [3, 0]"), "controllers", "k = 0"),
-    ("eta of the wrong length", lambda t: edit(t, "- {name: kmf-paper}", "- {name: kmf-paper, params: {eta: [1, 2]}}"),
-     "controllers[0].params.eta", "eta has 2 weights for 1 control points"),
+    ("a setting that does nothing", lambda t: edit(t, "- {name: kmf-paper}",
+                                                   "- {name: kmf-paper, params: {fit: {ridge_good: 0.2}}}"),
+     "controllers[0].params.fit", "ridge_good does nothing without ridge_min"),
     ("adaptive ridge above its top", lambda t: edit(t, "- {name: kmf-paper}",
-                                                    "- {name: kmf-paper, params: {ridge_min: 0.1}}"),
-     "controllers[0].params.ridge_min", "ridge_min 0.1 is above ridge 0.01"),
-    ("bad sweep path", lambda t: edit(t, "path: controllers[*].params.k", "path: controllers[7].params.k"),
+                                                    "- {name: kmf-paper, params: {fit: {ridge_min: 0.1}}}"),
+     "controllers[0].params.fit", "ridge_min 0.1 is above ridge 0.01"),
+    ("bad sweep path", lambda t: edit(t, "path: controllers[*].params.model.k", "path: controllers[7].params.model.k"),
      "sweep.k.path", "no element [7]"),
 ]
 

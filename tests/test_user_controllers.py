@@ -79,7 +79,7 @@ def test_the_readme_example_passes_check_controller(user_folder):
     res = runner.invoke(app, ["check-controller", "fd_example:FiniteDifference"])
     assert res.exit_code == 0, res.output
     lines = res.output.splitlines()
-    for check in ("batch invariance", "joint limits", "determinism", "phases", "no model"):
+    for check in ("batch invariance", "joint limits", "determinism", "phases", "sealed"):
         assert any(line.startswith(f"PASS  {check}:") for line in lines), res.output
     assert "5 of 5 checks passed" in res.output
 

@@ -19,6 +19,7 @@ import torch
 from pydantic import BaseModel, ConfigDict, Field
 
 from kmfbench import dq
+from kmfbench.seeding import derive
 
 Tensor = torch.Tensor
 
@@ -62,21 +63,29 @@ class Model(Protocol):
 
 @dataclass
 class Context:
-    """What ``reset`` tells a controller about the episodes.
+    """What ``reset`` tells a controller about the episodes: no more than a camera, its own
+    actuators and the task would tell it.
 
     ``n_actuators`` (m) enabled actuators; ``n_points`` (n) control points, in the order of
-    the study; ``seeds`` (B,) one per episode, from which all of its random choices flow;
-    ``budget`` steps; ``structure`` (n, m) bool,
-    which actuator moves which point, as a simulator reports it
-    (the paper's ``given`` discovery); ``model`` only for ``needs_model`` controllers.
+    the study; ``budget`` steps; ``streams`` (B,) the seeds of the controller's own random
+    streams, one per episode (:func:`kmfbench.seeding.controller_seed`: a one-way hash of the
+    episode's seed, from which none of the plant's streams can be derived; draw from them
+    with :meth:`generator`). ``structure`` (n, m) bool, which actuator moves which point, only
+    for a controller whose ``wants_structure`` is true (the paper's simulator hands it over:
+    ``discovery: given``; the results record it) and for model-based ones; ``model`` only for
+    ``needs_model`` controllers.
     """
 
     n_actuators: int
     n_points: int
-    seeds: list[int]
     budget: int
-    structure: Tensor
+    streams: list[int]
+    structure: Tensor | None = None
     model: Model | None = None
+
+    def generator(self, b: int, label: str) -> torch.Generator:
+        """A CPU generator of episode ``b``'s own stream, for the draws named ``label``."""
+        return torch.Generator().manual_seed(derive(self.streams[b], label))
 
 
 def action_scale(b: Tensor, max_action: float) -> Tensor:
@@ -163,6 +172,12 @@ class Controller(ABC):
 
     Params: ClassVar[type[Params]]
     needs_model: ClassVar[bool] = False
+
+    @property
+    def wants_structure(self) -> bool:
+        """Whether the simulator hands this controller S, which actuator moves which point
+        (the paper's ``discovery: given``); the results record it. Default: no."""
+        return False
 
     @classmethod
     def check(cls, params: Params, n_points: int) -> tuple[str, str] | None:

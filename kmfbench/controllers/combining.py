@@ -30,13 +30,14 @@ Tensor = torch.Tensor
 def fused(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, fit: Callable[..., Tensor],
           max_action: float, ridge: float | Tensor, rotation_weight: Tensor | None = None,
           posture: Tensor | None = None, offset: Tensor | None = None) -> tuple[Tensor, Tensor]:
-    """Eq. 29: one w for the sum of all points' DQdist on the shared neighbours, ``b = A_n w``
-    over the actuators of n, the point that the most actuators move (of several such points,
-    the one listed last)."""
+    """Eq. 29: one w for the sum of all points' DQdist on the shared neighbours, ``b = A w``
+    over the actuators that move some point. On a chain those are the actuators of its last
+    point (eq. 29's ``A_n``), which every actuator that moves a point moves; on a continuum
+    robot a tendon of a segment bends it and bends the next one back, so that it may move the
+    last point too little to count (S) and the points before it much."""
     R, n, k, _ = D.shape
     fk = None if factor is None else factor.sum(1) / n  # mean squared distance over the points
-    distal = n - 1 - S.sum(-1).flip(-1).argmax(-1)
-    prims = A[:, 0] * S[torch.arange(R), distal].unsqueeze(1)  # (R, k, m) over the actuators of n
+    prims = A[:, 0] * S.amax(1).unsqueeze(1)  # (R, k, m) over the actuators that move some point
     extra = {} if posture is None else {"posture": posture, "offset": offset}  # (R,), (R, m)
     w = fit(D, want, ridge=ridge, ridge_factor=fk, rotation_weight=rotation_weight, primitives=prims,
             **extra)  # (R, k)
@@ -75,12 +76,3 @@ def averaged(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | Non
     M = (A * S.unsqueeze(2)).transpose(-1, -2)  # (R, n, m, k)
     rhs = (b.unsqueeze(1) * S).unsqueeze(-1)  # (R, n, m, 1)
     return b, torch.linalg.lstsq(M, rhs, driver="gelsd").solution.squeeze(-1)
-
-
-def eta_weights(S: Tensor, eta: list[float] | None) -> Tensor:
-    """(R, n) averaging weight of each point: ``eta`` by rank of a_i (the last row of H),
-    the rank of equal a_i by the points' order; 1 each without ``eta``."""
-    if eta is None:
-        return torch.ones(S.shape[:2], dtype=S.dtype)
-    rank = S.sum(-1).argsort(dim=-1, stable=True).argsort(dim=-1)  # (R, n) rank by a_i
-    return torch.tensor(eta, dtype=S.dtype)[rank]

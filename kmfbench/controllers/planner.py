@@ -27,7 +27,7 @@ import math
 import torch
 from pydantic import Field
 
-from kmfbench import dq, seeding
+from kmfbench import dq
 from kmfbench.controllers.base import Context, Controller, Params, Phase, action_scale
 from kmfbench.controllers.dls import dls_step, stacked_error
 
@@ -130,7 +130,7 @@ class Planner(Controller):
             lo = torch.where(torch.isfinite(lo), lo, -math.pi)
             hi = torch.where(torch.isfinite(hi), hi, math.pi)
             draws = torch.stack([torch.rand(p.restarts, ctx.n_actuators, dtype=obs.dtype, device="cpu",
-                                            generator=seeding.generator(ctx.seeds[b], "planner-restarts"))
+                                            generator=ctx.generator(b, "planner-restarts"))
                                  for b in rows.tolist()]).to(obs.device)
             sub = _Rows(self.model, rows)
             q, d = staged_ik(sub, targets[rows], lo + (hi - lo) * draws, S, p.iterations)

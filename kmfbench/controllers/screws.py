@@ -1,87 +1,279 @@
-"""The robot's screws from KMF's discovery moves: a product-of-exponentials model.
+"""``screws``: a model-learning planner. It identifies the robot's product of exponentials
+from one move of each actuator, plans on it with inverse kinematics, and hands an episode
+to ``kmf`` (the paper's local models) where the model fails.
 
-Each discovery move turns one actuator by ``a_j`` and moves every control point it moves by
-a screw displacement ``X_ij = P_ij^* P'_ij`` (the point's pose before and after, in the
-frame of the pose before). The moves come one after another from the start pose ``P_i0``,
-so that, for a chain whose actuators are listed from its base (as a URDF's are), the
-ordered product of their powers is the robot's product of exponentials at the start:
+1. **Moves**: each actuator moves once by ``delta``, one after another (and the other way
+   where a joint limit stops it: :mod:`~kmfbench.controllers.probing`). Each point's screw
+   displacement per move (:mod:`~kmfbench.controllers.poe`) and which points moved (S).
+2. **The chain's order**, which the moves do not give (every order reproduces their poses):
+   an actuator that moves more points is nearer the base; among actuators that move the
+   same points, two hypotheses, as listed and reversed. Each hypothesis is a model; every
+   step's observed poses score both (their relative miss, summed), and the controller plans
+   on the one that has predicted best so far (of equal scores, the listed order), anew
+   where that changes.
+3. **Plan**: inverse kinematics on the model (the oracle's Levenberg-Marquardt, point by
+   point along the chain, from the current joints, else from random ones drawn from the
+   episode's own stream), then the straight line in joint space to the solution, at most
+   ``max_action`` per actuator and step. A step that a joint limit cuts teaches the limit and
+   plans anew within the limits met. Arrived short of the target (or with ``plan: false``):
+   damped least squares on the model's Jacobian.
+4. **A robot that is not its model**: where the model mispredicts a step by more than
+   ``MODEL_MISS`` (relative, worst point) or the distance stalls for 4 steps away from any
+   limit (a plan that finds no solution on the model leaves least squares, which may), the
+   moves are made again from there (``reidentify`` times); where
+   that happens again, ``kmf`` takes the episode over for the rest of it, with every
+   observation made so far. So the fallback comes at most ``(reidentify + 1) (m + 1) + 4``
+   steps after the model first fails, plus the steps a stall takes to show.
 
-    P_i(q_0 + x) = P_i0 X_i1^(x_1 / a_1) X_i2^(x_2 / a_2) ... X_im^(x_m / a_m),
-
-exact for every x where each actuator is a revolute or prismatic joint (a screw), since the
-j-th move's displacement is measured where the earlier moves left the robot: the
-frames telescope. The model knows nothing of joint limits, and nothing of a robot that
-changes after the moves; the controller checks each prediction.
+It assumes what a chain of lower pairs gives: every actuator a revolute or prismatic joint,
+one actuator per joint, poses tracked without much noise. A coupling (mimic joints), a
+continuum robot or tracking noise breaks the model, and ``kmf`` carries the episode.
 """
 
 from __future__ import annotations
 
+import math
+from typing import Literal
+
 import torch
+from pydantic import Field
 
 from kmfbench import dq
+from kmfbench.controllers import planner, poe
+from kmfbench.controllers.base import Context, Controller, Params, Phase, PositionsFirst, action_scale
+from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
+from kmfbench.controllers.escape import Stall, cut_short
+from kmfbench.controllers.kmf import KMF
+from kmfbench.controllers.kmf_params import DISCOVERY_THRESHOLD, KMF_PRESET
+from kmfbench.controllers.probing import Probing
 
 Tensor = torch.Tensor
 
-
-def poses(start: Tensor, screws: Tensor, amounts: Tensor, x: Tensor) -> Tensor:
-    """The points' poses (..., n, 8) at joint offsets ``x`` (..., m) from where the moves
-    began: ``start`` (..., n, 8), ``screws`` (..., n, m, 8) the moves' displacements,
-    ``amounts`` (..., m) the increments the moves made."""
-    powers = dq.screw_pow(screws, (x / amounts).unsqueeze(-2).expand(screws.shape[:-1]))
-    out = start
-    for j in range(screws.shape[-2]):
-        out = dq.mul(out, powers[..., j, :])
-    return out
+PLAN_ITERATIONS = 30  #: Levenberg-Marquardt iterations per stage of the plan (as the oracle's)
+PLAN_TOLERANCE = 0.01  #: DQdist at every point within which a plan counts as solved (a model from
+#: poses fits a multi-point target only so far)
+RESTARTS = 8  #: random starts of the inverse kinematics where the current joints lead to no solution
+MODEL_MISS = 0.3  #: relative miss of a step's prediction (worst point) that calls for new moves
+SERVO_DAMPING = 0.2  #: damping (m or rad) of the least squares on the model's Jacobian (as oracle-servo)
+POSITIONS_FIRST = 0.2  #: positions first (m) for those least-squares steps, as kmf's
+HYPOTHESES = 2  #: the chain's orders tried: among actuators that move the same points, as listed and reversed
 
 
-def jacobian(start: Tensor, screws: Tensor, amounts: Tensor, x: Tensor, h: float = 1e-7) -> tuple[Tensor, Tensor]:
-    """The model's poses at ``x`` (..., n, 8) and its geometric Jacobian (..., 6 n, m): the
-    world-frame twists (translation, rotation vector) of the points per unit of each
-    actuator, by forward differences of step ``h``, from the products of the powers before
-    and after each actuator's."""
-    m = screws.shape[-2]
-    s = (x / amounts).unsqueeze(-2).expand(screws.shape[:-1])  # (..., n, m)
-    powers = dq.screw_pow(screws, s)
-    nudged = dq.screw_pow(screws, s + h / amounts.unsqueeze(-2))
-    before = [start]  # start X_1^s_1 ... X_j^s_j for j = 0 .. m
-    for j in range(m):
-        before.append(dq.mul(before[-1], powers[..., j, :]))
-    after = [dq.identity(start.shape[:-1], start.dtype, start.device)]  # X_j^s_j ... X_m^s_m, from j = m + 1
-    for j in reversed(range(m)):
-        after.append(dq.mul(powers[..., j, :], after[-1]))
-    after = after[::-1]  # after[j] = the product from actuator j on
-    head = torch.stack(before[:m], dim=-2)  # (..., n, m, 8)
-    tail = torch.stack(after[1:], dim=-2)
-    here = before[m]
-    moved = dq.mul(dq.mul(head, nudged), tail)  # the poses with actuator j nudged
-    J = dq.twist(here.unsqueeze(-2), moved) / h  # (..., n, m, 6)
-    return here, J.transpose(-1, -2).flatten(-3, -2)
+class ScrewsParams(Params):
+    delta: float = Field(0.05, gt=0, description="the move of each actuator (its units), as kmf's discovery")
+    step: float = Field(0.15, gt=0, description="DQdist to the intermediate target of the least-squares steps")
+    max_action: float = Field(0.2, gt=0, description="largest increment of one actuator per step")
+    interpolation: Literal["decoupled", "screw"] = "decoupled"
+    plan: bool = Field(True, description="inverse kinematics on the model and the straight line to its solution; "
+                                         "false: damped least squares on the model's Jacobian at every step")
+    reidentify: int = Field(1, ge=0, description="new moves where the model fails, at most this many times; then "
+                                                 "kmf takes the episode over")
 
 
-class Model:
-    """The screws models of R episodes as the planner's inverse kinematics asks for them
-    (:func:`kmfbench.controllers.planner.solve_ik`): joint offsets ``x`` (R, C, m) from where
-    the moves began, C candidates each, within the bounds ``lo``, ``hi`` (R, m) (the joint
-    limits met so far; -inf, inf where none)."""
+def chain_orders(S: Tensor) -> Tensor:
+    """(R, HYPOTHESES, m) the chain's orders from the base that S (R, n, m) allows: by the
+    points each actuator moves, most first; of equals, as listed, then reversed."""
+    R, _, m = S.shape
+    count = S.sum(1).long()  # (R, m)
+    idx = torch.arange(m).expand(R, m)
+    listed = (-count * m + idx).argsort(-1)
+    reversed_ = (-count * m + (m - 1 - idx)).argsort(-1)
+    return torch.stack((listed, reversed_), 1)
 
-    def __init__(self, start: Tensor, screws: Tensor, amounts: Tensor, lo: Tensor, hi: Tensor):
-        self.start, self.screws, self.amounts, self.lo, self.hi = start, screws, amounts, lo, hi
 
-    def rows(self, sel: Tensor) -> Model:
-        """The models of the episodes ``sel`` alone."""
-        return Model(self.start[sel], self.screws[sel], self.amounts[sel], self.lo[sel], self.hi[sel])
+class Screws(Controller):
+    """The screws planner (see the module docstring)."""
 
-    def _args(self, x: Tensor) -> tuple[Tensor, Tensor, Tensor]:
-        C = x.shape[1]
-        return (self.start.unsqueeze(1).expand(-1, C, -1, -1), self.screws.unsqueeze(1).expand(-1, C, -1, -1, -1),
-                self.amounts.unsqueeze(1).expand(-1, C, -1))
+    Params = ScrewsParams
 
-    def limits(self) -> tuple[Tensor, Tensor]:
-        return self.lo.unsqueeze(1), self.hi.unsqueeze(1)
+    def reset(self, obs: Tensor, targets: Tensor, ctx: Context) -> None:
+        p: ScrewsParams = self.params
+        B, n, _ = obs.shape
+        m = ctx.n_actuators
+        self.B, self.n, self.m, self.dtype, self.ctx = B, n, m, obs.dtype, ctx
+        self.targets = targets
+        self.kmf = KMF(KMF_PRESET)  # the fallback, which observes every step
+        self.kmf.reset(obs, targets, ctx)
+        self.local = torch.zeros(B, dtype=torch.bool)  # the episodes kmf has taken over
+        self.probe = Probing(B, m, p.delta, obs.dtype)
+        self.threshold = DISCOVERY_THRESHOLD * p.delta
+        self.start = obs.clone()  # where the moves began: poses, and joints (q - q_0)
+        self.origin = torch.zeros(B, m, dtype=obs.dtype)
+        self.joints = torch.zeros(B, m, dtype=obs.dtype)  # q - q_0 from the increments made
+        self.raw = dq.identity((B, n, m), obs.dtype)  # each move's observed screw displacements
+        self.amounts = torch.zeros(B, m, dtype=obs.dtype)
+        self.S = torch.zeros(B, n, m, dtype=torch.bool)
+        self.orders = torch.arange(m).expand(B, HYPOTHESES, m).clone()
+        self.screws = dq.identity((B, HYPOTHESES, n, m), obs.dtype)  # as at the start, per hypothesis
+        self.score = torch.zeros(B, HYPOTHESES, dtype=obs.dtype)
+        self.hyp = torch.zeros(B, dtype=torch.long)
+        self.tested = torch.zeros(B, dtype=torch.bool)  # a step has scored the hypotheses
+        self.lo = torch.full((B, m), -torch.inf, dtype=obs.dtype)  # the limits met (q - q_0)
+        self.hi = torch.full((B, m), torch.inf, dtype=obs.dtype)
+        self.goal = torch.full((B, m), torch.nan, dtype=obs.dtype)  # the plan's goal (q - q_0); nan: none yet
+        self.planning = torch.full((B,), p.plan, dtype=torch.bool)
+        self.reidentified = torch.zeros(B, dtype=torch.long)
+        self.missed = torch.zeros(B, dtype=torch.bool)
+        self.stall = Stall(B, obs.dtype)
+        self.pressed = torch.zeros(B, dtype=torch.bool)  # the last control step was cut by a limit
+        self.first = PositionsFirst(B, POSITIONS_FIRST, obs.device, 4, obs.dtype)
+        self.before, self.cmd = obs, torch.zeros(B, m, dtype=obs.dtype)
 
-    def fk_at(self, x: Tensor) -> Tensor:
-        return poses(*self._args(x), x)
+    # -------------------------------------------------------------------- act
 
-    def jacobian_at(self, x: Tensor) -> Tensor:
-        """(R, C, n, 6, m)."""
-        return jacobian(*self._args(x), x)[1].unflatten(-2, (-1, 6))
+    def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
+        p: ScrewsParams = self.params
+        stalled = ~self.planning & self.stall.stalled() & ~self.pressed
+        suspect = ~self.local & ~self.probe.probing() & (stalled | self.missed) & active
+        spent = suspect & (self.reidentified >= p.reidentify)
+        if spent.any():  # kmf goes on, with what the moves found
+            rows = torch.nonzero(spent).squeeze(-1)
+            self.local[rows] = True
+            self.kmf.adopt(rows, self.S[rows])
+        rows = torch.nonzero(suspect & ~spent).squeeze(-1)
+        if len(rows):
+            self._moves_anew(rows, obs)
+        discovering = self.probe.probing() & ~self.local
+        cmd, phase = self.kmf.act(obs, active & self.local)
+        cmd = torch.where(self.local.unsqueeze(-1), cmd, 0.0)
+        phase = torch.where(self.local, phase, torch.where(discovering, int(Phase.DISCOVERY), int(Phase.CONTROL)))
+        self.probe.command(cmd, torch.nonzero(discovering & active).squeeze(-1))
+        rows = torch.nonzero(~discovering & ~self.local & active).squeeze(-1)
+        if len(rows):
+            cmd[rows] = self._control(obs[rows], rows)
+        self.cmd, self.phase = cmd, torch.where(active, phase, -1)
+        return cmd, phase
+
+    def _moves_anew(self, rows: Tensor, obs: Tensor) -> None:
+        self.probe.restart(rows)
+        self.start[rows] = obs[rows]
+        self.origin[rows] = self.joints[rows]
+        self.raw[rows] = dq.identity((len(rows), self.n, self.m), self.dtype)
+        self.amounts[rows] = 0.0
+        self.goal[rows] = torch.nan
+        self.planning[rows] = self.params.plan
+        self.reidentified[rows] += 1
+        self.missed[rows] = False
+        self.stall.restart(rows)
+
+    def _model(self, rows: Tensor, hyp: Tensor | None = None) -> poe.Model:
+        """The rows' models under their current hypotheses (or ``hyp`` (R,)), in joints from
+        where their moves began."""
+        h = self.hyp[rows] if hyp is None else hyp
+        o = self.origin[rows]
+        return poe.Model(self.start[rows], self.screws[rows, h], self.amounts[rows], self.lo[rows] - o,
+                         self.hi[rows] - o, self.orders[rows, h])
+
+    def _plan(self, rows: Tensor) -> None:
+        """The goals of the rows' plans: inverse kinematics on their models, point by point in
+        the order of their own S, from their joints, else from random ones."""
+        x = self.joints[rows] - self.origin[rows]
+        goal, err = torch.empty_like(x), torch.empty(len(rows), dtype=x.dtype)
+        patterns, which = torch.unique(self.S[rows].flatten(1), dim=0, return_inverse=True)
+        for g in range(len(patterns)):  # the rows with the same S
+            sel = torch.nonzero(which == g).squeeze(-1)
+            S = patterns[g].view(self.n, self.m)
+            model = self._model(rows[sel])
+            q, d = planner.staged_ik(model, self.targets[rows[sel]], x[sel].unsqueeze(1), S, PLAN_ITERATIONS)
+            goal[sel], err[sel] = q[:, 0], d[:, 0]
+            # random restarts on a tested hypothesis only: an untested one takes a step on its
+            # Jacobian first, whose prediction tests it, and plans again
+            unsolved = d[:, 0] >= PLAN_TOLERANCE
+            left = torch.nonzero(unsolved & self.tested[rows[sel]]).squeeze(-1)
+            goal[sel[unsolved & ~self.tested[rows[sel]]]] = torch.nan
+            if len(left):
+                draws = torch.stack([torch.rand(RESTARTS, self.m, dtype=x.dtype, device="cpu",
+                                                generator=self.ctx.generator(b, "screws-restarts"))
+                                     for b in rows[sel[left]].tolist()])
+                q, d = planner.staged_ik(self._model(rows[sel[left]]), self.targets[rows[sel[left]]],
+                                         math.pi * (2 * draws - 1), S, PLAN_ITERATIONS)
+                q, d = planner.nearest_solution(q, d, x[sel[left]], PLAN_TOLERANCE)
+                take = d < err[sel[left]]
+                goal[sel[left]] = torch.where(take.unsqueeze(-1), q, goal[sel[left]])
+                err[sel[left]] = torch.where(take, d, err[sel[left]])
+        self.goal[rows] = goal + self.origin[rows]
+        self.planning[rows[(err >= PLAN_TOLERANCE) & self.tested[rows]]] = False  # no solution: least squares
+
+    def _control(self, obs: Tensor, rows: Tensor) -> Tensor:
+        """Actuations (R, m): along the plan, else damped least squares on the model's Jacobian."""
+        p: ScrewsParams = self.params
+        targets, far = self.first.targets(obs, self.targets[rows], rows)  # once per control step
+        fresh = self.planning[rows] & torch.isnan(self.goal[rows]).any(-1)
+        if fresh.any():
+            self._plan(rows[fresh])
+        b = torch.empty(len(rows), self.m, dtype=self.dtype)
+        move = self.goal[rows] - self.joints[rows]
+        self.planning[rows[move.abs().amax(-1) < 1e-12]] = False  # arrived
+        along = self.planning[rows] & ~torch.isnan(move).any(-1)
+        b[along] = move[along] * action_scale(move[along], p.max_action).unsqueeze(-1)
+        s = ~along
+        if s.any():
+            x = (self.joints[rows[s]] - self.origin[rows[s]]).unsqueeze(1)
+            J = self._model(rows[s]).jacobian_at(x)[:, 0].flatten(1, 2)
+            J, e = without_rotations(J, stacked_error(obs[s], targets[s], p.step, p.interpolation),
+                                     None if far is None else far[s])
+            b[s] = dls_step(J, e, SERVO_DAMPING, p.max_action)
+        return b
+
+    # ---------------------------------------------------------------- observe
+
+    def observe(self, obs: Tensor, applied: Tensor, active: Tensor) -> None:
+        self.kmf.observe(obs, applied, active)
+        rows = torch.nonzero(active & ~self.local).squeeze(-1)
+        x_before = self.joints[rows] - self.origin[rows]
+        self.joints[rows] += applied[rows]
+        before, ph, cmd = self.before[rows], self.phase[rows], self.cmd[rows]
+        cut = cut_short(cmd, applied[rows])
+        x = self.joints[rows]  # the limits met: where an actuator stopped short of its increment
+        self.hi[rows] = torch.where(cut & (cmd > 0), torch.minimum(self.hi[rows], x), self.hi[rows])
+        self.lo[rows] = torch.where(cut & (cmd < 0), torch.maximum(self.lo[rows], x), self.lo[rows])
+        self.goal[rows[cut.any(-1) & self.planning[rows]]] = torch.nan  # plan anew within them
+
+        d, bd = rows[ph == Phase.DISCOVERY], before[ph == Phase.DISCOVERY]
+        if len(d):
+            j = self.probe.next[d]  # a retry at a limit turns the same joint: one screw
+            self.raw[d, :, j] = dq.mul(self.raw[d, :, j], dq.mul(dq.conj(bd), obs[d]))
+            self.amounts[d, j] += applied[d, j]
+            done, j, _ = self.probe.observe(d, applied)
+            moved = dq.dist(self.before[done], obs[done]) > self.threshold
+            self.S[done, :, j] = moved
+            self._hypotheses(done[self.probe.next[done] == self.m])
+
+        c = ph == Phase.CONTROL
+        if c.any():
+            cr, xb = rows[c], x_before[c]
+            self.pressed[cr] = cut[c].any(-1)
+            self.stall.update(cr, dq.dist(obs[cr], self.targets[cr]).amax(-1))
+            self.stall.restart(cr[self.planning[cr]])  # a stall counts from the plan's end
+            self._score(cr, xb, applied[cr], obs[cr])
+        self.before = torch.where(active.view(-1, 1, 1), obs, self.before)
+
+    def _hypotheses(self, rows: Tensor) -> None:
+        """The rows have made their moves: their models, one per order of the chain."""
+        if not len(rows):
+            return
+        self.orders[rows] = chain_orders(self.S[rows])
+        for h in range(HYPOTHESES):
+            self.screws[rows, h] = poe.at_start(self.raw[rows], self.orders[rows, h])
+        self.score[rows] = 0.0
+        self.hyp[rows] = 0
+        self.tested[rows] = (self.orders[rows, 0] == self.orders[rows, 1]).all(-1)  # one order: nothing to test
+
+    def _score(self, rows: Tensor, xb: Tensor, applied: Tensor, obs: Tensor) -> None:
+        """Each hypothesis' prediction of the step the rows made; the best so far plans."""
+        span = torch.stack((xb, xb + applied), dim=1)
+        moved = dq.dist(self.before[rows], obs).amax(-1).clamp(min=1e-12)
+        misses = []
+        for h in range(HYPOTHESES):
+            at = self._model(rows, torch.full((len(rows),), h)).fk_at(span)
+            pred = dq.mul(self.before[rows], dq.mul(dq.conj(at[:, 0]), at[:, 1]))
+            misses.append(dq.dist(pred, obs).amax(-1) / moved)
+        miss = torch.stack(misses, -1)  # (R, H)
+        self.score[rows] += miss
+        self.tested[rows] = True
+        best = self.score[rows].argmin(-1)  # of equal scores, the first (the listed order)
+        changed = rows[best != self.hyp[rows]]
+        self.hyp[rows] = best
+        self.goal[changed] = torch.nan
+        self.planning[changed] = self.params.plan
+        self.missed[rows] = miss.gather(1, best.unsqueeze(-1)).squeeze(-1) > MODEL_MISS

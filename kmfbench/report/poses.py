@@ -103,8 +103,11 @@ def poses(run: Run, cells: pd.DataFrame) -> list[Pose]:
         start = robot.fk_matrices(ep.q0, links)[0, :, :3, 3].numpy()
         end = plant_end.fk_matrices(q_end, links)[0, :, :3, 3].numpy()
         index = {n: i for i, n in enumerate(links)}
-        segments = [(index[j.parent], index[j.child]) for j in robot.description.joints
-                    if j.parent in index and j.child in index]
+        if robot.continuum:  # the backbone through the segments' ends
+            segments = [(i, i + 1) for i in range(len(links) - 1)]
+        else:
+            segments = [(index[j.parent], index[j.child]) for j in robot.description.joints
+                        if j.parent in index and j.child in index]
         pts = [index[p] for p in ep.points]
         verdict = (f"reached in {int(row['steps'])} steps" if row["success"]
                    else f"failed: stalled at DQdist {float(row['final_dist']):.3f} after {int(row['steps'])} steps")

@@ -45,11 +45,6 @@ _JOINT_TYPES = {"revolute": "revolute", "continuous": "revolute", "prismatic": "
                 "fixed": "fixed"}
 
 
-def parse_urdf(path: str | Path) -> yourdfpy.URDF:
-    """Check and parse a URDF file without meshes; any failure is a :class:`KmfbenchError`."""
-    return urdf_io.read(path)[0]
-
-
 def _build_chain(robot: yourdfpy.Robot, source: str, dtype: torch.dtype) -> pk.Chain:
     """A pytorch-kinematics chain with float64-exact joint origins (every movable joint a DoF)."""
     names = {link.name for link in robot.links}
@@ -131,6 +126,7 @@ def _resolve_mimics(robot: yourdfpy.Robot, source: str) -> dict[str, tuple[str, 
 
 
 class Robot:
+    continuum = False  #: (a tendon-driven continuum robot is a ContinuumRobot)
     """A serial (or tree) robot loaded from a URDF.
 
     Attributes: ``name``, ``path``, ``joint_names`` (the m independent movable joints, in
@@ -159,6 +155,8 @@ class Robot:
             raise KmfbenchError("has no movable joint (revolute, continuous or prismatic)", source=source)
         self.link_names: list[str] = list(self.chain.get_link_names())
         by_name = {j.name: j for j in movable}
+        #: each joint's unit: rad (revolute, continuous) or m (prismatic)
+        self.units: list[str] = ["m" if by_name[n].type == "prismatic" else "rad" for n in self.joint_names]
         bounds = [_limits(by_name[n]) for n in self.joint_names]
         self.lower = torch.tensor([b[0] for b in bounds], dtype=dtype)
         self.upper = torch.tensor([b[1] for b in bounds], dtype=dtype)

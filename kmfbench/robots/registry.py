@@ -1,11 +1,14 @@
-"""The robot registry: the shipped URDF files (package data) and the user's folders.
+"""The robot registry: the shipped robot files (package data) and the user's folders.
 
-A robot's registry name is its file name without ``.urdf``. A DH table that generated it
-sits beside it as ``NAME.dh.yaml``. The shipped robots are package data in
+A robot is a URDF file ``NAME.urdf`` or a tendon-driven continuum robot file
+``NAME.tdcr.yaml`` (:mod:`kmfbench.robots.continuum`); its registry name is the file name
+without ``.urdf`` or ``.tdcr.yaml``. A DH table that generated a URDF sits beside it as
+``NAME.dh.yaml``. The shipped robots are package data in
 ``kmfbench/data/robots/`` (``robots/`` in a source checkout links there), read through
 ``importlib.resources`` so that an installed wheel has them. ``KMFBENCH_ROBOTS``
 (folders separated by ``:``) puts other folders first; ``robots add`` copies into the
 first of them, and refuses a name that any registry folder already has unless forced.
+Within one folder a URDF comes before a continuum file of the same name.
 """
 
 from __future__ import annotations
@@ -19,6 +22,8 @@ from pathlib import Path
 
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean
+from kmfbench.robots.continuum import SUFFIX as CONTINUUM_SUFFIX
+from kmfbench.robots.continuum import ContinuumRobot, is_continuum_file
 from kmfbench.robots.model import Robot
 
 SHIPPED_ROBOTS = Path(str(resources.files("kmfbench") / "data" / "robots"))
@@ -34,27 +39,44 @@ def robot_dirs() -> list[Path]:
     return [*user_dirs(), SHIPPED_ROBOTS]
 
 
+def registry_name(path: str | Path) -> str:
+    """A robot file's registry name: its file name without ``.urdf`` or ``.tdcr.yaml``."""
+    path = Path(path)
+    if is_continuum_file(path):
+        return path.name[:-len(CONTINUUM_SUFFIX)]
+    return path.stem
+
+
+def _files_in(folder: Path) -> list[Path]:
+    found = [*folder.glob("*.urdf"), *folder.glob(f"*{CONTINUUM_SUFFIX}")]
+    return sorted(found, key=lambda p: (registry_name(p), is_continuum_file(p)))
+
+
 def all_robot_files() -> dict[str, list[Path]]:
-    """Registry name -> every URDF of that name, in search order (the first one is used)."""
+    """Registry name -> every robot file of that name, in search order (the first one is used)."""
     out: dict[str, list[Path]] = {}
     for d in robot_dirs():
         if d.is_dir():
-            for p in sorted(d.glob("*.urdf")):
-                out.setdefault(p.stem, []).append(p)
+            for p in _files_in(d):
+                out.setdefault(registry_name(p), []).append(p)
     return out
 
 
 def robot_files() -> dict[str, Path]:
-    """Registry name -> URDF path (earlier folders win)."""
+    """Registry name -> robot file path (earlier folders win)."""
     return {name: paths[0] for name, paths in all_robot_files().items()}
 
 
 def resolve(name_or_path: str, field: str | None = None) -> Path:
-    """A registry name or a path to a ``.urdf`` file -> the file's path."""
+    """A registry name or a path to a ``.urdf`` or ``.tdcr.yaml`` file -> the file's path."""
     known = robot_files()
     if name_or_path in known:
         return known[name_or_path]
     p = Path(name_or_path)
+    if is_continuum_file(p):
+        if not p.is_file():
+            raise KmfbenchError(f"no such continuum robot file '{name_or_path}'", field=field)
+        return p
     if p.suffix.lower() == ".urdf" or os.sep in name_or_path:
         if not p.is_file():
             raise KmfbenchError(f"no such URDF file '{name_or_path}'", field=field)
@@ -63,15 +85,23 @@ def resolve(name_or_path: str, field: str | None = None) -> Path:
                         + did_you_mean(name_or_path, known), field=field)
 
 
-@functools.lru_cache(maxsize=32)
-def _load_cached(path: str, mtime_ns: int, name: str) -> Robot:
+def load_file(path: str | Path, name: str | None = None) -> Robot | ContinuumRobot:
+    """A robot from its file, uncached: a :class:`ContinuumRobot` for ``*.tdcr.yaml``, a
+    URDF :class:`Robot` otherwise."""
+    if is_continuum_file(path):
+        return ContinuumRobot(path, name=name)
     return Robot(path, name=name)
 
 
-def load(name_or_path: str, field: str | None = None) -> Robot:
-    """Load a robot by registry name or URDF path (cached while the file is unchanged)."""
+@functools.lru_cache(maxsize=32)
+def _load_cached(path: str, mtime_ns: int, name: str) -> Robot | ContinuumRobot:
+    return load_file(path, name=name)
+
+
+def load(name_or_path: str, field: str | None = None) -> Robot | ContinuumRobot:
+    """Load a robot by registry name or file path (cached while the file is unchanged)."""
     path = resolve(name_or_path, field=field)
-    return _load_cached(str(path.resolve()), path.stat().st_mtime_ns, path.stem)
+    return _load_cached(str(path.resolve()), path.stat().st_mtime_ns, registry_name(path))
 
 
 def _folder_kind(folder: Path) -> str:
@@ -88,34 +118,46 @@ def provenance(name_or_path: str) -> dict:
     of the file, and the files of the same name that it shadows."""
     path = resolve(name_or_path)
     data = path.read_bytes()
-    known = all_robot_files().get(path.stem, [])
+    known = all_robot_files().get(registry_name(path), [])
     registered = any(path.resolve() == p.resolve() for p in known)
     shadows = [str(p.resolve()) for p in known[1:]] if registered and path.resolve() == known[0].resolve() else []
-    return {"robot": path.stem, "path": str(path.resolve()), "folder": str(path.resolve().parent),
+    return {"robot": registry_name(path), "path": str(path.resolve()), "folder": str(path.resolve().parent),
             "origin": _folder_kind(path.parent) if registered else "file",
             "sha256": hashlib.sha256(data).hexdigest(), "shadows": shadows}
 
 
 def add(urdf: str | Path, name: str | None = None, force: bool = False) -> Path:
-    """Validate a URDF (it loads and has a movable joint), then copy it into the registry.
+    """Validate a robot file, then copy it into the registry: a URDF (it loads and has a
+    movable joint) or a continuum robot file ``*.tdcr.yaml`` (it validates).
 
     A name that any registry folder already has (a shipped robot included) needs
-    ``force``: the new file then replaces or shadows it."""
+    ``force``: the new file then replaces or shadows it. Replacing removes a file of the
+    other kind with that name from the destination folder (which would otherwise come
+    first or stay beside it)."""
     urdf = Path(urdf)
-    Robot(urdf)  # raises on a malformed file or one without movable joints
-    name = name or urdf.stem
+    continuum = is_continuum_file(urdf)
+    # raises on a malformed file (or a URDF without movable joints)
+    if continuum:
+        ContinuumRobot(urdf)
+    else:
+        Robot(urdf)
+    name = name or registry_name(urdf)
     if not name.replace("_", "").replace("-", "").isalnum():
         raise KmfbenchError(f"robot name '{name}' must be letters, digits, '_' or '-'", field="--name")
     dest_dir = robot_dirs()[0]
-    dest = dest_dir / f"{name}.urdf"
+    dest = dest_dir / (f"{name}{CONTINUUM_SUFFIX}" if continuum else f"{name}.urdf")
+    other = dest_dir / (f"{name}.urdf" if continuum else f"{name}{CONTINUUM_SUFFIX}")
     existing = all_robot_files().get(name, [])
     if existing and not force:
         where = ", ".join(str(p) for p in existing)
-        verb = "replace" if any(p.resolve() == dest.resolve() for p in existing if dest.exists()) else "shadow"
+        here = [p for p in (dest, other) if p.exists()]
+        verb = "replace" if any(p.resolve() == h.resolve() for p in existing for h in here) else "shadow"
         raise KmfbenchError(f"robot '{name}' already exists at {where} (use --force to {verb} it)",
                             field="--name")
     dest_dir.mkdir(parents=True, exist_ok=True)
     tmp = dest.with_name(dest.name + ".tmp")
     shutil.copyfile(urdf, tmp)
     tmp.replace(dest)
+    if other.exists():
+        other.unlink()
     return dest

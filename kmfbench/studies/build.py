@@ -7,6 +7,7 @@ of a :class:`~kmfbench.studies.plan.Cell` into :class:`~kmfbench.episode.Episode
 from __future__ import annotations
 
 import torch
+from torch import Tensor
 
 from kmfbench import dq, seeding
 from kmfbench.episode import Change, Episodes
@@ -31,6 +32,23 @@ def enabled_joints(task: Task, robot: Robot) -> list[int]:
     return [robot.joint_names.index(n) for n in e.joints]
 
 
+#: random targets' default range: joint values on a URDF robot; fractions of each actuator's
+#: range (-1 its lower limit, 1 its upper) on a continuum robot
+URDF_RANGE, CONTINUUM_RANGE = (-1.0, 1.0), (-0.7, 0.7)
+
+
+def target_range(robot, enabled: list[int], low: float | None, high: float | None) -> tuple[Tensor, Tensor]:
+    """The (m,) bounds random targets are drawn in (see :class:`~kmfbench.studies.schema.RandomTargets`)."""
+    lo_l, hi_l = robot.lower[enabled], robot.upper[enabled]
+    if getattr(robot, "continuum", False):
+        f_lo, f_hi = (CONTINUUM_RANGE[0] if low is None else low), (CONTINUUM_RANGE[1] if high is None else high)
+        mid, half = (lo_l + hi_l) / 2, (hi_l - lo_l) / 2
+        return mid + f_lo * half, mid + f_hi * half
+    low = URDF_RANGE[0] if low is None else low
+    high = URDF_RANGE[1] if high is None else high
+    return (torch.clamp(torch.full_like(lo_l, low), min=lo_l), torch.clamp(torch.full_like(hi_l, high), max=hi_l))
+
+
 def episodes(cell: Cell, lo: int = 0, hi: int | None = None) -> tuple[Episodes, list[int]]:
     """The cell's episodes ``lo`` to ``hi - 1`` (default: all) and the value of the ``seed``
     column of each. An episode is the same whichever slice it is built in."""
@@ -51,8 +69,7 @@ def episodes(cell: Cell, lo: int = 0, hi: int | None = None) -> tuple[Episodes, 
     B = len(ids)
     if t.random is not None:
         ep_seeds = [seeding.derive(cell.seed, task.name, "random", i) for i in ids]
-        low = torch.clamp(torch.full((len(enabled),), t.random.low, dtype=robot.dtype), min=robot.lower[enabled])
-        high = torch.clamp(torch.full((len(enabled),), t.random.high, dtype=robot.dtype), max=robot.upper[enabled])
+        low, high = target_range(robot, enabled, t.random.low, t.random.high)
         g = seeding.generator(cell.seed, task.name, "targets", t.random.seed)
         u = torch.rand(t.random.count, len(enabled), generator=g, dtype=robot.dtype,
                        device="cpu")[lo:hi].to(robot.lower.device)  # all drawn, then cut
@@ -74,5 +91,8 @@ def episodes(cell: Cell, lo: int = 0, hi: int | None = None) -> tuple[Episodes, 
     limits = cell.limits == "on" or (cell.limits == "auto" and robot.has_limits)
     ep = Episodes(robot=robot, points=points, q0=start.expand(B, -1).clone(), targets=targets.clone(),
                   seeds=ep_seeds, enabled=enabled, budget=cell.budget, sigma=cell.sigma,
-                  noise_mm=cell.noise_mm, noise_deg=cell.noise_deg, limits=limits, change=change)
+                  noise_mm=cell.noise_mm, noise_deg=cell.noise_deg, limits=limits, change=change,
+                  world=cell.world, world_settings=cell.world_settings, gain_error=cell.gain_error,
+                  actuation_noise=cell.actuation_noise, backlash=cell.backlash, camera=cell.camera,
+                  actuators=cell.actuators)
     return ep, ids

@@ -27,7 +27,7 @@ from kmfbench import episode
 from kmfbench.contract import RESULT_COLUMNS
 from kmfbench.controllers.base import PHASE_NAMES
 from kmfbench.studies.build import episodes
-from kmfbench.studies.plan import Cell, Shard
+from kmfbench.studies.plan import Shard
 
 TRACED_EPISODES = 3  #: episodes of each cell whose steps ``traces: summary`` keeps in full
 #: the distance histogram: bin 0 below 10**HIST_LOW, then HIST_PER_DECADE bins per decade
@@ -129,8 +129,3 @@ def _run_shard(shard: Shard) -> CellOutput:
               for t in range(int(res.steps[b]) + 1) for j in ep.enabled]
     hist = distance_histogram(res) if cell.traces == "summary" else None
     return CellOutput(cell=cell.index, results=rows, steps=steps, joints=joints, shard=shard.index, hist=hist)
-
-
-def run_cell(cell: Cell) -> list[CellOutput]:
-    """All of a cell's shards, one after another."""
-    return [run_shard(s) for s in cell.shards()]

@@ -20,7 +20,7 @@ from typing import Any
 
 import torch
 
-from kmfbench import controllers, inputs
+from kmfbench import controllers, inputs, worlds
 from kmfbench.controllers.base import Controller, Params
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
@@ -47,6 +47,13 @@ class Cell:
     limits: str
     seeds: list[int]  #: the study's seeds (for fixed targets)
     sweep: dict[str, str] = field(default_factory=dict)  #: column -> label of the value
+    world: str = "kinematic"  #: the world's name and its settings
+    world_settings: dict = field(default_factory=dict)
+    gain_error: float = 0.0  #: the nuisances
+    actuation_noise: float = 0.0
+    backlash: float = 0.0
+    camera: str = "world"
+    actuators: str = "listed"
     shard_size: int = 1000  #: episodes per batch at most
     traces: str = "full"
     device: str = "cpu"  #: a torch device as the study gives it (auto resolved where it runs)
@@ -251,6 +258,10 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True) 
 def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot], source: str,
            start: int, device: str, controllers: bool = True) -> list[Cell]:
     cells = []
+    try:
+        worlds.settings_for(variant.world.name, variant.world.settings, field="world")
+    except KmfbenchError as e:
+        raise e.at(source=source) from None
     resolved = [_check_controller(spec, ci, source) if controllers else (None, None)
                 for ci, spec in enumerate(variant.controllers)]
     for ri, robot_name in enumerate(variant.robots):
@@ -270,6 +281,10 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot], sou
                                   task=task,
                                   budget=variant.budget, sigma=variant.sigma,
                                   noise_mm=variant.noise.mm, noise_deg=variant.noise.deg,
+                                  world=variant.world.name, world_settings=variant.world.settings,
+                                  gain_error=variant.actuation.gain_error, actuation_noise=variant.actuation.noise,
+                                  backlash=variant.actuation.backlash, camera=variant.camera,
+                                  actuators=variant.actuators,
                                   limits=variant.limits, seeds=variant.seed_list(), sweep=labels,
                                   shard_size=variant.shard_size, traces=variant.traces, device=device,
                                   dtype=variant.dtype))
@@ -301,7 +316,7 @@ def cell_points(cell: Cell) -> list[str]:
 def control_points(task: Task, robot: Robot) -> list[str]:
     """The task's control points on this robot (default: the end effector)."""
     if task.chain_fractions is not None:
-        points = [chain_point(robot, f) for f in task.chain_fractions]
+        points = [robot.chain_point(f) if robot.continuum else chain_point(robot, f) for f in task.chain_fractions]
         return list(dict.fromkeys(points))  # two fractions may name the same link
     return task.control_points or [robot.end_link]
 

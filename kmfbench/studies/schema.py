@@ -40,17 +40,20 @@ class Pose(Strict):
 
 
 class RandomTargets(Strict):
-    """``count`` targets: the FK of joint vectors drawn uniformly in ``[low, high]`` (rad or m,
-    within the joint limits) for the enabled joints, the others at the start values."""
+    """``count`` targets: the FK of actuator vectors drawn uniformly in ``[low, high]`` for the
+    enabled actuators, the others at the start values. On a URDF robot ``low`` and ``high``
+    are joint values (rad or m, within the joint limits; default -1 and 1); on a continuum
+    robot, fractions of each actuator's range (-1 its lower limit, 1 its upper; default -0.7
+    and 0.7)."""
 
     count: int = Field(ge=1)
-    low: float = -1.0
-    high: float = 1.0
+    low: float | None = None
+    high: float | None = None
     seed: int = 0
 
     @model_validator(mode="after")
     def _range(self) -> RandomTargets:
-        if self.low > self.high:
+        if self.low is not None and self.high is not None and self.low > self.high:
             raise ValueError(f"low ({self.low}) is above high ({self.high})")
         return self
 
@@ -162,6 +165,28 @@ class Noise(Strict):
     deg: float = Field(0.0, ge=0)
 
 
+class Actuation(Strict):
+    """The actuators' errors (:mod:`kmfbench.worlds.nuisances`): a fixed gain per actuator
+    uniform in ``1 +- gain_error``, relative Gaussian ``noise`` per step, a dead band of
+    ``backlash`` (actuator units) at each reversal."""
+
+    gain_error: float = Field(0.0, ge=0, lt=1)
+    noise: float = Field(0.0, ge=0, lt=1)
+    backlash: float = Field(0.0, ge=0)
+
+
+class WorldSpec(BaseModel):
+    """The world: ``name`` (kinematic, physics, package.module:Class or an entry point) and
+    its settings beside it, which the world's own ``Settings`` validate."""
+
+    model_config = ConfigDict(extra="allow", allow_inf_nan=False)
+    name: str = Field("kinematic", min_length=1)
+
+    @property
+    def settings(self) -> dict[str, Any]:
+        return dict(self.model_extra or {})
+
+
 class SweepAxis(Strict):
     """A grid axis: the field ``path`` (as in error messages: ``tasks[0].enabled.last``;
     ``[*]`` for every element) takes each of ``values`` (a list, or a mapping label -> value)."""
@@ -242,6 +267,13 @@ class Study(Strict):
     budget: int = Field(DEFAULT_BUDGET, ge=1, description="steps (actuations) per episode")
     sigma: float = Field(DEFAULT_SIGMA, gt=0, description="success radius, DQdist, at every control point")
     noise: Noise = Field(default_factory=Noise)
+    world: WorldSpec = Field(default_factory=WorldSpec, description="kinematic, physics, package.module:Class, "
+                                                                    "or {name: ..., settings}")
+    actuation: Actuation = Field(default_factory=Actuation)
+    camera: Literal["world", "random"] = Field("world", description="random: poses and targets in a camera frame "
+                                                                    "drawn per episode")
+    actuators: Literal["listed", "shuffled"] = Field("listed", description="shuffled: the actuators in an order "
+                                                                           "drawn per episode")
     limits: Literal["auto", "on", "off"] = Field(
         "auto", description="clamp to joint limits: auto = where the robot has them")
     sweep: dict[str, SweepAxis] = Field(default_factory=dict)
@@ -256,6 +288,11 @@ class Study(Strict):
     shard_size: int = Field(1000, ge=1, description="episodes run as one batch at most: a cell's episodes "
                                                     "run in shards of this size (the results do not depend "
                                                     "on it), and each shard is one task on Ray")
+
+    @field_validator("world", mode="before")
+    @classmethod
+    def _world_by_name(cls, v):
+        return {"name": v} if isinstance(v, str) else v
 
     @field_validator("robots", mode="before")
     @classmethod

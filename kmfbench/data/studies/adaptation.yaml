@@ -16,8 +16,8 @@ description: >
 seed: 0
 robots: [kmf9]
 controllers:
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}

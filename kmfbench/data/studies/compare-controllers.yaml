@@ -132,10 +132,10 @@ notes: |
 seed: 0
 robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]
 controllers:
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
-  - {name: kmf-local, label: kmf-local-undamped, params: {action_damping: 0.0}}
-  - {name: kmf-local, label: kmf-local-with-discovery, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
+  - {name: kmf, label: kmf-undamped, params: {damping: {action: 0.0}}}
+  - {name: kmf, label: kmf-with-discovery, params: {discovery: move, explore: {steps: 0}, model: {k_over_rank: null, k_over_actuators: 3}}}
   - {name: kmf-paper}
   - {name: broyden}
   - {name: oracle}

@@ -124,13 +124,13 @@ notes: |
 seed: 0
 robots: [snake20, snake50]
 controllers:
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
-  - {name: kmf-local, label: kmf-local-undamped, params: {action_damping: 0.0}}
-  - {name: kmf-local, label: kmf-local-damped-over-all-actuators, params: {damping_scale: actuators}}
-  - {name: kmf-local, label: kmf-local-without-posture-damping, params: {posture: 0.0}}
-  - {name: kmf-local, label: kmf-local-positions-until-reach, params: {position_patience: null}}
-  - {name: kmf-local, label: kmf-local-with-discovery, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
+  - {name: kmf, label: kmf-undamped, params: {damping: {action: 0.0}}}
+  - {name: kmf, label: kmf-damped-over-all-actuators, params: {damping: {scale: actuators}}}
+  - {name: kmf, label: kmf-without-posture-damping, params: {damping: {posture: 0.0, posture_taper: null}}}
+  - {name: kmf, label: kmf-positions-until-reach, params: {positions: {patience: null}}}
+  - {name: kmf, label: kmf-with-discovery, params: {discovery: move, explore: {steps: 0}, model: {k_over_rank: null, k_over_actuators: 3}}}
   - {name: broyden}
   - {name: oracle}
 tasks:

@@ -124,50 +124,50 @@ notes: |
 seed: 1
 robots: [kmf9]
 controllers:
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
-  - {name: kmf, label: screws-servo, params: {plan: false}}
-  - {name: kmf, label: screws-without-new-moves, params: {reidentify: 0}}
-  - {name: kmf, label: screws-discovery-delta=0.15, params: {discovery_delta: 0.15}}
-  - {name: kmf-local, label: k=4, params: {k: 4, k_over_rank: null}}
-  - {name: kmf-local, label: k=m, params: {k_over_rank: null, k_over_actuators: 0}}
-  - {name: kmf-local, label: k=m+3, params: {k_over_rank: null, k_over_actuators: 3}}
-  - {name: kmf-local, label: neighbours-by-pose, params: {neighbours: pose}}
-  - {name: kmf-local, label: averaged, params: {combine: averaged}}
-  - {name: kmf-local, label: linearised-fit-only, params: {lbfgs_iters: 0}}
-  - {name: kmf-local, label: lbfgs-without-proximal, params: {proximal: 0.0}}
-  - {name: kmf-local, label: proximal=1, params: {proximal: 1.0}}
-  - {name: kmf-local, label: proximal=10, params: {proximal: 10.0}}
-  - {name: kmf-local, label: lbfgs-20-iterations, params: {lbfgs_iters: 20}}
-  - {name: kmf-local, label: random-exploration, params: {exploration: random}}
-  - {name: kmf-local, label: no-excitation, params: {excite: 0.0}}
-  - {name: kmf-local, label: untapered-excitation, params: {excite_taper: null}}
-  - {name: kmf-local, label: rotations-from-the-start, params: {position_first: null}}
-  - {name: kmf-local, label: positions-to-0.1, params: {position_first: 0.1}}
-  - {name: kmf-local, label: positions-until-reach, params: {position_patience: null}}
-  - {name: kmf-local, label: position-ridge=0.01, params: {position_ridge: 0.01}}
-  - {name: kmf-local, label: wait-for-k, params: {min_observations: null}}
-  - {name: kmf-local, label: explore-2-first, params: {explore_steps: 2}}
-  - {name: kmf-local, label: no-discovery, params: {discovery: none}}
-  - {name: kmf-local, label: discovery-moves, params: {discovery: move}}
-  - {name: kmf-local, label: discovery-moves+k=m+3, params: {discovery: move, explore_steps: 0, k_over_rank: null, k_over_actuators: 3}}
-  - {name: kmf-local, label: no-reexploration, params: {reexplore_threshold: 1.0}}
-  - {name: kmf-local, label: reexplore-2-steps, params: {reexplore_steps: 2}}
-  - {name: kmf-local, label: reexplore-at-0.005, params: {reexplore_threshold: 0.005}}
-  - {name: kmf-local, label: delta=0.02, params: {delta: 0.02}}
-  - {name: kmf-local, label: step=0.1, params: {step: 0.1}}
-  - {name: kmf-local, label: step=0.25, params: {step: 0.25}}
-  - {name: kmf-local, label: fixed-ridge, params: {ridge_min: null}}
-  - {name: kmf-local, label: fixed-ridge=0.001, params: {ridge: 0.001, ridge_min: null}}
-  - {name: kmf-local, label: adaptive-ridge-from-0.1, params: {ridge: 0.1}}
-  - {name: kmf-local, label: no-action-damping, params: {action_damping: 0.0}}
-  - {name: kmf-local, label: action-damping-over-all-actuators, params: {damping_scale: actuators}}
-  - {name: kmf-local, label: no-posture-damping, params: {posture: 0.0}}
-  - {name: kmf-local, label: untapered-posture-damping, params: {posture_taper: null}}
+  - {name: screws, label: screws-servo, params: {plan: false}}
+  - {name: screws, label: screws-without-new-moves, params: {reidentify: 0}}
+  - {name: screws, label: screws-discovery-delta=0.15, params: {delta: 0.15}}
+  - {name: kmf, label: k=4, params: {model: {k: 4, k_over_rank: null}}}
+  - {name: kmf, label: k=m, params: {model: {k_over_rank: null, k_over_actuators: 0}}}
+  - {name: kmf, label: k=m+3, params: {model: {k_over_rank: null, k_over_actuators: 3}}}
+  - {name: kmf, label: neighbours-by-pose, params: {model: {neighbours: pose}}}
+  - {name: kmf, label: averaged, params: {model: {combine: averaged, fused_loss: null}}}
+  - {name: kmf, label: linearised-fit-only, params: {fit: {lbfgs_iters: 0, proximal: 0.0}}}
+  - {name: kmf, label: lbfgs-without-proximal, params: {fit: {proximal: 0.0}}}
+  - {name: kmf, label: proximal=1, params: {fit: {proximal: 1.0}}}
+  - {name: kmf, label: proximal=10, params: {fit: {proximal: 10.0}}}
+  - {name: kmf, label: lbfgs-20-iterations, params: {fit: {lbfgs_iters: 20}}}
+  - {name: kmf, label: random-exploration, params: {explore: {kind: random}}}
+  - {name: kmf, label: no-excitation, params: {explore: {excite: 0.0, excite_taper: null}}}
+  - {name: kmf, label: untapered-excitation, params: {explore: {excite_taper: null}}}
+  - {name: kmf, label: rotations-from-the-start, params: {positions: {first: null}}}
+  - {name: kmf, label: positions-to-0.1, params: {positions: {first: 0.1}}}
+  - {name: kmf, label: positions-until-reach, params: {positions: {patience: null}}}
+  - {name: kmf, label: position-ridge=0.01, params: {positions: {ridge: 0.01}}}
+  - {name: kmf, label: wait-for-k, params: {model: {min_observations: null}}}
+  - {name: kmf, label: explore-2-first, params: {explore: {steps: 2}}}
+  - {name: kmf, label: no-discovery, params: {discovery: none}}
+  - {name: kmf, label: discovery-moves, params: {discovery: move}}
+  - {name: kmf, label: discovery-moves+k=m+3, params: {discovery: move, explore: {steps: 0}, model: {k_over_rank: null, k_over_actuators: 3}}}
+  - {name: kmf, label: no-reexploration, params: {explore: {reexplore_threshold: 1.0}}}
+  - {name: kmf, label: reexplore-2-steps, params: {explore: {reexplore_steps: 2}}}
+  - {name: kmf, label: reexplore-at-0.005, params: {explore: {reexplore_threshold: 0.005}}}
+  - {name: kmf, label: delta=0.02, params: {explore: {delta: 0.02}}}
+  - {name: kmf, label: step=0.1, params: {step: 0.1}}
+  - {name: kmf, label: step=0.25, params: {step: 0.25}}
+  - {name: kmf, label: fixed-ridge, params: {fit: {ridge_min: null}}}
+  - {name: kmf, label: fixed-ridge=0.001, params: {fit: {ridge: 0.001, ridge_min: null}}}
+  - {name: kmf, label: adaptive-ridge-from-0.1, params: {fit: {ridge: 0.1}}}
+  - {name: kmf, label: no-action-damping, params: {damping: {action: 0.0}}}
+  - {name: kmf, label: action-damping-over-all-actuators, params: {damping: {scale: actuators}}}
+  - {name: kmf, label: no-posture-damping, params: {damping: {posture: 0.0, posture_taper: null}}}
+  - {name: kmf, label: untapered-posture-damping, params: {damping: {posture_taper: null}}}
   - {name: kmf-paper}
-  - {name: kmf-paper, label: paper+k=m+3, params: {k_over_actuators: 3}}
-  - {name: kmf-paper, label: paper+fused, params: {combine: fused, fused_loss: squares}}
-  - {name: kmf-paper, label: paper+k=m+3+fused, params: {k_over_actuators: 3, combine: fused, fused_loss: squares}}
+  - {name: kmf-paper, label: paper+k=m+3, params: {model: {k_over_actuators: 3}}}
+  - {name: kmf-paper, label: paper+fused, params: {model: {combine: fused, fused_loss: squares}}}
+  - {name: kmf-paper, label: paper+k=m+3+fused, params: {model: {k_over_actuators: 3, combine: fused, fused_loss: squares}}}
 tasks:
   - name: random-3-points
     control_points: [link_3, link_6, link_9]

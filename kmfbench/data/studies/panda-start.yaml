@@ -87,9 +87,9 @@ notes: |
 seed: 0
 robots: [panda]
 controllers:
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
-  - {name: kmf-local, label: kmf-local-positions-until-reach, params: {position_patience: null}}
+  - {name: kmf, label: kmf-positions-until-reach, params: {positions: {patience: null}}}
   - {name: broyden}
   - {name: oracle}
 tasks:

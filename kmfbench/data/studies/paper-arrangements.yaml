@@ -22,10 +22,10 @@ notes: |
 seed: 0
 robots: [kmf9]
 controllers:
-  - {name: kmf-paper, label: kmf-paper-averaged, params: {combine: averaged}}
-  - {name: kmf-paper, label: kmf-paper-fused, params: {combine: fused}}
+  - {name: kmf-paper, label: kmf-paper-averaged, params: {model: {combine: averaged}}}
+  - {name: kmf-paper, label: kmf-paper-fused, params: {model: {combine: fused}}}
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}

@@ -36,15 +36,15 @@ notes: |
 seed: 0
 robots: [kmf9]
 controllers:
-  - {name: kmf-paper, label: kmf-paper-averaged, params: {combine: averaged}}
-  - {name: kmf-paper, label: kmf-paper-fused, params: {combine: fused}}
-  - {name: kmf-paper, label: kmf-paper-per-actuator, params: {combine: averaged, averaging: per_actuator}}
-  - {name: kmf-paper, label: kmf-paper-given, params: {combine: averaged, discovery: given}}
+  - {name: kmf-paper, label: kmf-paper-averaged, params: {model: {combine: averaged}}}
+  - {name: kmf-paper, label: kmf-paper-fused, params: {model: {combine: fused}}}
+  - {name: kmf-paper, label: kmf-paper-per-actuator, params: {model: {combine: averaged, averaging: per_actuator}}}
+  - {name: kmf-paper, label: kmf-paper-given, params: {model: {combine: averaged}, discovery: given}}
   - name: kmf-paper
     label: kmf-paper-reading
-    params: {combine: averaged, averaging: per_actuator, discovery: given}
+    params: {model: {combine: averaged, averaging: per_actuator}, discovery: given}
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}

@@ -97,11 +97,11 @@ notes: |
 seed: 0
 robots: [kmf9, panda]
 controllers:
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
-  - {name: kmf-local, label: kmf-local-untapered, params: {excite_taper: null}}
-  - {name: kmf-local, label: kmf-local-undamped, params: {action_damping: 0.0}}
-  - {name: kmf-local, label: kmf-local-no-escape, params: {limit_escape: null}}
+  - {name: kmf, label: kmf-untapered, params: {explore: {excite_taper: null}}}
+  - {name: kmf, label: kmf-undamped, params: {damping: {action: 0.0}}}
+  - {name: kmf, label: kmf-no-escape, params: {escape: {distance: null}}}
   - {name: broyden}
   - {name: oracle}
 tasks:

@@ -71,9 +71,9 @@ notes: |
 seed: 0
 robots: [kmf9]
 controllers:
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
-  - {name: kmf-local, label: kmf-local-rotations-from-the-start, params: {position_first: null}}
+  - {name: kmf, label: kmf-rotations-from-the-start, params: {positions: {first: null}}}
   - {name: broyden}
   - {name: broyden, label: broyden-positions-first, params: {position_first: 0.2}}
   - {name: oracle}

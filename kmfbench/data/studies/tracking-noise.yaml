@@ -9,8 +9,8 @@ description: >
 seed: 0
 robots: [kmf9]
 controllers:
+  - {name: screws}
   - {name: kmf}
-  - {name: kmf-local}
   - {name: kmf-paper}
   - {name: broyden}
   - {name: oracle}
