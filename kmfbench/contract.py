@@ -30,6 +30,9 @@ INDEX = "README.md"  #: ``kmfbench index``: one line per study folder
 MAX_FIGURE_BYTES = 300_000  #: no PNG larger
 #: the CSV files whose rows carry ``cell`` and ``seed`` (ordered, resumed by shard)
 EPISODE_FILES = (RESULTS, STEPS, JOINTS)
+#: the traces: gzipped when a run ends (``NAME.gz``), as every report keeps them
+TRACE_FILES = (STEPS, JOINTS, STEPS_SUMMARY)
+RESULTS_GZIP_ROWS = 20_000  #: results.csv is gzipped too where it holds more rows than this
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ from typer.testing import CliRunner
 
 from kmfbench import report
 from kmfbench.cli import app
+from kmfbench.report.loading import read_text
 from kmfbench.studies.plan import plan
 from kmfbench.studies.run import execute
 
@@ -57,7 +58,7 @@ def same_files(a: Path, b: Path) -> None:
     rb = pd.read_csv(b / "results.csv").drop(columns=["wall_s"])
     pd.testing.assert_frame_equal(ra, rb)
     for name in ("steps.csv", "joints.csv"):
-        assert (a / name).read_text() == (b / name).read_text(), name
+        assert read_text(a, name) == read_text(b, name), name
 
 
 @pytest.fixture(scope="module")

@@ -10,6 +10,7 @@ from typer.testing import CliRunner
 
 from kmfbench import episode
 from kmfbench.cli import app
+from kmfbench.report.loading import found, read_text
 from kmfbench.studies import cells as cells_mod
 
 runner = CliRunner()
@@ -54,7 +55,7 @@ def test_any_shard_size_gives_the_same_rows(whole, tmp_path, size):
     out = run(tmp_path, f"size{size}", f"shard_size: {size}\n")
     pd.testing.assert_frame_equal(rows(out), rows(whole))
     for name in ("steps.csv", "joints.csv"):
-        assert (out / name).read_text() == (whole / name).read_text(), name
+        assert read_text(out, name) == read_text(whole, name), name
     # fixed seeds keep the study's order [4, 1, 3], not a sorted one
     assert list(rows(out).query("task == 'fixed'")["seed"][:3]) == [4, 1, 3]
 
@@ -67,7 +68,7 @@ def test_a_pool_of_worker_processes_gives_the_same_files(whole, tmp_path):
     assert res.exit_code == 0, res.stderr
     pd.testing.assert_frame_equal(rows(out), rows(whole))
     for name in ("steps.csv", "joints.csv"):
-        assert (out / name).read_text() == (whole / name).read_text(), name
+        assert read_text(out, name) == read_text(whole, name), name
 
 
 def test_a_resumed_sharded_run_gives_the_same_rows(whole, tmp_path):
@@ -78,21 +79,21 @@ def test_a_resumed_sharded_run_gives_the_same_rows(whole, tmp_path):
     res = runner.invoke(app, ["run", str(out.parent / "cut.yaml"), "--out", str(out), "--resume"])
     assert res.exit_code == 0, res.stderr
     pd.testing.assert_frame_equal(rows(out), rows(whole))
-    assert (out / "steps.csv").read_text() == (whole / "steps.csv").read_text()
+    assert read_text(out, "steps.csv") == read_text(whole, "steps.csv")
 
 
 def test_summary_traces_keep_quartiles_and_a_few_episodes(whole, tmp_path):
     a = run(tmp_path, "summary2", "traces: summary\nshard_size: 2\n")
     b = run(tmp_path, "summary9", "traces: summary\n")
-    assert (a / "steps_summary.csv").read_text() == (b / "steps_summary.csv").read_text()
+    assert read_text(a, "steps_summary.csv") == read_text(b, "steps_summary.csv")
     pd.testing.assert_frame_equal(rows(a), rows(whole))
-    steps = pd.read_csv(a / "steps.csv")
+    steps = pd.read_csv(found(a, "steps.csv"))
     assert steps.groupby("cell")["seed"].nunique().max() == cells_mod.TRACED_EPISODES
-    full = pd.read_csv(whole / "steps.csv")
+    full = pd.read_csv(found(whole, "steps.csv"))
     kept = full.merge(steps[["cell", "seed"]].drop_duplicates())
     pd.testing.assert_frame_equal(steps.reset_index(drop=True), kept.reset_index(drop=True))
     # the quartiles agree with those of the full traces (distance carried forward) to a bin
-    summ = pd.read_csv(a / "steps_summary.csv")
+    summ = pd.read_csv(found(a, "steps_summary.csv"))
     res = pd.read_csv(whole / "results.csv")
     cell = int(res["cell"].iloc[0])
     last = full[full["cell"] == cell].pivot_table(index=["seed", "step"], columns="point", values="dist")
@@ -109,7 +110,7 @@ def test_summary_traces_keep_quartiles_and_a_few_episodes(whole, tmp_path):
 
 def test_no_traces(tmp_path, whole):
     out = run(tmp_path, "none", "traces: none\n")
-    assert not (out / "steps.csv").exists() and not (out / "steps_summary.csv").exists()
+    assert found(out, "steps.csv") is None and found(out, "steps_summary.csv") is None
     pd.testing.assert_frame_equal(rows(out), rows(whole))
     assert (out / "report.md").exists()
 

@@ -11,6 +11,7 @@ import torch
 import yaml
 
 from kmfbench.contract import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS
+from kmfbench.report.loading import found, read_text
 from kmfbench.studies import plan as planning
 
 from .clirun import cli
@@ -59,7 +60,9 @@ def test_a_tiny_study_writes_the_contract(tiny_run):
     study, out = tiny_run
     for name in ("results.csv", "steps.csv", "joints.csv", "study.yaml", "meta.json", "report.md",
                  "distance.png", "success_budget.png", "joints.png"):
-        assert (out / name).exists(), name
+        assert found(out, name) is not None, name
+    for name in ("steps.csv", "joints.csv"):  # the traces, gzipped with no time stamp: the same bytes
+        assert (out / (name + ".gz")).exists() and not (out / name).exists(), name
     res = pd.read_csv(out / "results.csv")
     assert list(res.columns) == RESULT_COLUMNS + ["k"]
     # 2 controllers x 2 tasks x 2 values of k; reach: 2 seeds, random: 3 targets
@@ -67,14 +70,14 @@ def test_a_tiny_study_writes_the_contract(tiny_run):
     assert set(res["k"]) == {3, 4} and set(res["controller"]) == {"kmf-paper", "fused"}
     assert set(res.loc[res["task"] == "random", "control_points"]) == {"link_1 link_2"}
     assert (res["steps"] == res["discovery_steps"] + res["explore_steps"] + res["control_steps"]).all()
-    steps = pd.read_csv(out / "steps.csv")
+    steps = pd.read_csv(found(out, "steps.csv"))
     assert list(steps.columns) == STEP_COLUMNS
     assert set(steps["phase"]) <= {"start", "discovery", "explore", "control"}
     # every episode has a step row per step (0 = start) and control point
     ep = res.iloc[0]
     rows = steps[(steps["cell"] == ep["cell"]) & (steps["seed"] == ep["seed"])]
     assert len(rows) == (ep["steps"] + 1) * len(ep["control_points"].split())
-    assert list(pd.read_csv(out / "joints.csv").columns) == JOINT_COLUMNS
+    assert list(pd.read_csv(found(out, "joints.csv")).columns) == JOINT_COLUMNS
     meta = json.loads((out / "meta.json").read_text())
     for key in ("versions", "git_commit", "command", "seed", "start", "end", "machine", "executor"):
         assert key in meta, key
@@ -117,7 +120,7 @@ def test_the_same_study_twice_gives_the_same_results(tiny_run, tmp_path):
     a = pd.read_csv(out / "results.csv").drop(columns=["wall_s"])
     b = pd.read_csv(tmp_path / "again" / "results.csv").drop(columns=["wall_s"])
     pd.testing.assert_frame_equal(a, b)
-    assert (out / "steps.csv").read_text() == (tmp_path / "again" / "steps.csv").read_text()
+    assert read_text(out, "steps.csv") == read_text(tmp_path / "again", "steps.csv")
 
 
 def test_validate(tmp_path):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gzip
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,19 +38,28 @@ class Run:
         return [c for c in cols if c == "controller" or self.results[c].nunique() > 1]
 
 
-def _found(d: Path, name: str) -> Path | None:
-    """``d/name``, or its gzipped copy ``d/name.gz`` (as the committed reports keep it)."""
+def found(d: str | Path, name: str) -> Path | None:
+    """``d/name``, or its gzipped copy ``d/name.gz`` (as a finished run keeps its traces)."""
+    d = Path(d)
     return next((p for p in (d / name, d / (name + ".gz")) if p.exists()), None)
 
 
+def read_text(d: str | Path, name: str) -> str:
+    """The text of ``d/name`` or of ``d/name.gz``."""
+    path = found(d, name)
+    if path is None:
+        raise FileNotFoundError(Path(d) / name)
+    return gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz" else path.read_text()
+
+
 def _csv(d: Path, name: str) -> pd.DataFrame | None:
-    path = _found(d, name)
+    path = found(d, name)
     return pd.read_csv(path) if path is not None else None
 
 
 def load_run(d: str | Path) -> Run:
     d = Path(d)
-    path = _found(d, contract.RESULTS)
+    path = found(d, contract.RESULTS)
     if path is None:
         raise KmfbenchError(f"no {contract.RESULTS} here: not the output folder of `kmfbench run`", source=str(d))
     results = pd.read_csv(path, keep_default_na=False, na_values=[""])

@@ -16,6 +16,7 @@ the cells not yet in ``results.csv``.
 from __future__ import annotations
 
 import csv
+import gzip
 import io
 import json
 import os
@@ -203,6 +204,35 @@ def finalize(out: Path, plan: Plan) -> None:
         _rewrite(path, SUMMARY_COLUMNS, summary)
     elif path.exists():
         path.unlink()
+    compress(out)
+
+
+def uncompress(out: Path) -> None:
+    """The gzipped files of a finished run back to plain CSV, to resume into."""
+    for name in (*contract.TRACE_FILES, contract.RESULTS):
+        packed = out / (name + ".gz")
+        if packed.exists() and not (out / name).exists():
+            write_atomic(out / name, gzip.decompress(packed.read_bytes()).decode())
+            packed.unlink()
+
+
+def compress(out: Path) -> None:
+    """The traces (``steps.csv``, ``joints.csv``, ``steps_summary.csv``) gzipped, and
+    ``results.csv`` too where it holds more than :data:`contract.RESULTS_GZIP_ROWS` rows, each
+    the same bytes for the same rows (no time stamp in the gzip header): a run writes exactly
+    the files a committed report holds."""
+    for name in (*contract.TRACE_FILES, contract.RESULTS):
+        path, packed = out / name, out / (name + ".gz")
+        if not path.exists():
+            continue
+        data = path.read_bytes()
+        if name == contract.RESULTS and data.count(b"\n") - 1 <= contract.RESULTS_GZIP_ROWS:
+            packed.unlink(missing_ok=True)
+            continue
+        tmp = packed.with_suffix(".gz.tmp")
+        tmp.write_bytes(gzip.compress(data, compresslevel=9, mtime=0))
+        tmp.replace(packed)
+        path.unlink()
 
 
 def write_failures(out: Path, failures: list[CellFailure]) -> None:
@@ -326,10 +356,11 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[tuple[int, int]]:
             raise KmfbenchError(f"cannot resume: {out} holds the results of a different study "
                                 f"(its study.yaml differs from {plan.source}); choose another --out",
                                 source=str(out))
+        uncompress(out)
         return finished_shards(out, plan)
     # a fresh run: earlier results are moved aside, not deleted
     old_files = [p for p in out.iterdir() if p.is_file() or p.name == SHARDS_DIR]
-    if any(p.name == contract.RESULTS for p in old_files):
+    if any(p.name in (contract.RESULTS, contract.RESULTS + ".gz") for p in old_files):
         backup = out / ".previous"
         shutil.rmtree(backup, ignore_errors=True)
         backup.mkdir()

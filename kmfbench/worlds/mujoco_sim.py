@@ -1,0 +1,622 @@
+"""A URDF arm in MuJoCo under gravity, on position servos, commanded quasi-statically.
+
+:class:`ArmSim` simulates B episodes of one arm. Each episode has its own ``MjData``; a
+command sets the servos' setpoints of the active episodes and steps each of them until
+every joint speed is below ``settle_speed`` (or ``max_settle_time`` has passed), and
+returns the joint positions where the arm came to rest: with gravity, a soft servo holds
+the arm a little below its setpoint (the sag grows with the payload), as a real arm
+under a joint-space position controller does.
+
+**The model.** The MJCF is generated from the URDF (parsed by
+:mod:`kmfbench.robots.urdf`): a body per link, placed by its joint's origin, a hinge or
+slide joint per movable joint with its limits (a joint without limits is unlimited), a
+``<position>`` actuator (``kp``, ``kv``) per independent joint, and a mimic joint as a
+MuJoCo ``<equality><joint>`` constraint ``q = offset + multiplier * q_leader`` (soft, as
+every MuJoCo constraint; it has no actuator). Gravity is ``-gravity`` along z of the root
+link's frame (the world). No geometry, no contacts.
+
+**Masses.** A link's mass, centre of mass and inertia come from ``NAME.physics.yaml``
+beside the URDF where it lists the link (``links: {link: {mass, com, inertia}}``, see
+``panda.physics.yaml``), else from the URDF's ``<inertial>``. A robot with no mass in
+either gets the *rod default* on every link: a uniform solid cylinder of
+``rod_density`` kg/m and radius ``rod_radius`` from the link's origin to each of its
+child joints' origins. A link fixed below another is part of that rigid body: its mass
+is carried into the body of the nearest movable joint above it. A moving body that ends
+up without mass (MuJoCo refuses one) gets ``min_link_mass`` kg, a ball of radius
+``rod_radius`` at its origin. ``mass_source`` records each link's source (``physics``,
+``urdf``, ``rod``, ``none``); ``rod_default_links``, ``min_mass_links`` and
+``body_masses`` (kg per moving body) sum it up. The payload is a point mass at the end
+link's origin (its own welded body, whose mass differs between the compiled models).
+
+**Defaults, and what they give.** ``kp = 2000`` N m/rad, ``kv = kp / 10``, no joint
+damping or friction, ``armature = 0.1`` kg m^2, ``dt = 2`` ms with the ``implicitfast``
+integrator (servo damping implicit), ``settle_speed = 1e-3`` rad/s checked every 10
+substeps, ``max_settle_time = 2`` s. Measured on the Panda (``panda.physics.yaml``,
+16.06 kg), 20 setpoints drawn uniformly within +-1 rad of (0, 0, 0, -1.571, 0, 1.571, 0)
+per joint and clamped to the limits, each commanded once from the settled start there:
+the flange settles below the FK of its setpoint by 8.1 mm on average (0.2 to 21.5 mm)
+without payload, 9.8 mm (0.5 to 25.3) with 1 kg and 13.2 mm (1.0 to 33.0) with 3 kg,
+in every case downwards; kp = 1000 doubles these (16 / 20 / 27 mm on average, up to
+67 mm), kp = 600 (joints 1-4 of Franka's joint impedance examples, which add gravity
+compensation) 28 / 33 / 45 mm. A command
+takes 450 substeps (0.9 s simulated) on average, at most 460 (the light distal joints,
+overdamped, decay with kv / kp = 0.1 s); a settled start 220. Stopping at 1e-3 rad/s
+leaves the joints within 1e-4 rad (0.035 mm at the flange) of the true equilibrium
+(about settle_speed * kv / kp); 1e-4 rad/s costs 25 % more substeps. On one core of the
+development machine a Panda command took about 2.6 ms per episode, of which about
+2.2 ms are MuJoCo stepping the same substeps directly (:meth:`ArmSim.raw_step_seconds`).
+
+**Determinism.** An episode's result depends on its own history only: its own
+``MjData``, and the ``MjModel`` of its payload (one compiled model per distinct payload
+value, shared read-only); the number of substeps is decided from its own state (a
+settle check every ``check_every`` substeps). So an episode gives bit-identical results
+alone and in any batch, in any order, with any number of threads.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import threading
+import time
+import xml.etree.ElementTree as ET
+from collections import OrderedDict
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import mujoco
+import numpy as np
+import pydantic
+from pydantic import BaseModel, ConfigDict, Field
+
+from kmfbench import inputs
+from kmfbench.errors import KmfbenchError
+from kmfbench.robots.model import Robot
+
+_STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
+_MIN_MASS = 1e-9  # kg: a moving body lighter than this gets min_link_mass
+PAYLOAD_BODY = "kmfbench_payload"
+# MuJoCo's own divergence checks (it resets the data and counts a warning)
+_BAD = np.array([int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                                  mujoco.mjtWarning.mjWARN_BADQACC)])
+
+
+class PhysicsSettings(BaseModel):
+    """The physics of a simulated arm; unknown keys, NaN and infinities are errors.
+
+    Angles in rad, lengths in m; for a prismatic joint read N/m for N m/rad and m/s for
+    rad/s."""
+
+    model_config = _STRICT
+
+    gravity: float = Field(9.81, ge=0, description="m/s^2, along -z of the world (the root link's frame)")
+    kp: float = Field(2000.0, gt=0, description="servo stiffness, N m/rad")
+    kv: float | None = Field(None, ge=0, description="servo damping, N m s/rad (null: kp / 10)")
+    damping: float = Field(0.0, ge=0, description="joint viscous damping, N m s/rad")
+    frictionloss: float = Field(0.0, ge=0, description="joint dry friction, N m")
+    armature: float = Field(0.1, ge=0, description="rotor inertia reflected to each joint, kg m^2")
+    payload: float = Field(0.0, ge=0, description="point mass at the end link's origin, kg")
+    rod_density: float = Field(2.0, gt=0, description="rod default: linear density, kg/m")
+    rod_radius: float = Field(0.03, gt=0, description="rod default: radius of the solid cylinder, m")
+    min_link_mass: float = Field(0.05, gt=0, description="rod default: the least mass of a moving link, kg")
+    dt: float = Field(0.002, gt=0, le=0.05, description="MuJoCo timestep, s")
+    settle_speed: float = Field(1e-3, gt=0, description="at rest when every joint speed is below this, rad/s")
+    max_settle_time: float = Field(2.0, gt=0, description="simulated time a command may take at most, s")
+    check_every: int = Field(10, ge=1, description="substeps between two checks of the speeds")
+    max_speed: float = Field(1e3, gt=0, description="a joint faster than this counts as diverged, rad/s")
+    urdf_dynamics: bool = Field(False, description="use a joint's URDF <dynamics damping friction> "
+                                                   "instead of damping and frictionloss where it has them")
+
+    @property
+    def servo_damping(self) -> float:
+        """``kv``, or ``kp / 10`` where it is null."""
+        return self.kp / 10.0 if self.kv is None else self.kv
+
+
+def settings_from(data: PhysicsSettings | dict[str, Any] | None, source: str = "physics") -> PhysicsSettings:
+    """Settings from a mapping (errors are a :class:`KmfbenchError` naming the field)."""
+    if isinstance(data, PhysicsSettings):
+        return data
+    try:
+        return PhysicsSettings.model_validate(data or {})
+    except pydantic.ValidationError as err:
+        raise inputs.validation_error(err, PhysicsSettings, source) from None
+
+
+class _Inertia(BaseModel):
+    model_config = _STRICT
+    xx: float = Field(gt=0)
+    yy: float = Field(gt=0)
+    zz: float = Field(gt=0)
+    xy: float = 0.0
+    xz: float = 0.0
+    yz: float = 0.0
+
+
+class _LinkInertial(BaseModel):
+    model_config = _STRICT
+    mass: float = Field(gt=0, description="kg")
+    com: tuple[float, float, float] = Field(description="centre of mass in the link frame, m")
+    inertia: _Inertia = Field(description="kg m^2, about the centre of mass, axes of the link frame")
+
+
+class PhysicsFile(BaseModel):
+    """``NAME.physics.yaml``: published inertial parameters of a robot's links."""
+
+    model_config = _STRICT
+    source: str
+    links: dict[str, _LinkInertial]
+
+
+def physics_file_for(urdf: str | Path) -> Path:
+    """``NAME.physics.yaml`` beside ``NAME.urdf``."""
+    urdf = Path(urdf)
+    return urdf.with_name(urdf.stem + ".physics.yaml")
+
+
+# ------------------------------------------------------------------ the MJCF
+
+def _num(x: float) -> str:
+    return repr(float(x))
+
+
+def _vec(v) -> str:
+    return " ".join(_num(x) for x in v)
+
+
+def _rods(offsets: list[np.ndarray], s: PhysicsSettings):
+    """(mass, com, 3x3 inertia about the com) of the rod default, or None (no rod length)."""
+    r = s.rod_radius
+    parts = []
+    for p in offsets:
+        n = float(np.linalg.norm(p))
+        if n > 0:
+            m = s.rod_density * n
+            uu = np.outer(p / n, p / n)
+            parts.append((m, p / 2.0, 0.5 * m * r * r * uu + m * (3 * r * r + n * n) / 12.0 * (np.eye(3) - uu)))
+    return _combine(parts)
+
+
+def _combine(parts: list[tuple[float, np.ndarray, np.ndarray]]):
+    """Masses (m, com, inertia about the com), all in one frame, as one; None if none."""
+    mass = sum(m for m, _, _ in parts)
+    if not parts or mass <= 0:
+        return None
+    com = sum(m * c for m, c, _ in parts) / mass
+    inertia = np.zeros((3, 3))
+    for m, c, i in parts:
+        d = c - com
+        inertia += i + m * (float(d @ d) * np.eye(3) - np.outer(d, d))
+    return mass, com, inertia
+
+
+def _quat(R: np.ndarray) -> np.ndarray:
+    q = np.zeros(4)
+    mujoco.mju_mat2Quat(q, np.ascontiguousarray(R, dtype=float).reshape(9))
+    return q
+
+
+def _origin(joint) -> np.ndarray:
+    return np.eye(4) if joint.origin is None else np.asarray(joint.origin, float)
+
+
+class _Spec:
+    """The arm as MJCF (a function of the payload), and where each link's mass came from.
+
+    A link's own mass (physics file, URDF or rod default) is carried into the body that
+    moves it (the nearest link above it, itself included, hung on a movable joint):
+    MuJoCo wants every moving body to have mass of its own, and a link fixed below it is
+    part of the same rigid body."""
+
+    def __init__(self, robot: Robot, joint_names: list[str], end_link: str, s: PhysicsSettings,
+                 physics: PhysicsFile | None, physics_source: str | None):
+        desc = robot.description
+        self.source = str(robot.path)
+        links = {link.name: link for link in desc.links}
+        kids: dict[str, list] = {name: [] for name in links}
+        parent_joint: dict[str, Any] = {}
+        for j in desc.joints:
+            kids[j.parent].append(j)
+            parent_joint[j.child] = j
+        root = next(name for name in links if name not in parent_joint)
+        given = dict(physics.links) if physics is not None else {}
+        for name in given:
+            if name not in links:
+                raise KmfbenchError(f"no link '{name}' in {self.source}" + inputs.did_you_mean(name, links),
+                                    source=physics_source, field=f"links.{name}")
+            if name == root:
+                raise KmfbenchError("is the fixed root link (it has no dynamics)",
+                                    source=physics_source, field=f"links.{name}")
+
+        def urdf_mass(link) -> bool:
+            return link.inertial is not None and link.inertial.mass is not None and link.inertial.mass > 0
+
+        any_mass = bool(given) or any(urdf_mass(links[n]) for n in links if n != root)
+        self.mass_source: dict[str, str] = {}
+        own: dict[str, tuple[float, np.ndarray, np.ndarray]] = {}
+        for name, link in links.items():
+            if name == root:
+                continue
+            if name in given:
+                e = given[name]
+                i = e.inertia
+                inertia = np.array([[i.xx, i.xy, i.xz], [i.xy, i.yy, i.yz], [i.xz, i.yz, i.zz]])
+                own[name] = (e.mass, np.array(e.com, float), inertia)
+                self.mass_source[name] = "physics"
+            elif urdf_mass(link):
+                T = np.eye(4) if link.inertial.origin is None else np.asarray(link.inertial.origin, float)
+                R = T[:3, :3]
+                inertia = np.zeros((3, 3)) if link.inertial.inertia is None \
+                    else np.asarray(link.inertial.inertia, float)
+                own[name] = (float(link.inertial.mass), T[:3, 3].copy(), R @ inertia @ R.T)
+                self.mass_source[name] = "urdf"
+            else:
+                rod = None if any_mass else _rods([_origin(j)[:3, 3] for j in kids[name]], s)
+                if rod is not None:
+                    own[name] = rod
+                self.mass_source[name] = "none" if rod is None else "rod"
+        # each link's moving body and the transform from that body's frame to the link's
+        self.body_of: dict[str, str] = {}
+        in_body: dict[str, np.ndarray] = {}
+
+        def walk(name: str, body: str, T: np.ndarray) -> None:
+            self.body_of[name], in_body[name] = body, T
+            for j in kids[name]:
+                if j.type == "fixed":
+                    walk(j.child, body, T @ _origin(j))
+                else:
+                    walk(j.child, j.child, np.eye(4))
+
+        walk(root, root, np.eye(4))
+        parts: dict[str, list] = {}
+        for name, (m, c, i) in own.items():
+            T = in_body[name]
+            R = T[:3, :3]
+            parts.setdefault(self.body_of[name], []).append((m, R @ c + T[:3, 3], R @ i @ R.T))
+        self.inertials: dict[str, tuple[float, np.ndarray, np.ndarray]] = {}
+        self.min_mass_links: list[str] = []
+        for name in links:
+            if name == root or parent_joint[name].type == "fixed":
+                continue
+            total = _combine(parts.get(name, []))
+            if total is None or total[0] < _MIN_MASS:
+                m, r = s.min_link_mass, s.rod_radius
+                total = (m, np.zeros(3), np.eye(3) * (0.4 * m * r * r))
+                self.min_mass_links.append(name)
+            self.inertials[name] = total
+        self.root, self.kids, self.end_link = root, kids, end_link
+        self.robot, self.joint_names, self.s = robot, joint_names, s
+
+    def xml(self, payload: float) -> str:
+        s, robot = self.s, self.robot
+        top = ET.Element("mujoco", model=robot.name)
+        ET.SubElement(top, "compiler", angle="radian", autolimits="true")
+        opt = ET.SubElement(top, "option", timestep=_num(s.dt), integrator="implicitfast",
+                            gravity=_vec((0.0, 0.0, -s.gravity)))
+        ET.SubElement(opt, "flag", contact="disable")
+        world = ET.SubElement(top, "worldbody")
+        index = {n: i for i, n in enumerate(robot.joint_names)}
+
+        def body(parent: ET.Element, name: str, joint) -> None:
+            attrs = {"name": name}
+            if joint is not None and joint.origin is not None:
+                T = np.asarray(joint.origin, float)
+                attrs["pos"] = _vec(T[:3, 3])
+                attrs["quat"] = _vec(_quat(T[:3, :3]))
+            el = ET.SubElement(parent, "body", attrs)
+            if name in self.inertials:
+                m, c, i = self.inertials[name]
+                ET.SubElement(el, "inertial", pos=_vec(c), mass=_num(m),
+                              fullinertia=_vec((i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2], i[1, 2])))
+            if joint is not None and joint.type != "fixed":
+                axis = np.array([1.0, 0, 0]) if joint.axis is None else np.asarray(joint.axis, float)
+                ja = {"name": joint.name, "type": "slide" if joint.type == "prismatic" else "hinge",
+                      "axis": _vec(axis / np.linalg.norm(axis)), "armature": _num(s.armature),
+                      "damping": _num(s.damping), "frictionloss": _num(s.frictionloss),
+                      # stiff dry friction: a soft one creeps under a load below it
+                      "solimpfriction": "0.9999 0.9999 0.001 0.5 2"}
+                dyn = getattr(joint, "dynamics", None)
+                if s.urdf_dynamics and dyn is not None:
+                    if dyn.damping is not None:
+                        ja["damping"] = _num(dyn.damping)
+                    if dyn.friction is not None:
+                        ja["frictionloss"] = _num(dyn.friction)
+                if joint.name in index:
+                    lo, hi = float(robot.lower[index[joint.name]]), float(robot.upper[index[joint.name]])
+                    if math.isfinite(lo) and math.isfinite(hi):
+                        ja["range"] = _vec((lo, hi))
+                ET.SubElement(el, "joint", ja)
+            if name == self.end_link:
+                pb = ET.SubElement(el, "body", name=PAYLOAD_BODY)
+                ET.SubElement(pb, "inertial", pos="0 0 0", mass=_num(payload), diaginertia="0 0 0")
+            for j in self.kids[name]:
+                body(el, j.child, j)
+
+        body(world, self.root, None)
+        act = ET.SubElement(top, "actuator")
+        for n in self.joint_names:
+            ET.SubElement(act, "position", name=n, joint=n, kp=_num(s.kp), kv=_num(s.servo_damping))
+        if robot.mimics:
+            eq = ET.SubElement(top, "equality")
+            for n, (leader, k, c) in robot.mimics.items():
+                ET.SubElement(eq, "joint", joint1=n, joint2=leader, polycoef=_vec((c, k, 0, 0, 0)))
+        return ET.tostring(top, encoding="unicode")
+
+
+# ------------------------------------------------------------------ the simulation
+
+def _bad_count(d: mujoco.MjData) -> int:
+    return int(d.warning.number[_BAD].sum())
+
+
+class ArmSim:
+    """B episodes of one URDF arm in MuJoCo, commanded by joint setpoints, settling at rest.
+
+    ``ArmSim(urdf, joint_names=None, settings=None, *, end_link=None, physics_file=None,
+    threads=1, model_cache=256)``: ``urdf`` a URDF file or a loaded :class:`Robot`;
+    ``joint_names`` the robot's independent movable joints in the caller's order
+    (default: :attr:`Robot.joint_names`, the file's order; every one of them, each once);
+    ``settings`` a :class:`PhysicsSettings` or a mapping;
+    ``end_link`` where the payload sits (default: the robot's end link); ``physics_file``
+    a ``physics.yaml`` (default: ``NAME.physics.yaml`` beside the URDF where it exists;
+    ``False``: none); ``threads`` episodes stepped in parallel (MuJoCo releases the GIL);
+    ``model_cache`` how many compiled models (one per distinct payload) to keep (about
+    15 kB each for the Panda, 140 kB for snake50; a model dropped is compiled again,
+    identically, when needed: 2 ms for the Panda, 9 ms for snake50).
+
+    Arrays are numpy float64: joint vectors (B, M) in rad (m for prismatic joints), in the
+    order of ``joint_names``. Attributes after :meth:`reset`: ``last_steps`` (B,) the
+    substeps of each episode's last command (or of its reset), ``total_steps`` (B,) since
+    the reset, ``settled`` (B,) whether the last command came to rest before
+    ``max_settle_time``, ``diverged`` (B,), ``payload`` (B,) kg.
+    """
+
+    def __init__(self, urdf: str | Path | Robot, joint_names: list[str] | None = None,
+                 settings: PhysicsSettings | dict[str, Any] | None = None, *,
+                 end_link: str | None = None, physics_file: str | Path | bool | None = None,
+                 threads: int = 1, model_cache: int = 256):
+        self.settings = settings_from(settings)
+        self.robot = urdf if isinstance(urdf, Robot) else Robot(urdf)
+        source = str(self.robot.path)
+        if joint_names is None:
+            joint_names = list(self.robot.joint_names)
+        joint_names = list(joint_names)
+        known = set(self.robot.joint_names)
+        for n in joint_names:
+            if n not in known:
+                hint = " (a mimic joint follows its leader)" if n in self.robot.mimics else \
+                    inputs.did_you_mean(n, known)
+                raise KmfbenchError(f"'{n}' is not an independent movable joint of the robot{hint}",
+                                    source=source, field="joint_names")
+        if len(set(joint_names)) != len(joint_names) or set(joint_names) != known:
+            missing = [n for n in self.robot.joint_names if n not in joint_names]
+            raise KmfbenchError(f"must name every independent movable joint once (missing: {missing})",
+                                source=source, field="joint_names")
+        self.joint_names = joint_names
+        self.end_link = end_link or self.robot.end_link
+        if self.end_link not in self.robot.link_names:
+            raise KmfbenchError(f"no link '{self.end_link}'" + inputs.did_you_mean(self.end_link,
+                                self.robot.link_names), source=source, field="end_link")
+        physics = None
+        self.physics_path: Path | None = None
+        if physics_file is None or physics_file is True:
+            cand = physics_file_for(self.robot.path)
+            if cand.is_file():
+                self.physics_path = cand
+            elif physics_file is True:
+                raise KmfbenchError("no such file", source=str(cand))
+        elif physics_file is not False:
+            self.physics_path = Path(physics_file)
+        if self.physics_path is not None:
+            physics = inputs.load(PhysicsFile, self.physics_path)
+        self._spec = _Spec(self.robot, joint_names, self.end_link, self.settings, physics,
+                           None if self.physics_path is None else str(self.physics_path))
+        self.mass_source: dict[str, str] = self._spec.mass_source
+        self.rod_default_links: list[str] = [n for n, v in self.mass_source.items() if v == "rod"]
+        self.min_mass_links: list[str] = list(self._spec.min_mass_links)
+        self.body_masses: dict[str, float] = {n: float(v[0]) for n, v in self._spec.inertials.items()}
+        self._models: OrderedDict[float, mujoco.MjModel] = OrderedDict()
+        self._cache_size = max(1, int(model_cache))
+        self._lock = threading.Lock()
+        self.model = self._model_for(self.settings.payload)
+        m = self.model
+        self._qadr = np.array([m.jnt_qposadr[m.joint(n).id] for n in joint_names])
+        self._mimic = [(m.jnt_qposadr[m.joint(n).id], self.robot.joint_names.index(leader), k, c)
+                       for n, (leader, k, c) in self.robot.mimics.items()]
+        self._leader_pos = [joint_names.index(self.robot.joint_names[i]) for _, i, _, _ in self._mimic]
+        self.n_joints = len(joint_names)
+        self.threads = int(threads)
+        self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
+        self._data: list[mujoco.MjData] = []
+        self.payload = np.zeros(0)
+        self.diverged = np.zeros(0, bool)
+        self.settled = np.zeros(0, bool)
+        self.last_steps = np.zeros(0, np.int64)
+        self.total_steps = np.zeros(0, np.int64)
+
+    # ------------------------------------------------------------ models
+
+    @property
+    def mjcf(self) -> str:
+        """The generated MJCF (with the settings' payload)."""
+        return self._spec.xml(self.settings.payload)
+
+    def _model_for(self, payload: float) -> mujoco.MjModel:
+        key = float(payload)
+        with self._lock:
+            model = self._models.get(key)
+            if model is None:
+                try:
+                    model = mujoco.MjModel.from_xml_string(self._spec.xml(key))
+                except ValueError as e:
+                    raise KmfbenchError("MuJoCo refuses the model: " + str(e).replace("\n", "; "),
+                                        source=str(self.robot.path)) from None
+                self._models[key] = model
+                while len(self._models) > self._cache_size:
+                    self._models.popitem(last=False)
+            else:
+                self._models.move_to_end(key)
+            return model
+
+    @property
+    def max_steps(self) -> int:
+        """The substeps a command may take at most (``max_settle_time / dt``, rounded up)."""
+        s = self.settings
+        return max(1, math.ceil(s.max_settle_time / s.dt - 1e-9))
+
+    # ------------------------------------------------------------ state
+
+    @property
+    def batch(self) -> int:
+        return len(self._data)
+
+    @property
+    def q(self) -> np.ndarray:
+        """(B, M) the current joint positions."""
+        if not self._data:
+            return np.zeros((0, self.n_joints))
+        return np.stack([d.qpos[self._qadr] for d in self._data])
+
+    def _array(self, x, shape: tuple, field: str, dtype=float) -> np.ndarray:
+        a = np.asarray(x, dtype=dtype)
+        if a.shape != shape:
+            raise KmfbenchError(f"expected shape {shape}, got {a.shape}", field=field)
+        if dtype is float and not np.isfinite(a).all():
+            raise KmfbenchError("must be finite", field=field)
+        return a
+
+    def _full_qpos(self, d: mujoco.MjData, q: np.ndarray) -> None:
+        d.qpos[self._qadr] = q
+        for (adr, _, k, c), pos in zip(self._mimic, self._leader_pos):
+            d.qpos[adr] = c + k * q[pos]
+
+    def reset(self, q0, payload=None) -> np.ndarray:
+        """B episodes at ``q0`` (B, M): setpoints ``q0``, released from rest and settled under
+        gravity (the settled start a real robot shows). ``payload`` (B,) kg (default: the
+        settings' payload). Returns the settled joints (B, M)."""
+        q0 = np.atleast_2d(np.asarray(q0, dtype=float))
+        B = q0.shape[0]
+        q0 = self._array(q0, (B, self.n_joints), "q0")
+        pay = np.full(B, self.settings.payload) if payload is None else \
+            self._array(payload, (B,), "payload")
+        if (pay < 0).any():
+            raise KmfbenchError("must be >= 0 kg", field="payload")
+        self.payload = pay.copy()
+        self._data = []
+        for b in range(B):
+            d = mujoco.MjData(self._model_for(pay[b]))
+            self._full_qpos(d, q0[b])
+            d.ctrl[:] = q0[b]
+            self._data.append(d)
+        self.diverged = np.zeros(B, bool)
+        self.settled = np.zeros(B, bool)
+        self.last_steps = np.zeros(B, np.int64)
+        self.total_steps = np.zeros(B, np.int64)
+        self._run(q0, np.ones(B, bool))
+        return self.q
+
+    def set_payload(self, kg) -> None:
+        """Each episode's payload (B,) kg, from its next command on (a payload picked up:
+        the episode's MjData carries on under the model of the new payload)."""
+        kg = self._array(kg, (self.batch,), "payload")
+        if (kg < 0).any():
+            raise KmfbenchError("must be >= 0 kg", field="payload")
+        for v in np.unique(kg):
+            self._model_for(v)
+        self.payload = kg.copy()
+
+    def command(self, setpoints, active=None) -> tuple[np.ndarray, np.ndarray]:
+        """Set the servos of the active episodes (B,) bool (default: all) to ``setpoints``
+        (B, M), already within the limits, and simulate each until it is at rest (or
+        ``max_settle_time`` has passed). Inactive and diverged episodes do not move.
+        Returns ``(q, diverged)``: the joints (B, M) and (B,) bool."""
+        B = self.batch
+        sp = self._array(setpoints, (B, self.n_joints), "setpoints")
+        act = np.ones(B, bool) if active is None else self._array(active, (B,), "active", dtype=bool)
+        self._run(sp, act)
+        return self.q, self.diverged.copy()
+
+    # ------------------------------------------------------------ stepping
+
+    def _run(self, sp: np.ndarray, active: np.ndarray) -> None:
+        todo = [b for b in range(self.batch) if active[b] and not self.diverged[b]]
+        self.last_steps[:] = 0
+        models = {b: self._model_for(self.payload[b]) for b in todo}
+
+        def one(b: int) -> tuple[int, int, bool, bool]:
+            steps, settled, bad = self._settle(models[b], self._data[b], sp[b])
+            return b, steps, settled, bad
+
+        results = list(self._pool.map(one, todo)) if self._pool is not None and len(todo) > 1 \
+            else [one(b) for b in todo]
+        for b, steps, settled, bad in results:
+            self.last_steps[b] = steps
+            self.total_steps[b] += steps
+            self.settled[b] = settled
+            self.diverged[b] = bad
+
+    def _settle(self, m: mujoco.MjModel, d: mujoco.MjData, setpoint: np.ndarray) -> tuple[int, bool, bool]:
+        """Step one episode to rest: (substeps, came to rest, diverged). A diverged episode
+        is put back where it was before the command."""
+        s = self.settings
+        saved = (d.qpos.copy(), d.qvel.copy(), d.act.copy(), d.ctrl.copy(), d.qacc_warmstart.copy(), d.time)
+        bad0 = _bad_count(d)
+        d.ctrl[:] = setpoint
+        limit, every, steps = self.max_steps, s.check_every, 0
+        while steps < limit:
+            n = min(every, limit - steps)
+            mujoco.mj_step(m, d, nstep=n)
+            steps += n
+            speed = float(np.max(np.abs(d.qvel)))
+            if _bad_count(d) != bad0 or not (speed <= s.max_speed and math.isfinite(float(d.qpos.sum()))):
+                d.qpos[:], d.qvel[:], d.act[:], d.ctrl[:], d.qacc_warmstart[:], d.time = saved
+                return steps, False, True
+            if speed < s.settle_speed:
+                return steps, True, False
+        return steps, False, False
+
+    # ------------------------------------------------------------ measurement
+
+    def link_positions(self, link: str) -> np.ndarray:
+        """(B, 3) the world position of a link's origin in each episode, from MuJoCo's own
+        kinematics of the current joints (a scratch MjData: the episodes are untouched)."""
+        if link not in self.robot.link_names:
+            raise KmfbenchError(f"no link '{link}'" + inputs.did_you_mean(link, self.robot.link_names),
+                                field="link")
+        bid = self.model.body(link).id
+        scratch = mujoco.MjData(self.model)
+        out = np.zeros((self.batch, 3))
+        for b, d in enumerate(self._data):
+            scratch.qpos[:] = d.qpos
+            mujoco.mj_kinematics(self.model, scratch)
+            out[b] = scratch.xpos[bid]
+        return out
+
+    def raw_step_seconds(self, n_steps: int, episode: int = 0) -> float:
+        """Wall seconds MuJoCo takes for ``n_steps`` substeps stepped directly, by one
+        ``mj_step(m, d, nstep)`` call on a copy of an episode's MjData (its model, state and
+        setpoints; before a reset: a fresh MjData at qpos0): the yardstick for the
+        overhead of :meth:`command` (compare with :attr:`last_steps`)."""
+        if self._data:
+            m, d = self._model_for(self.payload[episode]), copy.copy(self._data[episode])
+        else:
+            m = self.model
+            d = mujoco.MjData(m)
+        t = time.perf_counter()
+        mujoco.mj_step(m, d, nstep=int(n_steps))
+        return time.perf_counter() - t
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown()
+            self._pool = None
+
+    def __del__(self):  # pragma: no cover - best effort
+        try:
+            self.close()
+        except Exception:
+            pass
+
+
+__all__ = ["ArmSim", "PhysicsSettings", "PhysicsFile", "settings_from", "physics_file_for", "PAYLOAD_BODY"]

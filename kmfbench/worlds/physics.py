@@ -1,0 +1,114 @@
+"""The ``physics`` world: a URDF arm in MuJoCo under gravity, on soft position servos.
+
+A command moves the servos' setpoints by its increments (clamped at the joint limits:
+what the controller is told); the arm then settles (:class:`~kmfbench.worlds.mujoco_sim.ArmSim`:
+until every joint speed is below ``settle_speed`` or ``max_settle_time`` has passed) and
+the camera sees the settled poses: the kinematic forward kinematics of the joints where
+the arm came to rest, below its setpoints under gravity and its payload. ``pickup`` puts a
+payload on the end link after that many steps of every episode. An episode whose
+simulation diverges ends, failed (``end: diverged`` in results.csv).
+
+The references are handed the robot's kinematic model (no gravity, no payload, no servo):
+a model-based user's nominal model (``model_kind: nominal``), at the joints the encoders
+read.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+import torch
+from pydantic import Field
+
+from kmfbench.errors import KmfbenchError
+from kmfbench.worlds.base import Settings as _Base
+from kmfbench.worlds.base import World
+from kmfbench.worlds.kinematic import RobotModel
+from kmfbench.worlds.mujoco_sim import ArmSim, PhysicsSettings
+
+if TYPE_CHECKING:
+    from kmfbench.episode import Episodes
+
+Tensor = torch.Tensor
+
+
+class Pickup(_Base):
+    step: int = Field(ge=1, description="after this many steps of an episode")
+    payload: float = Field(gt=0, description="kg, put on the end link (on top of any payload)")
+
+
+class Settings(PhysicsSettings):
+    pickup: Pickup | None = Field(None, description="a payload picked up during each episode")
+
+
+class PhysicsWorld(World):
+    Settings = Settings
+    model_kind = "nominal"
+
+    def __init__(self, ep: Episodes, settings: Settings):
+        if getattr(ep.robot, "continuum", False):
+            raise KmfbenchError("the physics world takes URDF robots (not continuum robots)", field="world")
+        if ep.change is not None:
+            raise KmfbenchError("the physics world has no robot changes (use world.pickup for a payload)",
+                                field="tasks.change")
+        self.ep, self.settings = ep, settings
+        self.robot, self.points = ep.robot, ep.points
+        self.enabled = torch.tensor(ep.enabled, dtype=torch.long)
+        self.dtype, self.device = ep.q0.dtype, ep.q0.device
+        q0 = ep.robot.check_joints(ep.q0).clone()
+        self.setpoints = ep.robot.clamp(q0) if ep.limits else q0
+        base = settings.model_dump(exclude={"pickup"})
+        self.sim = ArmSim(ep.robot, joint_names=ep.robot.joint_names, settings=PhysicsSettings(**base))
+        self.q = self._tensor(self.sim.reset(self.setpoints.detach().cpu().numpy()))
+        self._diverged = torch.zeros(len(ep.seeds), dtype=torch.bool)
+        self.t = 0
+        self.true = self.robot.fk(self.q, self.points)
+
+    def _tensor(self, a: np.ndarray) -> Tensor:
+        return torch.as_tensor(a, dtype=self.dtype, device=self.device)
+
+    @property
+    def actuator_names(self) -> list[str]:
+        return [self.robot.joint_names[j] for j in self.ep.enabled]
+
+    @property
+    def units(self) -> list[str]:
+        return [self.robot.units[j] for j in self.ep.enabled]
+
+    def observe(self) -> Tensor:
+        return self.true
+
+    def poses(self) -> Tensor:
+        return self.true
+
+    def state(self) -> Tensor:
+        return self.q
+
+    def actuate(self, cmd: Tensor, active: Tensor) -> Tensor:
+        sp = self.setpoints.clone()
+        sp[:, self.enabled] = sp[:, self.enabled] + cmd
+        if self.ep.limits:
+            sp = self.robot.clamp(sp)
+        run = active & ~self._diverged
+        sp = torch.where(run.unsqueeze(-1), sp, self.setpoints)
+        told = (sp - self.setpoints)[:, self.enabled]
+        self.setpoints = sp
+        self.t += 1
+        q, diverged = self.sim.command(sp.detach().cpu().numpy(), run.cpu().numpy())
+        self.q = self._tensor(q)
+        self._diverged |= torch.as_tensor(diverged)
+        pick = self.settings.pickup
+        if pick is not None and self.t == pick.step:  # effective from the next command on
+            self.sim.set_payload(np.full(len(self.ep.seeds), self.settings.payload + pick.payload))
+        self.true = self.robot.fk(self.q, self.points)
+        return told
+
+    def diverged(self) -> Tensor:
+        return self._diverged
+
+    def model(self) -> RobotModel:
+        return RobotModel(self, self.ep.model_robot or self.ep.robot)
+
+    def structure(self) -> Tensor:
+        return torch.tensor([[self.robot.joints_moving(p)[j] for j in self.ep.enabled] for p in self.points])
