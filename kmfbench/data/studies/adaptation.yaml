@@ -4,14 +4,14 @@ description: >
   changes in the middle of an episode. kmf9, three control points (ends of links 3, 6 and
   9), 100 random targets (joint vectors uniform in [-1, 1] rad). The change: link 5 grows
   by 100 % (0.05 to 0.10 m), joint 4 gains a fixed offset of 0.3 rad, or both; it happens
-  after 4 steps (the middle of an oracle episode), after 15 (the middle of a kmf or
+  after 4 steps (the middle of an oracle episode), after 15 (the middle of a screws or
   broyden episode), or before the start (step 0: the model is wrong from the outset). The
   targets of a changed task are poses of the changed robot; the three tasks with both
   changes share their targets, `nominal` has the unchanged robot's. The oracles keep the
   original model: oracle solves inverse kinematics with it at the start and steps there
   (then servos with the camera); oracle-servo, with `feedback: camera`, measures the error
   from the camera and only its Jacobian is stale; with `feedback: model` (oracle-model) it
-  also computes the current poses from its model, as a controller without a camera does. kmf and
+  also computes the current poses from its model, as a controller without a camera does. screws and
   broyden see only poses.
 seed: 0
 robots: [kmf9]

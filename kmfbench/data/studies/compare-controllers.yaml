@@ -1,6 +1,6 @@
 name: compare-controllers
 description: >
-  KMF beside its two baselines on every bundled robot: kmf (the tuned default) and
+  KMF beside its two baselines on every bundled robot: screws (the tuned default) and
   kmf-paper (the paper's structure: k = 4, averaged), broyden (model-free Jacobian
   estimation, the strongest simple peer), and the model-based references oracle (inverse
   kinematics with the true model, then joint-space steps: the floor of the step counts) and
@@ -10,12 +10,12 @@ description: >
   vectors drawn uniformly in [-1, 1] rad per joint, within the joint limits, from the zero
   configuration (clamped into the limits). Budget 150 steps.
 notes: |
-  **kmf against broyden.** kmf makes the discovery moves on every robot, reads them as the
+  **screws against broyden.** screws makes the discovery moves on every robot, reads them as the
   robot's product of exponentials, solves inverse kinematics on it and moves along the
-  straight line in joint space to the solution (`kmfbench/controllers/kmf.py`, its docstring).
+  straight line in joint space to the solution (`kmfbench/controllers/screws.py`, its docstring).
   Success with its Wilson 95 % interval, median steps over all episodes (a failure counting 150):
 
-  - kmf reaches 100 % [96, 100] of the targets on every robot and arrangement but snake20 with
+  - screws reaches 100 % [96, 100] of the targets on every robot and arrangement but snake20 with
     three points, 98 % [93, 99] (broyden 54 % [44, 63]): at least broyden's everywhere.
   - Its median steps are at most 0.8 x broyden's on ten of the twelve pairs: kmf9 14 against
     25 (three points) and 14 against 26 (end effector); the Panda 13 against 18 (0.72 x) and 15
@@ -25,16 +25,16 @@ notes: |
     the planning oracle's 4 steps; 0.8 x broyden's is 4.8, fewer steps than the oracle's after
     the two moves. The goal is met on every pair but planar2's, where no controller that
     moves each actuator once before it knows the robot can meet it.
-  - Where kmf's steps go: m discovery moves (one more where a limit stops one), then a median
+  - Where screws' steps go: m discovery moves (one more where a limit stops one), then a median
     5 control steps on kmf9, the Panda's three points, ur5 and iiwa14 with three points, 6 or
     7 on iiwa14's, the Panda's and snake20's end effectors and snake20's three points: the
     largest joint move of the plan at 0.2 rad per step, as the oracle's 5.
 
-  **kmf-local against broyden** (the local models that kmf falls back on, the default before
+  **kmf against broyden** (the local models that screws falls back on, the default before
   it; success with its Wilson 95 % interval; median steps over all episodes, a failure
   counting 150):
 
-  - kmf-local succeeds at least as often as broyden on every robot and arrangement, and more
+  - kmf succeeds at least as often as broyden on every robot and arrangement, and more
     often beyond the intervals on kmf9 (100 % with either arrangement against 87 and 88 %),
     on the Panda's end effector (100 against 72 %) and iiwa14's (100 against 92 %), and on
     snake20's end effector (100 % [96, 100] against 83 % [74, 89]) and with three points
@@ -52,10 +52,10 @@ notes: |
       (48 against 41.5), iiwa14 with three points (22 against 20), ur5's end effector (19
       against 17) and planar2 with three points (7 against 6).
   - What the traces show (the phase columns of results.csv): broyden probes each actuator
-    once (m steps). kmf-local does so where its local model needs every actuator's direction (m
+    once (m steps). kmf does so where its local model needs every actuator's direction (m
     <= 6 n: three points of these arms, planar2, ur5); where fewer suffice (an end effector
     of more than 6 joints, snake20 with three points) it explores min(m, 6 n) orthogonal
-    steps instead, and it explores again after a prediction that missed. Where kmf-local takes
+    steps instead, and it explores again after a prediction that missed. Where kmf takes
     more steps it takes more control steps or re-explores:
     - iiwa14 with three points: 7 probes, 1 exploration and 14.5 control steps, against
       broyden's 7 probes and 13 control steps;
@@ -65,15 +65,15 @@ notes: |
     - iiwa14's end effector: 9 exploration (6 at the start) and 20 control steps, against 7
       probes and 27 control steps.
 
-    The goal (kmf-local's success at least broyden's and its median steps at most 0.8 x broyden's
+    The goal (kmf's success at least broyden's and its median steps at most 0.8 x broyden's
     on every robot) is met for success, and for steps on two of the twelve robot and
     arrangement pairs. On planar2 it cannot be: the oracle with the true model takes 4
-    steps, 0.67 x broyden's 6, and kmf-local's 2 discovery moves leave it 2.8 for 0.8 x.
+    steps, 0.67 x broyden's 6, and kmf's 2 discovery moves leave it 2.8 for 0.8 x.
 
-  **Positions first, ended on a stall.** kmf-local fits the translations alone until every point
+  **Positions first, ended on a stall.** kmf fits the translations alone until every point
   is within 0.2 m of its target's position, or until that phase stalls (its rule:
   `reports/panda-start`, its notes). In this study's previous run (commit ca5704b, the phase
-  without that end), kmf-local took:
+  without that end), kmf took:
 
   - on iiwa14, 30.5 steps with the end effector and 26 with three points (26.5 and 22 in
     the run before this one, commit e153928; now, with the posture damping, 30 and 22);
@@ -81,14 +81,14 @@ notes: |
     with three points (at 79 %; 79 steps at 79 % in commit e153928, now 77 at 87 %).
 
   Elsewhere it moved by at most half a step. `reports/panda-start` and `reports/hyper-redundancy`
-  (kmf-local-positions-until-reach) measure the same choice side by side.
+  (kmf-positions-until-reach) measure the same choice side by side.
 
-  **Exploration instead of discovery** (kmf-local-with-discovery: kmf-local moving each actuator once to
-  learn S, then fitting the latest m + 3 observations). kmf-local's fused fit needs S only to
+  **Exploration instead of discovery** (kmf-with-discovery: kmf moving each actuator once to
+  learn S, then fitting the latest m + 3 observations). kmf's fused fit needs S only to
   choose the point whose actuators it moves, and on a chain the last point moves with every
-  actuator. Where m > 6 n kmf-local therefore makes no discovery moves but explores min(m, 6 n)
+  actuator. Where m > 6 n kmf therefore makes no discovery moves but explores min(m, 6 n)
   orthogonal steps (as many as a local model of n points' displacements can use) and fits
-  the latest min(m, 6 n) + 3 observations. Against kmf-local-with-discovery:
+  the latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:
 
   - snake20's end effector: 100 % in 48 steps against 99 % in 72.5;
   - snake20 with three points: 87 against 82 %, 77 against 80 steps;
@@ -97,25 +97,25 @@ notes: |
 
   Where m <= 6 n nothing changes.
 
-  **The action damping** (kmf-local-undamped: kmf-local without it). kmf-local adds the size of the actuation
+  **The action damping** (kmf-undamped: kmf without it). kmf adds the size of the actuation
   its weights give to DQreg's objective (0.01 relative), as damped least squares does with a
-  Jacobian. Without it kmf-local reaches 99 % [95, 100] of snake20's targets with the end effector
+  Jacobian. Without it kmf reaches 99 % [95, 100] of snake20's targets with the end effector
   and 84 % [76, 90] with three points (100 and 87 % with it; in this study's previous run,
   commit e153928, without the posture damping, 90 and 78 % against 100 and 79 %). On the
   other cells the two reach the same targets, within 1.5 steps of each other (the Panda's end
   effector: 23 against 22; iiwa14's: 28.5 against 30). Near a
   target, a local model fitted to the recent moves credits moves along a redundant robot's
   self-motion with displacements they do not make; the damping keeps such moves small
-  (`reports/precision`, `benchmarks/near_target_steps.py`). kmf-local makes it relative to the
+  (`reports/precision`, `benchmarks/near_target_steps.py`). kmf makes it relative to the
   local model's gain over the min(m, 6 n) directions that move the points, m / min(m, 6 n)
   times what it is relative to the gain over all m actuators (`reports/hyper-redundancy`,
-  kmf-local-damped-over-all-actuators). Against this study's previous run (commit e4718a2, the
+  kmf-damped-over-all-actuators). Against this study's previous run (commit e4718a2, the
   damping over all actuators) the end effectors of kmf9, snake20 and iiwa14 moved by a
   step at most (24 against 23, 44 against 45, 26.5 against 27) and snake20 with three
   points (20 / 18 times the damping) reached 79 % where it reached 84 %; on 100 other
   targets of that cell (one-off runs, seed 11) both reach 85 %.
 
-  **The posture damping** (`reports/hyper-redundancy`: kmf-local damps where the actuation takes
+  **The posture damping** (`reports/hyper-redundancy`: kmf damps where the actuation takes
   the robot, measured from where it started, 0.02 times (m - r) / r, r = min(m, 6 n), fading
   within DQdist 0.15 of the target). It is 0 where the points take every direction (three
   points on every arm here, ur5's and planar2's end effectors: those cells are unchanged) and

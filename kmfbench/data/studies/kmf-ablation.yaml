@@ -1,6 +1,6 @@
 name: kmf-ablation
 description: >
-  What each choice of the tuned kmf preset is worth: kmf itself, then kmf with one of its
+  What each choice of the tuned screws preset is worth: screws itself, then screws with one of its
   choices undone at a time (the others kept); kmf-paper (all of the paper's choices), and
   kmf-paper with the two choices that matter most (k = m + 3 neighbours, one fused fit)
   added one at a time and together.
@@ -9,26 +9,26 @@ description: >
   paper's single-point target with all nine joints, and the curled arch of
   paper-arrangements (task 3) with three control points; 20 seeds for the fixed targets.
 notes: |
-  **kmf and its screws model.** kmf makes the discovery moves on every robot and reads them
+  **screws and its screws model.** screws makes the discovery moves on every robot and reads them
   as the robot's product of exponentials (`kmfbench/controllers/screws.py`); with `plan` it
   solves inverse kinematics on that model and moves along the straight line in joint space to
   the solution. Median steps on the random / 9-DoF target / arch tasks (every row here 100 %):
 
-  - kmf: 14 / 12 / 14 (9 of them the discovery moves; the 9-DoF target is near, 3 steps from
+  - screws: 14 / 12 / 14 (9 of them the discovery moves; the 9-DoF target is near, 3 steps from
     where the moves leave the robot);
   - screws-servo (`plan: false`: damped least squares on the model's Jacobian toward the
     intermediate targets, as oracle-servo with the true Jacobian): 16 / 12 / 17;
-  - screws-without-new-moves (`reidentify: 0`): the same episodes as kmf, since the model
+  - screws-without-new-moves (`reidentify: 0`): the same episodes as screws, since the model
     never mispredicts a robot that stays put (`reports/adaptation` measures one that changes);
   - screws-discovery-delta=0.15 (moves of 0.15 rad instead of 0.05): 14 / 13 / 15. Larger moves
     give a model less hurt by tracking noise (one-off runs of `reports/tracking-noise`'s 3 mm
     cell: 93 against 87 %), at the cost of a step here.
-  - kmf-local, the local models (below): 25 / 12 / 31.
+  - kmf, the local models (below): 25 / 12 / 31.
 
-  kmf's local models, which it falls back on where its model mispredicts twice, are
-  kmf-local's, whose DQreg L-BFGS solves with the proximal term (the ablation rows below).
+  screws' local models, which it falls back on where its model mispredicts twice, are
+  kmf's, whose DQreg L-BFGS solves with the proximal term (the ablation rows below).
 
-  What the traces show for kmf-local and the paper's controller (the phase columns of
+  What the traces show for kmf and the paper's controller (the phase columns of
   results.csv, the distance figure and the failures table):
 
   - **kmf-paper spends its budget exploring.** On the random and arch tasks its median
@@ -47,11 +47,11 @@ notes: |
     paper's controller together they lift it from 25 % to 95 % on the random targets and from
     10 % to 95 % on the arch (paper+k=m+3+fused).
   - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random
-    targets, 26 of them exploring; kmf-local needs 25, 2 exploring. No single other choice moves
+    targets, 26 of them exploring; kmf needs 25, 2 exploring. No single other choice moves
     the success rate by more than 3 points here.
   - **Positions first** (the translations alone fitted until every point is within 0.2 m of
     its target's position, with a ridge of 1 meanwhile): without it
-    (rotations-from-the-start) kmf-local reaches 99 % of the random targets in 24 steps, with it
+    (rotations-from-the-start) kmf reaches 99 % of the random targets in 24 steps, with it
     100 % in 25; its ridge matters (position-ridge=0.01, the ordinary ridge: 97 %), its
     radius costs steps when small (positions-to-0.1: 30 steps on the random targets and
     49.5 on the arch, against 25 and 31). Its worth is measured at scale in
@@ -59,7 +59,7 @@ notes: |
     also ends when it stalls (4 control steps in a row in which the worst point's distance
     to its target's position stays above 0.95 times its smallest value so far, once the
     phase has gained 5 %, counting only steps the local model predicted): without
-    that end (positions-until-reach) each of these 140 episodes is the same as kmf-local's; it
+    that end (positions-until-reach) each of these 140 episodes is the same as kmf's; it
     matters on the Panda from franka_ros's start pose, on iiwa14 and on
     the snakes (`reports/panda-start`, `reports/compare-controllers`,
     `reports/hyper-redundancy`).
@@ -73,13 +73,13 @@ notes: |
     to 10 and for 5 or 20 iterations.
   - **The excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03:
     it is for precision, where the full 0.02 rad move pushes the robot off a target it is
-    about to reach (`reports/precision`: kmf-local against kmf-local-untapered at sigma 0.003).
+    about to reach (`reports/precision`: kmf against kmf-untapered at sigma 0.003).
   - **The adaptive ridge** (from 0.01 down to 1e-4 while the local model predicts its
     displacements within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge
-    of 0.01 (fixed-ridge) kmf-local takes 28.5 steps on the random targets against 25, 33 on the
+    of 0.01 (fixed-ridge) kmf takes 28.5 steps on the random targets against 25, 33 on the
     arch against 31. A fixed small ridge (fixed-ridge=0.001) is as fast on the random
     targets (24 steps) and on the 9-DoF target (13 against 12); on snake20
-    (`compare-controllers`' setting, 100 targets each, an earlier kmf-local with discovery moves
+    (`compare-controllers`' setting, 100 targets each, an earlier kmf with discovery moves
     and without the action damping) it reached 68 % and 56 % (end effector, three points) where the fixed ridge of 0.01 reached
     73 % and 72 % and the adaptive one 80 % and 70 %. Starting the adaptive ridge at 0.1
     (adaptive-ridge-from-0.1) costs 3 steps on the random targets and 7 on the 9-DoF
@@ -91,26 +91,26 @@ notes: |
     end effector alone it saves 1.5 steps on the 9-DoF target (13.5 without it against 12;
     5.5 steps, 18 against 12.5, in this study's previous run, commit e153928, without the
     posture damping below).
-    kmf-local makes it relative to the local model's gain over the min(m, 6 n) directions that
+    kmf makes it relative to the local model's gain over the min(m, 6 n) directions that
     move the points (`damping_scale: rank`, for the end effector 9/6 of what it is relative
     to the gain over all 9 actuators): over all actuators
     (action-damping-over-all-actuators) the 9-DoF target takes 12.5 steps, the three-point
-    tasks are the same (m = min(m, 6 n)); on snake50 it reaches 99 and 96 % where kmf-local
+    tasks are the same (m = min(m, 6 n)); on snake50 it reaches 99 and 96 % where kmf
     reaches 99 and 98 % (`reports/hyper-redundancy`).
     Its worth shows where the robot is redundant for its control points: on snake20
     (`compare-controllers`: 100 against 90 % with the end effector; `hyper-redundancy`: 100
     against 96 %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,
     100 against 81 %).
   - **Discovery or exploration.** With three points kmf9's local model needs all 9 actuator
-    directions (m <= 6 n), and kmf-local moves each actuator once (9 of a median 25 steps on the
+    directions (m <= 6 n), and kmf moves each actuator once (9 of a median 25 steps on the
     random targets, as broyden probes the same 9): one joint at a time,
     each move is a screw whose powers DQLC reproduces exactly. The same number of orthogonal
     exploration steps in random directions instead (no-discovery) costs 1.5 steps on the
     random targets (and one target) and 5 on the arch (26.5 and 36 against 25 and 31). With
     the end effector alone (the 9-DoF target, m = 9 > 6) the local model can use 6
-    directions: kmf-local explores 6 orthogonal steps and fits the latest 9 observations, in a
+    directions: kmf explores 6 orthogonal steps and fits the latest 9 observations, in a
     median 12 steps, where the 9 moves take 17 (discovery-moves) and, with the m + 3 = 12
-    neighbours kmf-local used before, 18 (discovery-moves+k=m+3); 12 neighbours after the 6
+    neighbours kmf used before, 18 (discovery-moves+k=m+3); 12 neighbours after the 6
     exploration steps (k=m+3) take 12 as well.
   - **The posture damping** (where the actuation takes the robot, measured from where it
     started, damped beside its size: 0.02 times (m - r) / r, r = min(m, 6 n), fading in

@@ -6,14 +6,14 @@ description: >
   paper shows its tasks' poses only in a figure; here each task's targets are the poses of
   its control points at a joint configuration given below, growing from a gentle bend
   (task 1) to a curled arch (task 3). Twenty seeds per cell where the paper reports one run.
-  kmf-paper in both combining modes, the tuned kmf, broyden, oracle (inverse kinematics with
+  kmf-paper in both combining modes, the tuned screws, broyden, oracle (inverse kinematics with
   the true model) and oracle-servo (damped least squares with the true Jacobian).
 notes: |
-  kmf (which plans on the screws of its discovery moves) reaches every target of every cell,
+  screws (which plans on the screws of its discovery moves) reaches every target of every cell,
   task 3 in 15, 14 and 14 steps with arrangements 1, 2 and 3 (the paper: 185, 147 and 92), in
   at most 15 steps everywhere, 9 of them the moves. Against the goal of half the paper's steps
-  with at least 95 % success in every cell, kmf-local (the local models, the default before
-  kmf) meets all nine as well: every cell succeeds in all 20 episodes, and the closest to the
+  with at least 95 % success in every cell, kmf (the local models, the default before
+  screws) meets all nine as well: every cell succeeds in all 20 episodes, and the closest to the
   bound is task 2 with arrangement 3 (a median 15 steps, 9 of them actuator discovery;
   half the paper's 35 is 17.5). Task 3 takes 31, 30.5 and 32 steps with arrangements 1, 2
   and 3, where the paper needed 185, 147 and 92. kmf-paper reaches half the paper's steps
@@ -55,7 +55,7 @@ reference:
       control points against 1 (66, 38 and 50 % in tasks 1, 2 and 3) are the ratios of the
       step counts (46/70, 35/93 and 92/185); the step counts fell by 34, 62 and 50 %.
     metric: steps
-    controllers: [kmf-paper, kmf]
+    controllers: [kmf-paper, screws]
     values:
       - {match: {arrangement: "1", task: task1}, value: 70}
       - {match: {arrangement: "1", task: task2}, value: 93}

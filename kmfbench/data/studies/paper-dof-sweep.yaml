@@ -5,7 +5,7 @@ description: >
   paper's target pose, position (0.4218, 0.0240, 0.0605) m and ZYX Euler angles
   (0.6202, -0.6009, 2.7578) rad (the pose of q8 = 0.7, q9 = -0.5 rad). Twenty seeds per
   cell where the paper reports one run. With one control point the averaged and fused
-  modes of kmf-paper are the same algorithm: their rows agree. Beside them the tuned kmf
+  modes of kmf-paper are the same algorithm: their rows agree. Beside them the tuned screws
   and the baselines broyden (model-free), oracle (inverse kinematics with the true model)
   and oracle-servo (damped least squares with the true Jacobian).
 seed: 0
@@ -37,7 +37,7 @@ reference:
   - source: "AlAttar, Cursi, Kormushev, Appl. Sci. 2021, Table 2"
     note: steps to reach, one run per number of enabled joints
     metric: steps
-    controllers: [kmf-paper, kmf]
+    controllers: [kmf-paper, screws]
     values:
       - {match: {dof: 2}, value: 21}
       - {match: {dof: 3}, value: 40}

@@ -8,7 +8,7 @@ description: >
   82 of its 100. kmf-paper as printed in both combining modes; kmf-paper with each of the
   two other readings the paper leaves open (eq. 26 divided per actuator; S given by the
   simulator, as the paper's simulation did) and with both (kmf-paper-reading); the tuned
-  kmf; and the baselines broyden (model-free), oracle (inverse kinematics with the true
+  screws; and the baselines broyden (model-free), oracle (inverse kinematics with the true
   model, then joint-space steps) and oracle-servo (damped least squares with the true
   Jacobian), on the same targets.
 notes: |
@@ -30,7 +30,7 @@ notes: |
   as kmf-paper) reaches 94 % [88, 97], above the paper's 82 %; kmf-paper-given at +-0.5 rad
   is the reading whose interval holds the paper's number. The fused mode (eq. 29) stays
   far below in every reading: one weight vector over 4 neighbours cannot fit three points.
-  kmf (100 % at every range: 11, 12 and 14 steps at +-0.25, +-0.5 and +-1 rad), kmf-local and the baselines do not depend on these readings (they are the same
+  screws (100 % at every range: 11, 12 and 14 steps at +-0.25, +-0.5 and +-1 rad), kmf and the baselines do not depend on these readings (they are the same
   rows at every range but for the targets).
 
 seed: 0
@@ -66,6 +66,6 @@ reference:
   - source: "AlAttar, Cursi, Kormushev, Appl. Sci. 2021, Section 5.3"
     note: 82 of 100 random targets reached within 150 steps, one run
     metric: success_rate
-    controllers: [kmf-paper, kmf]
+    controllers: [kmf-paper, screws]
     values:
       - {match: {}, value: 0.82}
