@@ -4,14 +4,18 @@ kmf9, three points (link_3, link_6, link_9), random targets (joints uniform in +
 budget 150, sigma 0.03: success and median steps per listing order, and the compute per
 episode of screws beside kmf's on the same episodes, measured side by side.
 
-    python benchmarks/screws_order.py [--targets 100]
+    python benchmarks/screws_order.py [--targets 100] [--json OUT]
+
+The compute ratio is screws' wall time over kmf's on the same episodes, base to tip.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import time
+from pathlib import Path
 
 import torch
 
@@ -33,7 +37,10 @@ def episodes(count: int, enabled: list[int]) -> episode.Episodes:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--targets", type=int, default=100)
+    ap.add_argument("--json", type=Path)
     args = ap.parse_args()
+    torch.set_num_threads(1)
+    out = {}
     g = torch.Generator().manual_seed(1)
     orders = {"base to tip": list(range(9)), "tip to base": list(range(9))[::-1],
               "shuffled": torch.randperm(9, generator=g).tolist()}
@@ -46,8 +53,15 @@ def main() -> None:
             wall = time.perf_counter() - t0
             steps = res.steps[res.success].tolist()
             med = statistics.median(steps) if steps else float("nan")
+            out[f"{label}, {name}"] = {"success": float(res.success.double().mean()), "median_steps": med,
+                                       "ms_per_episode": round(1000 * wall / args.targets, 1), "order": enabled}
             print(f"{label:12s} {name:7s} success {100 * res.success.double().mean():5.1f} %  median steps {med:5.1f}"
                   f"  {1000 * wall / args.targets:7.1f} ms per episode  (order {enabled})", flush=True)
+    ratio = out["base to tip, screws"]["ms_per_episode"] / out["base to tip, kmf"]["ms_per_episode"]
+    print(f"screws' compute over kmf's (base to tip, same episodes): {ratio:.2f}x")
+    out["compute_ratio"] = round(ratio, 2)
+    if args.json:
+        args.json.write_text(json.dumps(out, indent=1))
 
 
 if __name__ == "__main__":

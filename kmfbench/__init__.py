@@ -10,3 +10,54 @@ import os
 os.environ.setdefault("MKL_CBWR", "AUTO,STRICT")
 
 __version__ = "0.1.0"
+
+#: the public API, imported on first use (so that ``import kmfbench`` and the command line's
+#: ``--help`` stay fast): see :func:`run`, :func:`load_study`, :func:`make_controller`,
+#: :class:`Episodes` and :func:`run_episodes`
+__all__ = ["Episodes", "load_study", "make_controller", "run", "run_episodes"]
+
+
+def run(study, out=None, executor: str = "local"):
+    """Run a study (a file or a bundled study's name) as ``kmfbench run`` does; returns the
+    output folder (default ``reports/<study name>``) with its results and report."""
+    from pathlib import Path
+
+    from kmfbench import report
+    from kmfbench.studies.plan import plan
+    from kmfbench.studies.run import execute
+
+    p = plan(study)
+    folder = Path(out) if out is not None else Path("reports") / p.study.name
+    execute(p, folder, executor=executor)
+    report.write_report(folder)
+    return folder
+
+
+def load_study(study):
+    """A study validated and expanded into its cells (:class:`kmfbench.studies.plan.Plan`)."""
+    from kmfbench.studies.plan import plan
+
+    return plan(study)
+
+
+def make_controller(name: str, params: dict | None = None):
+    """A controller by name (a preset, ``package.module:Class`` or an entry point) with its
+    parameter overrides (nested as its parameters are)."""
+    from kmfbench import controllers
+
+    return controllers.make(name, params)
+
+
+def run_episodes(episodes, controller):
+    """Run :class:`Episodes` with a controller: :func:`kmfbench.episode.run`."""
+    from kmfbench.episode import run as _run
+
+    return _run(episodes, controller)
+
+
+def __getattr__(name: str):
+    if name == "Episodes":
+        from kmfbench.episode import Episodes
+
+        return Episodes
+    raise AttributeError(f"module 'kmfbench' has no attribute '{name}'")

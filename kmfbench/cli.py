@@ -103,7 +103,9 @@ def run(
     finally:
         if bar is not None:
             bar.stop()
-    if not (out / contract.RESULTS).exists():
+    from kmfbench.report.loading import found
+
+    if found(out, contract.RESULTS) is None:
         typer.echo(f"error: every cell failed; the errors are in {out / contract.FAILURES}", err=True)
         raise typer.Exit(1)
     path = report.write_report(out)

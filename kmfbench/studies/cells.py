@@ -103,7 +103,12 @@ def run_shard(shard: Shard) -> CellOutput:
 def _run_shard(shard: Shard) -> CellOutput:
     cell = shard.cell
     ep, ids = episodes(cell, shard.lo, shard.hi)
-    res = episode.run(ep, cell.make_controller()).cpu()
+    ctrl = cell.make_controller()
+    try:
+        res = episode.run(ep, ctrl).cpu()
+    finally:
+        if hasattr(ctrl, "close"):  # a sealed controller's child process
+            ctrl.close()
     B = len(ids)
     arrangement = cell.sweep.get("arrangement", cell.task.arrangement or "")
     extra = {k: v for k, v in cell.sweep.items() if k not in RESULT_COLUMNS}

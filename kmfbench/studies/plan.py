@@ -64,20 +64,24 @@ class Cell:
         return self.controller.display
 
     def make_controller(self) -> Controller:
-        """A fresh instance of the cell's controller with its parameters."""
+        """A fresh instance of the cell's controller with its parameters (sealed where the study says)."""
+        if self.controller.sealed:
+            from kmfbench.sealed import SealedController
+
+            return SealedController(self.controller.name, self.controller.params)
         return self.controller_class(self.params)
 
     @property
     def n_episodes(self) -> int:
-        t = self.task.targets
-        return t.random.count if t.random is not None else len(self.seeds)
+        return len(self.ids)
 
     @property
     def ids(self) -> list[int]:
         """The ``seed`` column of each episode, in order: the target's index for random
-        targets, else the study's seeds."""
+        targets, else the study's seeds (the first ``controller.episodes`` of them where set)."""
         t = self.task.targets
-        return list(range(t.random.count)) if t.random is not None else list(self.seeds)
+        ids = list(range(t.random.count)) if t.random is not None else list(self.seeds)
+        return ids[:self.controller.episodes] if self.controller.episodes else ids
 
     def shards(self) -> list[Shard]:
         """The cell's episodes in batches of at most ``shard_size``, in order."""
@@ -236,7 +240,8 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True) 
             data.pop("sweep", None)
             for (name, axis), (_, value) in zip(axes, combo):
                 try:
-                    set_path(data, axis.path, value)
+                    for path, v in axis.settings(value):
+                        set_path(data, path, v)
                 except ValueError as e:
                     raise KmfbenchError(str(e), source=source, field=f"sweep.{name}.path") from None
             try:

@@ -151,6 +151,11 @@ class ControllerSpec(Strict):
     name: str
     label: str | None = Field(None, description="name in the results (default: name)")
     params: dict[str, Any] = Field(default_factory=dict)
+    episodes: int | None = Field(None, ge=1, description="only the first this many episodes of each task (the "
+                                                         "same targets as the other controllers' first ones): a "
+                                                         "slow controller in a large study; the report says so")
+    sealed: bool = Field(False, description="run in a child process that cannot import the robot, world or "
+                                            "kinematics modules (kmfbench.sealed; slower, for audits)")
 
     @property
     def display(self) -> str:
@@ -189,9 +194,11 @@ class WorldSpec(BaseModel):
 
 class SweepAxis(Strict):
     """A grid axis: the field ``path`` (as in error messages: ``tasks[0].enabled.last``;
-    ``[*]`` for every element) takes each of ``values`` (a list, or a mapping label -> value)."""
+    ``[*]`` for every element) takes each of ``values`` (a list, or a mapping label -> value).
+    Without ``path``, each value is a mapping of paths to their values (``{}``: none set), so
+    that one axis can vary several fields, one at a time (each nuisance alone)."""
 
-    path: str = Field(min_length=1)
+    path: str | None = Field(None, min_length=1)
     values: list[Any] | dict[str, Any]
 
     @field_validator("values")
@@ -200,6 +207,18 @@ class SweepAxis(Strict):
         if len(v) == 0:
             raise ValueError("an empty sweep: give at least one value")
         return v
+
+    @model_validator(mode="after")
+    def _paths(self) -> SweepAxis:
+        if self.path is None:
+            values = self.values.values() if isinstance(self.values, dict) else self.values
+            if not isinstance(self.values, dict) or not all(isinstance(v, dict) for v in values):
+                raise ValueError("without path, give values as a mapping label -> {path: value, ...}")
+        return self
+
+    def settings(self, value: Any) -> list[tuple[str, Any]]:
+        """The (path, value) pairs that one of the values sets."""
+        return [(self.path, value)] if self.path is not None else list(value.items())
 
     def labelled(self) -> list[tuple[str, Any]]:
         if isinstance(self.values, dict):
