@@ -204,19 +204,38 @@ def robots_list() -> None:
         typer.echo(line)
 
 
+def _unit_text(robot, j: int) -> str:
+    """Joint ``j``'s unit; for a continuum robot's tendon, what a unit is as a pull."""
+    unit = robot.units[j]
+    if getattr(robot, "continuum", False):
+        r = float(robot.unit_scale[j])
+        lo, hi = float(robot.lower[j]) * r, float(robot.upper[j]) * r
+        return f"{unit} (pull = u * {r:g} m, the tendon radius: [{lo:+.4f}, {hi:+.4f}] m)"
+    return unit
+
+
 @robots_app.command("show")
-def robots_show(name: Annotated[str, typer.Argument(help="registry name or URDF path")]) -> None:
-    """Show a robot's joints (the order --joints expects), mimic joints, limits, links and the
-    default end effector."""
+def robots_show(name: Annotated[str, typer.Argument(help="registry name, URDF or .tdcr.yaml path")]) -> None:
+    """Show a robot's joints or tendons (the order --joints expects) with their limits and units,
+    mimic joints, links (a continuum robot's segments) and the default end effector."""
     from kmfbench.robots import registry
 
     robot = registry.load(name)
-    typer.echo(f"robot: {robot.name}\nurdf: {robot.path}\njoints ({robot.n_joints}, in the order --joints "
-               "expects):")
+    continuum = getattr(robot, "continuum", False)
+    kind = "actuators" if continuum else "joints"
+    typer.echo(f"robot: {robot.name}\n{'file' if continuum else 'urdf'}: {robot.path}")
+    if continuum:
+        if robot.source:
+            typer.echo(f"source: {robot.source}")
+        typer.echo(f"segments ({robot.n_segments}, from the base; constant curvature):")
+        for k, seg in enumerate(robot.spec.segments, start=1):
+            typer.echo(f"  seg_{k}  length {seg.length:g} m, {seg.tendons} tendons at radius "
+                       f"{seg.tendon_radius:g} m, offset {seg.offset:g} rad, max pull {seg.max_pull:g} m")
+    typer.echo(f"{kind} ({robot.n_joints}, in the order --joints expects):")
     width = max(len(n) for n in [*robot.joint_names, *robot.mimics])
     for j, jn in enumerate(robot.joint_names):
         lo, hi = float(robot.lower[j]), float(robot.upper[j])
-        typer.echo(f"  {jn:{width}s}  [{lo:+.4f}, {hi:+.4f}]")
+        typer.echo(f"  {jn:{width}s}  [{lo:+.4f}, {hi:+.4f}] {_unit_text(robot, j)}")
     if robot.mimics:
         typer.echo(f"mimic joints ({len(robot.mimics)}, not actuated: value = multiplier * leader + offset):")
         for mn, (leader, k, c) in robot.mimics.items():
@@ -249,18 +268,23 @@ def robots_from_dh(
 
 @robots_app.command("add")
 def robots_add(
-    urdf: Annotated[Path, typer.Argument(help="URDF file")],
+    urdf: Annotated[Path, typer.Argument(help="URDF file or continuum robot file (NAME.tdcr.yaml)")],
     name: Annotated[str | None, typer.Option(help="registry name (default: file name)")] = None,
     force: Annotated[bool, typer.Option(help="replace or shadow a robot of the same name")] = False,
 ) -> None:
-    """Check a URDF (it loads, it has movable joints) and copy it into the registry."""
+    """Check a robot file (a URDF loads and has movable joints; a .tdcr.yaml validates) and copy
+    it into the registry."""
     from kmfbench.robots import registry
-    from kmfbench.robots.model import Robot
 
     dest = registry.add(urdf, name=name, force=force)
-    robot = Robot(dest, name=dest.stem)
-    typer.echo(f"added {dest.stem}: {dest}")
-    typer.echo(f"joints ({robot.n_joints}, the order --joints expects): {', '.join(robot.joint_names)}")
+    robot = registry.load_file(dest, registry.registry_name(dest))
+    typer.echo(f"added {robot.name}: {dest}")
+    if getattr(robot, "continuum", False):
+        typer.echo(f"segments: {robot.n_segments}; links {robot.describe_links()}")
+        typer.echo(f"actuators ({robot.n_joints}, the order --joints expects, in {robot.unit}): "
+                   f"{', '.join(robot.joint_names)}")
+    else:
+        typer.echo(f"joints ({robot.n_joints}, the order --joints expects): {', '.join(robot.joint_names)}")
     if robot.mimics:
         typer.echo(f"mimic joints (follow their leader): {', '.join(robot.mimics)}")
     for note in robot.notes:
@@ -270,20 +294,79 @@ def robots_add(
                else f"end effector: ambiguous, candidates {', '.join(e.candidates)}: name the control points")
 
 
-@robots_app.command("fk")
-def robots_fk(
-    name: Annotated[str, typer.Argument(help="registry name or URDF path")],
-    joints: Annotated[str, typer.Option(help="joint values, comma-separated (rad or m), in the order of "
-                                             "`robots show` (mimic joints follow their leader)")],
-    link: Annotated[list[str] | None,
-                    typer.Option(help="link to report (repeatable; default: the end effector)")] = None,
-) -> None:
-    """Print, as JSON, each link's position (m), quaternion (w, x, y, z) and ZYX Euler angles (rad)."""
+def _settled(robot, q, payload: float | None, gravity: float | None):
+    """The physics world's rest: the servos commanded from home (the clamped zero
+    configuration, settled) to the setpoints ``q`` (1, M), clamped at the limits; returns the
+    setpoints, the joints where the arm came to rest and whether it did."""
+    import torch
+
+    from kmfbench import worlds
+    from kmfbench.worlds.mujoco_sim import ArmSim
+
+    if getattr(robot, "continuum", False):
+        raise KmfbenchError("the physics world takes URDF robots (not continuum robots)", field="--world")
+    given = {"payload": payload, "gravity": gravity}
+    settings = {k: v for k, v in given.items() if v is not None}
+    try:
+        worlds.settings_for("physics", settings)
+    except KmfbenchError as e:
+        raise KmfbenchError(e.message, field=f"--{e.field}" if e.field in given else "--world") from None
+    setpoints = robot.clamp(q)
+    sim = ArmSim(robot, settings=settings)
+    sim.reset(robot.clamp(robot.zero_config()).unsqueeze(0).cpu().numpy())
+    rest, diverged = sim.command(setpoints.cpu().numpy())
+    if diverged.any():
+        raise KmfbenchError("the simulation diverged", source=str(robot.path), field="--world")
+    return setpoints, torch.as_tensor(rest, dtype=q.dtype), bool(sim.settled[0])
+
+
+def _poses(robot, q, links: list[str]) -> dict:
     import torch
 
     from kmfbench import dq
+
+    T = robot.fk_matrices(q, links)[0]
+    if not torch.isfinite(T).all():
+        raise KmfbenchError("the pose is not finite", source=str(robot.path))
+    out = {}
+    for ln, Ti in zip(links, T):
+        quat = dq.matrix_to_quat(Ti[:3, :3])
+        out[ln] = {"position": Ti[:3, 3].tolist(), "quaternion": quat.tolist(),
+                   "euler_zyx": dq.quat_to_euler_zyx(quat).tolist()}
+    return out
+
+
+@robots_app.command("fk")
+def robots_fk(
+    name: Annotated[str, typer.Argument(help="registry name, URDF or .tdcr.yaml path")],
+    joints: Annotated[str, typer.Option(help="joint values, comma-separated, in the order and units of "
+                                             "`robots show` (rad or m; a continuum robot's tendons in rad of "
+                                             "bend); mimic joints follow their leader")],
+    link: Annotated[list[str] | None,
+                    typer.Option(help="link to report (repeatable; default: the end effector)")] = None,
+    world: Annotated[str, typer.Option(help="kinematic (the joints' FK) or physics (MuJoCo: the servos "
+                                            "commanded from home to the joints as setpoints, under gravity; "
+                                            "the poses where the arm comes to rest)")] = "kinematic",
+    payload: Annotated[float | None, typer.Option(help="with --world physics: kg at the end link "
+                                                       "(default 0)")] = None,
+    gravity: Annotated[float | None, typer.Option(help="with --world physics: m/s^2 (default 9.81)")] = None,
+) -> None:
+    """Print, as JSON, each link's position (m), quaternion (w, x, y, z) and ZYX Euler angles
+    (rad), with the joints' units (a continuum robot's tendon pulls in m); with --world physics
+    at the joints where the arm settles."""
+    import torch
+
     from kmfbench.robots import registry
 
+    if world not in ("kinematic", "physics"):
+        from kmfbench.inputs import did_you_mean
+
+        raise KmfbenchError(f"unknown world '{world}' (kinematic or physics)"
+                            + did_you_mean(world, ["kinematic", "physics"]), field="--world")
+    if world == "kinematic":
+        for opt, v in (("--payload", payload), ("--gravity", gravity)):
+            if v is not None:
+                raise KmfbenchError("only with --world physics", field=opt)
     robot = registry.load(name)
     q = robot.check_joints(torch.tensor([_parse_joints(joints)], dtype=torch.float64), source="--joints")
     if link:
@@ -295,16 +378,19 @@ def robots_fk(
             raise e.at(field="--link") from None
     for i, ln in enumerate(links):
         robot.link_index(ln, field=f"--link[{i}]")
-    T = robot.fk_matrices(q, links)[0]
-    if not torch.isfinite(T).all():
-        raise KmfbenchError("the pose is not finite", source=str(robot.path))
-    out = {}
-    for ln, Ti in zip(links, T):
-        quat = dq.matrix_to_quat(Ti[:3, :3])
-        out[ln] = {"position": Ti[:3, 3].tolist(), "quaternion": quat.tolist(),
-                   "euler_zyx": dq.quat_to_euler_zyx(quat).tolist()}
-    typer.echo(json.dumps({"robot": robot.name, "joints": q[0].tolist(),
-                           "joint_names": robot.joint_names, "links": out}, indent=2, allow_nan=False))
+    data = {"robot": robot.name, "world": world}
+    if world == "physics":
+        setpoints, rest, settled = _settled(robot, q, payload, gravity)
+        data |= {"setpoints": setpoints[0].tolist(), "joints": rest[0].tolist(), "settled": settled,
+                 "payload_kg": payload or 0.0, "gravity": 9.81 if gravity is None else gravity}
+        q = rest
+    else:
+        data["joints"] = q[0].tolist()
+    data |= {"joint_names": robot.joint_names, "units": robot.units}
+    if getattr(robot, "continuum", False):
+        data["pulls_m"] = robot.pulls(q)[0].tolist()
+    data["links"] = _poses(robot, q, links)
+    typer.echo(json.dumps(data, indent=2, allow_nan=False))
 
 
 def main() -> None:  # pragma: no cover - the console script

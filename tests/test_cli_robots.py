@@ -134,3 +134,124 @@ def test_malformed_urdfs_give_one_line_and_exit_2(tmp_path, text, words):
 def test_bad_names_and_joint_vectors(args, words):
     code, _, err = run(*args)
     assert code == 2 and words in err and len(err.strip().splitlines()) == 1
+
+
+# ------------------------------------------------------------------- continuum robots
+
+
+def test_show_and_fk_of_a_continuum_robot_give_its_segments_units_and_poses():
+    from .test_continuum import ref_poses_exact
+
+    code, out, _ = run("robots", "show", "tdcr3")
+    assert code == 0 and "file: " in out and "tdcr3.tdcr.yaml" in out
+    assert "seg_2  length 0.1 m, 3 tendons at radius 0.01 m" in out
+    assert "t3_3  [-1.5700, +1.5700] rad of bend (pull = u * 0.01 m, the tendon radius: [-0.0157, +0.0157] m)" in out
+    assert "end effector: seg_3" in out
+    u = [0.3, -0.2, 0.1, 0.0, 0.5, -0.4, 0.2, 0.0, -0.6]
+    code, out, _ = run("robots", "fk", "tdcr3", "--joints", ",".join(map(str, u)), "--link", "seg_1",
+                       "--link", "seg_3")
+    assert code == 0
+    data = json.loads(out)
+    assert data["world"] == "kinematic" and data["units"] == ["rad of bend"] * 9
+    np.testing.assert_allclose(data["pulls_m"], np.array(u) * 0.01, rtol=0, atol=1e-15)
+    import yaml
+    segments = yaml.safe_load((ROBOTS / "tdcr3.tdcr.yaml").read_text())["segments"]
+    ref = ref_poses_exact(segments, u)
+    for link, k in (("seg_1", 0), ("seg_3", 2)):
+        np.testing.assert_allclose(data["links"][link]["position"], ref[k][:3, 3], rtol=0, atol=1e-12)
+
+
+def test_fk_of_a_urdf_robot_gives_its_units():
+    code, out, _ = run("robots", "fk", "planar2", "--joints", "0.1,0.2")
+    assert code == 0 and json.loads(out)["units"] == ["rad", "rad"] and "pulls_m" not in json.loads(out)
+    code, out, _ = run("robots", "show", "panda")
+    assert code == 0 and "joint_4  [-3.0718, -0.0698] rad" in out
+
+
+def test_adding_a_users_continuum_robot_then_a_study_names_it(tmp_path):
+    reg = tmp_path / "reg"
+    env = {"KMFBENCH_ROBOTS": str(reg)}
+    src = tmp_path / "snake.tdcr.yaml"
+    src.write_text("name: snake\nsegments:\n"
+                   "  - {length: 0.12, tendon_radius: 0.008, tendons: 4, max_pull: 0.01}\n"
+                   "  - {length: 0.08, tendon_radius: 0.006, tendons: 3, offset: 0.5, max_pull: 0.008}\n")
+    code, out, err = run("robots", "add", src, "--name", "mysnake", env=env)
+    assert code == 0, err
+    assert (reg / "mysnake.tdcr.yaml").exists() and "added mysnake" in out
+    assert "actuators (7, the order --joints expects, in rad of bend): t1_1, t1_2, t1_3, t1_4, t2_1" in out
+    assert "end effector: seg_2" in out
+    code, out, _ = run("robots", "show", "mysnake", env=env)
+    assert code == 0 and "robot: mysnake" in out and "t2_3  [-1.3333, +1.3333] rad of bend (pull = u * 0.006 m" in out
+    code, out, _ = run("robots", "fk", "mysnake", "--joints", "0,0,0,0,0,0,0", env=env)
+    assert code == 0
+    np.testing.assert_allclose(json.loads(out)["links"]["seg_2"]["position"], [0, 0, 0.2], atol=1e-15)
+    study = tmp_path / "s.yaml"
+    study.write_text("name: s\nrobots: [mysnake]\ncontrollers: [{name: kmf}]\n"
+                     "tasks:\n  - name: r\n    control_points: [seg_1, seg_2]\n"
+                     "    targets: {random: {count: 3}}\n")
+    code, out, err = run("validate", study, env=env)
+    assert code == 0, err
+    assert "ok: 1 cells, 3 episodes" in out
+    code, _, err = run("robots", "add", src, "--name", "mysnake", env=env)
+    assert code == 2 and "already exists" in err
+
+
+@pytest.mark.parametrize("body, field, words", [
+    ("name: x\nsegments:\n  - {length: -0.1, tendon_radius: 0.01, tendons: 3, max_pull: 0.01}\n",
+     "segments[0].length", "greater than 0"),
+    ("name: x\nsegments:\n  - {length: 0.1, tendon_radius: 0.01, tendons: 3, max_pul: 0.01}\n",
+     "segments[0]", "did you mean 'max_pull'"),
+    ("name: x\nsegments: []\n", "segments", "at least 1"),
+])
+def test_a_bad_continuum_file_exits_2_naming_the_file_and_field(tmp_path, body, field, words):
+    env = {"KMFBENCH_ROBOTS": str(tmp_path / "reg")}
+    bad = tmp_path / "bad.tdcr.yaml"
+    bad.write_text(body)
+    for args in (("robots", "add", bad), ("robots", "show", bad)):
+        code, out, err = run(*args, env=env)
+        assert code == 2, out
+        line = err.strip()
+        assert "\n" not in line and "Traceback" not in line
+        assert line.startswith(f"error: {bad}: {field}") and words in line
+    assert not (tmp_path / "reg" / "bad.tdcr.yaml").exists()
+
+
+def _tool(*args):
+    code, out, err = run("robots", "fk", "panda", *args)
+    assert code == 0, err
+    return np.array(json.loads(out)["links"]["tool"]["position"]), json.loads(out)
+
+
+def test_fk_in_the_physics_world_sags_the_panda_below_its_kinematic_pose():
+    home = "0,0,0,-0.0698,0,0,0"  # the clamped zero configuration, where the physics world starts
+    kin, _ = _tool("--joints", home)
+    phys, data = _tool("--joints", home, "--world", "physics")
+    heavy, _ = _tool("--joints", home, "--world", "physics", "--payload", "3")
+    assert data["world"] == "physics" and data["settled"] and data["payload_kg"] == 0.0
+    assert data["setpoints"] == [0.0, 0.0, 0.0, -0.0698, 0.0, 0.0, 0.0]
+    assert kin[2] - phys[2] > 1e-4 and heavy[2] < phys[2] - 1e-4  # lower, and lower with 3 kg
+    # leaning out (the ready pose), by centimetres; without gravity, at the kinematic pose
+    ready = "0,0,0,-1.571,0,1.571,0"
+    kin, _ = _tool("--joints", ready)
+    phys, data = _tool("--joints", ready, "--world", "physics")
+    assert 5e-3 < kin[2] - phys[2] < 0.05
+    assert np.abs(np.array(data["joints"]) - np.array(data["setpoints"])).max() > 1e-3  # settled off them
+    flat, _ = _tool("--joints", ready, "--world", "physics", "--gravity", "0")
+    assert np.linalg.norm(flat - kin) < 1e-4
+    # setpoints beyond a limit are clamped, as the physics world clamps its commands
+    _, data = _tool("--joints", "0,0,0,0,0,0,0", "--world", "physics")
+    assert data["setpoints"][3] == -0.0698
+
+
+@pytest.mark.parametrize("args, field, words", [
+    (("tdcr3", "--joints", "0,0,0,0,0,0,0,0,0", "--world", "physics"), "--world", "URDF robots"),
+    (("panda", "--joints", "0,0,0,0,0,0,0", "--world", "phyiscs"), "--world", "did you mean 'physics'"),
+    (("panda", "--joints", "0,0,0,0,0,0,0", "--payload", "1"), "--payload", "only with --world physics"),
+    (("panda", "--joints", "0,0,0,0,0,0,0", "--world", "physics", "--payload", "-1"), "--payload",
+     "greater than or equal to 0"),
+    (("panda", "--joints", "0,0,0,0,0,0,0", "--world", "physics", "--gravity", "nan"), "--gravity", "finite"),
+])
+def test_bad_physics_options_of_fk_exit_2(args, field, words):
+    code, _, err = run("robots", "fk", *args)
+    line = err.strip()
+    assert code == 2 and "\n" not in line and line.startswith(f"error: {field}: ") and words in line

@@ -31,13 +31,14 @@ def fused(D: Tensor, A: Tensor, S: Tensor, want: Tensor, factor: Tensor | None, 
           max_action: float, ridge: float | Tensor, rotation_weight: Tensor | None = None,
           posture: Tensor | None = None, offset: Tensor | None = None) -> tuple[Tensor, Tensor]:
     """Eq. 29: one w for the sum of all points' DQdist on the shared neighbours, ``b = A w``
-    over the actuators that move some point. On a chain those are the actuators of its last
-    point (eq. 29's ``A_n``), which every actuator that moves a point moves; on a continuum
-    robot a tendon of a segment bends it and bends the next one back, so that it may move the
-    last point too little to count (S) and the points before it much."""
+    over every actuator (S is not needed). On a chain whose actuators each move some point
+    these are the actuators of its last point (eq. 29's ``A_n``); on a continuum robot a
+    tendon bends its segment and bends the next one back, so that it may move no control
+    point by as much as S's threshold asks (a tendon of the first segment, with the ends of
+    the second and third as the points), and the fit still needs it."""
     R, n, k, _ = D.shape
     fk = None if factor is None else factor.sum(1) / n  # mean squared distance over the points
-    prims = A[:, 0] * S.amax(1).unsqueeze(1)  # (R, k, m) over the actuators that move some point
+    prims = A[:, 0]  # (R, k, m)
     extra = {} if posture is None else {"posture": posture, "offset": offset}  # (R,), (R, m)
     w = fit(D, want, ridge=ridge, ridge_factor=fk, rotation_weight=rotation_weight, primitives=prims,
             **extra)  # (R, k)

@@ -27,9 +27,10 @@ LBFGS_TOL = 1e-10
 
 
 def _unused(p: Params, fields: tuple[str, ...], why: str) -> None:
-    """Refuse ``fields`` where they were set but would do nothing (``why``)."""
+    """Refuse ``fields`` set away from their defaults where they would do nothing (``why``)
+    (at its default a field may be written out, as a run's resolved study.yaml does)."""
     for f in fields:
-        if f in p.model_fields_set and getattr(p, f) is not None:
+        if getattr(p, f) != type(p).model_fields[f].default:
             raise ValueError(f"{f} does nothing {why}")
 
 
@@ -92,9 +93,7 @@ class Fit(Params):
     @model_validator(mode="after")
     def _meaningful(self) -> Fit:
         if self.ridge_min is None:
-            for f in ("ridge_good", "ridge_bad"):
-                if f in self.model_fields_set:
-                    raise ValueError(f"{f} does nothing without ridge_min (a fixed ridge)")
+            _unused(self, ("ridge_good", "ridge_bad"), "without ridge_min (a fixed ridge)")
         elif self.ridge_min > self.ridge:
             raise ValueError(f"ridge_min {self.ridge_min} is above ridge {self.ridge}")
         if self.ridge_good > self.ridge_bad:
@@ -150,9 +149,7 @@ class Positions(Params):
     @model_validator(mode="after")
     def _meaningful(self) -> Positions:
         if self.first is None:
-            for f in ("patience", "ridge"):
-                if f in self.model_fields_set:
-                    raise ValueError(f"{f} does nothing without first (no positions-first phase)")
+            _unused(self, ("patience", "ridge"), "without first (no positions-first phase)")
         return self
 
 
@@ -212,7 +209,7 @@ class KMFParams(Params):
 
     @model_validator(mode="after")
     def _meaningful(self) -> KMFParams:
-        if self.discovery in ("given", "none") and "discovery_delta" in self.explore.model_fields_set:
+        if self.discovery in ("given", "none") and self.explore.discovery_delta is not None:
             raise ValueError(f"explore.discovery_delta does nothing with discovery: {self.discovery}")
         return self
 

@@ -265,6 +265,7 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot], sou
     cells = []
     try:
         worlds.settings_for(variant.world.name, variant.world.settings, field="world")
+        world = worlds.lookup(variant.world.name, field="world")
     except KmfbenchError as e:
         raise e.at(source=source) from None
     resolved = [_check_controller(spec, ci, source) if controllers else (None, None)
@@ -277,6 +278,10 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot], sou
             cls, params = resolved[ci]
             for ti, task in enumerate(variant.tasks):
                 check_task(task, robot, f"tasks[{ti}]", source)
+                problem = world.check(robot, task)
+                if problem is not None:
+                    field = f"robots[{ri}]" if problem[0] == "robot" else f"tasks[{ti}].{problem[0]}"
+                    raise KmfbenchError(f"{problem[1]} (world {variant.world.name})", source=source, field=field)
                 problem = cls.check(params, len(control_points(task, robot))) if controllers else None
                 if problem is not None:
                     raise KmfbenchError(f"{problem[1]} (in {task.name})", source=source,

@@ -44,6 +44,12 @@ class World(ABC):
     #: kinematic model, which the world departs from); None where the world has none
     model_kind: ClassVar[str | None] = "true"
 
+    @classmethod
+    def check(cls, robot, task) -> tuple[str, str] | None:
+        """A reason this world cannot run ``task`` on ``robot``, as ``(field, message)`` with
+        ``field`` ``robot`` or a field of the task, or None: checked when a study is planned."""
+        return None
+
     @abstractmethod
     def __init__(self, ep: Episodes, settings: Settings):
         """Start the episodes ``ep`` (their robot, points, starts, enabled actuators, seeds)."""

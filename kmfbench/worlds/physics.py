@@ -46,12 +46,20 @@ class PhysicsWorld(World):
     Settings = Settings
     model_kind = "nominal"
 
+    @classmethod
+    def check(cls, robot, task) -> tuple[str, str] | None:
+        if getattr(robot, "continuum", False):
+            return "robot", "the physics world takes URDF robots (not continuum robots)"
+        if task is not None and task.change is not None:
+            return "change", "the physics world has no robot changes (use world.pickup for a payload)"
+        return None
+
     def __init__(self, ep: Episodes, settings: Settings):
-        if getattr(ep.robot, "continuum", False):
-            raise KmfbenchError("the physics world takes URDF robots (not continuum robots)", field="world")
-        if ep.change is not None:
-            raise KmfbenchError("the physics world has no robot changes (use world.pickup for a payload)",
-                                field="tasks.change")
+        problem = self.check(ep.robot, None)
+        if problem is None and ep.change is not None:
+            problem = ("change", "the physics world has no robot changes (use world.pickup for a payload)")
+        if problem is not None:
+            raise KmfbenchError(problem[1], field="world")
         self.ep, self.settings = ep, settings
         self.robot, self.points = ep.robot, ep.points
         self.enabled = torch.tensor(ep.enabled, dtype=torch.long)

@@ -55,7 +55,7 @@ reference:
       control points against 1 (66, 38 and 50 % in tasks 1, 2 and 3) are the ratios of the
       step counts (46/70, 35/93 and 92/185); the step counts fell by 34, 62 and 50 %.
     metric: steps
-    controllers: [kmf-paper, screws]
+    controllers: [kmf-paper, kmf]
     values:
       - {match: {arrangement: "1", task: task1}, value: 70}
       - {match: {arrangement: "1", task: task2}, value: 93}

@@ -37,7 +37,7 @@ reference:
   - source: "AlAttar, Cursi, Kormushev, Appl. Sci. 2021, Table 2"
     note: steps to reach, one run per number of enabled joints
     metric: steps
-    controllers: [kmf-paper, screws]
+    controllers: [kmf-paper, kmf]
     values:
       - {match: {dof: 2}, value: 21}
       - {match: {dof: 3}, value: 40}

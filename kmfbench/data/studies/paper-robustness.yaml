@@ -66,6 +66,6 @@ reference:
   - source: "AlAttar, Cursi, Kormushev, Appl. Sci. 2021, Section 5.3"
     note: 82 of 100 random targets reached within 150 steps, one run
     metric: success_rate
-    controllers: [kmf-paper, screws]
+    controllers: [kmf-paper, kmf]
     values:
       - {match: {}, value: 0.82}
