@@ -9,6 +9,32 @@ description: >
   targets per cell for kmf, broyden and oracle-servo (kmf-paper and oracle the first 100,
   screws the first 20: the same targets), sigma 0.03, budget 150. The references are handed the camera's frame
   and the actuators' order (a calibrated setup); the other nuisances they meet as everyone.
+notes: |
+  **kmf at every nuisance's middle level** (the goal: at least 95 %): on kmf9 100 % [98.1, 100]
+  with a 10 % gain error, with 0.005 backlash, shuffled and with the camera frame drawn per
+  episode, and 98 % [95.0, 99.2] with 1 mm of tracking noise; on tdcr3 100 % under every
+  nuisance, in the 14 steps it takes without one. Its steps barely move (kmf9: 25 without a
+  nuisance, 25 to 26 with a middle one, 31 with 0.02 of backlash, 28.5 with 3 mm of noise). The
+  camera frame changes no episode's steps of kmf's on kmf9 (its model is of displacements, whose
+  DQdist is the same in any frame).
+
+  **Where kmf fails** (kmf9, from results.csv's `end`): with 1 and 3 mm of tracking noise, 3 and
+  5 episodes stopped on an observation within sigma whose true poses were not (`stopped`), and
+  one ran out of budget; with 20 % gain error and with 0.02 backlash one episode each spent the
+  budget.
+
+  **The others.** broyden holds its 86 to 92 % on kmf9 under every nuisance (its failures on
+  kmf9 are those of `reports/robustness-10k`: a segment in its other solution for the rotation),
+  100 % on tdcr3. kmf-paper is hurt most by backlash: on tdcr3 100 % at 0.005 but none of 100
+  at 0.02, on kmf9 4 % at 0.02 (22 % at 0.005, 32 % without): its exploration primitives are
+  +-0.02, the size of the dead band, so that a primitive after a reversal can be taken up by
+  the dead band whole and record no motion. The
+  references are handed the camera's frame and the actuators' order; oracle plans through the
+  actuation errors (100 %), oracle-servo's 97.5 % on kmf9 are the same five episodes with and
+  without a nuisance. screws, on the first 20 targets, reaches all of them, its model made anew
+  where the moves mismeasure (kmf9 shuffled: 26 steps; 3 mm of noise: 24.5).
+
+  Regenerate: `kmfbench run nuisances` (about 15 minutes on two cores with the process pool).
 seed: 0
 robots: [kmf9, tdcr3]
 controllers:
