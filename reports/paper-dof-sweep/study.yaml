@@ -5,7 +5,7 @@ description: 'The paper''s first experiment (Section 5.1, Table 2): one control 
   Euler angles (0.6202, -0.6009, 2.7578) rad (the pose of q8 = 0.7, q9 = -0.5 rad).
   Twenty seeds per cell where the paper reports one run. With one control point the
   averaged and fused modes of kmf-paper are the same algorithm: their rows agree.
-  Beside them the tuned kmf and the baselines broyden (model-free), oracle (inverse
+  Beside them the tuned screws and the baselines broyden (model-free), oracle (inverse
   kinematics with the true model) and oracle-servo (damped least squares with the
   true Jacobian).
 
@@ -17,209 +17,142 @@ controllers:
 - name: kmf-paper
   label: kmf-paper-averaged
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: averaged
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
+    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: averaged
+      fused_loss: null
+      averaging: null
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
 - name: kmf-paper
   label: kmf-paper-fused
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: fused
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
+    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: fused
+      fused_loss: null
+      averaging: null
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
+- name: screws
+  params:
+    delta: 0.05
+    step: 0.15
+    max_action: 0.2
+    interpolation: decoupled
+    plan: true
     reidentify: 1
-    screws_miss: 0.3
-    solver: batched
 - name: kmf
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: screws
-    screws_damping: 0.2
-    plan: true
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
     discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
 - name: broyden
   params:
     probe: 0.02
@@ -270,6 +203,14 @@ sigma: 0.03
 noise:
   mm: 0.0
   deg: 0.0
+world:
+  name: kinematic
+actuation:
+  gain_error: 0.0
+  noise: 0.0
+  backlash: 0.0
+camera: world
+actuators: listed
 limits: auto
 sweep:
   dof:

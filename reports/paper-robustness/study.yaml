@@ -7,7 +7,7 @@ description: 'The paper''s robustness experiment (Section 5.3): kmf9 with three 
   scaled). The paper reached 82 of its 100. kmf-paper as printed in both combining
   modes; kmf-paper with each of the two other readings the paper leaves open (eq.
   26 divided per actuator; S given by the simulator, as the paper''s simulation did)
-  and with both (kmf-paper-reading); the tuned kmf; and the baselines broyden (model-free),
+  and with both (kmf-paper-reading); the tuned screws; and the baselines broyden (model-free),
   oracle (inverse kinematics with the true model, then joint-space steps) and oracle-servo
   (damped least squares with the true Jacobian), on the same targets.
 
@@ -28,10 +28,9 @@ notes: "**Which reading of the paper reaches its 82 %.** Three choices the paper
   \ given, every other choice\nas kmf-paper) reaches 94 % [88, 97], above the paper's\
   \ 82 %; kmf-paper-given at +-0.5 rad\nis the reading whose interval holds the paper's\
   \ number. The fused mode (eq. 29) stays\nfar below in every reading: one weight\
-  \ vector over 4 neighbours cannot fit three points.\nkmf (100 % at every range:\
-  \ 11, 12 and 14 steps at +-0.25, +-0.5 and +-1 rad), kmf-local and the baselines\
-  \ do not depend on these readings (they are the same\nrows at every range but for\
-  \ the targets).\n"
+  \ vector over 4 neighbours cannot fit three points.\nscrews (100 % at every range:\
+  \ 11, 12 and 14 steps at +-0.25, +-0.5 and +-1 rad), kmf and the baselines do not\
+  \ depend on these readings (they are the same\nrows at every range but for the targets).\n"
 seed: 0
 robots:
 - kmf9
@@ -39,365 +38,274 @@ controllers:
 - name: kmf-paper
   label: kmf-paper-averaged
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: averaged
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
+    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: averaged
+      fused_loss: null
+      averaging: null
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
 - name: kmf-paper
   label: kmf-paper-fused
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: fused
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
+    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: fused
+      fused_loss: null
+      averaging: null
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
 - name: kmf-paper
   label: kmf-paper-per-actuator
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: averaged
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
+    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_actuator
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: averaged
+      fused_loss: null
+      averaging: per_actuator
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
 - name: kmf-paper
   label: kmf-paper-given
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: averaged
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
+    discovery: given
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: given
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: averaged
+      fused_loss: null
+      averaging: null
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
 - name: kmf-paper
   label: kmf-paper-reading
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: averaged
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
+    discovery: given
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: given
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_actuator
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: averaged
+      fused_loss: null
+      averaging: per_actuator
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
+- name: screws
+  params:
+    delta: 0.05
+    step: 0.15
+    max_action: 0.2
+    interpolation: decoupled
+    plan: true
     reidentify: 1
-    screws_miss: 0.3
-    solver: batched
 - name: kmf
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: screws
-    screws_damping: 0.2
-    plan: true
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
     discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
 - name: broyden
   params:
     probe: 0.02
@@ -443,6 +351,14 @@ sigma: 0.03
 noise:
   mm: 0.0
   deg: 0.0
+world:
+  name: kinematic
+actuation:
+  gain_error: 0.0
+  noise: 0.0
+  backlash: 0.0
+camera: world
+actuators: listed
 limits: auto
 sweep:
   range:
