@@ -72,8 +72,8 @@ def physics_overhead(count: int) -> dict:
     finally:
         worlds.build = real_build
     sim = built["world"].sim
-    steps = int(sim.total_steps)
-    raw = sim.raw_step_seconds(steps // count) * count  # the same substeps, one mj_step call per episode's share
+    steps = int(sim.total_steps.sum())  # every episode's substeps
+    raw = sim.raw_step_seconds(steps)  # MuJoCo stepping as many substeps of one episode directly
     return {"episodes": count, "substeps": steps, "world_s": round(wall, 3), "mujoco_s": round(raw, 3),
             "overhead": round(wall / raw, 3)}
 
