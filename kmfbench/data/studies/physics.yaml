@@ -8,6 +8,27 @@ description: >
   with the end effector and three points along the chain; 30 random targets per cell (joints
   uniform in +-1 rad within the limits; kmf-paper and screws the first 10), sigma 0.01,
   budget 150. The references plan on the kinematic model (nominal: no gravity, no payload).
+notes: |
+  **kmf reaches every target of every cell** at sigma 0.01 (about 2 cm or 1.1 degrees): 30 of 30
+  [88.6, 100] per cell on the Panda, the iiwa14 and kmf9, with the end effector and with three
+  points, with no payload, 1 and 3 kg, and with 3 kg picked up after 10 steps (the goal: at
+  least 95 %). With the end effector it takes fewer steps than broyden (Panda 24.5 to 26 against
+  27.5 to 30, iiwa14 29.5 to 31.5 against 34.5 to 40, kmf9 28 to 32 against 27 to 31), with three
+  points a few more (Panda 20.5 to 21 against 18 to 19, iiwa14 22 to 23 against 20.5 to 21,
+  kmf9 27.5 to 29.5 against 24 to 26): the goal of at most broyden's median is not met there.
+  (Medians over the successes.) broyden fails 37 to 40 % of the Panda's end-effector targets
+  with every payload and up to 20 % elsewhere, every failure by spending the budget.
+
+  **The nominal references do not fall at sigma 0.01**: oracle plans on the kinematic model (no
+  gravity, no payload) and reaches every target in a median 5 to 6 steps, oracle-servo 99.4 % in
+  8: both, arrived where the nominal model puts the target, take damped least-squares steps on the
+  camera's poses, and the sag of a few millimetres to centimetres (2000 N m/rad servos) is within
+  those steps' reach. The nominal model's error shows as steps, not as failures.
+
+  kmf9's URDF has no masses: it got the stated rod default (2 kg/m, radius 0.03 m) on every
+  link; the Panda's masses are franka_description's (Gaz et al., RA-L 2019), the iiwa14's Drake's.
+
+  Regenerate: `kmfbench run physics` (about 20 minutes on two cores with other work beside it).
 seed: 0
 robots: [panda, iiwa14, kmf9]
 controllers:
