@@ -4,14 +4,14 @@ description: 'The KMF selling point, measured: the robot is not the one its mode
   of links 3, 6 and 9), 100 random targets (joint vectors uniform in [-1, 1] rad).
   The change: link 5 grows by 100 % (0.05 to 0.10 m), joint 4 gains a fixed offset
   of 0.3 rad, or both; it happens after 4 steps (the middle of an oracle episode),
-  after 15 (the middle of a kmf or broyden episode), or before the start (step 0:
-  the model is wrong from the outset). The targets of a changed task are poses of
-  the changed robot; the three tasks with both changes share their targets, `nominal`
+  after 15 (the middle of a screws or broyden episode), or before the start (step
+  0: the model is wrong from the outset). The targets of a changed task are poses
+  of the changed robot; the three tasks with both changes share their targets, `nominal`
   has the unchanged robot''s. The oracles keep the original model: oracle solves inverse
   kinematics with it at the start and steps there (then servos with the camera); oracle-servo,
   with `feedback: camera`, measures the error from the camera and only its Jacobian
   is stale; with `feedback: model` (oracle-model) it also computes the current poses
-  from its model, as a controller without a camera does. kmf and broyden see only
+  from its model, as a controller without a camera does. screws and broyden see only
   poses.
 
   '
@@ -19,108 +19,59 @@ seed: 0
 robots:
 - kmf9
 controllers:
+- name: screws
+  params:
+    delta: 0.05
+    step: 0.15
+    max_action: 0.2
+    interpolation: decoupled
+    plan: true
+    reidentify: 1
+  sealed: false
 - name: kmf
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: screws
-    screws_damping: 0.2
-    plan: true
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
     discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
 - name: broyden
   params:
     probe: 0.02
@@ -131,6 +82,7 @@ controllers:
     interpolation: decoupled
     position_first: null
     position_patience: 4
+  sealed: false
 - name: oracle
   params:
     restarts: 8
@@ -139,6 +91,7 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+  sealed: false
 - name: oracle-servo
   params:
     step: 0.15
@@ -148,6 +101,7 @@ controllers:
     feedback: camera
     position_first: null
     position_patience: 4
+  sealed: false
 - name: oracle-servo
   label: oracle-model
   params:
@@ -158,6 +112,7 @@ controllers:
     feedback: model
     position_first: null
     position_patience: 4
+  sealed: false
 tasks:
 - name: nominal
   control_points:
@@ -259,6 +214,14 @@ sigma: 0.03
 noise:
   mm: 0.0
   deg: 0.0
+world:
+  name: kinematic
+actuation:
+  gain_error: 0.0
+  noise: 0.0
+  backlash: 0.0
+camera: world
+actuators: listed
 limits: auto
 sweep: {}
 reference: []
