@@ -1,3 +1,10 @@
-"""kmfbench first: it sets MKL's reproducibility mode before torch's first computation."""
+"""The tests' process and the command-line runs it starts: torch on one thread (the tests'
+tensors are small, and a second thread costs more in handing over than it computes: the
+suite takes about half the time on one), unless OMP_NUM_THREADS says otherwise; kmfbench
+first, as it sets MKL's reproducibility mode before torch's first computation."""
 
-import kmfbench  # noqa: F401
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # read when torch starts; child processes inherit it
+
+import kmfbench  # noqa: E402, F401

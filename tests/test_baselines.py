@@ -43,8 +43,8 @@ def test_oracle_servo_step_reduces_the_error_from_random_starts_and_reaches(name
     assert moved.any()
     assert (d1[moved] < d0[moved]).all()  # one step lowers the DQdist of every episode
     full = episode.run(episodes_between(robot, q0, q_t, pts, budget=40), controllers.make("oracle-servo"))
-    assert full.success.float().mean() >= 0.9
-    assert float(full.steps[full.success].float().median()) <= 12
+    assert full.success.float().mean() >= 0.9  # every one of 16 here, on each robot
+    assert float(full.steps[full.success].float().median()) <= 4  # 3 at most here (snake20); one to spare
 
 
 @pytest.mark.parametrize("name", ["kmf9", "panda"])
@@ -72,7 +72,7 @@ def test_broyden_reaches():
     q_t = random_configs(robot, 8, seed=4, spread=0.6)
     res = episode.run(episodes_between(robot, q0, q_t, ["link_3", "link_6", "link_9"], budget=150),
                       controllers.make("broyden"))
-    assert res.success.float().mean() >= 0.75
+    assert int(res.success.sum()) >= 7, res.success  # 8 of 8 here; one to spare
 
 
 def test_a_stale_model_misleads_the_oracle_and_kmf_needs_no_model():
@@ -93,14 +93,16 @@ def test_a_stale_model_misleads_the_oracle_and_kmf_needs_no_model():
                               model_robot=robot if stale else changed)
         return episode.run(ep, controllers.make(name, params))
 
+    # the counts on the machine the tests were tuned on: 8, 1, 8 and 8 of 8 (each bound with one
+    # episode to spare; the one the stale model reaches gets there before the change)
     model_fb = run("oracle-servo", {"feedback": "model"})
     true_model = run("oracle-servo", {"feedback": "model"}, stale=False)
-    assert true_model.success.float().mean() >= 0.75
-    assert model_fb.success.float().mean() <= 0.25  # it believes its model and misses
+    assert int(true_model.success.sum()) >= 7, true_model.success
+    assert int(model_fb.success.sum()) <= 2, model_fb.success  # it believes its model and misses
     camera_fb = run("oracle-servo")
-    assert camera_fb.success.float().mean() >= 0.5  # with camera feedback a wrong Jacobian only slows it
+    assert int(camera_fb.success.sum()) >= 7, camera_fb.success  # with camera feedback a wrong Jacobian only slows it
     kmf = run("kmf")
-    assert kmf.success.float().mean() >= 0.5
+    assert int(kmf.success.sum()) >= 7, kmf.success
     assert controllers.make("kmf").needs_model is False and controllers.make("broyden").needs_model is False
 
 
@@ -147,7 +149,8 @@ def test_the_planning_oracle_reaches_every_random_target_in_the_fewest_joint_ste
     assert bool((dq.dist(robot.fk(ctrl.goal, pts), robot.fk(q_t, pts))[exact] < 1e-5).all())
     need = torch.ceil((ctrl.goal - q0).abs().amax(-1) / 0.2 - 1e-9).clamp(min=1).long()
     assert bool((res.steps[exact] <= need[exact]).all())
-    assert (res.steps[exact] == need[exact]).float().mean() > 0.5  # mostly within sigma only on arrival
+    # mostly within sigma only on arrival: 20 of 23 at the fewest here (snake20)
+    assert (res.steps[exact] == need[exact]).float().mean() >= 0.8
 
 
 def test_positions_first_steps_the_servo_by_the_translation_rows_of_the_jacobian_alone():

@@ -1,9 +1,11 @@
 """The controller contract: an episode's result does not depend on the batch it runs in.
 
 Every preset (and any preset added later: the list is read from the registry) runs the
-same episodes alone and in one batch, interleaved with episodes that finish early (at the
-start, and after a few steps), so that the masking of finished episodes is exercised. The
-steps, the success, the phase of every step and the final distances must agree.
+same episodes in one batch, interleaved with episodes that finish early (at the start, and
+after a few steps), so that the masking of finished episodes is exercised; in the reversed
+batch; and alone, two of the far episodes and a near one (``kmfbench check-controller``
+runs each alone). The steps, the success, the phase of every step and the final distances
+must agree.
 """
 
 import dataclasses
@@ -21,7 +23,13 @@ def alone(ep: episode.Episodes, b: int) -> episode.Episodes:
     return rows(ep, [b])
 
 
-@pytest.mark.parametrize("name", sorted(controllers.PRESETS))
+# the planners' and kmf-paper's runs take longest: every preset alone and in a batch on three
+# episodes, quicker, in tests/test_worlds.py
+SLOW = {"screws", "kmf-paper"}
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n in SLOW else n
+                                  for n in sorted(controllers.PRESETS)])
 def test_an_episode_gives_the_same_result_alone_and_in_any_batch(name):
     ep, far = mixed_batch()
     batch = episode.run(ep, controllers.make(name))
@@ -30,9 +38,10 @@ def test_an_episode_gives_the_same_result_alone_and_in_any_batch(name):
     reversed_rows = list(range(len(ep.seeds)))[::-1]
     rev = episode.run(dataclasses.replace(ep, q0=ep.q0[reversed_rows], targets=ep.targets[reversed_rows],
                                           seeds=[ep.seeds[b] for b in reversed_rows]), controllers.make(name))
+    ones = {b: episode.run(alone(ep, b), controllers.make(name)) for b in (far[0], 4, far[-1])}
     for b in range(len(ep.seeds)):
-        one = episode.run(alone(ep, b), controllers.make(name))
-        for other, row in ((one, 0), (rev, len(ep.seeds) - 1 - b)):
+        others = [(rev, len(ep.seeds) - 1 - b)] + ([(ones[b], 0)] if b in ones else [])
+        for other, row in others:
             assert int(other.steps[row]) == int(batch.steps[b]), (name, b)
             assert bool(other.success[row]) == bool(batch.success[b]), (name, b)
             assert torch.equal(other.phase_steps[row], batch.phase_steps[b]), (name, b)

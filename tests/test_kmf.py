@@ -144,32 +144,37 @@ def test_three_points_resolve_what_one_point_leaves_unresolved():
         return torch.stack([res.trace_q[b, int(res.steps[b])] for b in range(len(seeds))])
     mid_one = dq.dist(robot.fk(final_q(one), pts)[:, :2], want[:, :2]).amax(-1)
     mid_three = dq.dist(robot.fk(final_q(three), pts)[:, :2], want[:, :2]).amax(-1)
-    assert one.success.float().mean() >= 0.5  # the end effector gets there...
-    assert (mid_one[one.success] > 0.03).float().mean() >= 0.5  # ...but the chain does not
-    assert three.success.float().mean() >= 0.5
+    # 6 of 6 reach with either here (one to spare); the chain of each of the first ends 0.11 or
+    # more from its target's
+    assert int(one.success.sum()) >= 5, one.success  # the end effector gets there...
+    assert (mid_one[one.success] > 0.03).all(), mid_one  # ...but the chain does not
+    assert int(three.success.sum()) >= 5, three.success
     assert (mid_three[three.success] < 0.03).all()  # with three points, every point does
 
 
 def test_batch_equals_one_by_one_and_same_seed_same_result():
     # (the averaged kmf-paper alone and in batches: tests/test_contract.py, with every preset)
+    # 30 steps: the 9 discovery moves, then 21 of exploration and control (no episode ends sooner)
     seeds = [3, 11, 40]
-    ep = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3], ["link_3", "link_6", "link_9"],
-                         seeds, budget=60)
+    q_target = [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3]
+    pts = ["link_3", "link_6", "link_9"]
+    ep = config_episodes("kmf9", q_target, pts, seeds, budget=30)
+    batches = {}
     for combine in ("averaged", "fused"):
         batch = episode.run(ep, controllers.make("kmf-paper", {"model": {"combine": combine}}))
         again = episode.run(ep, controllers.make("kmf-paper", {"model": {"combine": combine}}))
-        assert torch.equal(batch.steps, again.steps) and torch.equal(batch.trace_q, again.trace_q, )
+        assert torch.equal(batch.steps, again.steps) and torch.equal(batch.trace_q, again.trace_q)
         for i, s in enumerate(seeds if combine == "fused" else []):
-            one = config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3],
-                                  ["link_3", "link_6", "link_9"], [s], budget=60)
-            alone = episode.run(one, controllers.make("kmf-paper", {"model": {"combine": combine}}))
+            alone = episode.run(config_episodes("kmf9", q_target, pts, [s], budget=30),
+                                controllers.make("kmf-paper", {"model": {"combine": combine}}))
             assert int(alone.steps[0]) == int(batch.steps[i])
             assert bool(alone.success[0]) == bool(batch.success[i])
             assert torch.allclose(alone.trace_q[0], batch.trace_q[i], atol=1e-9, equal_nan=True)
-    other = episode.run(config_episodes("kmf9", [0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5, -0.4, 0.3],
-                                        ["link_3", "link_6", "link_9"], [s + 1000 for s in seeds], budget=60),
+        batches[combine] = batch
+    assert (batches["averaged"].steps == 30).all()
+    other = episode.run(config_episodes("kmf9", q_target, pts, [s + 1000 for s in seeds], budget=30),
                         controllers.make("kmf-paper"))
-    assert not torch.equal(other.trace_q, batch.trace_q)  # another seed, other primitives
+    assert not torch.equal(other.trace_q, batches["averaged"].trace_q)  # another seed, other primitives
 
 
 def test_a_link_change_mid_episode_triggers_reexploration_and_kmf_still_reaches():
@@ -188,7 +193,7 @@ def test_a_link_change_mid_episode_triggers_reexploration_and_kmf_still_reaches(
     explore_after_base = (base.trace_phase[:, 13:] == Phase.EXPLORE).sum(-1)
     assert (explore_after[long_enough] >= 1).all()
     assert explore_after[long_enough].float().mean() > explore_after_base[long_enough].float().mean()
-    assert res.success.float().mean() >= 0.75
+    assert int(res.success.sum()) >= 7, res.success  # 8 of 8 here; one to spare
     changed_end = changed.fk(torch.stack([res.trace_q[b, int(res.steps[b])] for b in range(8)]), ["link_9"])
     assert (dq.dist(changed_end, PAPER_TARGET)[res.success] < 0.03).all()
 
@@ -369,11 +374,16 @@ def test_positions_first_ignores_the_targets_rotations_until_every_point_is_with
     target = robot.fk(q_target, points)
     turned = dq.from_pose(dq.translation(target), dq.from_rotvec(torch.tensor([[[0.0, 1.5, 0.0]] * 3], dtype=F64)))
 
-    def run(targets, **params):
-        ep = episode.Episodes(robot=robot, points=points, q0=torch.zeros(1, 9, dtype=F64), targets=targets,
-                              seeds=[4], budget=30)
-        res = episode.run(ep, controllers.make("kmf", {"positions": params}))
-        return res.trace_q[0, :int(res.steps[0]) + 1]  # (NaN after the episode ends)
+    runs = {}
+
+    def run(targets, **params):  # each distinct run once (the same run twice gives the same trace)
+        key = (targets is turned, tuple(sorted(params.items())))
+        if key not in runs:
+            ep = episode.Episodes(robot=robot, points=points, q0=torch.zeros(1, 9, dtype=F64), targets=targets,
+                                  seeds=[4], budget=30)
+            res = episode.run(ep, controllers.make("kmf", {"positions": params}))
+            runs[key] = res.trace_q[0, :int(res.steps[0]) + 1]  # (NaN after the episode ends)
+        return runs[key]
 
     def same(a, b, atol=0.0):
         return a.shape == b.shape and torch.allclose(a, b, rtol=0, atol=atol)
@@ -482,8 +492,11 @@ def test_the_action_damping_gives_the_damped_least_squares_of_the_true_jacobian_
     b0 = (dqreg.solve(D, target, max_iter=0).unsqueeze(-1) * A).sum(1)
     assert (null @ b0.unsqueeze(-1)).norm(dim=(-2, -1)).min() > 1e-4
     # L-BFGS on the exact DQreg with the damping: from the linear start, the batched solver
-    # lowers the loss at least as far as torch.optim.LBFGS does
+    # lowers the loss at least as far as torch.optim.LBFGS does (on every fourth problem: the
+    # torch solver runs one problem at a time)
     pen = (mu * dqreg.displacement_scale(D) / (A ** 2).sum(-1).mean(-1)).sqrt().view(P, 1, 1) * A.transpose(-1, -2)
+    some = slice(0, P, 4)
+    D, target, A, pen, w = D[some], target[some], A[some], pen[some], w[some]
     loss = dqreg.Problem(D, target, penalty=pen).loss
     w_b = dqreg.solve(D, target, max_iter=100, tol=1e-14, primitives=A, action_damping=mu)
     w_t = dqreg.solve(D, target, max_iter=100, tol=1e-14, primitives=A, action_damping=mu, solver="torch")
@@ -590,6 +603,7 @@ def test_the_exploring_start_is_batch_invariant():
         assert torch.equal(one.trace_q[0, : last + 1], batch.trace_q[b, : last + 1])
 
 
+@pytest.mark.slow  # 2 x 150 steps; kmf at the Panda's limits, quicker: tests/test_baselines.py
 def test_a_stall_pressed_against_a_joint_limit_escapes_away_from_it():
     """The Panda from its home (panda_joint4 at its upper limit, -0.0698 rad, on the
     stretched side of the elbow's fold, largest shoulder-wrist distance at -0.467 rad)
@@ -700,11 +714,12 @@ def test_the_posture_damping_gives_the_damped_least_squares_toward_the_start_whe
     plain = dqreg.solve(D, target, max_iter=0, primitives=A, action_damping=mu_b)
     assert torch.allclose(w[::3], plain[::3], atol=1e-12) and not torch.allclose(w[1::3], plain[1::3])
     # the exact objective, from the definitions: DQreg's loss plus the two terms on b = A^T w
-    def loss(w):
-        b = (w.unsqueeze(-1) * A).sum(1)
-        cs = c.view(P)
-        return (dqreg.loss(w, D, target) + mu_b * cs * (b ** 2).sum(-1)
-                + mu_p * cs * ((b + offset) ** 2).sum(-1))
+    # (of the problems ``rows``, default all)
+    def loss(w, rows=slice(None)):
+        b = (w.unsqueeze(-1) * A[rows]).sum(1)
+        cs = c.view(P)[rows]
+        return (dqreg.loss(w, D[rows], target[rows]) + mu_b * cs * (b ** 2).sum(-1)
+                + mu_p[rows] * cs * ((b + offset[rows]) ** 2).sum(-1))
 
     root = (c.view(P, 1) * torch.stack((torch.full((P,), mu_b, dtype=F64), mu_p), 1)).sqrt()  # (P, 2)
     pen = torch.cat((root[:, :1, None] * A.transpose(-1, -2), root[:, 1:, None] * A.transpose(-1, -2)), 1)
@@ -713,9 +728,13 @@ def test_the_posture_damping_gives_the_damped_least_squares_toward_the_start_whe
     probe = w + 0.1 * torch.randn(P, m, generator=g, dtype=F64)
     assert torch.allclose(fast(probe), loss(probe), rtol=1e-10, atol=1e-15)
     kw = dict(max_iter=100, tol=1e-14, primitives=A, action_damping=mu_b, posture=mu_p, offset=offset)
-    for solver in ("batched", "torch"):
-        w_s = dqreg.solve(D, target, solver=solver, **kw)
-        assert (loss(w_s) <= loss(w) + 1e-15).all() and (loss(w_s) < loss(w) - 1e-12).any(), solver
+    w_s = dqreg.solve(D, target, **kw)
+    assert (loss(w_s) <= loss(w) + 1e-15).all() and (loss(w_s) < loss(w) - 1e-12).any()
+    # torch's solver, one problem at a time, on half of them (every third without posture damping)
+    half = torch.arange(0, P, 2)
+    kw.update(primitives=A[half], posture=mu_p[half], offset=offset[half])
+    w_t = dqreg.solve(D[half], target[half], solver="torch", **kw)
+    assert (loss(w_t, half) <= loss(w)[half] + 1e-15).all() and (loss(w_t, half) < loss(w)[half] - 1e-12).any()
 
 
 def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_without_self_motion_alone():

@@ -2,6 +2,7 @@
 
 from math import comb
 
+import pytest
 import torch
 
 from kmfbench import controllers, episode
@@ -27,8 +28,6 @@ def test_kmf_paper_keeps_the_papers_structure():
 
 def test_the_presets_have_their_true_names_and_the_old_name_warns():
     assert set(controllers.PRESETS) == {"kmf", "kmf-paper", "screws", "broyden", "oracle", "oracle-servo"}
-    import pytest
-
     with pytest.warns(FutureWarning, match="'kmf-local' is now called 'kmf'"):
         old = controllers.make("kmf-local")
     assert old.params == controllers.make("kmf").params and isinstance(old, KMF)
@@ -45,6 +44,7 @@ def one_sided_fisher(k1: int, k2: int, n: int) -> float:
     return sum(comb(n, a) * comb(n, total - a) for a in range(k1, min(n, total) + 1)) / den
 
 
+@pytest.mark.slow  # 2 x 30 episodes of up to 150 steps; each preset reaching, quicker: tests/test_kmf.py
 def test_tuned_kmf_beats_kmf_paper_on_a_fixed_robustness_set():
     robot = registry.load("kmf9")
     n = 30

@@ -145,6 +145,7 @@ def synthetic_run(d, episodes=10_000):
     return d
 
 
+@pytest.mark.slow  # the cap on one figure, quicker: test_a_figure_that_would_be_too_large_is_drawn_smaller
 def test_figures_of_10000_episodes_in_32_cells_stay_under_the_cap(tmp_path):
     d = synthetic_run(tmp_path)
     text = report.write_report(d).read_text()

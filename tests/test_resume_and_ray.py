@@ -9,7 +9,6 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import pandas as pd
@@ -25,20 +24,57 @@ from kmfbench.studies.run import execute
 runner = CliRunner()
 ROOT = Path(__file__).resolve().parents[1]
 
-SLOW = textwrap.dedent("""\
-    name: slow
+SWEEP = textwrap.dedent("""\
+    name: sweep
     seed: 5
     robots: [kmf9]
     controllers: [{name: kmf}]
     tasks:
       - name: arch
         control_points: [link_3, link_6, link_9]
-        targets: {random: {count: 8, low: -0.8, high: 0.8}}
+        targets: {random: {count: 4, low: -0.8, high: 0.8}}
     budget: 40
     sweep:
       step:
         path: controllers[0].params.step
-        values: [0.05, 0.07, 0.09, 0.11, 0.13, 0.15]
+        values: [0.05, 0.1, 0.15]
+    """)
+
+# `kmfbench run ...` in a fresh interpreter that sends itself a signal at a known point of
+# the second cell: amid its episodes (at its fifth step), or once its steps are on disk and
+# its results not yet (the partial files a kill leaves)
+INTERRUPTED = textwrap.dedent("""\
+    import os, signal, sys
+    from kmfbench import episode
+    from kmfbench.cli import app
+    from kmfbench.studies import run as running
+    sig, point = signal.Signals[sys.argv[1]], sys.argv[2]
+    cells = []
+
+    def interrupt():
+        os.kill(os.getpid(), sig)
+
+    def run_episodes(ep, ctrl, run=episode.run):
+        cells.append(ep)
+        if point == "computing" and len(cells) == 2:
+            act, steps = ctrl.act, []
+
+            def act_and_interrupt(obs, active):
+                steps.append(None)
+                if len(steps) == 5:
+                    interrupt()
+                return act(obs, active)
+
+            ctrl.act = act_and_interrupt
+        return run(ep, ctrl)
+
+    def append_csv(path, header, rows, append=running.append_csv):
+        append(path, header, rows)
+        if point == "writing" and len(cells) == 2 and path.name == "steps.csv":
+            interrupt()
+
+    episode.run, running.append_csv = run_episodes, append_csv
+    app(["run", *sys.argv[3:]], prog_name="kmfbench")
     """)
 
 SMALL = textwrap.dedent("""\
@@ -62,37 +98,31 @@ def same_files(a: Path, b: Path) -> None:
 
 
 @pytest.fixture(scope="module")
-def slow_study(tmp_path_factory):
-    d = tmp_path_factory.mktemp("slow")
-    study = d / "slow.yaml"
-    study.write_text(SLOW)
+def sweep_study(tmp_path_factory):
+    d = tmp_path_factory.mktemp("sweep")
+    study = d / "sweep.yaml"
+    study.write_text(SWEEP)
     ref = d / "reference"
-    res = runner.invoke(app, ["run", str(study), "--out", str(ref)])
-    assert res.exit_code == 0, res.stderr
+    assert execute(plan(study), ref)["failed"] == []  # the files `kmfbench run` writes, less the report
     return study, ref
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
-def test_an_interrupted_run_resumes_to_the_files_of_an_uninterrupted_one(slow_study, tmp_path, sig):
-    study, ref = slow_study
+@pytest.mark.slow  # a fresh interpreter, two runs; a resume after a cut, quicker: tests/test_shards.py
+@pytest.mark.parametrize("sig, point", [("SIGINT", "computing"), ("SIGKILL", "writing")])
+def test_an_interrupted_run_resumes_to_the_files_of_an_uninterrupted_one(sweep_study, tmp_path, sig, point):
+    study, ref = sweep_study
     out = tmp_path / "out"
     # a background shell starts its jobs with SIGINT ignored: give the child the default
-    proc = subprocess.Popen([sys.executable, "-m", "kmfbench.cli", "run", str(study), "--out", str(out)],
-                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.time() + 120
-    results = out / "results.csv"
-    while time.time() < deadline and proc.poll() is None:
-        if results.exists() and results.read_text().count("\n") >= 1 + 8:  # header + one cell
-            break
-        time.sleep(0.02)
-    assert proc.poll() is None, "the run ended before it could be interrupted"
-    proc.send_signal(sig)
-    _, err = proc.communicate(timeout=60)
-    if sig == signal.SIGINT:
-        assert proc.returncode == 130 and "--resume" in err and "Traceback" not in err
-    finished = pd.read_csv(results)["cell"].nunique()
-    assert 1 <= finished < 6
+    proc = subprocess.run([sys.executable, "-c", INTERRUPTED, sig, point, str(study), "--out", str(out)],
+                          cwd=ROOT, capture_output=True, text=True, timeout=300,
+                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    if sig == "SIGINT":
+        assert proc.returncode == 130 and "--resume" in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
+    else:
+        assert proc.returncode == -signal.SIGKILL, proc.stderr
+    # the first cell finished; the second one's steps are on disk only where it was killed writing
+    assert set(pd.read_csv(out / "results.csv")["cell"]) == {0}
+    assert set(pd.read_csv(out / "steps.csv")["cell"]) == ({0, 1} if point == "writing" else {0})
     res = runner.invoke(app, ["run", str(study), "--out", str(out), "--resume"])
     assert res.exit_code == 0, res.stderr
     same_files(out, ref)
@@ -100,10 +130,10 @@ def test_an_interrupted_run_resumes_to_the_files_of_an_uninterrupted_one(slow_st
     assert meta["resumed_from"]
 
 
-def test_resume_refuses_another_study(slow_study, tmp_path):
-    study, ref = slow_study
+def test_resume_refuses_another_study(sweep_study, tmp_path):
+    study, ref = sweep_study
     other = tmp_path / "other.yaml"
-    other.write_text(SLOW.replace("budget: 40", "budget: 41"))
+    other.write_text(SWEEP.replace("budget: 40", "budget: 41"))
     before = (ref / "results.csv").read_text()
     res = runner.invoke(app, ["run", str(other), "--out", str(ref), "--resume"])
     assert res.exit_code == 2
@@ -175,6 +205,7 @@ def local_ray():
     ray.shutdown()
 
 
+@pytest.mark.slow  # Ray's start; the local executor's rows by shard, quicker: tests/test_shards.py
 def test_ray_gives_the_local_results_shard_by_shard(local_ray, tmp_path):
     """Each shard of two episodes is a Ray task; the rows equal a local run's in one shard."""
     study, sharded = tmp_path / "small.yaml", tmp_path / "sharded.yaml"
@@ -188,6 +219,7 @@ def test_ray_gives_the_local_results_shard_by_shard(local_ray, tmp_path):
     assert meta["executor"] == "ray" and meta["hosts"]
 
 
+@pytest.mark.slow  # Ray's start; a failing cell, run locally: test_a_failing_cell_is_reported_and_the_others_kept
 def test_ray_retries_a_failing_cell_then_reports_it(local_ray, tmp_path):
     meta = execute(plan_with_a_vanishing_robot(tmp_path), tmp_path / "out", executor="ray")
     assert meta["failed"] == [0, 1]

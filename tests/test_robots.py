@@ -105,11 +105,22 @@ def test_paper_target_is_reached_from_home_with_the_identity_base():
     assert float(dq.dist(turned, target.expand_as(turned)).min()) > 0.1
 
 
-def _yourdfpy_fk(path, robot, q, links):
-    urdf = yourdfpy.URDF.load(str(path), load_meshes=False)
+def _yourdfpy_fk(urdf, robot, q, links):
+    """yourdfpy's poses of ``links`` at ``q``: each link in its parent's frame (its joint's
+    transform, by yourdfpy), chained from the base link. (``get_transform(link, base)`` gives
+    the same product, but orders it by a search cubic in the chain's length: seconds per link
+    of snake50.)"""
     cfg = {name: float(v) for name, v in zip(robot.joint_names, q)}
     urdf.update_cfg(np.array([cfg[n] for n in urdf.actuated_joint_names]))
-    return np.stack([urdf.get_transform(link, urdf.base_link) for link in links])
+    parent = {j.child: j.parent for j in urdf.robot.joints}
+    poses = {urdf.base_link: np.eye(4)}
+
+    def pose(link):
+        if link not in poses:
+            poses[link] = pose(parent[link]) @ urdf.get_transform(link, parent[link])
+        return poses[link]
+
+    return np.stack([pose(link) for link in links])
 
 
 @pytest.mark.parametrize("name", sorted(p.stem for p in ROBOTS.glob("*.urdf")))
@@ -122,8 +133,9 @@ def test_every_shipped_robot_loads_and_matches_yourdfpy(name):
     q = rng.uniform(lo, hi, (4, robot.n_joints))
     links = robot.link_names
     T = robot.fk_matrices(torch.tensor(q, dtype=F64), links).numpy()
+    urdf = yourdfpy.URDF.load(str(robot.path), load_meshes=False)
     for b in range(len(q)):
-        np.testing.assert_allclose(T[b], _yourdfpy_fk(robot.path, robot, q[b], links), atol=1e-12)
+        np.testing.assert_allclose(T[b], _yourdfpy_fk(urdf, robot, q[b], links), atol=1e-12)
 
 
 @pytest.mark.parametrize("name", sorted(p.stem for p in ROBOTS.glob("*.dh.yaml")))

@@ -140,7 +140,8 @@ def test_screws_learns_a_joint_limit_it_meets_and_plans_anew_within_it():
 def test_a_robot_changed_during_the_moves_is_moved_anew_and_reached_and_alone_as_in_its_batch():
     """kmf9's link 5 doubles at step 4, amid the discovery moves: the model made of moves
     before and after the change mispredicts, the moves are made anew, and the changed
-    robot reaches its targets. Each episode alone runs as in its batch."""
+    robot reaches its targets. An episode alone runs as in its batch: one that makes its moves
+    anew and one that does not."""
     robot = registry.load("kmf9")
     changed = robot.modified(scale={"link_5": 2.0})
     pts = ["link_3", "link_6", "link_9"]
@@ -155,7 +156,9 @@ def test_a_robot_changed_during_the_moves_is_moved_anew_and_reached_and_alone_as
     assert res.success.all()
     assert int((kmf.reidentified == 1).sum()) >= B // 2  # 4 of 6 (the other two reach with the model as it is)
     assert torch.equal(res.phase_steps[:, Phase.DISCOVERY], 9 * (1 + kmf.reidentified))
-    for b in range(B):
+    # the last episode that reaches with the model as it is and the last that moves anew (2 and 5)
+    alone = [int(torch.nonzero(kmf.reidentified == r)[-1]) for r in (0, 1)]
+    for b in alone:
         one = episode.run(checks.rows(ep, [b]), controllers.make("screws"))
         last = int(res.steps[b])
         assert int(one.steps[0]) == last
@@ -223,6 +226,7 @@ def test_screws_finds_a_chain_listed_from_its_tip_within_a_step_of_from_its_base
     assert medians[1] <= medians[0] + 1, medians
 
 
+@pytest.mark.slow  # eleven plans; moves made anew where the model mispredicts, quicker: the robot changed above
 def test_a_coupled_robot_that_is_no_chain_of_screws_is_moved_anew_and_reached():
     """kmf9 with joint_5 = joint_4 and joint_8 = joint_7 (mimic couplings: seven actuators, two
     of which turn two joints each, no screw): the model of the moves mispredicts, most episodes
@@ -245,4 +249,4 @@ def test_a_coupled_robot_that_is_no_chain_of_screws_is_moved_anew_and_reached():
     ctrl = controllers.make("screws")
     res = episode.run(ep, ctrl)
     assert res.success.all()
-    assert int((ctrl.reidentified > 0).sum()) >= 5, ctrl.reidentified  # 6 of 10 here
+    assert int((ctrl.reidentified > 0).sum()) >= 6, ctrl.reidentified  # 7 of 10 here; one to spare

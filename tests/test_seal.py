@@ -113,4 +113,5 @@ def test_check_controller_fails_a_controller_that_imports_the_robot_module(tmp_p
     sealed = outcomes["sealed"]
     assert not sealed.passed
     assert "kmfbench.robots is sealed off from controllers" in sealed.detail and "\n" not in sealed.detail
-    assert {o.name: o for o in checks.check("broyden")}["sealed"].passed
+    broyden, _ = controllers.lookup("broyden")  # the same check of a controller that keeps to the seal
+    assert checks.sealed("broyden", None, broyden, lambda: broyden(controllers.params_for("broyden"))).passed

@@ -1,5 +1,6 @@
 """Shards: a cell's episodes in batches of any size give the same rows; traces by policy."""
 
+import shutil
 import textwrap
 
 import numpy as np
@@ -12,6 +13,8 @@ from kmfbench import episode
 from kmfbench.cli import app
 from kmfbench.report.loading import found, read_text
 from kmfbench.studies import cells as cells_mod
+from kmfbench.studies.plan import plan
+from kmfbench.studies.run import execute
 
 runner = CliRunner()
 
@@ -31,12 +34,17 @@ STUDY = textwrap.dedent("""\
     """)
 
 
-def run(tmp_path, name, extra=""):
+def run(tmp_path, name, extra="", command=False):
+    """The study's files, run by ``execute`` (what ``kmfbench run`` runs before it writes the
+    report), or by the command itself."""
     study = tmp_path / f"{name}.yaml"
     study.write_text(STUDY + extra)
     out = tmp_path / name
-    res = runner.invoke(app, ["run", str(study), "--out", str(out)])
-    assert res.exit_code == 0, res.stderr
+    if command:
+        res = runner.invoke(app, ["run", str(study), "--out", str(out)])
+        assert res.exit_code == 0, res.stderr
+    else:
+        assert execute(plan(study), out)["failed"] == []
     return out
 
 
@@ -50,9 +58,24 @@ def whole(tmp_path_factory):
     return run(tmp_path_factory.mktemp("whole"), "whole")
 
 
-@pytest.mark.parametrize("size", [1, 7])
-def test_any_shard_size_gives_the_same_rows(whole, tmp_path, size):
-    out = run(tmp_path, f"size{size}", f"shard_size: {size}\n")
+@pytest.fixture(scope="module")
+def sharded(tmp_path_factory):
+    """The study's runs in shards of 2 and of 7 episodes (a cell of 9 episodes in 5 and in
+    2 shards, one of 3 in 2 and in 1), each run once for the tests that read them."""
+    d = tmp_path_factory.mktemp("sharded")
+    done = {}
+
+    def get(size):
+        if size not in done:
+            done[size] = run(d, f"size{size}", f"shard_size: {size}\n")
+        return done[size]
+
+    return get
+
+
+@pytest.mark.parametrize("size", [2, 7])
+def test_any_shard_size_gives_the_same_rows(whole, sharded, size):
+    out = sharded(size)
     pd.testing.assert_frame_equal(rows(out), rows(whole))
     for name in ("steps.csv", "joints.csv"):
         assert read_text(out, name) == read_text(whole, name), name
@@ -60,6 +83,7 @@ def test_any_shard_size_gives_the_same_rows(whole, tmp_path, size):
     assert list(rows(out).query("task == 'fixed'")["seed"][:3]) == [4, 1, 3]
 
 
+@pytest.mark.slow  # two spawned interpreters; the same rows from other shards, quicker: the tests above
 def test_a_pool_of_worker_processes_gives_the_same_files(whole, tmp_path):
     study = tmp_path / "pool.yaml"
     study.write_text(STUDY + "shard_size: 4\n")
@@ -71,12 +95,13 @@ def test_a_pool_of_worker_processes_gives_the_same_files(whole, tmp_path):
         assert read_text(out, name) == read_text(whole, name), name
 
 
-def test_a_resumed_sharded_run_gives_the_same_rows(whole, tmp_path):
-    out = run(tmp_path, "cut", "shard_size: 2\n")
+def test_a_resumed_sharded_run_gives_the_same_rows(whole, sharded, tmp_path):
+    out = tmp_path / "cut"
+    shutil.copytree(sharded(2), out)
     text = (out / "results.csv").read_text().splitlines(keepends=True)
     # as a kill would leave it: the last shards gone, one shard half written, a line cut short
     (out / "results.csv").write_text("".join(text[:8]) + text[8][:10])
-    res = runner.invoke(app, ["run", str(out.parent / "cut.yaml"), "--out", str(out), "--resume"])
+    res = runner.invoke(app, ["run", str(sharded(2).parent / "size2.yaml"), "--out", str(out), "--resume"])
     assert res.exit_code == 0, res.stderr
     pd.testing.assert_frame_equal(rows(out), rows(whole))
     assert read_text(out, "steps.csv") == read_text(whole, "steps.csv")
@@ -109,7 +134,7 @@ def test_summary_traces_keep_quartiles_and_a_few_episodes(whole, tmp_path):
 
 
 def test_no_traces(tmp_path, whole):
-    out = run(tmp_path, "none", "traces: none\n")
+    out = run(tmp_path, "none", "traces: none\n", command=True)
     assert found(out, "steps.csv") is None and found(out, "steps_summary.csv") is None
     pd.testing.assert_frame_equal(rows(out), rows(whole))
     assert (out / "report.md").exists()

@@ -2,6 +2,7 @@
 
 import hashlib
 import json
+import shutil
 import textwrap
 from pathlib import Path
 
@@ -13,6 +14,7 @@ import yaml
 from kmfbench.contract import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS
 from kmfbench.report.loading import found, read_text
 from kmfbench.studies import plan as planning
+from kmfbench.studies.run import execute
 
 from .clirun import cli
 
@@ -113,14 +115,25 @@ def test_the_report_states_the_success_radius_and_a_swept_one_as_swept():
     assert "swept over 0.01 (about 20 mm or 1.1 degrees), 0.001 (about 2 mm" in success_radius(labelled, 0.03)
 
 
-def test_the_same_study_twice_gives_the_same_results(tiny_run, tmp_path):
+@pytest.fixture(scope="module")
+def rerun(tiny_run, tmp_path_factory):
+    """The tiny study run again (the files of ``kmfbench run`` but the report), into a copy
+    of its first run's folder."""
     study, out = tiny_run
-    code, _, err = cli("run", study, "--out", tmp_path / "again")
-    assert code == 0, err
+    again = tmp_path_factory.mktemp("rerun") / "out"
+    shutil.copytree(out, again)
+    first = (out / "results.csv").read_text()
+    assert execute(planning.plan(study), again)["failed"] == []
+    return again, first
+
+
+def test_the_same_study_twice_gives_the_same_results(tiny_run, rerun):
+    _, out = tiny_run
+    again, _ = rerun
     a = pd.read_csv(out / "results.csv").drop(columns=["wall_s"])
-    b = pd.read_csv(tmp_path / "again" / "results.csv").drop(columns=["wall_s"])
+    b = pd.read_csv(again / "results.csv").drop(columns=["wall_s"])
     pd.testing.assert_frame_equal(a, b)
-    assert read_text(out, "steps.csv") == read_text(tmp_path / "again", "steps.csv")
+    assert read_text(out, "steps.csv") == read_text(again, "steps.csv")
 
 
 def test_validate(tmp_path):
@@ -199,13 +212,10 @@ def test_missing_study_file(tmp_path):
     assert code == 2 and "nope.yaml: no such file" in err
 
 
-def test_a_fresh_run_keeps_the_previous_results(tiny_run, tmp_path):
-    study, out = tiny_run
-    d = tmp_path / "o"
-    assert cli("run", study, "--out", d)[0] == 0
-    first = (d / "results.csv").read_text()
-    assert cli("run", study, "--out", d)[0] == 0
-    assert (d / ".previous" / "results.csv").read_text() == first
+def test_a_fresh_run_keeps_the_previous_results(rerun):
+    again, first = rerun
+    assert (again / ".previous" / "results.csv").read_text() == first
+    assert (again / "results.csv").read_text() != first  # the new run's own (its wall times)
 
 
 def test_set_path_wildcards_and_errors():

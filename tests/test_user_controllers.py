@@ -25,6 +25,8 @@ from fd_example import FiniteDifference
 class Batchy(FiniteDifference):
     """Moves further when it has company: its result depends on the batch."""
 
+    needs_model = True  # so check-controller leaves out the sealed run (its own tests: tests/test_seal.py)
+
     def act(self, obs, active):
         cmd, phase = super().act(obs, active)
         return cmd * (1.0 if obs.shape[0] == 1 else 1.7), phase
@@ -88,7 +90,8 @@ def test_a_batch_dependent_controller_fails_check_controller(user_folder):
     res = runner.invoke(app, ["check-controller", "batchy:Batchy"])
     assert res.exit_code == 1, res.output
     assert any(line.startswith("FAIL  batch invariance: episode") for line in res.output.splitlines()), res.output
-    assert "PASS  determinism" in res.output and "failed: batch invariance" in res.output
+    assert "PASS  determinism" in res.output and "PASS  sealed: declares needs_model" in res.output
+    assert "4 of 5 checks passed; failed: batch invariance" in res.output
 
 
 @pytest.mark.parametrize("params, field, message", [
