@@ -182,6 +182,7 @@ WITHOUT_RAY = textwrap.dedent("""\
     """)
 
 
+@pytest.mark.slow  # a fresh interpreter; the local executor runs without Ray wherever Ray is not installed
 def test_without_ray_the_local_executor_runs_and_the_ray_executor_says_what_is_missing(tmp_path):
     study = tmp_path / "small.yaml"
     study.write_text(SMALL.replace("robots: [planar2, kmf9]", "robots: [planar2]"))

@@ -137,6 +137,7 @@ def test_screws_learns_a_joint_limit_it_meets_and_plans_anew_within_it():
     assert known.sum() >= B
 
 
+@pytest.mark.slow  # a plan takes about a second; screws alone and in a batch, quicker: tests/test_worlds.py
 def test_a_robot_changed_during_the_moves_is_moved_anew_and_reached_and_alone_as_in_its_batch():
     """kmf9's link 5 doubles at step 4, amid the discovery moves: the model made of moves
     before and after the change mispredicts, the moves are made anew, and the changed
@@ -206,6 +207,7 @@ def test_the_moves_as_at_the_start_give_the_robots_fk_in_the_chains_order_and_on
         assert torch.equal(chain_orders(S)[0, 1], true_order[0])
 
 
+@pytest.mark.slow  # 24 episodes; the chain's order from its moves, quicker: the test above
 def test_screws_finds_a_chain_listed_from_its_tip_within_a_step_of_from_its_base():
     """kmf9, three points, 12 random targets: listed tip to base, the median steps are at
     most one above those listed base to tip, every target is reached, and no episode makes
@@ -226,7 +228,7 @@ def test_screws_finds_a_chain_listed_from_its_tip_within_a_step_of_from_its_base
     assert medians[1] <= medians[0] + 1, medians
 
 
-@pytest.mark.slow  # eleven plans; moves made anew where the model mispredicts, quicker: the robot changed above
+@pytest.mark.slow  # eleven plans; moves made anew where the model mispredicts: the robot changed above
 def test_a_coupled_robot_that_is_no_chain_of_screws_is_moved_anew_and_reached():
     """kmf9 with joint_5 = joint_4 and joint_8 = joint_7 (mimic couplings: seven actuators, two
     of which turn two joints each, no screw): the model of the moves mispredicts, most episodes

@@ -107,6 +107,7 @@ def test_a_resumed_sharded_run_gives_the_same_rows(whole, sharded, tmp_path):
     assert read_text(out, "steps.csv") == read_text(whole, "steps.csv")
 
 
+@pytest.mark.slow  # two more runs; the histogram's quartiles, quicker: test_histogram_quantiles_of_known_values
 def test_summary_traces_keep_quartiles_and_a_few_episodes(whole, tmp_path):
     a = run(tmp_path, "summary2", "traces: summary\nshard_size: 2\n")
     b = run(tmp_path, "summary9", "traces: summary\n")

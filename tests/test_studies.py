@@ -95,6 +95,7 @@ def test_a_tiny_study_writes_the_contract(tiny_run):
     assert "20 steps" in report and "kmfbench run" in report and "[95% CI]" in report
 
 
+@pytest.mark.slow  # the figures drawn again; a report rebuilt from its files, quicker: tests/test_report_views.py
 def test_report_rebuilds_the_same_report_from_the_files(tiny_run):
     _, out = tiny_run
     before = (out / "report.md").read_text()

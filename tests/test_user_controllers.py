@@ -77,6 +77,7 @@ def test_a_cell_carries_the_validated_parameters_and_pickles(user_folder, tmp_pa
     assert p.params[0].probe == 0.01 and p.params[1] == controllers.params_for("broyden")
 
 
+@pytest.mark.slow  # every check, the sealed one in a fresh interpreter; check-controller's lines, quicker: below
 def test_the_readme_example_passes_check_controller(user_folder):
     res = runner.invoke(app, ["check-controller", "fd_example:FiniteDifference"])
     assert res.exit_code == 0, res.output
