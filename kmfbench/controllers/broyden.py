@@ -13,37 +13,22 @@ KMF's actuator discovery.
 
 from __future__ import annotations
 
-from typing import Literal
-
 import torch
 from pydantic import Field
 
 from kmfbench import dq
-from kmfbench.controllers.base import (
-    POSITION_FIRST,
-    POSITION_PATIENCE,
-    Context,
-    Controller,
-    Params,
-    Phase,
-    PositionsFirst,
-)
+from kmfbench.controllers.base import Context, Controller, LeastSquaresServo, Phase, PositionsFirst
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 from kmfbench.controllers.probing import Probing
 
 Tensor = torch.Tensor
 
 
-class BroydenParams(Params):
-    probe: float = Field(0.02, gt=0, description="size of the initial move of each actuator (rad or m)")
-    step: float = Field(0.15, gt=0, description="DQdist to the intermediate target (as the kmf preset)")
+class BroydenParams(LeastSquaresServo):
+    probe: float = Field(0.02, gt=0, description="size of the initial move of each actuator (its units)")
     damping: float = Field(0.1, ge=0, description="damping of the least squares (m or rad); 0.1 reached more "
                                                   "random targets on kmf9 than 0.01")
-    max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
     alpha: float = Field(1.0, gt=0, le=1, description="Broyden update gain")
-    interpolation: Literal["decoupled", "screw"] = "decoupled"
-    position_first: float | None = POSITION_FIRST
-    position_patience: int | None = POSITION_PATIENCE
 
 
 class Broyden(Controller):

@@ -17,7 +17,7 @@ from typing import Any, Literal
 
 from pydantic import Field, field_validator, model_validator
 
-from kmfbench.controllers.base import POSITION_PATIENCE, Params
+from kmfbench.controllers.base import POSITION_PATIENCE, Params, Servo
 
 #: DQdist that counts as "moved" in the discovery, as a fraction of the discovery move:
 #: half of what a revolute or prismatic joint's move gives every point it moves
@@ -190,16 +190,14 @@ class Escape(Params):
                                 "later escape, 3 times at most (default: no escape)")
 
 
-class KMFParams(Params):
-    """Parameters of the KMF controller."""
+class KMFParams(Servo):
+    """Parameters of the KMF controller (the servo's ``step`` as the paper's, 0.1)."""
 
     discovery: Literal["move", "given", "none", "auto"] = Field(
         "move", description="actuator discovery (eq. 17): move each actuator once; given: S from the simulator "
                             "(the results record it); none: no moves, every actuator taken to move every point; "
                             "auto: move where m <= 6 n, none where m > 6 n")
     step: float = Field(0.1, gt=0, description="DQdist from the current pose to the intermediate target")
-    interpolation: Literal["decoupled", "screw"] = Field("decoupled", description="ScLERP of the intermediate targets")
-    max_action: float = Field(0.2, gt=0, description="largest increment of one actuator per step")
     model: LocalModel = Field(default_factory=LocalModel)
     fit: Fit = Field(default_factory=Fit)
     explore: Explore = Field(default_factory=Explore)

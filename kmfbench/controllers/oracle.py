@@ -1,7 +1,8 @@
 """``oracle-servo``: damped least squares with the true Jacobian, the classic model-based servo.
 
-It reads the true joint values and the geometric Jacobians of its kinematic model (from
-pytorch-kinematics) at every step, and steps toward the same intermediate targets as KMF,
+It reads the true actuator values and the Jacobians of its world's model at every step
+(pytorch-kinematics' geometric Jacobians for a chain, autograd through the closed form for a
+continuum robot), and steps toward the same intermediate targets as KMF,
 with the same step bound. ``feedback: camera`` (the default) measures the error from the
 observed poses, like the model-free controllers: the model enters only through the
 Jacobian. ``feedback: model`` computes the current poses from its model and the joint
@@ -16,30 +17,14 @@ from typing import Literal
 import torch
 from pydantic import Field
 
-from kmfbench.controllers.base import (
-    POSITION_FIRST,
-    POSITION_PATIENCE,
-    Context,
-    Controller,
-    Params,
-    Phase,
-    PositionsFirst,
-)
+from kmfbench.controllers.base import Context, Controller, LeastSquaresServo, Phase, PositionsFirst
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 
 Tensor = torch.Tensor
 
 
-class OracleParams(Params):
-    step: float = Field(0.15, gt=0, description="DQdist to the intermediate target (as the kmf preset)")
-    damping: float = Field(0.2, ge=0, description="damping of the least squares (m or rad); 0.2 reached more "
-                                                  "random targets than 0.01 or 0.1 on kmf9, and as many on panda, "
-                                                  "ur5 and iiwa14")
-    max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
-    interpolation: Literal["decoupled", "screw"] = "decoupled"
+class OracleParams(LeastSquaresServo):
     feedback: Literal["camera", "model"] = Field("camera", description="where the current poses come from")
-    position_first: float | None = POSITION_FIRST
-    position_patience: int | None = POSITION_PATIENCE
 
 
 class Oracle(Controller):

@@ -33,14 +33,13 @@ continuum robot or tracking noise breaks the model, and ``kmf`` carries the epis
 from __future__ import annotations
 
 import math
-from typing import Literal
 
 import torch
 from pydantic import Field
 
 from kmfbench import dq
 from kmfbench.controllers import planner, poe
-from kmfbench.controllers.base import Context, Controller, Params, Phase, PositionsFirst, action_scale
+from kmfbench.controllers.base import Context, Controller, LeastSquaresServo, Phase, PositionsFirst, Servo, action_scale
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 from kmfbench.controllers.escape import Stall, cut_short
 from kmfbench.controllers.kmf import KMF
@@ -54,16 +53,13 @@ PLAN_TOLERANCE = 0.01  #: DQdist at every point within which a plan counts as so
 #: poses fits a multi-point target only so far)
 RESTARTS = 8  #: random starts of the inverse kinematics where the current joints lead to no solution
 MODEL_MISS = 0.3  #: relative miss of a step's prediction (worst point) that calls for new moves
-SERVO_DAMPING = 0.2  #: damping (m or rad) of the least squares on the model's Jacobian (as oracle-servo)
+SERVO_DAMPING = LeastSquaresServo.model_fields["damping"].default  #: of the least squares on the model's Jacobian
 POSITIONS_FIRST = 0.2  #: positions first (m) for those least-squares steps, as kmf's
 HYPOTHESES = 2  #: the chain's orders tried: among actuators that move the same points, as listed and reversed
 
 
-class ScrewsParams(Params):
+class ScrewsParams(Servo):
     delta: float = Field(0.05, gt=0, description="the move of each actuator (its units), as kmf's discovery")
-    step: float = Field(0.15, gt=0, description="DQdist to the intermediate target of the least-squares steps")
-    max_action: float = Field(0.2, gt=0, description="largest increment of one actuator per step")
-    interpolation: Literal["decoupled", "screw"] = "decoupled"
     plan: bool = Field(True, description="inverse kinematics on the model and the straight line to its solution; "
                                          "false: damped least squares on the model's Jacobian at every step")
     reidentify: int = Field(1, ge=0, description="new moves where the model fails, at most this many times; then "
