@@ -13,7 +13,7 @@ import yaml
 from kmfbench import checks, controllers, dq, episode
 from kmfbench.controllers import poe
 from kmfbench.controllers.base import Phase
-from kmfbench.controllers.screws import chain_orders
+from kmfbench.controllers.screws import PERMUTED, chain_orders, reorderings
 from kmfbench.robots import dh, registry
 from kmfbench.robots.model import Robot
 
@@ -226,6 +226,44 @@ def test_screws_finds_a_chain_listed_from_its_tip_within_a_step_of_from_its_base
         assert (ctrl.reidentified == 0).all() and not ctrl.local.any()
         medians.append(float(res.steps.double().median()))
     assert medians[1] <= medians[0] + 1, medians
+
+
+def test_reorderings_change_one_run_of_equals_in_every_order_or_by_neighbour_swaps():
+    """Runs of equal counts: one of 3 gives its 5 other orders, one longer than PERMUTED
+    its neighbour swaps; a lone actuator gives none; each candidate is a permutation that
+    differs from the order inside one run only."""
+    order = torch.tensor([5, 2, 7, 0, 1, 3, 4, 6, 8, 9])
+    count = torch.tensor([3, 3, 3, 2, 1, 1, 1, 1, 1, 1])  # runs: 3, 1, PERMUTED + 2
+    assert PERMUTED == 4
+    out = reorderings(order, count)
+    assert len(out) == 5 + 5
+    runs = [(0, 3), (3, 4), (4, 10)]
+    for o in out:
+        assert sorted(o.tolist()) == sorted(order.tolist()) and not torch.equal(o, order)
+        changed = [r for r in runs if not torch.equal(o[r[0]:r[1]], order[r[0]:r[1]])]
+        assert len(changed) == 1 and changed[0] != (3, 4)
+    assert len(reorderings(order[:2], torch.tensor([2, 1]))) == 0
+
+
+def test_screws_finds_a_shuffled_chain_from_its_own_steps():
+    """kmf9, three points, listed in a shuffled order (so that neither hypothesis, as listed
+    or reversed, is the chain's): within 30 steps every episode plans on the chain's true
+    order (the actuators by listing index from the base), found by its search, and reaches
+    its target without new moves."""
+    robot = registry.load("kmf9")
+    pts = ["link_3", "link_6", "link_9"]
+    enabled = [4, 0, 6, 5, 7, 2, 8, 3, 1]
+    true_order = torch.tensor(enabled).argsort()
+    g = torch.Generator().manual_seed(5)
+    q_t = 2 * torch.rand(4, 9, generator=g, dtype=F64) - 1
+    ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(4, 9, dtype=F64), targets=robot.fk(q_t, pts),
+                          seeds=list(range(4)), budget=30, enabled=enabled)
+    ctrl = controllers.make("screws")
+    res = episode.run(ep, ctrl)
+    assert res.success.all(), res.steps
+    held = ctrl.orders[torch.arange(4), ctrl.hyp]
+    assert all(torch.equal(h, true_order) for h in held), held
+    assert (ctrl.reidentified == 0).all() and not ctrl.local.any()
 
 
 @pytest.mark.slow  # eleven plans; moves made anew where the model mispredicts: the robot changed above

@@ -10,7 +10,12 @@ to ``kmf`` (the paper's local models) where the model fails.
    same points, two hypotheses, as listed and reversed. Each hypothesis is a model; every
    step's observed poses score both (their relative miss, summed), and the controller plans
    on the one that has predicted best so far (of equal scores, the listed order), anew
-   where that changes.
+   where that changes. Where even the best mispredicts a step by more than ``SEARCH_MISS``,
+   a local search reorders one run of its order whose actuators move the same points (in
+   every order where the run is short, else by swaps of two neighbours), taking the change
+   that best predicts the last ``HISTORY`` steps, up to ``SEARCH_PASSES`` changes a step;
+   an order that predicts them better (``SEARCH_GAIN``) becomes the rival, which then plans.
+   So a chain listed in any order is found from a few of its own steps.
 3. **Plan**: inverse kinematics on the model (the oracle's Levenberg-Marquardt, point by
    point along the chain, from the current joints, else from random ones drawn from the
    episode's own stream), then the straight line in joint space to the solution, at most
@@ -32,6 +37,7 @@ continuum robot or tracking noise breaks the model, and ``kmf`` carries the epis
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import torch
@@ -55,7 +61,14 @@ RESTARTS = 8  #: random starts of the inverse kinematics where the current joint
 MODEL_MISS = 0.3  #: relative miss of a step's prediction (worst point) that calls for new moves
 SERVO_DAMPING = LeastSquaresServo.model_fields["damping"].default  #: of the least squares on the model's Jacobian
 POSITIONS_FIRST = 0.2  #: positions first (m) for those least-squares steps, as kmf's
-HYPOTHESES = 2  #: the chain's orders tried: among actuators that move the same points, as listed and reversed
+HYPOTHESES = 2  #: the chain's orders held: the best so far and its rival (at first: as listed and reversed)
+HISTORY = 8  #: control steps kept to score an order of the chain on (the latest)
+SEARCH_MISS = 0.02  #: relative miss of the best order's prediction (worst point) that starts a search
+SEARCH_PASSES = 3  #: changes of the chain's order tried in a row, per step (each reorders one run of it)
+SEARCH_GAIN = 0.8  #: a change is taken where its summed miss over the history is below this fraction of the
+#: order's before it
+PERMUTED = 4  #: a run of at most this many actuators that move the same points is tried in every order;
+#: a longer one by swaps of two neighbours
 
 
 class ScrewsParams(Servo):
@@ -75,6 +88,28 @@ def chain_orders(S: Tensor) -> Tensor:
     listed = (-count * m + idx).argsort(-1)
     reversed_ = (-count * m + (m - 1 - idx)).argsort(-1)
     return torch.stack((listed, reversed_), 1)
+
+
+def reorderings(order: Tensor, count: Tensor) -> Tensor:
+    """(C, m) the orders that differ from ``order`` (m,) in one run of actuators whose
+    ``count`` (m,) of points moved (along the chain) is the same: every other order of a
+    run of at most ``PERMUTED``, the swaps of two neighbours in a longer one."""
+    out, m, a = [], len(order), 0
+    while a < m:
+        b = a + 1
+        while b < m and count[b] == count[a]:
+            b += 1
+        if 1 < b - a <= PERMUTED:
+            for perm in itertools.permutations(range(a, b)):
+                if list(perm) != list(range(a, b)):
+                    out.append(torch.cat((order[:a], order[list(perm)], order[b:])))
+        elif b - a > PERMUTED:
+            for i in range(a, b - 1):
+                o = order.clone()
+                o[i], o[i + 1] = order[i + 1], order[i]
+                out.append(o)
+        a = b
+    return torch.stack(out) if out else order.new_zeros(0, m)
 
 
 class Screws(Controller):
@@ -104,6 +139,10 @@ class Screws(Controller):
         self.score = torch.zeros(B, HYPOTHESES, dtype=obs.dtype)
         self.hyp = torch.zeros(B, dtype=torch.long)
         self.tested = torch.zeros(B, dtype=torch.bool)  # a step has scored the hypotheses
+        self.tied = torch.zeros(B, dtype=torch.bool)  # some neighbours of the chain move the same points
+        self.seen_x = torch.zeros(B, HISTORY, 2, m, dtype=obs.dtype)  # the last control steps: joints
+        self.seen = dq.identity((B, HISTORY, 2, n), obs.dtype)  # and poses, before and after
+        self.n_seen = torch.zeros(B, dtype=torch.long)
         self.lo = torch.full((B, m), -torch.inf, dtype=obs.dtype)  # the limits met (q - q_0)
         self.hi = torch.full((B, m), torch.inf, dtype=obs.dtype)
         self.goal = torch.full((B, m), torch.nan, dtype=obs.dtype)  # the plan's goal (q - q_0); nan: none yet
@@ -254,10 +293,17 @@ class Screws(Controller):
         self.score[rows] = 0.0
         self.hyp[rows] = 0
         self.tested[rows] = (self.orders[rows, 0] == self.orders[rows, 1]).all(-1)  # one order: nothing to test
+        count = self.S[rows].sum(1).gather(1, self.orders[rows, 0])  # points moved, along the chain
+        self.tied[rows] = (count[:, 1:] == count[:, :-1]).any(-1)
+        self.n_seen[rows] = 0
 
     def _score(self, rows: Tensor, xb: Tensor, applied: Tensor, obs: Tensor) -> None:
         """Each hypothesis' prediction of the step the rows made; the best so far plans."""
         span = torch.stack((xb, xb + applied), dim=1)
+        slot = self.n_seen[rows] % HISTORY
+        self.seen_x[rows, slot] = span
+        self.seen[rows, slot] = torch.stack((self.before[rows], obs), dim=1)
+        self.n_seen[rows] += 1
         moved = dq.dist(self.before[rows], obs).amax(-1).clamp(min=1e-12)
         misses = []
         for h in range(HYPOTHESES):
@@ -268,8 +314,54 @@ class Screws(Controller):
         self.score[rows] += miss
         self.tested[rows] = True
         best = self.score[rows].argmin(-1)  # of equal scores, the first (the listed order)
+        far = torch.nonzero((miss.gather(1, best.unsqueeze(-1)).squeeze(-1) > SEARCH_MISS) & self.tied[rows])
+        for i in far.squeeze(-1).tolist():
+            found = self._search(int(rows[i]), int(best[i]))
+            if found is not None:
+                miss[i, 1 - best[i]] = found
+                best[i] = self.score[rows[i]].argmin()
         changed = rows[best != self.hyp[rows]]
         self.hyp[rows] = best
         self.goal[changed] = torch.nan
         self.planning[changed] = self.params.plan
         self.missed[rows] = miss.gather(1, best.unsqueeze(-1)).squeeze(-1) > MODEL_MISS
+
+    def _orders_miss(self, r: int, orders: Tensor) -> tuple[Tensor, Tensor]:
+        """Episode r's models under the chain's ``orders`` (C, m): their relative misses of
+        the steps kept, summed (C,), and of the latest step (C,)."""
+        C, K = len(orders), min(int(self.n_seen[r]), HISTORY)
+        o = self.origin[r]
+        model = poe.Model(self.start[r].expand(C, -1, -1), poe.at_start(self.raw[r].expand(C, -1, -1, -1), orders),
+                          self.amounts[r].expand(C, -1), (self.lo[r] - o).expand(C, -1),
+                          (self.hi[r] - o).expand(C, -1), orders)
+        at = model.fk_at(self.seen_x[r, :K].reshape(1, 2 * K, self.m).expand(C, -1, -1)).unflatten(1, (K, 2))
+        before, after = self.seen[r, :K, 0], self.seen[r, :K, 1]
+        pred = dq.mul(before, dq.mul(dq.conj(at[:, :, 0]), at[:, :, 1]))
+        miss = dq.dist(pred, after).amax(-1) / dq.dist(before, after).amax(-1).clamp(min=1e-12)  # (C, K)
+        return miss.sum(-1), miss[:, (int(self.n_seen[r]) - 1) % HISTORY]
+
+    def _search(self, r: int, h: int) -> Tensor | None:
+        """Reorderings of runs of episode r's best order ``h`` whose actuators move the same
+        points, the best each pass (of equal misses, the first tried: runs from the base, in
+        :func:`itertools.permutations`' order); an order that predicts the steps kept better
+        becomes the rival hypothesis, both scored anew over those steps. Its miss of the
+        latest step, or None where none is found."""
+        count = self.S[r].sum(0)
+        order = self.orders[r, h]
+        start, _ = self._orders_miss(r, order.unsqueeze(0))
+        best, last = start, None
+        for _ in range(SEARCH_PASSES):
+            changed = reorderings(order, count[order])
+            if not len(changed):
+                break
+            total, latest = self._orders_miss(r, changed)
+            k = int(total.argmin())
+            if not bool(total[k] < SEARCH_GAIN * best):
+                break
+            order, best, last = changed[k], total[k:k + 1], latest[k]
+        if last is None:
+            return None
+        self.orders[r, 1 - h] = order
+        self.screws[r, 1 - h] = poe.at_start(self.raw[r:r + 1], order.unsqueeze(0))[0]
+        self.score[r, h], self.score[r, 1 - h] = start[0], best[0]
+        return last
