@@ -89,8 +89,12 @@ JOINT_COLUMNS_DOC: tuple[Column, ...] = (
     Column("cell", "", "the cell's index"),
     Column("seed", "", "as in results.csv"),
     Column("step", "steps", "0 = the start"),
-    Column("joint", "", "the joint's name"),
-    Column("value", "rad or m", "the joint's position"),
+    Column("joint", "", "the joint's (actuator's) name"),
+    Column("value", "unit", "the actuator's position, in the unit the controllers work in"),
+    Column("unit", "", "rad (revolute joint), m (prismatic joint) or rad of bend (a tendon: its pull over its "
+                       "radius, the pull that bends one segment by 1 rad)"),
+    Column("physical", "physical_unit", "the position in physical units: a tendon's pull in m, a joint's value"),
+    Column("physical_unit", "", "rad or m"),
 )
 SUMMARY_COLUMNS_DOC: tuple[Column, ...] = (
     Column("cell", "", "the cell's index"),

@@ -448,3 +448,29 @@ def test_bad_files_name_the_file_and_the_field(tmp_path, body, field, words):
         assert msg.startswith(f"{path}: {field}")
     with pytest.raises(KmfbenchError, match="broken.tdcr.yaml"):
         registry.load(str(path))
+
+
+def test_traces_and_report_give_the_actuators_units_and_the_tendons_pulls_in_m(tmp_path):
+    """A study on tdcr2 (tendon radius 0.01 m, tdcr2.tdcr.yaml) and kmf9: joints.csv says rad
+    of bend for the tendons with their pulls (value x 0.01) in m, rad for kmf9's joints with
+    the same values; the report says both."""
+    from .clirun import cli
+
+    study = tmp_path / "units.yaml"
+    study.write_text("name: units\nrobots: [tdcr2, kmf9]\ncontrollers: [{name: broyden}]\n"
+                     "tasks:\n  - name: random\n    targets: {random: {count: 2, seed: 1}}\nbudget: 15\n")
+    code, _, err = cli("run", study, "--out", tmp_path / "out")
+    assert code == 0, err
+    import pandas as pd
+    J = pd.read_csv(next((tmp_path / "out").glob("joints.csv*")))
+    R = pd.read_csv(next((tmp_path / "out").glob("results.csv*")))
+    robot = J["cell"].map(R.groupby("cell")["robot"].first())
+    t, k = J[robot == "tdcr2"], J[robot == "kmf9"]
+    assert set(t["unit"]) == {"rad of bend"} and set(t["physical_unit"]) == {"m"}
+    assert set(t["joint"]) == {f"t{j}_{i}" for j in (1, 2) for i in range(1, 5)}
+    assert np.allclose(t["physical"], 0.01 * t["value"], rtol=1e-5, atol=1e-9) and t["value"].abs().max() > 0.1
+    assert set(k["unit"]) == {"rad"} and set(k["physical_unit"]) == {"rad"}
+    assert np.array_equal(k["physical"], k["value"])
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "tdcr2: 8 actuators in rad of bend (a tendon's pull = value x its radius, 0.01 m)" in report
+    assert "kmf9: 9 actuators in rad" in report

@@ -5,6 +5,7 @@ fixture asks for ``ray``), the rest need only the local executor.
 """
 
 import json
+import shutil
 import signal
 import subprocess
 import sys
@@ -139,6 +140,23 @@ def test_resume_refuses_another_study(sweep_study, tmp_path):
     assert res.exit_code == 2
     assert "different study" in res.stderr and len(res.stderr.strip().splitlines()) == 1
     assert (ref / "results.csv").read_text() == before
+
+
+def test_resume_refuses_files_with_other_columns(sweep_study, tmp_path):
+    """A run folder whose joints.csv has the columns of an older kmfbench (no units) is not
+    appended to: exit 2, one line naming the file, nothing changed."""
+    study, ref = sweep_study
+    out = tmp_path / "old"
+    shutil.copytree(ref, out)
+    old = read_text(out, "joints.csv").splitlines()
+    (out / "joints.csv.gz").unlink(missing_ok=True)
+    (out / "joints.csv").write_text("\n".join(["cell,seed,step,joint,value"] +
+                                              [",".join(r.split(",")[:5]) for r in old[1:]]) + "\n")
+    before = (out / "joints.csv").read_text()
+    res = runner.invoke(app, ["run", str(study), "--out", str(out), "--resume"])
+    assert res.exit_code == 2 and "joints.csv" in res.stderr and "other columns" in res.stderr, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr
+    assert (out / "joints.csv").read_text() == before
 
 
 def plan_with_a_vanishing_robot(tmp_path):

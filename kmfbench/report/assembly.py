@@ -16,7 +16,7 @@ from kmfbench.report.figures import (
     figure_success_budget,
     figure_success_sigma,
 )
-from kmfbench.report.loading import load_run
+from kmfbench.report.loading import Run, load_run
 from kmfbench.report.poses import RULE, describe, figure_poses
 from kmfbench.report.references import reference_matches, references
 from kmfbench.report.tables import (
@@ -155,11 +155,12 @@ def write_report(d: str | Path) -> Path:
                   f"{again}", ""]
     if run.joints is not None and run.steps is not None and len(run.joints):
         picks = figure_joints(run, cells, run.dir / contract.FIGURE_JOINTS)
-        lines += [f"![joint positions]({contract.FIGURE_JOINTS})", "",
-                  f"Joint positions over the first episode of cells {', '.join(map(str, picks))} "
-                  "(the first controller's cell with the most control points, per task; the paper's Figure 7); "
-                  f"the shaded steps are discovery and exploration. From `{contract.JOINTS}` and "
-                  f"`{contract.STEPS}`. {again}", ""]
+        lines += [f"![actuator positions]({contract.FIGURE_JOINTS})", "",
+                  f"Actuator positions over the first episode of cells {', '.join(map(str, picks))} "
+                  "(the first controller's cell with the most control points, per task; the paper's Figure 7), "
+                  "in the units the controllers work in; the shaded steps are discovery and exploration. From "
+                  f"`{contract.JOINTS}` and `{contract.STEPS}`. {again}", ""]
+        lines += actuator_units(run)
     if run.joints is not None and len(run.joints):
         try:
             shown = figure_poses(run, cells, run.dir / contract.FIGURE_POSES)
@@ -187,3 +188,25 @@ def write_report(d: str | Path) -> Path:
     path = run.dir / contract.REPORT
     path.write_text("\n".join(lines))
     return path
+
+
+def actuator_units(run: Run) -> list[str]:
+    """The report's line on the actuators' units, per robot, from ``joints.csv`` (none for a
+    run written before it had units)."""
+    J = run.joints
+    if J is None or "unit" not in J or not len(J):
+        return []
+    robot = J["cell"].map(run.results.groupby("cell")["robot"].first())
+    parts = []
+    for name, g in J.assign(robot=robot).groupby("robot", sort=False):
+        units = g.drop_duplicates("joint")
+        kinds = units.groupby("unit", sort=False)["joint"].count()
+        text = ", ".join(f"{k} actuators in {u}" for u, k in kinds.items())
+        tendons = g[(g["unit"] == "rad of bend") & (g["value"].abs() > 1e-3)]
+        if (units["unit"] == "rad of bend").any():
+            r = (tendons["physical"] / tendons["value"]).groupby(tendons["joint"]).median()
+            radius = (f" (a tendon's pull = value x its radius, {r.min():.3g} to {r.max():.3g} m)" if r.min() < r.max()
+                      else f" (a tendon's pull = value x its radius, {r.min():.3g} m)") if len(r) else ""
+            text += f"{radius}; `physical` in {contract.JOINTS} gives the pulls in m"
+        parts.append(f"{name}: {text}")
+    return [f"Actuators and their units: {'; '.join(parts)}.", ""]

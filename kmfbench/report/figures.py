@@ -162,7 +162,8 @@ def figure_success_budget(run: Run, cells: pd.DataFrame, path: Path, budget: int
 
 
 def figure_joints(run: Run, cells: pd.DataFrame, path: Path) -> list[int]:
-    """Joint positions over the first episode of up to three cells (the paper's Figure 7)."""
+    """Actuator positions over the first episode of up to three cells (the paper's Figure 7), in
+    their units (``joints.csv``'s ``unit``; rad or m in a run written before it had one)."""
     J, st = run.joints, run.steps
     first = cells["controller"].iloc[0]
     picks = []
@@ -176,15 +177,18 @@ def figure_joints(run: Run, cells: pd.DataFrame, path: Path) -> list[int]:
         jc = J[J["cell"] == cell]
         jc = jc[jc["seed"] == jc["seed"].iloc[0]]  # the cell's first episode (rows are in episode order)
         piv = jc.pivot_table(index="step", columns="joint", values="value", sort=False)
+        units = jc.groupby("joint", sort=False)["unit"].first() if "unit" in jc else None
+        one = units is not None and units.nunique() == 1
         for name in piv.columns:
-            ax.plot(piv.index, piv[name], lw=1.2, label=name)
+            label = name if units is None or one else f"{name} ({units[name]})"
+            ax.plot(piv.index, piv[name], lw=1.2, label=label)
         ph = st[(st["cell"] == cell) & (st["seed"] == jc["seed"].iloc[0])].drop_duplicates("step")
         for s in ph.loc[ph["phase"].isin(["explore", "discovery"]), "step"]:
             ax.axvspan(s - 1, s, color="orange", alpha=0.15, lw=0)
         row = cells[cells["cell"] == cell].iloc[0]
         ax.set_title(f"cell {cell}: {row['controller']}, {row['task']}, seed {jc['seed'].iloc[0]}", fontsize=9)
         ax.set_xlabel("step (shaded: discovery and exploration)")
-        ax.set_ylabel("joint position (rad)")
+        ax.set_ylabel(f"actuator position ({units.iloc[0] if one else 'rad or m'})")
         ax.legend(fontsize=6, ncol=2)
         ax.grid(alpha=0.3)
     save(fig, path)

@@ -92,6 +92,17 @@ def joint_traced(success: torch.Tensor, first_shard: bool) -> list[int]:
     return sorted(set(picks))
 
 
+def actuator_units(robot) -> tuple[list[str], list[str], list[float], list[str]]:
+    """A robot's actuators: names, units (rad, m, rad of bend), the factor to physical units
+    and those units (a tendon's pull in m: its radius; 1 for a joint)."""
+    names = robot.joint_names
+    units = list(getattr(robot, "units", None) or ["rad"] * len(names))
+    scale = getattr(robot, "unit_scale", None)
+    scale = [1.0] * len(names) if scale is None else [float(x) for x in scale]
+    physical = ["rad" if u == "rad" else "m" for u in units]  # a tendon's pull, a prismatic joint's travel
+    return names, units, scale, physical
+
+
 def run_shard(shard: Shard) -> CellOutput:
     """Run one shard of a cell's episodes as one batch, on the cell's device."""
     if shard.cell.device == "cpu":
@@ -128,8 +139,9 @@ def _run_shard(shard: Shard) -> CellOutput:
             for i, point in enumerate(ep.points):
                 steps.append([cell.index, ids[b], t, point, _g(res.trace_dist[b, t, i]),
                               _g(res.trace_pos_mm[b, t, i]), _g(res.trace_rot_deg[b, t, i]), name])
-    names = ep.robot.joint_names
-    joints = [[cell.index, ids[b], t, names[j], _g(res.trace_q[b, t, j])]
+    names, units, scale, physical = actuator_units(ep.robot)
+    joints = [[cell.index, ids[b], t, names[j], _g(res.trace_q[b, t, j]), units[j],
+               _g(res.trace_q[b, t, j] * scale[j]), physical[j]]
               for b in joint_traced(res.success, shard.lo == 0)
               for t in range(int(res.steps[b]) + 1) for j in ep.enabled]
     hist = distance_histogram(res) if cell.traces == "summary" else None

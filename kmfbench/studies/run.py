@@ -357,6 +357,13 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[tuple[int, int]]:
                                 f"(its study.yaml differs from {plan.source}); choose another --out",
                                 source=str(out))
         uncompress(out)
+        for name, columns in ((contract.RESULTS, result_header(plan)), (contract.STEPS, STEP_COLUMNS),
+                              (contract.JOINTS, JOINT_COLUMNS)):
+            header = (out / name).open().readline().strip() if (out / name).exists() else ""
+            if header and header != ",".join(columns):
+                raise KmfbenchError(f"cannot resume: {out / name} has other columns than this version of "
+                                    f"kmfbench writes ({header}); run anew or choose another --out",
+                                    source=str(out / name))
         return finished_shards(out, plan)
     # a fresh run: earlier results are moved aside, not deleted
     old_files = [p for p in out.iterdir() if p.is_file() or p.name == SHARDS_DIR]
