@@ -426,7 +426,7 @@ PRESETS = sorted(controllers.PRESETS)
 BUDGET = {"screws": 10}
 #: the slowest (seconds per episode: screws' plans, the oracle's inverse kinematics with the
 #: continuum robot's autograd Jacobians) check one reaching episode, the others two
-SLOW = {("screws", "tdcr3"), ("screws", "kmf9-nuisances"), ("oracle", "tdcr3")}
+SLOW = {("screws", "tdcr3"), ("screws", "kmf9-nuisances"), ("oracle", "tdcr3"), ("screws", "panda-physics")}
 
 
 def _invariance_episodes(world):
@@ -434,6 +434,15 @@ def _invariance_episodes(world):
     other), episode 2 starts at its target (it ends before the first step)."""
     if world == "tdcr3":
         ep = tdcr3_episodes(3, seed=2, budget=20)
+    elif world == "panda-physics":  # gravity, a 1 kg payload, soft servos; its start is where it settles
+        robot = registry.load("panda")
+        home = robot.clamp(torch.tensor([PANDA_HOME], dtype=F64))
+        g = torch.Generator().manual_seed(3)
+        q_t = robot.clamp(home + 0.5 * (2 * torch.rand(3, 7, generator=g, dtype=F64) - 1))
+        ep = panda_episodes(3, q_targets=q_t, budget=12, payload=1.0)
+        targets = ep.targets.clone()
+        targets[2] = worlds.build(rows(ep, [2])).poses()[0]
+        return dataclasses.replace(ep, targets=targets)
     else:
         g = torch.Generator().manual_seed(1)
         q_t = 1.2 * torch.rand(3, 9, generator=g, dtype=F64) - 0.6
@@ -445,9 +454,11 @@ def _invariance_episodes(world):
     return dataclasses.replace(ep, targets=targets)
 
 
-@pytest.mark.parametrize("world", ["tdcr3", "kmf9-nuisances"])
+@pytest.mark.parametrize("world", ["tdcr3", "kmf9-nuisances", "panda-physics"])
 @pytest.mark.parametrize("name", PRESETS)
 def test_every_preset_is_batch_invariant(name, world):
+    """Every preset on every world (the kinematic world: tests/test_contract.py): each
+    episode's result alone is its result in a batch with the others, in another order."""
     ep = _invariance_episodes(world)
     ep = dataclasses.replace(ep, budget=BUDGET.get(name, ep.budget))
     order = [2, 0] if (name, world) in SLOW else [1, 2, 0]
