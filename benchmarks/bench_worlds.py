@@ -3,13 +3,18 @@
 - kinematic: kmf9 with three points (link_3, link_6, link_9), joints uniform in +-1 rad;
 - continuum: tdcr3 with every segment's end, pulls uniform in +-70 % of their limits;
 - physics: the Panda's end effector in MuJoCo (gravity, servos), joints uniform in +-1 rad,
-  and the physics world's overhead: the wall time of its episodes against MuJoCo's own
-  stepping (``mj_step``) of the same number of substeps, measured beside it.
+  and the physics world's overhead: the wall time of its episodes (controller, settle checks
+  and measurement included) against MuJoCo's own stepping (bare ``mj_step``) of the same
+  substeps: the same commands replayed from the same start, measured beside it. Also printed
+  against the old yardstick, as many substeps of a robot at rest in one call (cheaper for
+  MuJoCo than the motion: its solver converges at once).
 
 ``--continuum-10k`` also times 10,000 tdcr3 episodes of kmf through ``kmfbench run`` with the
-process pool (every core), as a user runs them.
+process pool (every core), as a user runs them; ``--panda-1000`` 1,000 Panda episodes of kmf
+in the physics world (gravity, servos; sigma 0.01) the same way.
 
-    python benchmarks/bench_worlds.py [--episodes 100] [--physics-episodes 20] [--continuum-10k] [--json OUT]
+    python benchmarks/bench_worlds.py [--episodes 100] [--physics-episodes 20] [--continuum-10k] [--panda-1000]
+                                       [--json OUT]
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import pandas as pd
 import torch
 
 from kmfbench import controllers, episode, seeding, worlds
@@ -73,13 +79,15 @@ def physics_overhead(count: int) -> dict:
         worlds.build = real_build
     sim = built["world"].sim
     steps = int(sim.total_steps.sum())  # every episode's substeps
-    raw = sim.raw_step_seconds(steps)  # MuJoCo stepping as many substeps of one episode directly
-    return {"episodes": count, "substeps": steps, "world_s": round(wall, 3), "mujoco_s": round(raw, 3),
-            "overhead": round(wall / raw, 3)}
+    replay, replayed = sim.replay_seconds()  # MuJoCo stepping the same motion, bare
+    assert replayed == steps
+    at_rest = sim.raw_step_seconds(steps)  # as many substeps of one episode at rest, in one call
+    return {"episodes": count, "substeps": steps, "world_s": round(wall, 3), "mujoco_s": round(replay, 3),
+            "overhead": round(wall / replay, 3), "mujoco_at_rest_s": round(at_rest, 3),
+            "overhead_against_rest": round(wall / at_rest, 3)}
 
 
-def continuum_10k() -> dict:
-    study = """name: bench-continuum-10k
+CONTINUUM_10K = """name: bench-continuum-10k
 robots: [tdcr3]
 controllers: [{name: kmf}]
 tasks: [{name: random, chain_fractions: [0.34, 0.67, 1.0], targets: {random: {count: 10000, seed: 0}}}]
@@ -87,13 +95,31 @@ budget: 150
 sigma: 0.01
 traces: summary
 """
+
+PANDA_1000 = """name: bench-panda-1000
+robots: [panda]
+controllers: [{name: kmf}]
+world: {name: physics}
+tasks: [{name: random, targets: {random: {count: 1000, seed: 0}}}]
+budget: 150
+sigma: 0.01
+traces: summary
+"""
+
+
+def through_run(study: str) -> dict:
+    """A study run by ``kmfbench run`` with the process pool (every core), as a user runs it:
+    its episodes, wall time and success rate."""
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / "study.yaml"
         path.write_text(study)
         t0 = time.perf_counter()
         subprocess.run([sys.executable, "-c", "from kmfbench.cli import app; app()", "run", str(path), "--out",
                         str(Path(d) / "out"), "--executor", "processes"], check=True, capture_output=True)
-        return {"episodes": 10000, "wall_s": round(time.perf_counter() - t0, 1)}
+        wall = time.perf_counter() - t0
+        res = pd.read_csv(next((Path(d) / "out").glob("results.csv*")))
+        return {"episodes": len(res), "wall_s": round(wall, 1), "success": round(float(res["success"].mean()), 4),
+                "median_steps": float(res["steps"].median())}
 
 
 def main() -> None:
@@ -101,6 +127,7 @@ def main() -> None:
     ap.add_argument("--episodes", type=int, default=100)
     ap.add_argument("--physics-episodes", type=int, default=20)
     ap.add_argument("--continuum-10k", action="store_true")
+    ap.add_argument("--panda-1000", action="store_true")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
     torch.set_num_threads(1)
@@ -119,11 +146,17 @@ def main() -> None:
         print(f"{'physics (panda, end effector)':30s} {r['preset']:13s} {r['episodes_per_s']:9.2f} episodes/s  "
               f"({r['episodes']} in {r['wall_s']} s, success {100 * r['success']:.1f} %)", flush=True)
     o = out["physics_overhead"] = physics_overhead(args.physics_episodes)
-    print(f"physics world against MuJoCo's own stepping of the same {o['substeps']} substeps: {o['world_s']} s / "
-          f"{o['mujoco_s']} s = {o['overhead']}x", flush=True)
+    print(f"physics world against MuJoCo's own stepping of the same {o['substeps']} substeps (replayed): "
+          f"{o['world_s']} s / {o['mujoco_s']} s = {o['overhead']}x; against as many substeps at rest: "
+          f"{o['mujoco_at_rest_s']} s, {o['overhead_against_rest']}x", flush=True)
     if args.continuum_10k:
-        c = out["continuum_10k"] = continuum_10k()
-        print(f"10,000 tdcr3 episodes of kmf through kmfbench run: {c['wall_s']} s", flush=True)
+        c = out["continuum_10k"] = through_run(CONTINUUM_10K)
+        print(f"10,000 tdcr3 episodes of kmf through kmfbench run: {c['wall_s']} s "
+              f"(success {100 * c['success']:.1f} %)", flush=True)
+    if args.panda_1000:
+        c = out["physics_panda_1000"] = through_run(PANDA_1000)
+        print(f"1,000 Panda episodes of kmf in the physics world through kmfbench run: {c['wall_s']} s "
+              f"(success {100 * c['success']:.1f} %, median {c['median_steps']} steps)", flush=True)
     if args.json:
         args.json.write_text(json.dumps(out, indent=1))
 

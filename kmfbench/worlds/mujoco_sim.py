@@ -346,10 +346,6 @@ class _Spec:
 
 # ------------------------------------------------------------------ the simulation
 
-def _bad_count(d: mujoco.MjData) -> int:
-    return int(d.warning.number[_BAD].sum())
-
-
 class ArmSim:
     """B episodes of one URDF arm in MuJoCo, commanded by joint setpoints, settling at rest.
 
@@ -509,6 +505,8 @@ class ArmSim:
             self._full_qpos(d, q0[b])
             d.ctrl[:] = q0[b]
             self._data.append(d)
+        self._q0 = q0.copy()  # the replay's start
+        self._log: list[list[tuple[mujoco.MjModel, np.ndarray, int]]] = [[] for _ in range(B)]
         self.diverged = np.zeros(B, bool)
         self.settled = np.zeros(B, bool)
         self.last_steps = np.zeros(B, np.int64)
@@ -551,6 +549,7 @@ class ArmSim:
         results = list(self._pool.map(one, todo)) if self._pool is not None and len(todo) > 1 \
             else [one(b) for b in todo]
         for b, steps, settled, bad in results:
+            self._log[b].append((models[b], sp[b].copy(), steps))
             self.last_steps[b] = steps
             self.total_steps[b] += steps
             self.settled[b] = settled
@@ -561,18 +560,20 @@ class ArmSim:
         is put back where it was before the command."""
         s = self.settings
         saved = (d.qpos.copy(), d.qvel.copy(), d.act.copy(), d.ctrl.copy(), d.qacc_warmstart.copy(), d.time)
-        bad0 = _bad_count(d)
+        warnings, qvel, qpos = d.warning.number, d.qvel, d.qpos  # views, read at every check
+        bad0 = int(warnings[_BAD].sum())
         d.ctrl[:] = setpoint
         limit, every, steps = self.max_steps, s.check_every, 0
+        max_speed, settle_speed = s.max_speed, s.settle_speed
         while steps < limit:
             n = min(every, limit - steps)
             mujoco.mj_step(m, d, nstep=n)
             steps += n
-            speed = float(np.max(np.abs(d.qvel)))
-            if _bad_count(d) != bad0 or not (speed <= s.max_speed and math.isfinite(float(d.qpos.sum()))):
+            speed = float(np.abs(qvel).max())
+            if int(warnings[_BAD].sum()) != bad0 or not (speed <= max_speed and math.isfinite(float(qpos.sum()))):
                 d.qpos[:], d.qvel[:], d.act[:], d.ctrl[:], d.qacc_warmstart[:], d.time = saved
                 return steps, False, True
-            if speed < s.settle_speed:
+            if speed < settle_speed:
                 return steps, True, False
         return steps, False, False
 
@@ -606,6 +607,25 @@ class ArmSim:
         t = time.perf_counter()
         mujoco.mj_step(m, d, nstep=int(n_steps))
         return time.perf_counter() - t
+
+    def replay_seconds(self) -> tuple[float, int]:
+        """Wall seconds MuJoCo takes to step every episode's commands again, bare: from a copy
+        of its start, each command's setpoints then ``mj_step(m, d, nstep)`` by as many
+        substeps as it settled in, under its payload's model; and the substeps. The same
+        motion as the episodes', without the settle checks, the measurement or the
+        controller: the yardstick of :meth:`command`'s overhead."""
+        todo = []
+        for b, log in enumerate(self._log):
+            d = mujoco.MjData(log[0][0])  # as reset made it
+            self._full_qpos(d, self._q0[b])
+            d.ctrl[:] = self._q0[b]
+            todo.append((d, log))
+        t = time.perf_counter()
+        for d, log in todo:
+            for m, sp, n in log:
+                d.ctrl[:] = sp
+                mujoco.mj_step(m, d, nstep=n)
+        return time.perf_counter() - t, sum(n for _, log in todo for _, _, n in log)
 
     def close(self) -> None:
         if self._pool is not None:
