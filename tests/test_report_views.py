@@ -252,7 +252,8 @@ def test_index_has_one_line_per_study_folder(pair, tmp_path):
         assert r["finished"] == meta["end"] and meta["git_commit"][:10] in r["commit"]
         assert f'src="{d.name}/{contract.FIGURE_DISTANCE}"' in r["main figure"]
         res = load_run(d).results
-        assert r["headline"].startswith(f"kmf: {100 * res['success'].mean():.0f} % [")
+        assert r["headline"].startswith(f"model-free: kmf: {100 * res['success'].mean():.0f} % [")
+        assert "reference" not in r["headline"]  # no controller of these was handed the model
     before = text
     (reports / contract.INDEX).unlink()
     assert cli("index", reports)[0] == 0 and (reports / contract.INDEX).read_text() == before
@@ -275,3 +276,21 @@ def test_the_success_radius_lines_follow_a_sigma_sweep():
     assert [line.get_ydata()[0] for line in b.get_lines()] == [0.05]
     assert [line.get_label() for line in a.get_lines()][0] == "sigma = 0.003, 0.03"
     plt.close(fig)
+
+
+def test_the_index_headline_puts_the_best_reference_beside_the_best_model_free_controller():
+    """broyden 2 of 2 (median 10 steps) beats kmf 1 of 2 among the model-free controllers; oracle,
+    handed the model, is the reference, 1 of 2 (median of 4 and 150: 77); Wilson intervals."""
+    from types import SimpleNamespace
+
+    from kmfbench.report.index import headline
+
+    R = pd.DataFrame({"controller": ["kmf", "kmf", "broyden", "broyden", "oracle", "oracle"],
+                      "handed": ["none", "none", "none", "none", "model", "model"],
+                      "success": [True, False, True, True, True, False], "steps": [5, 150, 9, 11, 4, 150]})
+    for c in ("pos_err_mm", "rot_err_deg", "explore_steps"):
+        R[c] = 0.0
+    text = headline(SimpleNamespace(results=R))
+    assert text.startswith("model-free: broyden (best of 2): 100 % [34, 100] of 2 episodes, median 10 steps; ")
+    assert text.endswith("reference: oracle: 50 % [9, 91] of 2 episodes, median 77 steps")
+

@@ -25,15 +25,28 @@ def first_sentence(text: str | None) -> str:
     return (m.group(1) if m else text) or "-"
 
 
-def headline(run: Run) -> str:
-    """The best controller over all its episodes (by success rate, then median steps)."""
-    rows = [{"controller": c, **episode_stats(g)} for c, g in run.results.groupby("controller", sort=False)]
+def _best(results: pd.DataFrame) -> str | None:
+    """The controller of ``results`` with the highest success rate over all its episodes, then
+    the fewest median steps (of equals, the first in the study), with its interval."""
+    rows = [{"controller": c, **episode_stats(g)} for c, g in results.groupby("controller", sort=False)]
+    if not rows:
+        return None
     t = pd.DataFrame(rows).sort_values(["success", "steps_median"], ascending=[False, True], kind="stable")
     best = t.iloc[0]
-    of = f" (best of {len(t)} controllers)" if len(t) > 1 else ""
+    of = f" (best of {len(t)})" if len(t) > 1 else ""
     return (f"{best['controller']}{of}: {100 * best['success']:.0f} % [{100 * best['success_lo']:.0f}, "
             f"{100 * best['success_hi']:.0f}] of {int(best['episodes'])} episodes, median "
             f"{best['steps_median']:g} steps")
+
+
+def headline(run: Run) -> str:
+    """The best model-free controller and, beside it, the best reference (a controller handed
+    the model: results.csv's ``handed``; by name, ``oracle*``, in a run written before it)."""
+    R = run.results
+    model = R["handed"].eq("model") if "handed" in R else R["controller"].str.startswith("oracle")
+    parts = [f"{kind}: {best}" for kind, rows in (("model-free", R[~model]), ("reference", R[model]))
+             if (best := _best(rows)) is not None]
+    return "; ".join(parts)
 
 
 def line(run: Run, name: str) -> dict[str, str]:
@@ -63,8 +76,9 @@ def write_index(reports: str | Path) -> Path:
     text = "\n".join([
         "# Reports", "",
         f"One line per study folder: what the study asks (the first sentence of its description), its headline "
-        f"(the controller with the highest success rate over all its episodes, Wilson 95 % interval, then the "
-        f"fewest median steps), its main figure, when it finished and the commit it ran on ({contract.META}). "
+        f"(the model-free controller with the highest success rate over all its episodes, Wilson 95 % interval, "
+        f"then the fewest median steps, and beside it the best reference, a controller handed the model), its "
+        f"main figure, when it finished and the commit it ran on ({contract.META}). "
         f"Regenerate: `kmfbench index {reports}`.", "",
         md(pd.DataFrame(rows)), ""])
     path = reports / contract.INDEX
