@@ -59,8 +59,9 @@ def validate(study: Annotated[Path, typer.Argument(help="study file (YAML)")]) -
 def run(
     study: Annotated[Path, typer.Argument(help="study file (YAML)")],
     out: Annotated[Path | None, typer.Option(help="output folder (default: reports/<study name>)")] = None,
-    executor: Annotated[str, typer.Option(help="local (in this process), processes (a pool on this "
-                                               "machine) or ray")] = "local",
+    executor: Annotated[str, typer.Option(help="auto (processes where there are 2 cores, 2 shards and 100 "
+                                               "episodes or more, else local), local (in this process), "
+                                               "processes (a pool on this machine) or ray")] = "auto",
     workers: Annotated[int | None, typer.Option(min=1, help="worker processes (with --executor processes; "
                                                             "default: one per CPU)")] = None,
     address: Annotated[str | None, typer.Option(help="Ray cluster address (with --executor ray)")] = None,
@@ -75,8 +76,8 @@ def run(
     from kmfbench.studies.plan import plan
     from kmfbench.studies.run import execute
 
-    if executor not in ("local", "processes", "ray"):
-        raise KmfbenchError(f"unknown executor '{executor}' (local, processes or ray)", field="--executor")
+    if executor not in ("auto", "local", "processes", "ray"):
+        raise KmfbenchError(f"unknown executor '{executor}' (auto, local, processes or ray)", field="--executor")
     p = plan(study, device=device)
     out = out or Path("reports") / p.study.name
     progress = None

@@ -185,3 +185,31 @@ def test_cpu_and_cuda_give_the_same_episodes(whole, tmp_path):
     a, b = rows(tmp_path / "gpu"), rows(whole)
     assert (a["steps"] == b["steps"]).all() and (a["success"] == b["success"]).all()
     assert np.allclose(a["final_dist"], b["final_dist"], atol=1e-9, rtol=0)
+
+
+def test_auto_traces_are_full_up_to_the_stated_episodes_per_cell_then_summary(tmp_path):
+    """traces: auto (the default): a cell of FULL_TRACES_UP_TO episodes keeps full traces, one
+    of one more the summary; a study that names its traces keeps them."""
+    from kmfbench import contract
+
+    n = contract.FULL_TRACES_UP_TO
+    study = tmp_path / "t.yaml"
+    body = ("name: t\nrobots: [planar2]\ncontrollers: [{name: broyden}, {name: broyden, label: b2, episodes: 5}]\n"
+            "tasks:\n  - name: r\n    targets: {random: {count: COUNT}}\n")
+    for count, traces in ((n, ["full", "full"]), (n + 1, ["summary", "full"])):
+        study.write_text(body.replace("COUNT", str(count)))
+        assert [c.traces for c in plan(study).cells] == traces
+    study.write_text(body.replace("COUNT", str(n + 1)) + "traces: full\n")
+    assert [c.traces for c in plan(study).cells] == ["full", "full"]
+
+
+def test_auto_executor_takes_the_pool_only_where_it_pays(monkeypatch):
+    from kmfbench import contract
+    from kmfbench.studies import run as running
+
+    monkeypatch.setattr(running.os, "sched_getaffinity", lambda pid: {0, 1}, raising=False)
+    assert running.auto_executor(2, contract.POOL_FROM) == "processes"
+    assert running.auto_executor(1, 10 * contract.POOL_FROM) == "local"  # one shard: one core works
+    assert running.auto_executor(5, contract.POOL_FROM - 1) == "local"  # the pool's start costs more
+    monkeypatch.setattr(running.os, "sched_getaffinity", lambda pid: {0}, raising=False)
+    assert running.auto_executor(5, 10 * contract.POOL_FROM) == "local"

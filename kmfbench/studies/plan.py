@@ -20,7 +20,7 @@ from typing import Any
 
 import torch
 
-from kmfbench import controllers, inputs, worlds
+from kmfbench import contract, controllers, inputs, worlds
 from kmfbench.controllers.base import Controller, Params
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
@@ -58,6 +58,10 @@ class Cell:
     traces: str = "full"
     device: str = "cpu"  #: a torch device as the study gives it (auto resolved where it runs)
     dtype: str = "float64"
+
+    def __post_init__(self) -> None:
+        if self.traces == "auto":  # full traces where they stay small
+            self.traces = "full" if self.n_episodes <= contract.FULL_TRACES_UP_TO else "summary"
 
     @property
     def label(self) -> str:

@@ -378,6 +378,14 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[tuple[int, int]]:
     return set()
 
 
+def auto_executor(shards: int, episodes: int) -> str:
+    """``--executor auto``: the process pool where there are two cores or more, two shards or
+    more and at least :data:`contract.POOL_FROM` episodes to run (below, the pool's start
+    costs more than it saves), else this process."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return "processes" if cores > 1 and shards > 1 and episodes >= contract.POOL_FROM else "local"
+
+
 def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False,
             argv: list[str] | None = None, progress: Callable[[int, int], None] | None = None,
             address: str | None = None, workers: int | None = None) -> dict:
@@ -387,13 +395,15 @@ def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False
     in ``failures.json`` and the report.
     """
     done = prepare(plan, out, resume)
+    shards = [s for c in plan.cells for s in c.shards()]
+    todo = [s for s in shards if (s.cell.index, s.index) not in done]
+    if executor == "auto":
+        executor = auto_executor(len(todo), sum(s.hi - s.lo for s in todo))
     meta = provenance(plan, executor, argv or [])
     meta_path = out / contract.META
     if resume and meta_path.exists():
         meta["resumed_from"] = json.loads(meta_path.read_text()).get("start")
     write_atomic(meta_path, json.dumps(meta, indent=2))
-    shards = [s for c in plan.cells for s in c.shards()]
-    todo = [s for s in shards if (s.cell.index, s.index) not in done]
     if executor == "local":
         stream = run_local(todo)
     elif executor == "processes":

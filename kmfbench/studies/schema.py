@@ -13,7 +13,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from kmfbench.contract import DEFAULT_BUDGET, DEFAULT_SIGMA
+from kmfbench.contract import DEFAULT_BUDGET, DEFAULT_SIGMA, FULL_TRACES_UP_TO
 
 _STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
 
@@ -300,10 +300,11 @@ class Study(Strict):
     device: str = Field("auto", pattern=r"^(auto|cpu|cuda(:\d+)?)$",
                         description="torch device: auto (CUDA where available, else the CPU), cpu, cuda, cuda:N")
     dtype: Literal["float64", "float32"] = Field("float64", description="floating point of every tensor")
-    traces: Literal["full", "summary", "none"] = Field(
-        "full", description="per-step traces: full (steps.csv: every step of every episode), summary "
+    traces: Literal["auto", "full", "summary", "none"] = Field(
+        "auto", description="per-step traces: full (steps.csv: every step of every episode), summary "
                             "(steps_summary.csv: per-step quartiles per cell, and steps.csv for the first "
-                            "episodes of each cell), none")
+                            "episodes of each cell), none; auto: full for a cell of at most "
+                            f"{FULL_TRACES_UP_TO:,} episodes, summary above")
     shard_size: int = Field(1000, ge=1, description="episodes run as one batch at most: a cell's episodes "
                                                     "run in shards of this size (the results do not depend "
                                                     "on it), and each shard is one task on Ray")
