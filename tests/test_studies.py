@@ -67,6 +67,16 @@ def test_a_tiny_study_writes_the_contract(tiny_run):
         assert (out / (name + ".gz")).exists() and not (out / name).exists(), name
     res = pd.read_csv(out / "results.csv")
     assert list(res.columns) == RESULT_COLUMNS + ["k"]
+    meta = json.loads((out / "meta.json").read_text())  # every controller's parameters as it ran, complete
+    from kmfbench.controllers.kmf_params import KMFParams
+    fused = KMFParams(model={"combine": "fused"}).model_dump(mode="json")
+    assert [c["label"] for c in meta["controllers"]] == ["kmf-paper", "fused"]
+    assert meta["controllers"][1]["params"] == fused and meta["controllers"][0]["params"] == KMFParams().model_dump(
+        mode="json")
+    assert meta["controllers"][0]["class"] == "kmfbench.controllers.kmf.KMF"
+    assert meta["worlds"] == [{"name": "kinematic", "settings": {}}] and meta["executor"] == "local"
+    swept = {int(c): p["model"]["k"] for c, p in meta["cell_params"].items()}  # the cells the sweep changed
+    assert swept == {int(c): int(k) for c, k in res.groupby("cell")["k"].first().items() if k != 4}
     # 2 controllers x 2 tasks x 2 values of k; reach: 2 seeds, random: 3 targets
     assert res["cell"].nunique() == 8 and len(res) == 4 * 2 + 4 * 3
     assert set(res["k"]) == {3, 4} and set(res["controller"]) == {"kmf-paper", "fused"}

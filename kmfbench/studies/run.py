@@ -36,7 +36,7 @@ import numpy as np
 import torch
 import yaml
 
-from kmfbench import contract
+from kmfbench import contract, worlds
 from kmfbench.contract import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS, SUMMARY_COLUMNS
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
@@ -302,6 +302,43 @@ def robot_files(plan: Plan) -> dict:
     return out
 
 
+def controller_record(plan: Plan) -> list[dict]:
+    """Each controller of the study as it ran: its label, preset or class, whether it ran
+    sealed, and its complete parameters (the preset's, the study's and the class defaults)."""
+    classes = {c.label: c.controller_class for c in plan.cells}
+    out = []
+    for spec, params in zip(plan.study.controllers, plan.params):
+        cls = classes.get(spec.display)
+        out.append({"label": spec.display, "name": spec.name,
+                    "class": f"{cls.__module__}.{cls.__qualname__}" if cls is not None else None,
+                    "sealed": spec.sealed, "params": params.model_dump(mode="json")})
+    return out
+
+
+def cell_params(plan: Plan) -> dict[str, dict]:
+    """The complete parameters of each cell whose controller a sweep changed (by cell index)."""
+    base = {spec.display: params.model_dump(mode="json") for spec, params in zip(plan.study.controllers, plan.params)}
+    out = {}
+    for c in plan.cells:
+        p = c.params.model_dump(mode="json")
+        if p != base.get(c.label):
+            out[str(c.index)] = p
+    return out
+
+
+def world_record(plan: Plan) -> list[dict]:
+    """Each world the cells ran in (a sweep may vary it), with its settings complete."""
+    out, seen = [], set()
+    for c in plan.cells:
+        key = (c.world, json.dumps(c.world_settings, sort_keys=True, default=str))
+        if key in seen:
+            continue
+        seen.add(key)
+        settings = worlds.settings_for(c.world, c.world_settings)
+        out.append({"name": c.world, "settings": settings.model_dump(mode="json")})
+    return out
+
+
 def provenance(plan: Plan, executor: str, argv: list[str]) -> dict:
     versions = {}
     for pkg in ("kmfbench", "torch", "pytorch-kinematics", "yourdfpy", "pandas", "numpy", "pydantic",
@@ -327,6 +364,9 @@ def provenance(plan: Plan, executor: str, argv: list[str]) -> dict:
         "machine": {"host": socket.gethostname(), "platform": platform.platform(),
                     "processor": platform.machine(), "cpus": os.cpu_count(), **numerics()},
         "robots": robot_files(plan),
+        "controllers": controller_record(plan),
+        "cell_params": cell_params(plan),
+        "worlds": world_record(plan),
         "device": device_info(plan),
         "hosts": [socket.gethostname()],
         "start": datetime.now(timezone.utc).isoformat(timespec="seconds"),
