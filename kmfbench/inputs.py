@@ -9,6 +9,7 @@ from __future__ import annotations
 import difflib
 import types
 import typing
+from importlib import resources
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -149,3 +150,18 @@ def parse(model: type[M], data: Any, source: str) -> M:
 def load(model: type[M], path: str | Path) -> M:
     """:func:`load_yaml` then :func:`parse`."""
     return parse(model, load_yaml(path), str(path))
+
+
+#: the studies shipped with the package (``kmfbench run NAME`` takes their names)
+BUNDLED_STUDIES = Path(str(resources.files("kmfbench") / "data" / "studies"))
+
+
+def portable_name(source: str | Path) -> str:
+    """How to name a study file on another machine: a bundled study by its name (which
+    ``kmfbench run`` takes anywhere), any other file as it was given."""
+    p = Path(source)
+    try:
+        bundled = p.parent.resolve() == BUNDLED_STUDIES.resolve() and p.suffix == ".yaml"
+    except OSError:
+        bundled = False
+    return p.stem if bundled else str(source)

@@ -294,3 +294,34 @@ def test_the_index_headline_puts_the_best_reference_beside_the_best_model_free_c
     assert text.startswith("model-free: broyden (best of 2): 100 % [34, 100] of 2 episodes, median 10 steps; ")
     assert text.endswith("reference: oracle: 50 % [9, 91] of 2 episodes, median 77 steps")
 
+
+
+def test_the_report_package_imports_neither_the_planner_nor_the_registries():
+    """A report is a function of its folder: the report package imports no study planner, no
+    controller registry, no robot or world module, only the study schema that reads its
+    study.yaml (checked in a fresh interpreter; the pose figure alone plans the study's
+    episodes again, when it is drawn, to rebuild the start and the targets)."""
+    import subprocess
+    import sys
+
+    code = ("import sys, kmfbench.report, kmfbench.report.assembly, kmfbench.report.index, kmfbench.report.compare\n"
+            "bad = [m for m in sys.modules if m.startswith(('kmfbench.studies.', 'kmfbench.controllers', "
+            "'kmfbench.robots', 'kmfbench.worlds', 'pytorch_kinematics', 'mujoco')) "
+            "and m != 'kmfbench.studies.schema']\n"
+            "print(','.join(bad))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "", out
+
+
+def test_the_controller_table_separates_the_presets_values_from_the_studys():
+    from kmfbench.report.tables import controller_table
+
+    study = {"controllers": [{"name": "kmf", "label": "kmf-s", "params": {}}, {"name": "broyden"}]}
+    meta = {"controllers": [
+        {"label": "kmf-s", "params": {"step": 0.1, "model": {"k": 4, "combine": "fused"}},
+         "preset": {"step": 0.15, "model": {"k": 4, "combine": "fused"}},
+         "defaults": {"step": 0.1, "model": {"k": 4, "combine": "averaged"}}}]}
+    t = controller_table(study, meta).set_index("controller")
+    assert t.loc["kmf-s", "the preset's values"] == "step=0.15, model.combine=fused"
+    assert t.loc["kmf-s", "the study's values"] == "step=0.1"
+    assert t.loc["broyden", "the preset's values"] == "-"  # no record: what the study lists

@@ -9,6 +9,7 @@ import pandas as pd
 
 from kmfbench import contract
 from kmfbench.errors import KmfbenchError
+from kmfbench.inputs import portable_name
 from kmfbench.report.figures import (
     figure_distance,
     figure_failures,
@@ -32,7 +33,6 @@ from kmfbench.report.tables import (
     start_table,
     summary_table,
 )
-from kmfbench.studies.plan import portable_name
 
 
 def success_radius(study: dict, sigma: float) -> str:
@@ -114,7 +114,10 @@ def write_report(d: str | Path) -> Path:
     if starts is not None:
         lines += ["## Where the episodes start", "", "DQdist from each target at the start, over the episodes "
                   "(the same targets for every controller):", "", md(starts), ""]
-    lines += ["## Controllers", "", md(controller_table(st)), ""]
+    lines += ["## Controllers", "", "Each controller's preset, the preset's values where they differ from the "
+              "controller's defaults, and the study's own where they differ from the preset (dotted paths into the "
+              f"nested parameters; every value as it ran: `{contract.STUDY}`, `{contract.META}`).", "",
+              md(controller_table(st, run.meta)), ""]
     failed = failure_table(run, ident)
     if failed is not None:
         lines += ["## Where the failures are", "", "The cells where episodes failed: the worst point's distance "

@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pandas as pd
-import pydantic
 
 from kmfbench.report.loading import IDENTITY, Run
 from kmfbench.report.references import attach_reference, reference_matches, references
@@ -144,24 +143,41 @@ def md(df: pd.DataFrame) -> str:
     return df.to_markdown(index=False, disable_numparse=True)
 
 
-def controller_table(study: dict) -> pd.DataFrame:
-    """Each controller of the study: its preset and every parameter that differs from its
-    class's defaults (the preset's values and the study's overrides), as it ran."""
-    from kmfbench import controllers
-    from kmfbench.errors import KmfbenchError
+def _leaves(d: dict, prefix: str = "") -> dict:
+    """A nested parameter mapping as dotted paths to its values: ``{"model.k": 4, ...}``."""
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(_leaves(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
 
+
+def _changed(values: dict, base: dict) -> str:
+    """The dotted paths whose value in ``values`` differs from ``base``, as ``path=value``."""
+    a, b = _leaves(values), _leaves(base)
+    return ", ".join(f"{k}={v}" for k, v in a.items() if k not in b or b[k] != v) or "-"
+
+
+def controller_table(study: dict, meta: dict) -> pd.DataFrame:
+    """Each controller of the study: its preset, the preset's values (where they differ from
+    the class defaults) and the study's own (where they differ from the preset), from
+    meta.json's record of each controller as it ran; a run recorded without one shows the
+    parameters the study lists."""
+    record = {c["label"]: c for c in meta.get("controllers", []) if "preset" in c}
     rows = []
     for spec in study.get("controllers", []):
-        name = spec.get("name", "")
-        try:
-            defaults = controllers.lookup(name)[0].Params().model_dump(mode="json")
-        except (KmfbenchError, pydantic.ValidationError):  # a controller not at hand here: every parameter
-            defaults = {}
+        name, label = spec.get("name", ""), spec.get("label") or spec.get("name", "")
         params = spec.get("params", {})
-        diff = {k: v for k, v in params.items() if k not in defaults or defaults[k] != v}
-        rows.append({"controller": spec.get("label") or name, "preset": name,
-                     "parameters set (others at their defaults)": ", ".join(f"{k}={v}" for k, v in diff.items())
-                     or "-"})
+        c = record.get(label)
+        if c is None:
+            rows.append({"controller": label, "preset": name, "the preset's values": "-",
+                         "the study's values": _changed(params, {})})
+            continue
+        rows.append({"controller": label, "preset": name,
+                     "the preset's values": _changed(c["preset"], c["defaults"]),
+                     "the study's values": _changed(c["params"], c["preset"])})
     return pd.DataFrame(rows)
 
 

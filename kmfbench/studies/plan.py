@@ -14,7 +14,6 @@ import copy
 import itertools
 import re
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +22,7 @@ import torch
 from kmfbench import contract, controllers, inputs, worlds
 from kmfbench.controllers.base import Controller, Params
 from kmfbench.errors import KmfbenchError
+from kmfbench.inputs import BUNDLED_STUDIES
 from kmfbench.robots import registry
 from kmfbench.robots.model import Robot, chain_point
 from kmfbench.studies.schema import ControllerSpec, Study, Task
@@ -168,7 +168,6 @@ def set_path(data: Any, path: str, value: Any) -> None:
 # ------------------------------------------------------------------------ plan
 
 
-BUNDLED_STUDIES = Path(str(resources.files("kmfbench") / "data" / "studies"))
 
 
 def study_path(path: str | Path) -> Path:
@@ -181,17 +180,6 @@ def study_path(path: str | Path) -> Path:
         raise KmfbenchError(f"no such file or bundled study (bundled: {', '.join(names)})"
                             + inputs.did_you_mean(str(p), names), source=str(p))
     return p
-
-
-def portable_name(source: str | Path) -> str:
-    """How to name a study file on another machine: a bundled study by its name (which
-    ``kmfbench run`` takes anywhere), any other file as it was given."""
-    p = Path(source)
-    try:
-        bundled = p.parent.resolve() == BUNDLED_STUDIES.resolve() and p.suffix == ".yaml"
-    except OSError:
-        bundled = False
-    return p.stem if bundled else str(source)
 
 
 def load(path: str | Path) -> tuple[Study, dict]:

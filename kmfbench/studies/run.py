@@ -27,6 +27,7 @@ import socket
 import subprocess
 import sys
 import time
+import warnings
 from collections.abc import Callable, Iterable
 from datetime import datetime, timezone
 from importlib import metadata
@@ -36,13 +37,14 @@ import numpy as np
 import torch
 import yaml
 
-from kmfbench import contract, worlds
+from kmfbench import contract, controllers, worlds
 from kmfbench.contract import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS, SUMMARY_COLUMNS
 from kmfbench.errors import KmfbenchError
+from kmfbench.inputs import portable_name
 from kmfbench.robots import registry
 from kmfbench.studies.cells import CellOutput, histogram_quantiles
 from kmfbench.studies.executors import CellFailure, run_local, run_processes, run_ray
-from kmfbench.studies.plan import Plan, cell_points, portable_name
+from kmfbench.studies.plan import Plan, cell_points
 
 SHARDS_DIR = ".shards"  #: per-shard distance histograms (traces: summary), merged at the end
 
@@ -304,14 +306,19 @@ def robot_files(plan: Plan) -> dict:
 
 def controller_record(plan: Plan) -> list[dict]:
     """Each controller of the study as it ran: its label, preset or class, whether it ran
-    sealed, and its complete parameters (the preset's, the study's and the class defaults)."""
+    sealed, its complete parameters (the preset's, the study's and the class defaults), the
+    preset's own and the class defaults (for the report's table)."""
     classes = {c.label: c.controller_class for c in plan.cells}
     out = []
     for spec, params in zip(plan.study.controllers, plan.params):
         cls = classes.get(spec.display)
+        with warnings.catch_warnings():  # an alias has warned when the study was planned
+            warnings.simplefilter("ignore", FutureWarning)
+            preset = controllers.params_for(spec.name)
         out.append({"label": spec.display, "name": spec.name,
                     "class": f"{cls.__module__}.{cls.__qualname__}" if cls is not None else None,
-                    "sealed": spec.sealed, "params": params.model_dump(mode="json")})
+                    "sealed": spec.sealed, "params": params.model_dump(mode="json"),
+                    "preset": preset.model_dump(mode="json"), "defaults": type(params)().model_dump(mode="json")})
     return out
 
 
