@@ -215,7 +215,7 @@ def test_bootstrap_is_seeded_and_covers_a_known_shift():
     assert comparing.bootstrap_median_diff(x, x + 10) == (lo, hi)
 
 
-def test_compare_refuses_runs_whose_cells_do_not_match(pair, tmp_path):
+def test_compare_leaves_out_the_cells_one_run_lacks_and_refuses_runs_that_share_none(pair, tmp_path):
     a, _ = pair
     other = tmp_path / "other"
     shutil.copytree(a, other)
@@ -223,9 +223,15 @@ def test_compare_refuses_runs_whose_cells_do_not_match(pair, tmp_path):
     r.loc[r["task"] == "reach", "task"] = "reach-far"
     r.to_csv(other / contract.RESULTS, index=False)
     code, out, err = cli("compare", a, other)
+    assert code == 0, err
+    assert [row["task"] for row in table_rows(out)] == ["random"]  # the shared cells only
+    assert "cells only in A, left out: " in out and "task reach" in out and "only in B" in out
+    r["task"] = "elsewhere"
+    r.to_csv(other / contract.RESULTS, index=False)
+    code, out, err = cli("compare", a, other)
     assert code == 2 and out == ""
     line, = err.strip().splitlines()
-    assert "do not match" in line and "task reach" in line and str(a / contract.RESULTS) in line
+    assert "do not match" in line and "task random" in line and str(a / contract.RESULTS) in line
     assert "Traceback" not in err
     r["dof_extra"] = 1
     r.drop(columns=["dof"]).to_csv(other / contract.RESULTS, index=False)
@@ -233,6 +239,27 @@ def test_compare_refuses_runs_whose_cells_do_not_match(pair, tmp_path):
     assert code == 2 and "column dof" in err and len(err.strip().splitlines()) == 1
     code, _, err = cli("compare", a, tmp_path / "nothing")
     assert code == 2 and "results.csv" in err and len(err.strip().splitlines()) == 1
+
+
+def test_mcnemar_is_the_exact_binomial_test_of_the_discordant_pairs():
+    # 1 target reached by A alone, 9 by B alone: 2 (C(10, 0) + C(10, 1)) / 2^10 = 22 / 1024
+    assert comparing.mcnemar(1, 9) == pytest.approx(22 / 1024, abs=1e-15)
+    assert comparing.mcnemar(9, 1) == comparing.mcnemar(1, 9)
+    assert comparing.mcnemar(0, 0) == 1.0 and comparing.mcnemar(5, 5) == 1.0
+
+
+def test_pairing_sees_a_shift_that_independent_samples_hide():
+    """Each target's steps in B are A's plus 2: paired, the interval of the median difference
+    is [2, 2]; the targets themselves spread from 5 to 145, so that two independent samples
+    of 40 cannot tell a shift of 2 from nothing."""
+    rng = np.random.default_rng(3)
+    ta = rng.integers(5, 146, 40).astype(float)
+    tb = ta + 2
+    ok = np.ones(40)
+    s_ci, t_ci = comparing.paired_bootstrap(ok, ok, ta, tb)
+    assert s_ci == (0.0, 0.0) and t_ci == (2.0, 2.0)
+    lo, hi = comparing.bootstrap_median_diff(ta, tb)
+    assert lo < 0 < hi
 
 
 def test_index_has_one_line_per_study_folder(pair, tmp_path):

@@ -1,13 +1,19 @@
-"""``kmfbench compare DIR_A DIR_B``: two runs' matching cells side by side.
+"""``kmfbench compare DIR_A DIR_B``: two runs' shared cells side by side, paired on their
+shared targets.
 
 Cells match on their identity columns (robot, controller, task, arrangement, dof and the
-sweep columns). For each cell: the success rates and the difference B - A with its 95 %
-Newcombe interval; the median steps (over all episodes, a failure counting the whole
-budget) and a seeded bootstrap 95 % interval of the difference of the medians; a verdict.
+sweep columns); the cells only one run has are left out and named. Within a cell, the
+episodes of the same ``seed`` (the same target, the same start) are pairs. For each cell:
+the success rates, the difference B - A with a paired bootstrap 95 % interval and the exact
+McNemar test on the pairs whose outcome differs; the median steps (over all episodes, a
+failure counting the whole budget) and a paired bootstrap 95 % interval of the difference
+of the medians; a verdict. A cell without shared targets is compared as two independent
+samples (Newcombe's interval, independent bootstraps) and marked so.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -26,7 +32,7 @@ RULE = ("B is **better** where the success interval of B - A lies above 0, or wh
         "and the interval of the steps difference lies below 0 (fewer steps); **worse** where the success "
         "interval lies below 0, or where it does not lie above 0 and the steps interval lies above 0; "
         "otherwise **no evidence of a change**. Each row is a separate 95 % test (no correction for the "
-        "number of rows); the two runs are taken as independent samples.")
+        "number of rows).")
 
 
 def _keys(run: Run) -> list[str]:
@@ -37,10 +43,9 @@ def _describe(key: tuple, cols: list[str]) -> str:
     return ", ".join(f"{c} {v if v != '' else '(none)'}" for c, v in zip(cols, key))
 
 
-def match(a: Run, b: Run) -> list[str]:
-    """The identity columns the two runs share; raises :class:`KmfbenchError` naming the
-    first mismatch (a column one run has and the other not, or a cell one run has and the
-    other not)."""
+def match(a: Run, b: Run) -> tuple[list[str], list[tuple], list[tuple], list[tuple]]:
+    """The identity columns, the cells both runs have, and those only A and only B have;
+    raises :class:`KmfbenchError` where a column is in one run only or no cell is shared."""
     ka, kb = _keys(a), _keys(b)
     if set(ka) != set(kb):
         only_a, only_b = sorted(set(ka) - set(kb)), sorted(set(kb) - set(ka))
@@ -49,14 +54,12 @@ def match(a: Run, b: Run) -> list[str]:
         raise KmfbenchError(f"the cells do not match: {side}", source=str(b.dir / contract.RESULTS),
                             field="columns")
     ca, cb = _cells(a, ka), _cells(b, ka)
-    for this, other, run, name in ((ca, cb, a, "A"), (cb, ca, b, "B")):
-        missing = [k for k in this if k not in other]
-        if missing:
-            other_run = b if run is a else a
-            raise KmfbenchError(f"the cells do not match: {len(missing)} of {name}'s {len(this)} cells are not in "
-                                f"{other_run.dir}, first: {_describe(missing[0], ka)}",
-                                source=str(run.dir / contract.RESULTS), field="cell")
-    return ka
+    shared = [k for k in ca if k in cb]
+    if not shared:
+        first = next(iter(ca))
+        raise KmfbenchError(f"the cells do not match: none of A's {len(ca)} cells is in {b.dir}, first: "
+                            f"{_describe(first, ka)}", source=str(a.dir / contract.RESULTS), field="cell")
+    return ka, shared, [k for k in ca if k not in cb], [k for k in cb if k not in ca]
 
 
 def _cells(run: Run, keys: list[str]) -> dict[tuple, pd.DataFrame]:
@@ -82,6 +85,31 @@ def bootstrap_median_diff(a: np.ndarray, b: np.ndarray, n: int = BOOTSTRAP, seed
     return float(lo), float(hi)
 
 
+def paired_bootstrap(sa: np.ndarray, sb: np.ndarray, ta: np.ndarray, tb: np.ndarray, n: int = BOOTSTRAP,
+                     seed: int = SEED, chunk: int = 200) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Percentile bootstrap 95 % intervals of mean(sb) - mean(sa) (success) and median(tb) -
+    median(ta) (steps), resampling the pairs (row i of each array is one target) together."""
+    rng = np.random.default_rng(seed)
+    ds, dt = [], []
+    for lo in range(0, n, chunk):
+        idx = rng.integers(0, len(sa), (min(chunk, n - lo), len(sa)))
+        ds.append(sb[idx].mean(1) - sa[idx].mean(1))
+        dt.append(np.median(tb[idx], axis=1) - np.median(ta[idx], axis=1))
+    s_lo, s_hi = np.percentile(np.concatenate(ds), [2.5, 97.5])
+    t_lo, t_hi = np.percentile(np.concatenate(dt), [2.5, 97.5])
+    return (float(s_lo), float(s_hi)), (float(t_lo), float(t_hi))
+
+
+def mcnemar(only_a: int, only_b: int) -> float:
+    """Exact two-sided McNemar p-value: of the pairs whose outcome differs, ``only_a`` reached
+    with A alone and ``only_b`` with B alone; a binomial test of them against one half."""
+    n = only_a + only_b
+    if n == 0:
+        return 1.0
+    tail = sum(math.comb(n, i) for i in range(min(only_a, only_b) + 1)) / 2 ** n
+    return min(1.0, 2 * tail)
+
+
 def verdict(success_ci: tuple[float, float], steps_ci: tuple[float, float]) -> str:
     """:data:`RULE`."""
     (s_lo, s_hi), (t_lo, t_hi) = success_ci, steps_ci
@@ -92,30 +120,43 @@ def verdict(success_ci: tuple[float, float], steps_ci: tuple[float, float]) -> s
     return "no evidence of a change"
 
 
-def compare_table(a: Run, b: Run) -> pd.DataFrame:
-    keys = match(a, b)
+def compare_table(a: Run, b: Run) -> tuple[pd.DataFrame, list[tuple], list[tuple], list[str]]:
+    """The shared cells' rows, the cells left out (only in A, only in B) and the columns."""
+    keys, shared, only_a, only_b = match(a, b)
     ca, cb = _cells(a, keys), _cells(b, keys)
     show = [c for c in keys if c == "controller" or pd.concat([a.results[c], b.results[c]]).nunique() > 1]
     rows = []
-    for key, ga in ca.items():
-        gb = cb[key]
+    for key in shared:
+        ga, gb = ca[key], cb[key]
         na, ka, nb, kb = len(ga), int(ga["success"].sum()), len(gb), int(gb["success"].sum())
-        s_ci = newcombe(kb, nb, ka, na)
-        sa, sb = ga["steps"].to_numpy(float), gb["steps"].to_numpy(float)
-        t_ci = bootstrap_median_diff(sa, sb)
+        pa = ga.drop_duplicates("seed").set_index("seed")
+        pb = gb.drop_duplicates("seed").set_index("seed")
+        common = [s for s in pa.index if s in pb.index]
         row = {c: v for c, v in zip(keys, key) if c in show}
+        row.update({"n A / B": f"{na} / {nb}", "success A %": f"{100 * ka / na:.0f}",
+                    "success B %": f"{100 * kb / nb:.0f}"})
+        sa, sb = ga["steps"].to_numpy(float), gb["steps"].to_numpy(float)
+        if common:
+            xa, xb = pa.loc[common, "success"].to_numpy(bool), pb.loc[common, "success"].to_numpy(bool)
+            ta, tb = pa.loc[common, "steps"].to_numpy(float), pb.loc[common, "steps"].to_numpy(float)
+            s_ci, t_ci = paired_bootstrap(xa.astype(float), xb.astype(float), ta, tb)
+            d_s, d_t = xb.mean() - xa.mean(), np.median(tb) - np.median(ta)
+            alone_a, alone_b = int((xa & ~xb).sum()), int((xb & ~xa).sum())
+            row.update({"paired": f"{len(common)}", "reached by A / B alone": f"{alone_a} / {alone_b}",
+                        "McNemar p": f"{mcnemar(alone_a, alone_b):.3g}"})
+        else:  # no shared target: two independent samples
+            s_ci, t_ci = newcombe(kb, nb, ka, na), bootstrap_median_diff(sa, sb)
+            d_s, d_t = kb / nb - ka / na, np.median(sb) - np.median(sa)
+            row.update({"paired": "0 (independent)", "reached by A / B alone": "-", "McNemar p": "-"})
         row.update({
-            "n A / B": f"{na} / {nb}",
-            "success A %": f"{100 * ka / na:.0f}",
-            "success B %": f"{100 * kb / nb:.0f}",
-            "B - A, points [95% CI]": f"{100 * (kb / nb - ka / na):+.0f} [{100 * s_ci[0]:+.0f}, {100 * s_ci[1]:+.0f}]",
+            "B - A, points [95% CI]": f"{100 * d_s:+.0f} [{100 * s_ci[0]:+.0f}, {100 * s_ci[1]:+.0f}]",
             "steps median A": f"{np.median(sa):.1f}",
             "steps median B": f"{np.median(sb):.1f}",
-            "B - A, steps [95% CI]": f"{np.median(sb) - np.median(sa):+.1f} [{t_ci[0]:+.1f}, {t_ci[1]:+.1f}]",
+            "B - A, steps [95% CI]": f"{d_t:+.1f} [{t_ci[0]:+.1f}, {t_ci[1]:+.1f}]",
             "verdict": verdict(s_ci, t_ci),
         })
         rows.append(row)
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows), only_a, only_b, keys
 
 
 def _provenance(run: Run) -> str:
@@ -148,20 +189,33 @@ def study_differences(a: Run, b: Run) -> list[str]:
             for k in sorted(set(fa) | set(fb)) if fa.get(k) != fb.get(k)]
 
 
+def _left_out(cells: list[tuple], keys: list[str], where: str) -> str | None:
+    if not cells:
+        return None
+    shown = "; ".join(_describe(k, keys) for k in cells[:3])
+    more = f" and {len(cells) - 3} more" if len(cells) > 3 else ""
+    return f"{len(cells)} cells only in {where}, left out: {shown}{more}."
+
+
 def compare(dir_a: str | Path, dir_b: str | Path) -> str:
-    """The comparison as markdown (raises :class:`KmfbenchError` where the cells do not match)."""
+    """The comparison as markdown (raises :class:`KmfbenchError` where no cell is shared)."""
     a, b = load_run(dir_a), load_run(dir_b)
-    table = compare_table(a, b)
+    table, only_a, only_b, keys = compare_table(a, b)
     diffs = study_differences(a, b)
     counts = table["verdict"].value_counts()
+    left = [x for x in (_left_out(only_a, keys, "A"), _left_out(only_b, keys, "B")) if x]
     lines = [f"# {a.study.get('name', a.dir.name)} (A) against {b.study.get('name', b.dir.name)} (B)", "",
              f"- A: {_provenance(a)}", f"- B: {_provenance(b)}", "",
              "What differs in the studies: " + ("; ".join(diffs) if diffs else "nothing (the same resolved study)")
              + ".", "",
-             "Per matching cell: success rates with the difference B - A in percentage points and its 95 % "
-             "interval (Newcombe's hybrid score); median steps over all episodes (a failure counts the whole "
-             f"budget) with the difference B - A and a percentile bootstrap 95 % interval ({BOOTSTRAP} "
-             f"resamples, seed {SEED}). {RULE}", "",
+             f"The cells both runs have: {len(table)}. " + (" ".join(left) if left else "None left out."), "",
+             "Per shared cell, paired on the targets both runs ran (the same `seed`: the same target and start): "
+             "success rates with the difference B - A in percentage points and a paired percentile bootstrap 95 % "
+             "interval, the targets reached by one run alone and the exact McNemar p-value on them; median steps "
+             "over all episodes (a failure counts the whole budget) with the difference B - A and its paired "
+             f"bootstrap 95 % interval ({BOOTSTRAP} resamples of the pairs, seed {SEED}). A cell without shared "
+             "targets is compared as two independent samples (Newcombe's hybrid score interval, independent "
+             f"bootstraps). {RULE}", "",
              md(table), "",
              f"{len(table)} cells: " + ", ".join(f"{counts.get(v, 0)} {v}" for v in
                                                  ("better", "worse", "no evidence of a change")) + ".",
