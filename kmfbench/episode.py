@@ -21,6 +21,7 @@ import torch
 from kmfbench import dq, seeding, worlds
 from kmfbench.contract import DEFAULT_BUDGET, DEFAULT_SIGMA
 from kmfbench.controllers.base import Context, Controller, Phase
+from kmfbench.errors import KmfbenchError
 from kmfbench.robots.model import Robot
 
 Tensor = torch.Tensor
@@ -154,7 +155,7 @@ def run(ep: Episodes, controller: Controller) -> Result:
         active = ~done
         if not active.any():
             break
-        cmd, phase = controller.act(obs, active)
+        cmd, phase = checked_act(controller, obs, active, len(ep.enabled))
         cmd = torch.where(active.unsqueeze(-1), cmd.to(dtype), torch.zeros_like(cmd, dtype=dtype))
         applied = world.actuate(cmd, active)
         obs = world.observe()
@@ -173,6 +174,43 @@ def run(ep: Episodes, controller: Controller) -> Result:
                   wall_s=time.perf_counter() - t_start,
                   handed="model" if ctx.model is not None else "structure" if ctx.structure is not None else "none",
                   diverged=diverged, model_kind=world.model_kind if ctx.model is not None else None)
+
+
+class ControllerError(KmfbenchError):
+    """A controller returned what the episode runner cannot use (a shape, a dtype, a NaN)."""
+
+
+def checked_act(controller: Controller, obs: Tensor, active: Tensor, m: int) -> tuple[Tensor, Tensor]:
+    """``controller.act``, its output checked: actions (B, m) floating point and finite in
+    the active rows, phases (B,) integers of :class:`Phase`; anything else is a
+    :class:`ControllerError` that names the controller, what it returned and what was due."""
+    name = type(controller).__name__
+    out = controller.act(obs, active)
+    if not (isinstance(out, tuple) and len(out) == 2):
+        raise ControllerError(f"{name}.act returned {type(out).__name__}, expected (actions, phases)")
+    cmd, phase = out
+    B = obs.shape[0]
+    if not isinstance(cmd, torch.Tensor) or tuple(cmd.shape) != (B, m) or not cmd.is_floating_point():
+        got = (f"a {cmd.dtype} tensor of shape {tuple(cmd.shape)}" if isinstance(cmd, torch.Tensor)
+               else type(cmd).__name__)
+        raise ControllerError(f"{name}.act returned actions as {got}, expected a floating-point tensor of shape "
+                              f"(B, m) = ({B}, {m})")
+    if not isinstance(phase, torch.Tensor) or tuple(phase.shape) != (B,) or phase.is_floating_point() \
+            or phase.dtype == torch.bool:
+        got = (f"a {phase.dtype} tensor of shape {tuple(phase.shape)}" if isinstance(phase, torch.Tensor)
+               else type(phase).__name__)
+        raise ControllerError(f"{name}.act returned phases as {got}, expected an integer tensor of shape (B,) = "
+                              f"({B},)")
+    bad = active & ~torch.isfinite(cmd).all(-1)
+    if bad.any():
+        raise ControllerError(f"{name}.act returned non-finite actions for {int(bad.sum())} active episode(s), "
+                              f"first row {int(torch.nonzero(bad)[0])}")
+    known = torch.tensor([int(p) for p in Phase], device=phase.device)
+    odd = active & ~torch.isin(phase, known)
+    if odd.any():
+        raise ControllerError(f"{name}.act returned phase {int(phase[odd][0])}, not one of "
+                              f"{', '.join(f'{p.name.lower()}={int(p)}' for p in Phase)}")
+    return cmd, phase.long()
 
 
 def end_reason(res: Result, b: int) -> str:

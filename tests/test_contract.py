@@ -85,7 +85,7 @@ README_RESULT_COLUMNS = """study, cell, robot, controller, arrangement,
   explore_steps, wall_s, discovery_steps, control_steps, ee_pos_err_mm, ee_rot_err_deg,
   start_dist, ee_start_dist, handed, end"""
 README_STEP_COLUMNS = "cell, seed, step, point, dist, pos_err_mm, rot_err_deg, phase"
-README_JOINT_COLUMNS = "cell, seed, step, joint, value"
+README_JOINT_COLUMNS = "cell, seed, step, joint, value, unit, physical, physical_unit"
 README_SUMMARY_COLUMNS = """cell, step, point, episodes, dist_q25,
   dist_median, dist_q75"""
 

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import torch
 import yaml
 from typer.testing import CliRunner
 
@@ -140,3 +141,44 @@ def test_a_controller_by_entry_point(user_folder, tmp_path, monkeypatch):
     path = study(tmp_path, name="fd", params={"dampng": 0.2})
     res = runner.invoke(app, ["validate", str(path)])
     assert res.exit_code == 2 and "unknown parameter 'dampng' of fd (did you mean 'damping'?)" in res.output
+
+
+@pytest.mark.parametrize("bad, words", [
+    (lambda obs, m: (torch.zeros(obs.shape[0], m + 1, dtype=obs.dtype), torch.full((obs.shape[0],), 2)),
+     "actions as a torch.float64 tensor of shape (2, 3), expected a floating-point tensor of shape (B, m) = (2, 2)"),
+    (lambda obs, m: (torch.zeros(obs.shape[0], m, dtype=torch.long), torch.full((obs.shape[0],), 2)),
+     "actions as a torch.int64 tensor"),
+    (lambda obs, m: (torch.zeros(obs.shape[0], m, dtype=obs.dtype), torch.full((obs.shape[0],), 2.0)),
+     "phases as a torch.float32 tensor of shape (2,), expected an integer tensor"),
+    (lambda obs, m: (torch.full((obs.shape[0], m), float("nan"), dtype=obs.dtype), torch.full((obs.shape[0],), 2)),
+     "non-finite actions for 2 active episode(s)"),
+    (lambda obs, m: (torch.zeros(obs.shape[0], m, dtype=obs.dtype), torch.full((obs.shape[0],), 7)),
+     "phase 7, not one of discovery=0, explore=1, control=2"),
+    (lambda obs, m: torch.zeros(obs.shape[0], m, dtype=obs.dtype), "returned Tensor, expected (actions, phases)"),
+])
+def test_a_controller_that_returns_the_wrong_shape_or_dtype_is_named(bad, words):
+    from kmfbench import episode
+    from kmfbench.controllers.base import Context, Controller
+    from kmfbench.controllers.base import Params as NoParams
+    from kmfbench.episode import ControllerError
+    from kmfbench.robots import registry
+
+    class Wrong(Controller):
+        Params = NoParams
+
+        def reset(self, obs, targets, ctx: Context):
+            self.m = ctx.n_actuators
+
+        def act(self, obs, active):
+            return bad(obs, self.m)
+
+        def observe(self, obs, applied, active):
+            pass
+
+    robot = registry.load("planar2")
+    q0 = torch.zeros(2, 2, dtype=torch.float64)
+    ep = episode.Episodes(robot=robot, points=[robot.end_link], q0=q0,
+                          targets=robot.fk(q0 + 0.5, [robot.end_link]), seeds=[0, 1], budget=5)
+    with pytest.raises(ControllerError) as info:
+        episode.run(ep, Wrong())
+    assert str(info.value).startswith("Wrong.act returned ") and words in str(info.value), str(info.value)
