@@ -1,6 +1,8 @@
 name: compare-controllers
-description: 'KMF beside its two baselines on every bundled robot: kmf (the tuned
-  default) and kmf-paper (the paper''s structure: k = 4, averaged), broyden (model-free
+description: 'KMF beside its peers on every bundled robot: kmf (the paper''s local
+  dual-quaternion models at their best) and kmf-paper (the paper as printed: k = 4,
+  averaged), screws (a model-learning planner: the product of exponentials from one
+  move per actuator, inverse kinematics on it, kmf where it fails), broyden (model-free
   Jacobian estimation, the strongest simple peer), and the model-based references
   oracle (inverse kinematics with the true model, then joint-space steps: the floor
   of the step counts) and oracle-servo (damped least squares with the true Jacobian).
@@ -11,112 +13,100 @@ description: 'KMF beside its two baselines on every bundled robot: kmf (the tune
   into the limits). Budget 150 steps.
 
   '
-notes: "**kmf against broyden.** kmf makes the discovery moves on every robot, reads\
-  \ them as the\nrobot's product of exponentials, solves inverse kinematics on it\
-  \ and moves along the\nstraight line in joint space to the solution (`kmfbench/controllers/kmf.py`,\
+notes: "**screws against broyden.** screws makes the discovery moves on every robot,\
+  \ reads them as the\nrobot's product of exponentials, solves inverse kinematics\
+  \ on it and moves along the\nstraight line in joint space to the solution (`kmfbench/controllers/screws.py`,\
   \ its docstring).\nSuccess with its Wilson 95 % interval, median steps over all\
-  \ episodes (a failure counting 150):\n\n- kmf reaches 100 % [96, 100] of the targets\
-  \ on every robot and arrangement but snake20 with\n  three points, 98 % [93, 99]\
-  \ (broyden 54 % [44, 63]): at least broyden's everywhere.\n- Its median steps are\
-  \ at most 0.8 x broyden's on ten of the twelve pairs: kmf9 14 against\n  25 (three\
-  \ points) and 14 against 26 (end effector); the Panda 13 against 18 (0.72 x) and\
-  \ 15\n  against 40; ur5 11 against 14 (0.79 x) and 11 against 17; iiwa14 12 against\
-  \ 20 and 13\n  against 34; snake20 26 against 123.5 and 27 against 41.5 (0.65 x).\n\
-  - The other two are planar2's, 6 against 6: both make the 2 discovery moves and\
-  \ then take\n  the planning oracle's 4 steps; 0.8 x broyden's is 4.8, fewer steps\
-  \ than the oracle's after\n  the two moves. The goal is met on every pair but planar2's,\
-  \ where no controller that\n  moves each actuator once before it knows the robot\
-  \ can meet it.\n- Where kmf's steps go: m discovery moves (one more where a limit\
-  \ stops one), then a median\n  5 control steps on kmf9, the Panda's three points,\
-  \ ur5 and iiwa14 with three points, 6 or\n  7 on iiwa14's, the Panda's and snake20's\
-  \ end effectors and snake20's three points: the\n  largest joint move of the plan\
-  \ at 0.2 rad per step, as the oracle's 5.\n\n**kmf-local against broyden** (the\
-  \ local models that kmf falls back on, the default before\nit; success with its\
-  \ Wilson 95 % interval; median steps over all episodes, a failure\ncounting 150):\n\
-  \n- kmf-local succeeds at least as often as broyden on every robot and arrangement,\
-  \ and more\n  often beyond the intervals on kmf9 (100 % with either arrangement\
-  \ against 87 and 88 %),\n  on the Panda's end effector (100 against 72 %) and iiwa14's\
-  \ (100 against 92 %), and on\n  snake20's end effector (100 % [96, 100] against\
-  \ 83 % [74, 89]) and with three points\n  (87 % [79, 92] against 54 % [44, 63]).\n\
+  \ episodes (a failure counting 150):\n\n- screws reaches 100 % [96, 100] of the\
+  \ targets on every robot and arrangement but two, 99 %\n  [95, 100] each: the Panda's\
+  \ end effector (broyden 73 % [64, 81]) and snake20 with three\n  points (broyden\
+  \ 54 % [44, 63]); at least broyden's everywhere. Each of the two misses one\n  target\
+  \ at the budget; the Panda's ends farther from it than it started (DQdist 0.35\n\
+  \  from 0.27).\n- Its median steps are at most 0.8 x broyden's on ten of the twelve\
+  \ pairs: kmf9 14 against\n  25 (three points) and 14 against 26 (end effector);\
+  \ the Panda 13 against 18 (0.72 x) and 14\n  against 40; ur5 11 against 14 (0.79\
+  \ x) and 11 against 17; iiwa14 12 against 20 and 13\n  against 32.5; snake20 26\
+  \ against 131.5 and 26.5 against 41.5 (0.64 x).\n- The other two are planar2's,\
+  \ 6 against 6: both make the 2 discovery moves and then take\n  the planning oracle's\
+  \ 4 steps; 0.8 x broyden's is 4.8, fewer steps than the oracle's after\n  the two\
+  \ moves. The goal is met on every pair but planar2's, where no controller that\n\
+  \  moves each actuator once before it knows the robot can meet it.\n- Where screws'\
+  \ steps go: m discovery moves, then a median 5 control steps on kmf9, ur5 and\n\
+  \  the three points of the Panda and iiwa14, 6 on the Panda's and iiwa14's end effectors\
+  \ and\n  snake20's three points, 6.5 on snake20's end effector: the largest joint\
+  \ move of the plan\n  at 0.2 rad per step, as the oracle's 5 (6 on the Panda's end\
+  \ effector).\n\n**kmf against broyden** (the local models that screws falls back\
+  \ on; success with its\nWilson 95 % interval; median steps over all episodes, a\
+  \ failure counting 150):\n\n- kmf succeeds at least as often as broyden on every\
+  \ robot and arrangement, and more\n  often beyond the interval of the difference\
+  \ (Newcombe) on kmf9 (100 % with either\n  arrangement against 87 and 88 %), on\
+  \ the Panda (100 against 73 % with the end effector,\n  against 92 % with three\
+  \ points), on iiwa14's end effector (100 against 92 %), and on\n  snake20's end\
+  \ effector (100 % [96, 100] against 82 % [73, 88]) and with three points\n  (90\
+  \ % [83, 94] against 54 % [44, 63]). Every failure of either ends at the budget.\n\
   - Its median steps are at most 0.8 x broyden's on two of the twelve pairs:\n  -\
   \ the Panda's end effector: 22 against 40 (0.55 x);\n  - snake20 with three points:\
-  \ 77 against 123.5 (0.62 x).\n\n  Elsewhere:\n  - 0.88 x on iiwa14's end effector\
-  \ (30 against 34; 26.5, 0.78 x, in this study's previous\n    run, commit e153928,\
-  \ without the posture damping);\n  - 0.92 x on kmf9's end effector (24 against 26);\n\
-  \  - equal on kmf9 and ur5 with three points and on planar2's end effector;\n  -\
-  \ 1.06 to 1.17 x on the Panda with three points (19 against 18), snake20's end effector\n\
-  \    (48 against 41.5), iiwa14 with three points (22 against 20), ur5's end effector\
-  \ (19\n    against 17) and planar2 with three points (7 against 6).\n- What the\
-  \ traces show (the phase columns of results.csv): broyden probes each actuator\n\
-  \  once (m steps). kmf-local does so where its local model needs every actuator's\
-  \ direction (m\n  <= 6 n: three points of these arms, planar2, ur5); where fewer\
-  \ suffice (an end effector\n  of more than 6 joints, snake20 with three points)\
-  \ it explores min(m, 6 n) orthogonal\n  steps instead, and it explores again after\
-  \ a prediction that missed. Where kmf-local takes\n  more steps it takes more control\
-  \ steps or re-explores:\n  - iiwa14 with three points: 7 probes, 1 exploration and\
-  \ 14.5 control steps, against\n    broyden's 7 probes and 13 control steps;\n  -\
-  \ ur5's end effector: 6 probes, 2 exploration and 11 control steps, against 6 and\
-  \ 11;\n  - snake20's end effector: 12 exploration (6 at the start) and 35 control\
-  \ steps,\n    against 20 probes and 21.5 control steps;\n  - iiwa14's end effector:\
-  \ 9 exploration (6 at the start) and 20 control steps, against 7\n    probes and\
-  \ 27 control steps.\n\n  The goal (kmf-local's success at least broyden's and its\
-  \ median steps at most 0.8 x broyden's\n  on every robot) is met for success, and\
-  \ for steps on two of the twelve robot and\n  arrangement pairs. On planar2 it cannot\
-  \ be: the oracle with the true model takes 4\n  steps, 0.67 x broyden's 6, and kmf-local's\
+  \ 79 against 131.5 (0.60 x).\n\n  Elsewhere:\n  - 0.83 x on iiwa14's end effector\
+  \ (27 against 32.5);\n  - 0.88 x on kmf9's end effector (23 against 26);\n  - equal\
+  \ on kmf9 with three points and on planar2 with either arrangement;\n  - 1.06 to\
+  \ 1.12 x on ur5's end effector (18 against 17) and three points (15 against 14),\n\
+  \    iiwa14 with three points (22 against 20), the Panda with three points (20 against\
+  \ 18)\n    and snake20's end effector (46.5 against 41.5).\n- What the traces show\
+  \ (the phase columns of results.csv, medians): broyden probes each\n  actuator once\
+  \ (m steps). kmf does so where its local model needs every actuator's\n  direction\
+  \ (m <= 6 n: three points of these arms, planar2, ur5); where fewer suffice (an\n\
+  \  end effector of more than 6 joints, snake20 with three points) it explores min(m,\
+  \ 6 n)\n  orthogonal steps instead, and it explores again after a prediction that\
+  \ missed. Where\n  kmf takes more steps it takes more control steps or re-explores:\n\
+  \  - ur5's end effector: 6 probes, 1.5 exploration and 11 control steps, against\
+  \ 6 and 11;\n  - ur5 with three points: 6 probes and 9 control steps, against 6\
+  \ and 8;\n  - iiwa14 with three points: 7 probes, 1 exploration and 13.5 control\
+  \ steps, against 7\n    and 13;\n  - the Panda with three points: 8 probes, 1 exploration\
+  \ and 11.5 control steps, against\n    8 and 10;\n  - snake20's end effector: 13\
+  \ exploration (6 at the start) and 33 control steps,\n    against 20 probes and\
+  \ 21.5 control steps.\n\n  The goal (kmf's success at least broyden's and its median\
+  \ steps at most 0.8 x broyden's\n  on every robot) is met for success, and for steps\
+  \ on two of the twelve robot and\n  arrangement pairs. On planar2 it cannot be:\
+  \ the oracle with the true model takes 4\n  steps, 0.67 x broyden's 6, and kmf's\
   \ 2 discovery moves leave it 2.8 for 0.8 x.\n\n**Positions first, ended on a stall.**\
-  \ kmf-local fits the translations alone until every point\nis within 0.2 m of its\
-  \ target's position, or until that phase stalls (its rule:\n`reports/panda-start`,\
-  \ its notes). In this study's previous run (commit ca5704b, the phase\nwithout that\
-  \ end), kmf-local took:\n\n- on iiwa14, 30.5 steps with the end effector and 26\
-  \ with three points (26.5 and 22 in\n  the run before this one, commit e153928;\
-  \ now, with the posture damping, 30 and 22);\n- on snake20, 52 with the end effector\
-  \ (at 100 %; 44 in commit e153928, now 48) and 91.5\n  with three points (at 79\
-  \ %; 79 steps at 79 % in commit e153928, now 77 at 87 %).\n\nElsewhere it moved\
-  \ by at most half a step. `reports/panda-start` and `reports/hyper-redundancy`\n\
-  (kmf-local-positions-until-reach) measure the same choice side by side.\n\n**Exploration\
-  \ instead of discovery** (kmf-local-with-discovery: kmf-local moving each actuator\
-  \ once to\nlearn S, then fitting the latest m + 3 observations). kmf-local's fused\
-  \ fit needs S only to\nchoose the point whose actuators it moves, and on a chain\
-  \ the last point moves with every\nactuator. Where m > 6 n kmf-local therefore makes\
-  \ no discovery moves but explores min(m, 6 n)\northogonal steps (as many as a local\
-  \ model of n points' displacements can use) and fits\nthe latest min(m, 6 n) + 3\
-  \ observations. Against kmf-local-with-discovery:\n\n- snake20's end effector: 100\
-  \ % in 48 steps against 99 % in 72.5;\n- snake20 with three points: 87 against 82\
-  \ %, 77 against 80 steps;\n- kmf9's end effector 24 against 28 steps, the Panda's\
-  \ 22 against 24, iiwa14's 30 against\n  27.\n\nWhere m <= 6 n nothing changes.\n\
-  \n**The action damping** (kmf-local-undamped: kmf-local without it). kmf-local adds\
-  \ the size of the actuation\nits weights give to DQreg's objective (0.01 relative),\
-  \ as damped least squares does with a\nJacobian. Without it kmf-local reaches 99\
-  \ % [95, 100] of snake20's targets with the end effector\nand 84 % [76, 90] with\
-  \ three points (100 and 87 % with it; in this study's previous run,\ncommit e153928,\
-  \ without the posture damping, 90 and 78 % against 100 and 79 %). On the\nother\
-  \ cells the two reach the same targets, within 1.5 steps of each other (the Panda's\
-  \ end\neffector: 23 against 22; iiwa14's: 28.5 against 30). Near a\ntarget, a local\
-  \ model fitted to the recent moves credits moves along a redundant robot's\nself-motion\
-  \ with displacements they do not make; the damping keeps such moves small\n(`reports/precision`,\
-  \ `benchmarks/near_target_steps.py`). kmf-local makes it relative to the\nlocal\
-  \ model's gain over the min(m, 6 n) directions that move the points, m / min(m,\
-  \ 6 n)\ntimes what it is relative to the gain over all m actuators (`reports/hyper-redundancy`,\n\
-  kmf-local-damped-over-all-actuators). Against this study's previous run (commit\
-  \ e4718a2, the\ndamping over all actuators) the end effectors of kmf9, snake20 and\
-  \ iiwa14 moved by a\nstep at most (24 against 23, 44 against 45, 26.5 against 27)\
-  \ and snake20 with three\npoints (20 / 18 times the damping) reached 79 % where\
-  \ it reached 84 %; on 100 other\ntargets of that cell (one-off runs, seed 11) both\
-  \ reach 85 %.\n\n**The posture damping** (`reports/hyper-redundancy`: kmf-local\
-  \ damps where the actuation takes\nthe robot, measured from where it started, 0.02\
-  \ times (m - r) / r, r = min(m, 6 n), fading\nwithin DQdist 0.15 of the target).\
-  \ It is 0 where the points take every direction (three\npoints on every arm here,\
-  \ ur5's and planar2's end effectors: those cells are unchanged) and\n1/6, 0.5 and\
-  \ 2.33 for the end effectors of the 7-joint arms, kmf9 and snake20. Against this\n\
-  study's previous run (commit e153928, without it): snake20 with three points 79\
-  \ -> 87 %,\n79 -> 77 steps; snake20's end effector 44 -> 48 steps, iiwa14's 26.5\
-  \ -> 30, kmf9's and the\nPanda's the same medians (24, 22), all at 100 %. On 100\
-  \ other targets (one-off runs, seed\n11) with and without it: snake20's end effector\
-  \ 100 % in 55 steps against 96 % in 47,\nwith three points 86 % in 78 against 85\
-  \ % in 85; kmf9's, the Panda's and iiwa14's end\neffectors 25, 22 and 26 steps against\
-  \ 23, 22 and 25, all at 100 %. It costs the end\neffectors of redundant arms up\
-  \ to 3.5 steps here, and buys the snakes' targets\n(`reports/hyper-redundancy`:\
-  \ snake50 with three points 82 -> 98 %).\n"
+  \ kmf fits the translations alone until every point\nis within 0.2 m of its target's\
+  \ position, or until that phase stalls (its rule:\n`reports/panda-start`, its notes).\
+  \ `reports/panda-start` and `reports/hyper-redundancy`\n(kmf-positions-until-reach)\
+  \ measure the choice side by side.\n\n**Exploration instead of discovery** (kmf-with-discovery:\
+  \ kmf moving each actuator once to\nlearn S, then fitting the latest m + 3 observations).\
+  \ kmf's fused fit needs S only to\nchoose the point whose actuators it moves, and\
+  \ on a chain the last point moves with every\nactuator. Where m > 6 n kmf therefore\
+  \ makes no discovery moves but explores min(m, 6 n)\northogonal steps (as many as\
+  \ a local model of n points' displacements can use) and fits\nthe latest min(m,\
+  \ 6 n) + 3 observations. Against kmf-with-discovery:\n\n- snake20's end effector:\
+  \ 100 % in 46.5 steps against 99 % in 71.5;\n- snake20 with three points: 90 against\
+  \ 80 %, 79 against 81.5 steps;\n- kmf9's end effector 23 against 28 steps, the Panda's\
+  \ 22 against 23, iiwa14's 27 against\n  27.\n\nWhere m <= 6 n the two run the same\
+  \ episodes.\n\n**The action damping** (kmf-undamped: kmf without it). kmf adds the\
+  \ size of the actuation\nits weights give to DQreg's objective (0.01 relative),\
+  \ as damped least squares does with a\nJacobian, relative to the local model's gain\
+  \ over the min(m, 6 n) directions that move the\npoints (`reports/hyper-redundancy`,\
+  \ kmf-damped-over-all-actuators). Without it kmf reaches\nas many targets on every\
+  \ cell (snake20: 100 % with the end effector, 90 % [83, 94] with\nthree points,\
+  \ where each reaches 1 target the other misses) in as many steps or more:\nsnake20\
+  \ 49.5 against 46.5 (end effector) and 84.5 against 79; kmf9's end effector 26\n\
+  against 23; the Panda 24 against 22 and 22 against 20; within half a step elsewhere.\
+  \ Near a\ntarget a local model credits moves along a redundant robot's self-motion\
+  \ with\ndisplacements they do not make (`reports/precision`, `benchmarks/near_target_steps.py`).\n\
+  \n**The posture damping** (`reports/hyper-redundancy`: kmf damps where the actuation\
+  \ takes\nthe robot, measured from where it started, 0.02 times (m - r) / r, r =\
+  \ min(m, 6 n), fading\nwithin DQdist 0.15 of the target). It is 0 where the points\
+  \ take every direction (three\npoints on every robot here but snake20, where it\
+  \ is 0.11; ur5's and planar2's end\neffectors) and 1/6, 0.5 and 2.33 for the end\
+  \ effectors of the 7-joint arms, kmf9 and\nsnake20. `reports/hyper-redundancy` measures\n\
+  it: without it snake50 reaches 79 % [70, 86] of the targets with three points (kmf:\
+  \ 96 %).\n\nMoved since the previous run: kmf on iiwa14's end effector 30 -> 27\
+  \ steps and on snake20\nwith three points 77 -> 79 (87 -> 90 %); kmf-undamped on\
+  \ kmf9's end effector 24 -> 26 steps\nand on snake20 99 -> 100 % (end effector)\
+  \ and 84 -> 90 % (three points); kmf-paper on kmf9's\nend effector 70 -> 60 % (54\
+  \ -> 67 steps), iiwa14's 56 -> 46 % (59.5 -> 150 steps), the\nPanda's 52 -> 54 steps\
+  \ and its three points 96.5 -> 102; broyden on snake20 with three\npoints 123.5\
+  \ -> 131.5 steps (54 % in both).\n"
 seed: 0
 robots:
 - kmf9
@@ -126,273 +116,204 @@ robots:
 - ur5
 - iiwa14
 controllers:
+- name: screws
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    delta: 0.05
+    plan: true
+    reidentify: 1
+  sealed: false
 - name: kmf
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: screws
-    screws_damping: 0.2
-    plan: true
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
     discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  label: kmf-local-undamped
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
+- name: kmf
+  label: kmf-undamped
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
     discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.0
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  label: kmf-local-with-discovery
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
+- name: kmf
+  label: kmf-with-discovery
   params:
-    k: 4
-    k_over_actuators: 3
-    k_over_rank: null
-    combine: fused
-    delta: 0.05
-    explore_steps: 0
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
     discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: 3
+      k_over_rank: null
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: 0
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
 - name: kmf-paper
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: averaged
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
     discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: averaged
+      fused_loss: null
+      averaging: null
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
+  sealed: false
 - name: broyden
   params:
-    probe: 0.02
     step: 0.15
-    damping: 0.1
-    max_action: 0.2
-    alpha: 1.0
     interpolation: decoupled
+    max_action: 0.2
+    damping: 0.1
     position_first: null
     position_patience: 4
+    probe: 0.02
+    alpha: 1.0
+  sealed: false
 - name: oracle
   params:
     restarts: 8
@@ -401,15 +322,17 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+  sealed: false
 - name: oracle-servo
   params:
     step: 0.15
-    damping: 0.2
-    max_action: 0.2
     interpolation: decoupled
-    feedback: camera
+    max_action: 0.2
+    damping: 0.2
     position_first: null
     position_patience: 4
+    feedback: camera
+  sealed: false
 tasks:
 - name: random-targets
   targets:
@@ -424,6 +347,14 @@ sigma: 0.03
 noise:
   mm: 0.0
   deg: 0.0
+world:
+  name: kinematic
+actuation:
+  gain_error: 0.0
+  noise: 0.0
+  backlash: 0.0
+camera: world
+actuators: listed
 limits: auto
 sweep:
   arrangement:

@@ -8,493 +8,387 @@ description: 'The robots the paper is about: the 20- and 50-joint snakes (the km
   steps with their quartiles.
 
   '
-notes: "**kmf: the screws of its discovery moves.** kmf moves each of the snake's\
+notes: "**screws: the screws of its discovery moves.** screws moves each of the snake's\
   \ joints once (20 or\n50 steps), reads the moves as the snake's product of exponentials,\
   \ solves inverse\nkinematics on it and moves along the straight line in joint space\
   \ to the solution. Success\nwith its Wilson 95 % interval, median steps [quartiles],\
   \ end effector against three points:\n\n- snake20: 100 % [96, 100], 24 [23, 25]\
-  \ against 100 % [96, 100], 23 [23, 23];\n- snake50: 100 % [96, 100], 54 [53, 57.25]\
-  \ against 100 % [96, 100], 54 [54, 56].\n\nThe goal of 95 % is met on both snakes\
+  \ against 100 % [96, 100], 23 [23, 23];\n- snake50: 100 % [96, 100], 54 [53, 57]\
+  \ against 100 % [96, 100], 54 [54, 55].\n\nThe goal of 95 % is met on both snakes\
   \ with both arrangements, every Wilson lower bound at\n96 %. The control steps after\
   \ the moves number a median 3 to 4 (the oracle's 2 and 3), so\nthe discovery moves\
   \ are nearly all of it. Three points minus end effector (the difference of\nthe\
   \ medians with a percentile bootstrap 95 % interval, 2,000 resamples): snake20 -1\
   \ [-1, 0],\nsnake50 0 [-1, +1]. More points do not take fewer steps, nor more: with\
-  \ a model of the\nwhole robot, kmf's steps are the moves and the largest joint move\
-  \ of the plan, whatever the\npoints. The paragraphs below measure kmf-local (the\
-  \ local models kmf falls back on, the\ndefault before it).\n\n**Do more control\
-  \ points take fewer steps?** Success with its Wilson 95 % interval, then\nthe median\
-  \ steps [quartiles] over all episodes, end effector against three points:\n\n- snake20,\
-  \ kmf-local: 100 % [96, 100], 23.5 [19, 31.25] against 100 % [96, 100], 42.5 [30.75,\n\
-  \  50.25]; broyden: 90 % [83, 94], 31 against 95 % [89, 98], 39.\n- snake50, kmf-local:\
-  \ 99 % [95, 100], 58 [48.75, 73] against 98 % [93, 99], 81 [72.75, 95];\n  broyden\
-  \ 67 % [57, 75], 79.5 against 56 % [46, 65], 130.5.\n- kmf-local explores min(m,\
-  \ 6 n) orthogonal steps at the start (6 for the end effector, 18 for\n  three points)\
-  \ and fits the latest min(m, 6 n) + 3 observations (9 or 21); it explores\n  again\
-  \ where a prediction misses (a median 8 and 21 exploration steps in all on snake20,\n\
-  \  10 and 30 on snake50).\n- The difference of the median steps, three points minus\
-  \ end effector, over all\n  episodes (a failure counting 150), with a percentile\
-  \ bootstrap 95 % interval (2,000\n  resamples, as `kmfbench compare`): snake20,\
-  \ kmf-local +19 [+15, +22] and broyden +8 [+4.5,\n  +14]; snake50, kmf-local +23\
-  \ [+18, +31] and broyden +51 [+24, +75.5]. Every interval lies\n  above zero.\n\
-  - The paper's claim does not show here: three points take more steps than the end\n\
-  \  effector alone on both snakes, with both model-free controllers (kmf-local's\
-  \ local model of\n  three points has 18 displacement dimensions to identify, the\
-  \ end effector's 6). The\n  goal of 95 % for kmf-local is met on both snakes with\
-  \ both arrangements (snake50: 99 % and\n  98 %). On other targets of this kind (one-off\
-  \ runs) snake50 reached 98 % with the end\n  effector and 93 % with three points\
-  \ (100 targets, seed 11; 98 and 74 % without the\n  posture damping below), and\
-  \ 98.5 and 95.5 % (200 targets, seed 13; 99 and 82 % without\n  it).\n- Where snake50's\
-  \ three-point steps go (`python benchmarks/model_miss.py --study\n  hyper-redundancy\
-  \ --cell 28 --episodes 100`, its first 100 targets, grouped by the worst\n  point's\
-  \ DQdist before a step): kmf-local spends 51.1 steps per episode beyond 0.3, 14.9\
-  \ between\n  0.1 and 0.3 and 19.9 within 0.1, the servo with the true Jacobian 10.9,\
-  \ 1.6 and 9.9 (93 %\n  reached). kmf-local's local model misses a control step's\
-  \ displacement by a median 0.48 of it\n  beyond 0.3 and 1.60 within 0.1; a least-squares\
-  \ Jacobian on the same 21 neighbours\n  misses as much (0.46 and 1.49), the true\
-  \ Jacobian's first order 0.03 and 0.05: 21\n  observations of 50 actuators do not\
-  \ hold the directions its steps take.\n\n**The posture damping** (kmf-local-without-posture-damping:\
-  \ kmf-local without it). kmf-local damps, beside\nthe actuation's size, where the\
-  \ actuation takes the robot, measured from where it started\n(`posture`: 0.02 times\
-  \ (m - r) / r, r = min(m, 6 n), relative as the action damping, and\nfading in proportion\
-  \ to the square of the distance left within DQdist 0.15 of the target).\nWithout\
-  \ it snake50 reaches 82 % [73, 88] of the targets with three points, in 91.5 steps\n\
-  (kmf-local: 98 %, in 81), and 99 % with the end effector, in 48 steps (kmf-local:\
-  \ 99 %, in 58: the\ndamping costs the end effector 10 steps). On snake20 the two\
-  \ are within a step of each\nother at the same success. kmf-local's local model,\
-  \ fitted to 21 recent moves of 50 actuators,\ncredits self-motion with displacements\
-  \ it does not make, and without the damping the snake\ndrifts, step by small step,\
-  \ into coils far from the targets' joint vectors (within 0.5\nrad): 40 of the 100\
-  \ three-point episodes end with a joint beyond 1 rad, the 18 failures at\na median\
-  \ largest joint of 1.72 rad; with it 14 do, at a median largest joint of 0.79 rad\n\
-  over all episodes (one-off runs of these cells). (m - r) / r makes the damping 0\
-  \ where the\npoints take every direction (kmf9, the Panda, iiwa14 and ur5 with three\
-  \ points, ur5's end\neffector: those episodes are unchanged), 1/6 for a 7-joint\
-  \ arm's end effector, 0.11 for\nsnake20's three points, 1.78 for snake50's and 7.3\
-  \ for snake50's end effector. Its weight\nand taper were chosen on snake50's three\
-  \ points, here and on the seed-11 targets, with\nkmf9's, the Panda's and snake20's\
-  \ end effectors (`reports/compare-controllers`,\n`reports/precision`) as the check\
-  \ that no other cell loses targets. The damping holds the\nrobot near where it started,\
-  \ not near the targets' joint vectors: from a start pose drawn\nas the targets are\
-  \ (joints uniform in [-0.5, 0.5] rad, seed 5; one-off runs, 100 targets of\nseed\
-  \ 3), with and without it, snake50 reached 97 and 93 % with the end effector and\
-  \ 78 and\n55 % with three points, snake20 100 and 95 %, 100 and 99 % (targets farther\
-  \ from the start\nin joint space are harder for both).\n\n**The damping relative\
-  \ to the directions that move the points** (kmf-local-damped-over-all-actuators:\n\
-  kmf-local with `damping_scale: actuators`, its action damping relative to the local\
-  \ model's mean\nsquared gain over all m actuator directions, where kmf-local's is\
-  \ relative to the gain over the\nmin(m, 6 n) directions that move the points, m\
-  \ / min(m, 6 n) times as large): on snake50\nit reaches 99 % [95, 100] with the\
-  \ end effector and 96 % [90, 98] with three points, in\n57.5 and 86 steps (kmf-local:\
-  \ 99 and 98 %, in 58 and 81). Over all actuators, a 50-joint snake's\nend effector\
-  \ is damped 6/50 as much as a 6-joint arm's with the same gains. In this study's\n\
-  previous run (commit e153928, without the posture damping) it reached 91 and 75\
-  \ %, kmf-local 99\nand 82 %: with the posture damping, which holds the snake near\
-  \ its start, the action\ndamping's scale matters less. On snake20 the two are within\
-  \ a step of each other at the\nsame success.\n\n**Positions first, ended on a stall**\
-  \ (kmf-local-positions-until-reach: kmf-local whose positions-first\nphase lasts\
-  \ until every point is within 0.2 m of its target's position; kmf-local also ends\
-  \ it\nwhen it stalls, `reports/panda-start`): on snake50 it reaches 95 % [89, 98]\
-  \ with the end\neffector and 91 % [84, 95] with three points, in 80.5 and 97.5 steps\
-  \ (kmf-local: 99 and 98 %, in\n58 and 81). On snake20 the two are within a step\
-  \ of each other, at 99 and 100 %.\n\n**Exploration instead of discovery** (kmf-local-with-discovery:\
-  \ kmf-local moving each actuator once,\nthen fitting the latest m + 3 observations):\
-  \ on snake50 it reaches 23 % [16, 32] with the\nend effector and 50 % [40, 60] with\
-  \ three points, in 150 and 150 steps; on snake20 100 and\n100 %, in 47 and 40 steps.\
-  \ Its 50 discovery moves cost a third of the budget, and its 53\nneighbours span\
-  \ a path too long for one linear model: one-off runs of an earlier kmf-local (its\n\
-  positions-first phase without the stall rule) with S given (no moves) but the same\
-  \ 53\nneighbours reached 70 and 57 % of snake50's targets, with 20 neighbours 88\
-  \ and 63 %. kmf-local's\nfused fit needs S only to choose its point, and on a chain\
-  \ the last point moves with every\nactuator: where m > 6 n it makes no discovery\
-  \ moves.\n\n**The action damping** (kmf-local-undamped: kmf-local without it, with\
-  \ the posture damping):\nsnake20's end effector 100 % without it and with it; snake50's\
-  \ 98 % [93, 99] and 99 %;\nwith three points 100 and 93 % [86, 97] without it (100\
-  \ and 98 % with it). In this study's\nprevious run (commit e153928, without the\
-  \ posture damping) the undamped end effector\nreached 96 % on snake20 and 78 % on\
-  \ snake50, with three points 98 and 55 %: its failures\nthen stalled near the target,\
-  \ moving the snake along its self-motion (`python\nbenchmarks/near_target_steps.py\
-  \ --report reports/hyper-redundancy --sigma 0.03 --near 0.1`\nmeasures that part\
-  \ of the actuation against the true Jacobian). The posture damping keeps\nsuch moves\
-  \ small as well: kmf-local-undamped's end effector now fails 2 of snake50's targets,\n\
-  one of them within 0.1 of it.\n"
+  \ a model of the\nwhole robot, screws' steps are the moves and the largest joint\
+  \ move of the plan, whatever the\npoints. The paragraphs below measure kmf (the\
+  \ local models screws falls back on).\n\n**Do more control points take fewer steps?**\
+  \ Success with its Wilson 95 % interval, then\nthe median steps [quartiles] over\
+  \ all episodes, end effector against three points:\n\n- snake20, kmf: 100 % [96,\
+  \ 100], 24 [18.75, 31.25] against 100 % [96, 100], 39 [32,\n  47.25]; broyden: 90\
+  \ % [83, 94], 31 against 94 % [88, 97], 39.\n- snake50, kmf: 100 % [96, 100], 60\
+  \ [45, 70.25] against 96 % [90, 98], 83 [68, 101.5];\n  broyden 67 % [57, 75], 79.5\
+  \ against 58 % [48, 67], 125.5.\n- kmf explores min(m, 6 n) orthogonal steps at\
+  \ the start (6 for the end effector, 18 for\n  three points) and fits the latest\
+  \ min(m, 6 n) + 3 observations (9 or 21); it explores\n  again where a prediction\
+  \ misses (a median 8 and 20.5 exploration steps in all on\n  snake20, 10 and 31\
+  \ on snake50).\n- The difference of the median steps, three points minus end effector,\
+  \ over all\n  episodes (a failure counting 150), with a percentile bootstrap 95\
+  \ % interval (2,000\n  resamples, as `kmfbench compare`): snake20, kmf +15 [+11,\
+  \ +19.5] and broyden +8 [+4.5,\n  +14]; snake50, kmf +23 [+18, +33] and broyden\
+  \ +46 [+23, +73]. Every interval lies\n  above zero.\n- The paper's claim does not\
+  \ show here: three points take more steps than the end\n  effector alone on both\
+  \ snakes, with both model-free controllers (kmf's local model of\n  three points\
+  \ has 18 displacement dimensions to identify, the end effector's 6). The\n  goal\
+  \ of 95 % for kmf is met on both snakes with both arrangements (snake50: 100 % and\n\
+  \  96 %, the latter's lower bound 90 %). kmf's 4 failures on snake50's three points\
+  \ all end\n  at the budget, from targets farther than its successes' (start DQdist\
+  \ a median 1.87\n  against 1.29); `python benchmarks/model_miss.py --study hyper-redundancy\
+  \ --cell 28\n  --episodes 100` measures how far its local model misses its steps\
+  \ there.\n\n**The posture damping** (kmf-without-posture-damping: kmf without it).\
+  \ kmf damps, beside\nthe actuation's size, where the actuation takes the robot,\
+  \ measured from where it started\n(`posture`: 0.02 times (m - r) / r, r = min(m,\
+  \ 6 n), relative as the action damping, and\nfading in proportion to the square\
+  \ of the distance left within DQdist 0.15 of the target).\nWithout it snake50 reaches\
+  \ 79 % [70, 86] of the targets with three points, in 100 steps\n(kmf: 96 %, in 83),\
+  \ and 94 % [88, 97] with the end effector, in 47.5 steps (kmf: 100 %, in\n60: the\
+  \ damping costs the end effector 12.5 steps and buys 6 targets); of kmf's targets\
+  \ it\nmisses 17 and 6 and reaches none that kmf misses. On snake20 the two are within\
+  \ 1.5 steps\nof each other at 100 %. (m - r) / r makes the damping 0 where the points\
+  \ take every\ndirection (kmf9, the Panda, iiwa14 and ur5 with three points, ur5's\
+  \ end effector), 1/6 for\na 7-joint arm's end effector, 0.11 for snake20's three\
+  \ points, 1.78 for snake50's and 7.3\nfor snake50's end effector. It holds the robot\
+  \ near where it started, not near the\ntargets' joint vectors.\n\n**The damping\
+  \ relative to the directions that move the points** (kmf-damped-over-all-actuators:\n\
+  kmf with `damping: {scale: actuators}`, its action damping relative to the local\
+  \ model's\nmean squared gain over all m actuator directions, where kmf's is relative\
+  \ to the gain over\nthe min(m, 6 n) directions that move the points, m / min(m,\
+  \ 6 n) times as large): on\nsnake50 it reaches 99 % [95, 100] with the end effector\
+  \ and 94 % [88, 97] with three\npoints, in 56.5 and 87.5 steps (kmf: 100 and 96\
+  \ %, in 60 and 83). Over all actuators, a\n50-joint snake's end effector is damped\
+  \ 6/50 as much as a 6-joint arm's with the same\ngains. On snake20 the two are within\
+  \ a step of each other at the same success.\n\n**Positions first, ended on a stall**\
+  \ (kmf-positions-until-reach: kmf whose positions-first\nphase lasts until every\
+  \ point is within 0.2 m of its target's position; kmf also ends it\nwhen it stalls,\
+  \ `reports/panda-start`): on snake50 it reaches 95 % [89, 98] with the end\neffector\
+  \ and 85 % [77, 91] with three points, in 81 and 104 steps (kmf: 100 and 96 %, in\n\
+  60 and 83); its 5 end-effector failures start nearer their targets than its successes\n\
+  (DQdist 0.63 against 1.40) and end at the budget at DQdist 0.49. On snake20 the\
+  \ two are\nwithin a step of each other, at 100 %.\n\n**Exploration instead of discovery**\
+  \ (kmf-with-discovery: kmf moving each actuator once,\nthen fitting the latest m\
+  \ + 3 observations): on snake50 it reaches 19 % [13, 28] with the\nend effector\
+  \ and 52 % [42, 62] with three points, in 150 and 149 steps; on snake20 100 and\n\
+  100 %, in 47 and 40 steps. Its 50 discovery moves cost a third of the budget, and\
+  \ it fits\n53 observations to kmf's 9 or 21. kmf's fused fit needs S only to choose\
+  \ its point, and on\na chain the last point moves with every actuator: where m >\
+  \ 6 n it makes no discovery\nmoves.\n\n**The action damping** (kmf-undamped: kmf\
+  \ without it, with the posture damping): snake20\n100 % with either arrangement\
+  \ without it and with it, in 24 and 41 steps (kmf: 24 and 39);\nsnake50's end effector\
+  \ 100 % without it and with it, in 55.5 steps (kmf: 60); with three\npoints 95 %\
+  \ [89, 98] without it, 96 % with it, in 87.5 and 83 steps (`python\nbenchmarks/near_target_steps.py\
+  \ --report reports/hyper-redundancy --sigma 0.03 --near 0.1`\nmeasures the actuation\
+  \ along the self-motion against the true Jacobian).\n\nMoved since the previous\
+  \ run: kmf on snake50 58 -> 60 steps (end effector, 99 -> 100 %) and\n81 -> 83 (three\
+  \ points, 98 -> 96 %), on snake20 with three points 42.5 -> 39;\nkmf-without-posture-damping\
+  \ on snake50's end effector 99 -> 94 %, its three points 91.5 ->\n100 steps, snake20's\
+  \ 42 -> 40; kmf-positions-until-reach on snake50's three points 97.5 ->\n104 steps\
+  \ (91 -> 85 %), snake20's 43 -> 39.5 and its end effector 99 -> 100 %;\nkmf-damped-over-all-actuators\
+  \ on snake20's three points 42.5 -> 39.5; kmf-undamped on\nsnake50's end effector\
+  \ 98 -> 100 %; broyden on snake50's three points 130.5 -> 125.5.\n"
 seed: 0
 robots:
 - snake20
 - snake50
 controllers:
+- name: screws
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    delta: 0.05
+    plan: true
+    reidentify: 1
+  sealed: false
 - name: kmf
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
+    discovery: auto
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
+- name: kmf
+  label: kmf-undamped
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    discovery: auto
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
+- name: kmf
+  label: kmf-damped-over-all-actuators
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    discovery: auto
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: actuators
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
+- name: kmf
+  label: kmf-without-posture-damping
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    discovery: auto
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: 0.8
+  sealed: false
+- name: kmf
+  label: kmf-positions-until-reach
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    discovery: auto
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: null
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
+- name: kmf
+  label: kmf-with-discovery
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
     discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: screws
-    screws_damping: 0.2
-    plan: true
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  label: kmf-local-undamped
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.0
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  label: kmf-local-damped-over-all-actuators
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: actuators
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  label: kmf-local-without-posture-damping
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.0
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  label: kmf-local-positions-until-reach
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: null
-    position_ridge: 1.0
-    discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  label: kmf-local-with-discovery
-  params:
-    k: 4
-    k_over_actuators: 3
-    k_over_rank: null
-    combine: fused
-    delta: 0.05
-    explore_steps: 0
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: 3
+      k_over_rank: null
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: 0
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
 - name: broyden
   params:
-    probe: 0.02
     step: 0.15
-    damping: 0.1
-    max_action: 0.2
-    alpha: 1.0
     interpolation: decoupled
+    max_action: 0.2
+    damping: 0.1
     position_first: null
     position_patience: 4
+    probe: 0.02
+    alpha: 1.0
+  sealed: false
 - name: oracle
   params:
     restarts: 8
@@ -503,6 +397,7 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+  sealed: false
 tasks:
 - name: random-targets
   targets:
@@ -517,6 +412,14 @@ sigma: 0.03
 noise:
   mm: 0.0
   deg: 0.0
+world:
+  name: kinematic
+actuation:
+  gain_error: 0.0
+  noise: 0.0
+  backlash: 0.0
+camera: world
+actuators: listed
 limits: auto
 sweep:
   arrangement:
