@@ -1,9 +1,9 @@
 name: kmf-ablation
 description: >
-  What each choice of the tuned screws preset is worth: screws itself, then screws with one of its
-  choices undone at a time (the others kept); kmf-paper (all of the paper's choices), and
-  kmf-paper with the two choices that matter most (k = m + 3 neighbours, one fused fit)
-  added one at a time and together.
+  What each choice of the kmf preset is worth: kmf itself, then kmf with one of its choices
+  undone at a time (the others kept); screws and three variants of it; kmf-paper
+  (all of the paper's choices), and kmf-paper with the two choices that matter most
+  (k = m + 3 neighbours, one fused fit) added one at a time and together.
   Three tasks on kmf9, with targets other than the paper studies use: 100 random targets
   for three control points (joint vectors uniform in [-1, 1] rad, target seed 1), the
   paper's single-point target with all nine joints, and the curled arch of
@@ -20,13 +20,13 @@ notes: |
     intermediate targets, as oracle-servo with the true Jacobian): 16 / 12 / 17;
   - screws-without-new-moves (`reidentify: 0`): the same episodes as screws, since the model
     never mispredicts a robot that stays put (`reports/adaptation` measures one that changes);
-  - screws-discovery-delta=0.15 (moves of 0.15 rad instead of 0.05): 14 / 13 / 15. Larger moves
-    give a model less hurt by tracking noise (one-off runs of `reports/tracking-noise`'s 3 mm
-    cell: 93 against 87 %), at the cost of a step here.
-  - kmf, the local models (below): 25 / 12 / 31.
+  - screws-discovery-delta=0.15 (moves of 0.15 rad instead of 0.05): 14 / 13 / 15, a step more
+    here.
+  - kmf, the local models (below): 25 / 13 / 31.5.
 
-  screws' local models, which it falls back on where its model mispredicts twice, are
-  kmf's, whose DQreg L-BFGS solves with the proximal term (the ablation rows below).
+  screws' local models, which it falls back on where its model mispredicts twice (in no
+  episode here), are kmf's, whose DQreg L-BFGS solves with the proximal term (the ablation
+  rows below).
 
   What the traces show for kmf and the paper's controller (the phase columns of
   results.csv, the distance figure and the failures table):
@@ -34,92 +34,89 @@ notes: |
   - **kmf-paper spends its budget exploring.** On the random and arch tasks its median
     episode is 94 exploration steps of 150: its local models of 4 observations span 4 of
     the 9 actuator directions, eq. 26 averages the points' actuations, the predictions miss,
-    and every miss re-explores. Fused (paper+fused), it rarely re-explores but stalls: one
-    weight vector over 4 neighbours cannot fit 18 pose equations, the fitted weights shrink
-    toward zero, the predicted "no motion" comes true, and nothing triggers exploration (median
-    final DQdist 0.13 on the random targets, 0.25 on the arch).
+    and every miss re-explores. Fused (paper+fused), it explores less (22 and 28 steps) but
+    stalls: one weight vector over 4 neighbours cannot fit 18 pose equations, the fitted
+    weights shrink toward zero, the predicted "no motion" comes true, and nothing triggers
+    exploration; no random or arch episode reaches (median final DQdist 0.15 and 0.24).
   - **Two choices carry the success rate**: a local model of min(m, 6 n) + 3 observations
-    (12 with kmf9's three points) instead of 4 (k=4 loses 19 points on the random targets and 40 on the arch) and one fit for all
-    points instead of averaged per-point fits (averaged keeps 99 and 100 % but takes 48 and
-    45.5 steps against 25 and 31; without the action damping, with the adaptive ridge, it
-    lost 20 and 70 points: the damping holds the averaged fits' actuations in check).
-    Added to the
-    paper's controller together they lift it from 25 % to 95 % on the random targets and from
-    10 % to 95 % on the arch (paper+k=m+3+fused).
-  - **The rest shaves steps**: paper+k=m+3+fused needs a median 48 steps on the random
-    targets, 26 of them exploring; kmf needs 25, 2 exploring. No single other choice moves
-    the success rate by more than 3 points here.
+    (12 with kmf9's three points) instead of 4 (k=4: 75 % [65.7, 82.5] of the random targets
+    and 70 % [48.1, 85.5] of the arch, the failures at the budget) and one fit for all points
+    instead of averaged per-point fits (averaged reaches 98 and 95 % but takes 46 and 45
+    steps against 25 and 31.5). Added to the
+    paper's controller together they lift it from 21 % [14.2, 30.0] to 96 % [90.2, 98.4] on
+    the random targets and from 5 % [0.9, 23.6] to 85 % [64.0, 94.8] on the arch
+    (paper+k=m+3+fused).
+  - **The rest shaves steps**: paper+k=m+3+fused needs a median 49 steps on the random
+    targets, 27 of them exploring; kmf needs 25, 3 exploring. No single other choice costs
+    more than 2 points of success here.
   - **Positions first** (the translations alone fitted until every point is within 0.2 m of
     its target's position, with a ridge of 1 meanwhile): without it
-    (rotations-from-the-start) kmf reaches 99 % of the random targets in 24 steps, with it
-    100 % in 25; its ridge matters (position-ridge=0.01, the ordinary ridge: 97 %), its
-    radius costs steps when small (positions-to-0.1: 30 steps on the random targets and
-    49.5 on the arch, against 25 and 31). Its worth is measured at scale in
-    `reports/robustness-10k`: 97.7 % without, 99.91 % with, over 10,000 targets. The phase
-    also ends when it stalls (4 control steps in a row in which the worst point's distance
-    to its target's position stays above 0.95 times its smallest value so far, once the
-    phase has gained 5 %, counting only steps the local model predicted): without
-    that end (positions-until-reach) each of these 140 episodes is the same as kmf's; it
-    matters on the Panda from franka_ros's start pose, on iiwa14 and on
-    the snakes (`reports/panda-start`, `reports/compare-controllers`,
-    `reports/hyper-redundancy`).
+    (rotations-from-the-start) kmf reaches 98 % of the random targets in 24 steps, with it
+    100 % in 25; with the ordinary ridge (position-ridge=0.01) 98 % in 26; its radius costs
+    steps when small (positions-to-0.1: 30 on the random targets, 49 on the arch). Its
+    worth is measured at scale in `reports/robustness-10k` (kmf-rotations-from-the-start).
+    The phase also ends when it stalls (4 control steps in a row in which the worst point's
+    distance to its target's position stays above 0.95 times its smallest value so far,
+    once the phase has gained 5 %, counting only steps the local model predicted): without
+    that end (positions-until-reach) 139 of these 140 episodes are the same as kmf's; it
+    matters on the Panda from franka_ros's start pose, on iiwa14 and on the snakes
+    (`reports/panda-start`, `reports/compare-controllers`, `reports/hyper-redundancy`).
   - **DQreg by L-BFGS**: the default refines the linearised fit with five L-BFGS iterations
     and a proximal term mu * s * |w - w_lin|^2 (mu = 3). Without the term
-    (lbfgs-without-proximal) the exact optimum costs 1 step on the random targets, 2.5 on
-    the arch and 2 on the 9-DoF target: it fits second-order
-    cross terms of DQLC's ordered product, which come from the order of the neighbours,
-    not from the robot. With the term, L-BFGS is as good as the linearised fit alone
-    (linearised-fit-only: the same success and median steps within a step), for mu from 1
-    to 10 and for 5 or 20 iterations.
-  - **The excite move's taper** (untapered-excitation) changes nothing here, at sigma 0.03:
-    it is for precision, where the full 0.02 rad move pushes the robot off a target it is
-    about to reach (`reports/precision`: kmf against kmf-untapered at sigma 0.003).
+    (lbfgs-without-proximal: 26 / 12 / 32), with the linearised fit alone
+    (linearised-fit-only: 26 / 13 / 32), with mu from 1 to 10 or 20 iterations, success
+    and median steps are kmf's within a step.
+  - **The excite move's taper** (untapered-excitation: 26 / 13 / 32.5) changes nothing here
+    beyond a step, at sigma 0.03: it is for precision, where the full 0.02 rad move pushes
+    the robot off a target it is about to reach (`reports/precision`: kmf against
+    kmf-untapered at sigma 0.003).
   - **The adaptive ridge** (from 0.01 down to 1e-4 while the local model predicts its
     displacements within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge
-    of 0.01 (fixed-ridge) kmf takes 28.5 steps on the random targets against 25, 33 on the
-    arch against 31. A fixed small ridge (fixed-ridge=0.001) is as fast on the random
-    targets (24 steps) and on the 9-DoF target (13 against 12); on snake20
-    (`compare-controllers`' setting, 100 targets each, an earlier kmf with discovery moves
-    and without the action damping) it reached 68 % and 56 % (end effector, three points) where the fixed ridge of 0.01 reached
-    73 % and 72 % and the adaptive one 80 % and 70 %. Starting the adaptive ridge at 0.1
-    (adaptive-ridge-from-0.1) costs 3 steps on the random targets and 7 on the 9-DoF
-    target.
+    of 0.01 (fixed-ridge) kmf takes 28 steps on the random targets against 25, 34 on the
+    arch against 31.5. A fixed small ridge (fixed-ridge=0.001) is as fast here (23.5 / 13 /
+    31). Starting the
+    adaptive ridge at 0.1 (adaptive-ridge-from-0.1) costs 2.5 steps on the random and 9-DoF
+    targets (27.5 and 15.5).
   - **The action damping** (the size of the actuation that the weights give, 0.01
-    relative, added to DQreg's objective, as damped least squares) changes nothing with
-    three points beyond a step (no-action-damping: 25 and 32 steps on the random and arch
-    tasks, all targets reached): kmf9 with three points has no self-motion to damp. With the
-    end effector alone it saves 1.5 steps on the 9-DoF target (13.5 without it against 12;
-    5.5 steps, 18 against 12.5, in this study's previous run, commit e153928, without the
-    posture damping below).
+    relative, added to DQreg's objective, as damped least squares) changes nothing here
+    beyond a step (no-action-damping: 26 / 12.5 / 31, all targets reached): kmf9 with three
+    points has no self-motion to damp, and on the 9-DoF target it saves nothing.
     kmf makes it relative to the local model's gain over the min(m, 6 n) directions that
-    move the points (`damping_scale: rank`, for the end effector 9/6 of what it is relative
-    to the gain over all 9 actuators): over all actuators
-    (action-damping-over-all-actuators) the 9-DoF target takes 12.5 steps, the three-point
-    tasks are the same (m = min(m, 6 n)); on snake50 it reaches 99 and 96 % where kmf
-    reaches 99 and 98 % (`reports/hyper-redundancy`).
-    Its worth shows where the robot is redundant for its control points: on snake20
-    (`compare-controllers`: 100 against 90 % with the end effector; `hyper-redundancy`: 100
-    against 96 %) and for precision with the end effector (`precision`: kmf9 at sigma 0.003,
-    100 against 81 %).
+    move the points (`damping_scale: rank`): over all actuators
+    (action-damping-over-all-actuators) the 9-DoF target takes 12 steps, the three-point
+    tasks are the same episodes (m = min(m, 6 n)); on snake50 it reaches 99 and 94 % (end
+    effector, three points) where kmf reaches 100 and 96 % (`reports/hyper-redundancy`).
+    Its worth shows for precision with the end effector (`reports/precision`, kmf-undamped
+    beside kmf); on the snakes of `compare-controllers` and `hyper-redundancy` it
+    moves success by at most a point.
   - **Discovery or exploration.** With three points kmf9's local model needs all 9 actuator
     directions (m <= 6 n), and kmf moves each actuator once (9 of a median 25 steps on the
     random targets, as broyden probes the same 9): one joint at a time,
     each move is a screw whose powers DQLC reproduces exactly. The same number of orthogonal
-    exploration steps in random directions instead (no-discovery) costs 1.5 steps on the
-    random targets (and one target) and 5 on the arch (26.5 and 36 against 25 and 31). With
-    the end effector alone (the 9-DoF target, m = 9 > 6) the local model can use 6
-    directions: kmf explores 6 orthogonal steps and fits the latest 9 observations, in a
-    median 12 steps, where the 9 moves take 17 (discovery-moves) and, with the m + 3 = 12
-    neighbours kmf used before, 18 (discovery-moves+k=m+3); 12 neighbours after the 6
-    exploration steps (k=m+3) take 12 as well.
+    exploration steps in random directions instead (no-discovery) costs 1 step on the
+    random targets and 1.5 on the arch (26 and 33 against 25 and 31.5). With the end
+    effector alone (the 9-DoF target, m = 9 > 6) the local model can use 6 directions: kmf
+    explores 6 orthogonal steps and fits the latest 9 observations, in a median 13 steps,
+    where the 9 moves take 17.5 (discovery-moves) and, with m + 3 = 12 neighbours, 19
+    (discovery-moves+k=m+3); 12 neighbours after the 6 exploration steps (k=m+3) take 12.5.
   - **The posture damping** (where the actuation takes the robot, measured from where it
     started, damped beside its size: 0.02 times (m - r) / r, r = min(m, 6 n), fading in
     proportion to the square of the distance left within DQdist 0.15 of the target) is 0
     with kmf9's three points (m <= 6 n: no self-motion), so those tasks are the same
     without it (no-posture-damping). On the 9-DoF target (the end effector, 0.5 of it) it
-    takes 12 steps against 12.5 without it and 13.5 untapered (untapered-posture-damping:
-    at full weight up to the target, which it then holds the end effector off). Its worth
-    is on the snakes (`reports/hyper-redundancy`: snake50 with three points, 82 -> 98 %).
+    costs a step: 13 against 12 without it, and 14 untapered (untapered-posture-damping: at
+    full weight up to the target, which it then holds the end effector off). Its worth is
+    on the snakes (`reports/hyper-redundancy`: snake50 with three points, 79 -> 96 %).
+
+  Moved since the previous run (success outside its interval, or median steps by 2 or
+  more; kmf and screws did not): random targets no-discovery 99 -> 100 %, paper+fused
+  3 -> 0 %, steps of averaged 48 -> 46, delta=0.02 26 -> 24, k=4 103.5 -> 110, k=m
+  29 -> 27, paper+k=m+3 121 -> 110, position-ridge=0.01 23.5 -> 26; 9-DoF target
+  adaptive-ridge-from-0.1 19 -> 15.5, kmf-paper and paper+fused 22 -> 26,
+  lbfgs-without-proximal 14 -> 12, reexplore-at-0.005 13 -> 15, wait-for-k 15 -> 17; arch
+  delta=0.02 36 -> 32, k=4 124 -> 113.5, no-discovery 36 -> 33, paper+k=m+3
+  117.5 -> 145.5, paper+k=m+3+fused 61 -> 66.5, random-exploration 37.5 -> 35.5,
+  reexplore-at-0.005 40 -> 42.
 
 seed: 1
 robots: [kmf9]
