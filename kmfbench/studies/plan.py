@@ -30,38 +30,44 @@ from kmfbench.studies.schema import ControllerSpec, Study, Task
 
 @dataclass
 class Cell:
-    """One cell of a study: plain data (picklable)."""
+    """One cell of a study: the validated study it belongs to (with the cell's sweep values
+    applied), its robot, controller and task (picklable). The study's settings are read
+    from ``spec`` (``cell.budget`` is ``cell.spec.budget``), never copied."""
 
     index: int
-    study: str
-    seed: int  #: the study's seed
+    spec: Study  #: the study, its sweep values applied
     robot: str  #: registry name or URDF path, as in the study
     controller: ControllerSpec
     controller_class: type[Controller]  #: the class the controller's name resolves to
     params: Params  #: its parameters: preset, overrides and defaults, validated
     task: Task
-    budget: int
-    sigma: float
-    noise_mm: float
-    noise_deg: float
-    limits: str
-    seeds: list[int]  #: the study's seeds (for fixed targets)
     sweep: dict[str, str] = field(default_factory=dict)  #: column -> label of the value
-    world: str = "kinematic"  #: the world's name and its settings
-    world_settings: dict = field(default_factory=dict)
-    gain_error: float = 0.0  #: the nuisances
-    actuation_noise: float = 0.0
-    backlash: float = 0.0
-    camera: str = "world"
-    actuators: str = "listed"
-    shard_size: int = 1000  #: episodes per batch at most
-    traces: str = "full"
     device: str = "cpu"  #: a torch device as the study gives it (auto resolved where it runs)
-    dtype: str = "float64"
+    traces: str = field(init=False)  #: the study's traces, ``auto`` resolved for this cell
 
     def __post_init__(self) -> None:
-        if self.traces == "auto":  # full traces where they stay small
-            self.traces = "full" if self.n_episodes <= contract.FULL_TRACES_UP_TO else "summary"
+        traces = self.spec.traces
+        if traces == "auto":  # full traces where they stay small
+            traces = "full" if self.n_episodes <= contract.FULL_TRACES_UP_TO else "summary"
+        self.traces = traces
+
+    study = property(lambda self: self.spec.name, doc="the study's name")
+    seed = property(lambda self: self.spec.seed, doc="the study's seed")
+    seeds = property(lambda self: self.spec.seed_list(), doc="the study's seeds (for fixed targets)")
+    budget = property(lambda self: self.spec.budget)
+    sigma = property(lambda self: self.spec.sigma)
+    noise_mm = property(lambda self: self.spec.noise.mm)
+    noise_deg = property(lambda self: self.spec.noise.deg)
+    limits = property(lambda self: self.spec.limits)
+    world = property(lambda self: self.spec.world.name, doc="the world's name")
+    world_settings = property(lambda self: self.spec.world.settings, doc="and its settings")
+    gain_error = property(lambda self: self.spec.actuation.gain_error, doc="the nuisances")
+    actuation_noise = property(lambda self: self.spec.actuation.noise)
+    backlash = property(lambda self: self.spec.actuation.backlash)
+    camera = property(lambda self: self.spec.camera)
+    actuators = property(lambda self: self.spec.actuators)
+    shard_size = property(lambda self: self.spec.shard_size, doc="episodes per batch at most")
+    dtype = property(lambda self: self.spec.dtype)
 
     @property
     def label(self) -> str:
@@ -278,18 +284,8 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot], sou
                 if problem is not None:
                     raise KmfbenchError(f"{problem[1]} (in {task.name})", source=source,
                                         field=f"controllers[{ci}].params.{problem[0]}")
-                cells.append(Cell(index=start + len(cells), study=variant.name, seed=variant.seed,
-                                  robot=robot_name, controller=spec, controller_class=cls, params=params,
-                                  task=task,
-                                  budget=variant.budget, sigma=variant.sigma,
-                                  noise_mm=variant.noise.mm, noise_deg=variant.noise.deg,
-                                  world=variant.world.name, world_settings=variant.world.settings,
-                                  gain_error=variant.actuation.gain_error, actuation_noise=variant.actuation.noise,
-                                  backlash=variant.actuation.backlash, camera=variant.camera,
-                                  actuators=variant.actuators,
-                                  limits=variant.limits, seeds=variant.seed_list(), sweep=labels,
-                                  shard_size=variant.shard_size, traces=variant.traces, device=device,
-                                  dtype=variant.dtype))
+                cells.append(Cell(index=start + len(cells), spec=variant, robot=robot_name, controller=spec,
+                                  controller_class=cls, params=params, task=task, sweep=labels, device=device))
     return cells
 
 
