@@ -4,6 +4,7 @@ import json
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 from typer.testing import CliRunner
 
@@ -192,6 +193,12 @@ def test_adding_a_users_continuum_robot_then_a_study_names_it(tmp_path):
     code, out, err = run("validate", study, env=env)
     assert code == 0, err
     assert "ok: 1 cells, 3 episodes" in out
+    study.write_text(study.read_text() + "budget: 40\n")
+    code, out, err = run("run", study, "--out", tmp_path / "out", env=env)  # and runs
+    assert code == 0, err
+    res = pd.read_csv(tmp_path / "out" / "results.csv")
+    assert len(res) == 3 and set(res["robot"]) == {"mysnake"} and set(res["control_points"]) == {"seg_1 seg_2"}
+    assert res["success"].any()
     code, _, err = run("robots", "add", src, "--name", "mysnake", env=env)
     assert code == 2 and "already exists" in err
 
