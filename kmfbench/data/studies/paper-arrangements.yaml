@@ -6,18 +6,18 @@ description: >
   paper shows its tasks' poses only in a figure; here each task's targets are the poses of
   its control points at a joint configuration given below, growing from a gentle bend
   (task 1) to a curled arch (task 3). Twenty seeds per cell where the paper reports one run.
-  kmf-paper in both combining modes, the tuned screws, broyden, oracle (inverse kinematics with
-  the true model) and oracle-servo (damped least squares with the true Jacobian).
+  kmf-paper in both combining modes, kmf (the local models at their best), screws (the
+  model-learning planner), broyden, oracle (inverse kinematics with the true model) and
+  oracle-servo (damped least squares with the true Jacobian).
 notes: |
-  screws (which plans on the screws of its discovery moves) reaches every target of every cell,
-  task 3 in 15, 14 and 14 steps with arrangements 1, 2 and 3 (the paper: 185, 147 and 92), in
-  at most 15 steps everywhere, 9 of them the moves. Against the goal of half the paper's steps
-  with at least 95 % success in every cell, kmf (the local models, the default before
-  screws) meets all nine as well: every cell succeeds in all 20 episodes, and the closest to the
-  bound is task 2 with arrangement 3 (a median 15 steps, 9 of them actuator discovery;
-  half the paper's 35 is 17.5). Task 3 takes 31, 30.5 and 32 steps with arrangements 1, 2
-  and 3, where the paper needed 185, 147 and 92. kmf-paper reaches half the paper's steps
-  only with one point.
+  screws reaches every target in at most 15 steps, 9 of them discovery moves, task 3 in 15, 14
+  and 14 in arrangements 1 to 3 (paper: 185, 147, 92). kmf (the local models) meets half the
+  paper's steps with 20/20 in all nine cells, task 3 in 30.5, 28.5 and 32.5, closest task 2 with
+  arrangement 3 (15; half of 35 is 17.5). kmf-paper meets it only in task 1 with one point (19
+  steps); elsewhere 5 to 90 %, all failures at the budget. Moved since the previous run
+  (task/arrangement, median steps): kmf-paper t2/1 29 -> 43, t3/1 63.5 -> 101.5; -averaged t1/2
+  49 -> 102.5, t2/2 149 -> 259 (80 -> 55 %), t3/2 300 -> 294.5, t1/3 122.5 -> 132, t3/3 234 ->
+  250.5; -fused t1/2 114.5 -> 87; kmf (then kmf-local) t2/1 19 -> 15.5, t3/2 30.5 -> 28.5.
 
 seed: 0
 robots: [kmf9]
