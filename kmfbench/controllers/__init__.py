@@ -143,7 +143,16 @@ def params_for(name: str, overrides: dict[str, Any] | None = None, field: str | 
         e = first_error(err)
         loc = field_path(tuple(e["loc"]))
         if e["type"] == "extra_forbidden":
-            msg = f"unknown parameter '{loc}' of {name}" + did_you_mean(loc, cls.Params.model_fields)
+            model = cls.Params  # the sub-model the unknown key is in, for the suggestion
+            for part in e["loc"][:-1]:
+                sub = model.model_fields.get(part) if isinstance(part, str) else None
+                ann = getattr(sub, "annotation", None)
+                if not (isinstance(ann, type) and issubclass(ann, pydantic.BaseModel)):
+                    break
+                model = ann
+            prefix = loc.rsplit(".", 1)[0] + "." if "." in loc else ""
+            msg = f"unknown parameter '{loc}' of {name}" + did_you_mean(
+                e["loc"][-1], model.model_fields).replace(" (did you mean '", f" (did you mean '{prefix}")
             raise KmfbenchError(msg, field=field) from None
         msg = e["msg"].removeprefix("Value error, ")
         raise KmfbenchError(f"{msg} (got {e.get('input')!r})", field=f"{field}.{loc}" if field else loc) from None

@@ -165,7 +165,10 @@ def set_path(data: Any, path: str, value: Any) -> None:
                 node[k] = copy.deepcopy(value)
                 continue
             if isinstance(node, dict) and (k not in node or node[k] is None):
-                node[k] = [] if isinstance(rest[0], int) else {}
+                if isinstance(rest[0], int) or rest[0] == "*":  # an element of a list the study lacks
+                    name = f"{where}.{k}" if where else k
+                    raise ValueError(f"no list '{name}' to index" + inputs.did_you_mean(k, node))
+                node[k] = {}
             go(node[k], rest, f"{where}[{k}]" if isinstance(k, int) else (f"{where}.{k}" if where else k))
 
     go(data, _parts(path), "")
@@ -212,6 +215,34 @@ def resolve_device(spec: str, field: str = "device", source: str | None = None) 
     return spec
 
 
+def _prefix(a: list, b: list) -> bool:
+    """Whether the field path parts ``a`` lead to ``b`` (``*`` matches any index)."""
+    return len(a) <= len(b) and all(x == y or "*" in (x, y) for x, y in zip(a, b))
+
+
+def _at_sweep(e: KmfbenchError, axes: list, combo: tuple, source: str, where: str) -> KmfbenchError:
+    """An error of a study with a sweep's values set, at the field that is wrong: an unknown
+    key that a sweep's path names (beneath the error's field) is that path's error (``sweep.NAME.path``);
+    a bad value at or below a sweep's path is the values' (``sweep.NAME.values``); else the
+    study's field."""
+    try:
+        field = _parts(e.field) if e.field else []
+    except ValueError:
+        field = None
+    for (name, axis), (_, value) in zip(axes, combo):
+        for path, _v in axis.settings(value):
+            if field is None:
+                break
+            parts = _parts(path)
+            rest = ".".join(str(x) for x in parts[len(field):])
+            said = e.message.split(" (did you mean")[0]
+            if "unknown" in said and _prefix(field, parts) and len(field) < len(parts) and f"'{rest}'" in said:
+                return KmfbenchError(f"{path}: {e.message}", source=source, field=f"sweep.{name}.path")
+            if _prefix(parts, field):
+                return KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=f"sweep.{name}.values")
+    return KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=e.field)
+
+
 def plan(path: str | Path, device: str | None = None, controllers: bool = True) -> Plan:
     """Validate a study file (or a bundled study by name) and expand it into cells (raises
     :class:`KmfbenchError`). ``device`` replaces the study's device (``--device``).
@@ -245,14 +276,14 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True) 
             try:
                 variant = inputs.parse(Study, data, source)
             except KmfbenchError as e:
-                raise KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=e.field) from None
+                raise _at_sweep(e, axes, combo, source, where) from None
         try:
             cells += _cells(variant, labels, robots, source, start=len(cells), device=run_device,
                             controllers=controllers)
         except KmfbenchError as e:
             if not axes:
                 raise
-            raise KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=e.field) from None
+            raise _at_sweep(e, axes, combo, source, where) from None
     params = [_check_controller(spec, ci, source)[1] for ci, spec in enumerate(study.controllers)] \
         if controllers else []
     return Plan(study=study, source=source, cells=cells, params=params)
