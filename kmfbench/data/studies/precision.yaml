@@ -10,89 +10,71 @@ notes: |
   panda_joint4 is at its limit at home), reads them as the robot's product of exponentials,
   solves inverse kinematics on it and moves along the straight line in joint space to the
   solution, then takes damped least-squares steps on the model's Jacobian if it arrived short:
-  its model is exact, so sigma costs it no steps. At every sigma down to 0.001 (about 2 mm):
-  kmf9 100 % [96, 100] with three points and with the end effector, in 14 steps; the Panda
-  100 % [96, 100] with three points in 13, and 99 % [95, 100] with the end effector in 15 (100 %
-  at 0.03). The goal of 95 % at sigma 0.003 is met on both robots with both arrangements.
-  The paragraphs below measure kmf (the local models screws falls back on, the default
-  before it).
+  its model is exact, so sigma costs it no steps. kmf9: 100 % [96, 100] at every sigma with
+  three points and with the end effector, in 14 steps; the Panda with three points 100 %
+  [96, 100] in 13. The Panda's end effector: 99 % [95, 100] at 0.03 and 0.01 (14 steps), 93 %
+  [86, 97] at 0.003 and 87 % [79, 92] at 0.001 (15). Its failures end at the budget without
+  new moves, so kmf never takes over: 1 to 17 mm off, but for one target missed at every
+  sigma (105 mm); the traced ones end pressed against a joint limit (panda_joint6's lower at
+  0.003, panda_joint4's upper at 0.001), where its stall test calls for no new moves. The goal
+  of 95 % at sigma 0.003 is met on kmf9 with both arrangements and on the Panda with three
+  points, not with its end effector. The paragraphs below measure kmf (the local models
+  screws falls back on).
 
   **The excite move's taper.** kmf adds a 0.02 rad move along the least explored actuator
   direction to every control actuation, to keep its local model excited. kmf-untapered
-  keeps that move at full size to the end: with three points it reaches 41 % [32, 51]
-  (kmf9) and 17 % [11, 26] (panda) at sigma 0.003 and none at 0.001, since near the target
-  the move is larger than sigma. kmf shrinks it in proportion to the distance left
-  within DQdist 0.15 of the target: then kmf reaches 100 % [96, 100] with three points at
-  every sigma on both robots (median 31 and 23 steps at 0.003).
+  keeps that move at full size to the end: with three points it reaches 34 % [26, 44]
+  (kmf9) and 18 % [12, 27] (panda) at sigma 0.003 and none at 0.001, since near the target
+  the move is larger than sigma (its end effectors: 99 and 87 % at 0.003, 8 and 1 % at
+  0.001). kmf shrinks it in proportion to the distance left within DQdist 0.15 of the
+  target: then kmf reaches 100 % [96, 100] with three points at every sigma on both robots
+  (median 32 and 25 steps at 0.003).
 
   **The end effector alone, and the action damping.** kmf adds the size of the actuation
-  its weights give to DQreg's objective (0.01 relative), as damped least squares does with
-  a Jacobian; kmf-undamped does not. With the end effector alone kmf explores 6 orthogonal
-  steps instead of moving each of its 9 or 7 actuators once, and fits the latest 9
-  observations (`reports/compare-controllers`). At sigma 0.003 kmf's end effector reaches
-  100 % [96, 100] on kmf9 (37 steps; 90 % [83, 94] undamped) and 100 % [96, 100] on the
-  Panda (30.5 steps; 99 % undamped, in 32); at 0.001, 100 % and 97 % (86 and 93 % undamped).
-  On 200 other targets of each robot (one-off runs, sigma 0.003) kmf reaches 99 % (kmf9) and
-  97 % (the Panda). kmf's damping is relative to the local model's gain over the 6
-  directions that move an end effector, 9/6 (kmf9) and 7/6 (Panda) times what it is
-  relative to the gain over all actuators (`reports/hyper-redundancy`); against this
-  study's previous run (commit e4718a2, the damping over all actuators) the end effectors'
-  medians moved by 2 steps at most and their success by 2 points at most, upward.
+  its weights give to DQreg's objective (0.01 relative to the local model's gain over the
+  directions that move the points, `reports/hyper-redundancy`), as damped least squares
+  does with a Jacobian; kmf-undamped does not. With the end effector alone kmf makes no
+  discovery moves: it explores along 6 orthogonal directions and again after a step it
+  mispredicts (a median 9 exploration steps on kmf9, 10 on the Panda). At sigma 0.003 kmf's
+  end effector reaches 100 % [96, 100] on kmf9 (34 steps; 85 % [77, 91] undamped, in 39.5)
+  and 98 % [93, 99] on the Panda (32 steps; 97 % [92, 99] undamped, in 34); at 0.001, 100 %
+  and 97 % [92, 99] (83 and 93 % undamped). kmf-undamped's 15 failures on kmf9 at 0.003 end
+  at the budget near the target (5 to 30 mm, a median 10), re-exploring more (a median 15
+  exploration steps, against 10 in its successes); `python benchmarks/near_target_steps.py`
+  measures how much of the actuation commanded near the target lies in the null space of
+  the end effector's true Jacobian, which kmf never sees.
 
   The posture damping (`reports/hyper-redundancy`: where the actuation takes the robot,
-  measured from where it started, damped beside its size, 0.02 times (m - r) / r, r = min(m,
-  6 n), fading within DQdist 0.15 of the target) is 0 with three points on both robots
-  (those cells are unchanged) and 0.5 and 1/6 of that for kmf9's and the Panda's end
-  effectors. Against this study's previous run (commit e153928, without it): the Panda's end
-  effector at sigma 0.003 96 -> 100 %, 33 -> 30.5 steps, at 0.001 96 -> 97 %; kmf9's at
-  100 % throughout, its medians 2.5 to 4 steps higher at sigma 0.01 and below (37 against
-  33 steps at 0.003); kmf-undamped's end effector at 0.003 81 -> 90 % (kmf9) and 94 -> 99 %
-  (the Panda).
-
-  What the undamped failures near the target do: `python benchmarks/near_target_steps.py`
-  measures kmf's control steps that start within DQdist 0.03 of the target against the
-  true kinematics, which kmf never sees. In kmf-undamped's 10 failed episodes on kmf9 the
-  actuation it commands lies almost wholly in the null space of the end effector's true
-  Jacobian (a median part of 0.94), against 0.74 in its successful ones (a direction drawn
-  at random: 0.58), and 61 % of those steps take the end effector farther from its target
-  (25 % in the successful ones); the Panda's one undamped failure does not show it (0.26,
-  against 0.42 and 0.38 at random). Its local model, fitted to the recent moves, credits joint motions
-  that barely move the end effector with displacements they do not make: it moves the arm
-  along its self-motion, and the observed displacement is a small part of the predicted
-  one. The damping makes such moves costly: kmf's commands near the target lie 0.71
-  (kmf9) and 0.38 (Panda) in the null space in the median successful episode, about as
-  much as a random direction, and neither end effector fails a target.
+  measured from where it started or last escaped, damped beside its size, 0.02 times
+  (m - r) / r, r = min(m, 6 n), fading within DQdist 0.15 of the target) is 0 with three
+  points on both robots and 0.5 and 1/6 of that for kmf9's and the Panda's end effectors.
 
   **The Panda's elbow and the limit escape.** The Panda starts at its zero configuration
   brought within the limits, panda_joint4 at -0.0698 rad, on the stretched side of the
-  elbow's fold: the shoulder-wrist distance is largest at panda_joint4 = -0.467 rad, and a
-  target bent further than -0.868 rad needs a distance that the stretched side gives only
-  beyond the limit (`reports/panda-start`, its notes). A controller that follows the
-  distance downhill stalls there, pressed against the limit: in this study's previous run
-  (commit 2a628fd, kmf without the escape) 10 of the end effector's 11 failures at 0.003
-  ended with panda_joint4 within 2 mrad of its upper limit, 7 to 29 mm from the target. kmf
-  now escapes such a stall: after 4 control steps without a 5 % gain, an actuator that a
-  joint limit cut in the last step moves 0.8 rad away from that limit (1.6 and then 3.2 rad
-  at later escapes, three at most), and kmf descends again from there; the posture damping
-  then holds the arm near where the escape took it, not near its start. At 0.003, 26 of the
-  100 episodes escape at least once and all 26 reach the target: 100 % [96, 100], against
-  kmf-no-escape's 93 % [86, 97] (at 0.001, 97 against 87 %). In this study's previous run
-  (commit e153928, without the posture damping) 22 of 26 reached it, 96 % [90, 98] against
-  90 %: of its 4 failures, all after three escapes, 2 ended at panda_joint4's upper limit
-  again and 2 with panda_joint6 at its upper limit, where the 3.2 rad escapes took them.
-  With three points the escape changes no cell's median here. On 200 other targets (one-off
-  runs, sigma 0.003) the Panda's end effector reaches 97 % with the escape and 91 % without;
-  from franka_ros's start pose, on the bent side, 100 % of this study's targets
-  (`reports/panda-start`). The
-  escape's size and count were chosen on these targets, the 200 others and the start pose's,
-  among 0.4 and 0.8 rad, one to three escapes or no limit, and a patience of 4 or 8 steps.
-  The goal of 95 % at sigma 0.003 is met with three points on both robots and with both end
-  effectors (100 % [96, 100] each).
+  elbow's fold: a target whose elbow is bent further than that side reaches within the
+  limit can draw a controller that follows the distance downhill against the limit
+  (`reports/panda-start`, its notes). kmf escapes such a stall: after 4 control steps
+  without a 5 % gain, an actuator that a joint limit cut in the last step moves 0.8 rad away
+  from that limit (1.6 and then 3.2 rad at later escapes, three at most), and kmf descends
+  again from there; the posture damping then holds the arm near where the escape took it,
+  not near its start. With the end effector at 0.003, 28 of the 100 episodes escape (they
+  alone differ from kmf-no-escape's) and 26 of them reach the target, 22 without the
+  escape: 98 % [93, 99] against kmf-no-escape's 94 % [88, 97] (at 0.001, 97 against 92 %).
+  kmf-no-escape's 6 failures end at the budget 7 to 15 mm off (the traced one with
+  panda_joint6 at its lower limit); of kmf's 2, one ends 8 mm off, and on the traced one kmf
+  escapes panda_joint6's lower limit three times and ends at its upper limit, 206 mm off.
+  With the Panda's three points 14 or 15 episodes per sigma escape, all reach the target
+  either way, and no median moves by more than 1 step. The goal of 95 % at sigma 0.003 is
+  met with three points on both robots and with both end effectors (100 % [96, 100] each
+  but the Panda's end effector, 98 % [93, 99]).
 
-  Re-exploring after a step whose prediction missed by more than 0.8 of its size (a one-off
-  variant of an earlier kmf, with discovery moves and without the damping) raised kmf9's
-  end effector from 90 % to 98 % on these targets, but only from 90.5 % to 92.5 % on the
-  200 others.
+  Moved since the previous run (20 of 112 cells; old kmf = screws, old kmf-local(-X) =
+  kmf(-X)): screws on the Panda's end effector 99 -> 93 % at sigma 0.003 and 99 -> 87 % at
+  0.001; kmf-untapered's there 5 -> 1 % at 0.001 and 88.5 -> 79.5 steps at 0.003; on kmf9's
+  end effector at 0.003 kmf and kmf-no-escape 37 -> 34 steps, kmf-undamped 36 -> 39.5; the
+  other 13 by 1 point or 2 to 3.5 steps, the kmf family's episodes all differing as each
+  controller now draws from a stream hashed from the episode's seed with the label
+  "controller".
 
 seed: 0
 robots: [kmf9, panda]
