@@ -244,4 +244,13 @@ def figure_failures(run: Run, path: Path, sigma: float) -> None:
         ax.set_title(name, fontsize=9)
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
+    # the panels compare controllers: one scale for all (the start's range and the finals')
+    starts = r["start_dist"].to_numpy(float)
+    finals = r["final_dist"].clip(lower=1e-4).to_numpy(float)
+    finite = np.isfinite(starts) & np.isfinite(finals)
+    if finite.any():
+        pad = 0.03 * max(float(starts[finite].max() - starts[finite].min()), 1e-6)
+        for ax in axes:
+            ax.set_xlim(float(starts[finite].min()) - pad, float(starts[finite].max()) + pad)
+            ax.set_ylim(float(finals[finite].min()) / 1.5, max(float(finals[finite].max()), sigma) * 1.5)
     save(fig, path)
