@@ -7,173 +7,169 @@ description: 'How each controller degrades with Gaussian noise on the observed p
   it succeeds if the true poses are.
 
   '
+notes: '**Without noise** screws, kmf and oracle reach all 100 targets (100 % [96.3,
+  100]) in a
+
+  median 14, 25 and 5 steps, oracle-servo 99 % in 7, broyden 88 % [80.2, 93.0] in
+  25,
+
+  kmf-paper 32 % [23.7, 41.7] (median 150; 118.5 for its successes). **1 mm** changes
+  little
+
+  (screws 100 % in 17, kmf 99 % in 26, broyden 90 % in 29). **3 mm**: screws 92 %
+  [85.0, 95.9]
+
+  in 35, kmf 93 % [86.3, 96.6] in 31, broyden 85 % in 39.5, kmf-paper 4 %. **10 mm**:
+  screws
+
+  64 % [54.2, 72.7] in 74, kmf 55 % [45.2, 64.4] in 76, broyden 24 % [16.7, 33.2]
+  (median
+
+  150), kmf-paper 0 %, while oracle (99 %) and oracle-servo (97 %), which plan on
+  the true
+
+  model, barely move.
+
+
+  **Where they fail** (results.csv''s `end`): most of screws'' and kmf''s failures
+  under noise
+
+  are stops, observed poses within sigma whose true poses are just outside (a median
+  true
+
+  DQdist of 0.032 at 10 mm; screws 24 of its 36 failures there, kmf 30 of 45); broyden''s
+
+  mostly run out of budget (53 of 76), kmf-paper''s almost all. Under noise screws
+  makes its
+
+  moves anew (a median 18 discovery steps at 3 and 10 mm instead of 9): the noise
+  makes its
+
+  model mispredict.
+
+
+  Moved since the previous run: screws at 10 mm 81 -> 74 median steps; kmf at 3 mm
+  33 -> 31
+
+  and at 10 mm 73 -> 76; no success rate left its previous interval; the kmf-family
+
+  episodes differ because each controller now draws from a stream hashed from the
+
+  episode''s seed with the label "controller".
+
+  '
 seed: 0
 robots:
 - kmf9
 controllers:
+- name: screws
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    delta: 0.05
+    plan: true
+    reidentify: 1
+  sealed: false
 - name: kmf
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
-    discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: screws
-    screws_damping: 0.2
-    plan: true
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
-- name: kmf-local
-  params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: 3
-    combine: fused
-    delta: 0.05
-    explore_steps: rank
-    reexplore_steps: 1
-    reexplore_threshold: 0.05
-    step: 0.15
-    interpolation: decoupled
-    max_action: 0.2
-    neighbours: recent
-    kernel: null
-    exploration: orthogonal
-    dither: 0.0
-    excite: 0.02
-    excite_taper: 0.15
-    min_observations: 1
-    position_first: 0.2
-    position_patience: 4
-    position_ridge: 1.0
     discovery: auto
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: 0.0001
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: squares
-    lbfgs_iters: 5
-    lbfgs_tol: 1.0e-10
-    proximal: 3.0
-    action_damping: 0.01
-    posture: 0.02
-    posture_taper: 0.15
-    damping_scale: rank
-    limit_escape: 0.8
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
 - name: kmf-paper
   params:
-    k: 4
-    k_over_actuators: null
-    k_over_rank: null
-    combine: averaged
-    delta: 0.02
-    explore_steps: 2
-    reexplore_steps: 2
-    reexplore_threshold: 0.005
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
-    neighbours: pose
-    kernel: null
-    exploration: random
-    dither: 0.0
-    excite: 0.0
-    excite_taper: null
-    min_observations: null
-    position_first: null
-    position_patience: 4
-    position_ridge: 1.0
     discovery: move
-    discovery_delta: null
-    discovery_threshold: null
-    eta: null
-    averaging: per_point
-    ridge: 0.01
-    ridge_min: null
-    ridge_good: 0.3
-    ridge_bad: 0.6
-    fused_loss: distances
-    lbfgs_iters: 20
-    lbfgs_tol: 1.0e-10
-    proximal: 0.0
-    action_damping: 0.0
-    posture: 0.0
-    posture_taper: null
-    damping_scale: actuators
-    limit_escape: null
-    escape_patience: 4
-    max_escapes: 3
-    model: local
-    screws_damping: 0.2
-    plan: false
-    plan_tolerance: 0.01
-    restarts: 8
-    reidentify: 1
-    screws_miss: 0.3
-    solver: batched
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: averaged
+      fused_loss: null
+      averaging: null
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
+  sealed: false
 - name: broyden
   params:
-    probe: 0.02
     step: 0.15
-    damping: 0.1
-    max_action: 0.2
-    alpha: 1.0
     interpolation: decoupled
+    max_action: 0.2
+    damping: 0.1
     position_first: null
     position_patience: 4
+    probe: 0.02
+    alpha: 1.0
+  sealed: false
 - name: oracle
   params:
     restarts: 8
@@ -182,15 +178,17 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+  sealed: false
 - name: oracle-servo
   params:
     step: 0.15
-    damping: 0.2
-    max_action: 0.2
     interpolation: decoupled
-    feedback: camera
+    max_action: 0.2
+    damping: 0.2
     position_first: null
     position_patience: 4
+    feedback: camera
+  sealed: false
 tasks:
 - name: random-targets
   control_points:
@@ -209,6 +207,14 @@ sigma: 0.03
 noise:
   mm: 0.0
   deg: 0.0
+world:
+  name: kinematic
+actuation:
+  gain_error: 0.0
+  noise: 0.0
+  backlash: 0.0
+camera: world
+actuators: listed
 limits: auto
 sweep:
   noise_mm:
