@@ -274,7 +274,8 @@ def robots_add(
     force: Annotated[bool, typer.Option(help="replace or shadow a robot of the same name")] = False,
 ) -> None:
     """Check a robot file (a URDF loads and has movable joints; a .tdcr.yaml validates) and copy
-    it into the registry."""
+    it into the registry: the first KMFBENCH_ROBOTS folder, else the user's folder in the
+    platform's data folder (on Linux ~/.local/share/kmfbench/robots), never the package."""
     from kmfbench.robots import registry
 
     dest = registry.add(urdf, name=name, force=force)

@@ -57,6 +57,23 @@ def test_list_show_and_from_dh(tmp_path):
     assert code == 0 and "link_6" in out
 
 
+def test_add_without_kmfbench_robots_goes_to_the_users_data_folder_not_the_package(tmp_path):
+    """No KMFBENCH_ROBOTS: robots add copies into robots/ of the platform's data folder for
+    kmfbench (XDG_DATA_HOME on Linux), says where, and the package's robots stay as shipped;
+    a study then finds the robot by name."""
+    from kmfbench.robots import registry
+
+    env = {"XDG_DATA_HOME": str(tmp_path / "data"), "KMFBENCH_ROBOTS": ""}
+    shipped = sorted(p.name for p in registry.SHIPPED_ROBOTS.iterdir())
+    code, out, err = run("robots", "add", ROBOTS / "planar2.urdf", "--name", "mine", env=env)
+    assert code == 0, err
+    dest = tmp_path / "data" / "kmfbench" / "robots" / "mine.urdf"
+    assert dest.exists() and f"added mine: {dest}" in out
+    assert sorted(p.name for p in registry.SHIPPED_ROBOTS.iterdir()) == shipped
+    code, out, _ = run("robots", "fk", "mine", "--joints", "0,0", env=env)
+    assert code == 0
+
+
 def test_add_validates_then_copies(tmp_path):
     env = {"KMFBENCH_ROBOTS": str(tmp_path / "reg")}
     code, out, _ = run("robots", "add", ROBOTS / "planar2.urdf", "--name", "myarm", env=env)

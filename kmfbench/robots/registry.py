@@ -5,9 +5,12 @@ A robot is a URDF file ``NAME.urdf`` or a tendon-driven continuum robot file
 without ``.urdf`` or ``.tdcr.yaml``. A DH table that generated a URDF sits beside it as
 ``NAME.dh.yaml``. The shipped robots are package data in
 ``kmfbench/data/robots/`` (``robots/`` in a source checkout links there), read through
-``importlib.resources`` so that an installed wheel has them. ``KMFBENCH_ROBOTS``
-(folders separated by ``:``) puts other folders first; ``robots add`` copies into the
-first of them, and refuses a name that any registry folder already has unless forced.
+``importlib.resources`` so that an installed wheel has them. Before them comes the user's
+folder, ``robots`` in the platform's data folder for kmfbench (``platformdirs``; on Linux
+``~/.local/share/kmfbench/robots``), and before that the folders of ``KMFBENCH_ROBOTS``
+(separated by ``:``). ``robots add`` copies into the first of ``KMFBENCH_ROBOTS``, else
+into the user's folder (never into the installed package), and refuses a name that any
+registry folder already has unless forced.
 Within one folder a URDF comes before a continuum file of the same name.
 """
 
@@ -19,6 +22,8 @@ import os
 import shutil
 from importlib import resources
 from pathlib import Path
+
+import platformdirs
 
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean
@@ -34,9 +39,15 @@ def user_dirs() -> list[Path]:
     return [Path(p) for p in os.environ.get("KMFBENCH_ROBOTS", "").split(os.pathsep) if p]
 
 
+def user_folder() -> Path:
+    """The user's robot folder: ``robots`` in the platform's data folder for kmfbench."""
+    return platformdirs.user_data_path("kmfbench", appauthor=False) / "robots"
+
+
 def robot_dirs() -> list[Path]:
-    """The registry folders, searched in order: ``KMFBENCH_ROBOTS``, then the shipped robots."""
-    return [*user_dirs(), SHIPPED_ROBOTS]
+    """The registry folders, searched in order: ``KMFBENCH_ROBOTS``, the user's folder, then
+    the shipped robots."""
+    return [*user_dirs(), user_folder(), SHIPPED_ROBOTS]
 
 
 def registry_name(path: str | Path) -> str:
@@ -109,12 +120,14 @@ def _folder_kind(folder: Path) -> str:
         return "shipped"
     if any(folder.resolve() == d.resolve() for d in user_dirs()):
         return "KMFBENCH_ROBOTS"
+    if folder.resolve() == user_folder().resolve():
+        return "user"
     return "file"
 
 
 def provenance(name_or_path: str) -> dict:
     """Where a robot comes from: its registry name, file, folder, which kind of folder
-    (``shipped``, ``KMFBENCH_ROBOTS`` or ``file`` for a path given directly), the sha256
+    (``shipped``, ``KMFBENCH_ROBOTS``, ``user`` or ``file`` for a path given directly), the sha256
     of the file, and the files of the same name that it shadows."""
     path = resolve(name_or_path)
     data = path.read_bytes()
