@@ -18,77 +18,70 @@ notes: '**kmf reaches every target of every cell where it controls every segment
   [99.6, 100] of 1,000 on tdcr2 and on tdcr3 at sigma 0.03 and 0.01, in a median 12
   (tdcr2)
 
-  and 14 (tdcr3) steps, broyden''s 12 and 14 (the goal: at least 99 % and at most
-  broyden''s
+  and 14 (tdcr3) steps, broyden''s 12 and 14: both goals (at least 99 %, at most broyden''s
 
-  median). With two points (tdcr3: the ends of its second and third segments) it reaches
-  100
+  median) are met. With two points (tdcr3: the ends of its second and third segments)
+  it
 
-  % too, in 14 steps. Its fused fit acts on every actuator: with the mask of eq. 29
-  (the
+  reaches 100 % too, in 14 steps. Its fused fit acts on every actuator, not on eq.
+  29''s mask
 
-  actuators of the point the most actuators move) it reached 21.9 and 3.6 % of those
-  two-point
+  (the actuators of the point the most actuators move): a tendon of the first segment,
+  pulled
 
-  cells, because a tendon of the first segment, pulled alone, bends that segment and
-  bends the
+  alone, bends that segment and bends the second back, moving the ends of the second
+  and
 
-  second back (the bends are the least-squares solution for the pulls), so that it
-  moves the
+  third by less than the discovery''s threshold (a quarter of the move): S says no
+  point
 
-  ends of the second and third segments by a DQdist of 0.0017 per 0.05 of pull, below
-  the
-
-  discovery''s threshold (a quarter of the move, which a rigid joint''s move always
-  exceeds):
-
-  S said no point moved, and the fit could not use the first segment.
+  moves, and a masked fit could not use the first segment.
 
 
   **The end effector alone** (a redundant robot: 9 tendons, 6 bends, the common mode
   of each
 
-  segment''s tendons a null space): kmf 99.9 % of tdcr3''s targets at sigma 0.01 (one
-  episode
+  segment''s tendons a null space): kmf 99.9 % [99.4, 100] of tdcr3''s targets at
+  sigma 0.01
 
-  spent the budget 0.135 away) and 100 % at 0.03; broyden 30 % and 60 %, kmf-paper
-  0 and 8.5
+  (one episode spent the budget 0.135 away) and 100 % at 0.03; broyden 29.7 % [26.9,
+  32.6]
 
-  %. From the traces of the first 30 episodes of tdcr3''s end-effector cell at sigma
-  0.01:
+  and 60.1 % [57.0, 63.1], kmf-paper 0 % [0, 1.9] and 8.5 % [5.4, 13.2], every failure
+  on
 
-  every failed broyden episode has stopped moving by step 50 (its distance the same
-  at steps
+  the budget. Traced (the first three episodes at 0.01, all failures): broyden''s
+  distance
 
-  50, 100 and 150, a median 0.04 off), none against a limit; kmf-paper''s failed episodes
-  move
+  moves under 0.001 from step 25 on while, in the first, its third segment''s tendons
+  slide
 
-  on but do not close in (0.03 to 0.29 at step 150), their tendons'' common mode drifted
-  up to
+  along their common mode (its first success rode it up to the limit, 1.57); kmf-paper''s
 
-  the limit (1.57) in some. oracle and oracle-servo, handed the closed form and its
-  autograd
+  first is stuck at 0.129 from step 25, the other two wander. oracle and oracle-servo,
+  handed
 
-  Jacobian, reach 100 and 99.3 %.
+  the closed form and its autograd Jacobian, reach 100 and 99.3 %.
 
 
   **screws** (the first 20 targets of each cell) reaches them all; where its model
   of screws
 
-  mispredicts (a tendon is no screw) it makes its moves anew and then hands the episode
-  to
+  mispredicts (a tendon is no screw) it makes its moves anew (18 discovery steps for
+  9
 
-  kmf: on tdcr3''s end effector in a median 28.5 and 33.5 steps, where kmf alone takes
-  15 and
+  tendons) and then hands the episode to kmf: on tdcr3''s end effector in a median
+  28.5 and
 
-  20. Its inverse kinematics on a model that mispredicts is what makes it slow here
-  (about a
+  33.5 steps, where kmf alone takes 15 and 20. Its inverse kinematics on a model that
 
-  second per episode).
+  mispredicts makes it slow here (about a second per episode).
 
 
-  Regenerate: `kmfbench run continuum` (about 8 minutes on two cores with the process
-  pool).
+  Regenerate: `kmfbench run continuum` (its shards'' run times sum to about 9 minutes).
+
+
+  Moved since the previous run: nothing beyond its noise.
 
   '
 seed: 0
@@ -98,10 +91,10 @@ robots:
 controllers:
 - name: kmf
   params:
-    discovery: auto
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
+    discovery: auto
     model:
       k: 4
       k_over_actuators: null
@@ -142,10 +135,10 @@ controllers:
   sealed: false
 - name: kmf-paper
   params:
-    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: move
     model:
       k: 4
       k_over_actuators: null
@@ -187,24 +180,24 @@ controllers:
   sealed: false
 - name: screws
   params:
-    delta: 0.05
     step: 0.15
-    max_action: 0.2
     interpolation: decoupled
+    max_action: 0.2
+    delta: 0.05
     plan: true
     reidentify: 1
   episodes: 20
   sealed: false
 - name: broyden
   params:
-    probe: 0.02
     step: 0.15
-    damping: 0.1
-    max_action: 0.2
-    alpha: 1.0
     interpolation: decoupled
+    max_action: 0.2
+    damping: 0.1
     position_first: null
     position_patience: 4
+    probe: 0.02
+    alpha: 1.0
   sealed: false
 - name: oracle
   params:
@@ -219,12 +212,12 @@ controllers:
 - name: oracle-servo
   params:
     step: 0.15
-    damping: 0.2
-    max_action: 0.2
     interpolation: decoupled
-    feedback: camera
+    max_action: 0.2
+    damping: 0.2
     position_first: null
     position_patience: 4
+    feedback: camera
   sealed: false
 tasks:
 - name: random-targets
