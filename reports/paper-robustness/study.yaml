@@ -7,30 +7,30 @@ description: 'The paper''s robustness experiment (Section 5.3): kmf9 with three 
   scaled). The paper reached 82 of its 100. kmf-paper as printed in both combining
   modes; kmf-paper with each of the two other readings the paper leaves open (eq.
   26 divided per actuator; S given by the simulator, as the paper''s simulation did)
-  and with both (kmf-paper-reading); the tuned screws; and the baselines broyden (model-free),
-  oracle (inverse kinematics with the true model, then joint-space steps) and oracle-servo
-  (damped least squares with the true Jacobian), on the same targets.
+  and with both (kmf-paper-reading); the tuned screws; kmf (the paper''s local models
+  at their best); and the baselines broyden (model-free), oracle (inverse kinematics
+  with the true model, then joint-space steps) and oracle-servo (damped least squares
+  with the true Jacobian), on the same targets.
 
   '
-notes: "**Which reading of the paper reaches its 82 %.** Three choices the paper leaves\
-  \ open\ndecide kmf-paper's success rate (the tables above; Wilson 95 % intervals):\n\
-  \n- *The target range.* The paper's one printed target (Section 5.1) lies DQdist\
-  \ 0.425\n  from home (`tests/test_kmf.py`); joints uniform in +-0.5 rad start a\
-  \ median 0.41 away\n  (the start-distance table), +-1 rad a median 0.76. At +-1\
-  \ rad no reading of kmf-paper\n  comes near 82 %.\n- *Eq. 26.* As printed, each\
-  \ point's actuation is zero-padded and the sum divided by the\n  total eta, so the\
-  \ joints that move only the end effector get a third of its actuation\n  (`averaging:\
-  \ per_point`); dividing each actuator's sum by the eta of the points it\n  moves\
-  \ (`per_actuator`) lifts kmf-paper at +-0.5 rad from 73 % [64, 81] to 92 % [85,\
-  \ 96].\n- *Discovery.* The paper's simulation was given S (`discovery: given`);\
-  \ with eq. 26 as\n  printed that gives 78 % [69, 85] at +-0.5 rad, an interval that\
-  \ contains 82 %.\n\nkmf-paper-reading (targets +-0.5 rad, eq. 26 per actuator, S\
-  \ given, every other choice\nas kmf-paper) reaches 94 % [88, 97], above the paper's\
-  \ 82 %; kmf-paper-given at +-0.5 rad\nis the reading whose interval holds the paper's\
-  \ number. The fused mode (eq. 29) stays\nfar below in every reading: one weight\
-  \ vector over 4 neighbours cannot fit three points.\nscrews (100 % at every range:\
-  \ 11, 12 and 14 steps at +-0.25, +-0.5 and +-1 rad), kmf and the baselines do not\
-  \ depend on these readings (they are the same\nrows at every range but for the targets).\n"
+notes: "**Which reading of the paper reaches its 82 %** (Wilson 95 % intervals):\n\
+  \n- *The target range.* The paper's printed target (Section 5.1) starts about as\
+  \ far from\n  home as the median +-0.5 rad target (`tests/test_kmf.py`; the start-distance\
+  \ table, end\n  effector: 0.41; 0.76 at +-1 rad). As printed, kmf-paper reaches\
+  \ 93, 66 and 32 % at +-0.25,\n  +-0.5 and +-1 rad.\n- *Eq. 26.* As printed, the\
+  \ joints that move only the end effector get a third of its\n  actuation (`averaging:\
+  \ per_point`); dividing per actuator lifts kmf-paper to\n  92 % [85, 96] at +-0.5\
+  \ rad and 73 % [64, 81] at +-1 rad.\n- *Discovery.* S given by the simulator, as\
+  \ in the paper, moves the rate only within\n  noise (77 % [68, 84] at +-0.5 rad,\
+  \ 28 % at +-1 rad), but saves steps (median 85\n  against 106 at +-0.5 rad).\n\n\
+  The intervals that hold 82 % are kmf-paper-given's at +-0.5 rad and kmf-paper-reading's\n\
+  (both readings) at +-1 rad, 80 % [71, 87]; at +-0.5 rad kmf-paper-reading reaches\n\
+  94 % [88, 97]. The fused mode (eq. 29, one fit for all three points) stays far below:\n\
+  48, 22 and 5 %. Every failure runs out of the budget; kmf-paper's failures stall\
+  \ a median\nDQdist 0.08 from target; in the averaged modes nearly every prediction\
+  \ misses and\nre-explores, so two of three steps explore. screws and kmf reach 100\
+  \ % at every range\n(median 11, 12, 14 and 11, 14, 25 steps), broyden 88 % at +-1\
+  \ rad.\n\nMoved since the previous run: nothing; every episode's result is unchanged.\n"
 seed: 0
 robots:
 - kmf9
@@ -38,10 +38,10 @@ controllers:
 - name: kmf-paper
   label: kmf-paper-averaged
   params:
-    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: move
     model:
       k: 4
       k_over_actuators: null
@@ -79,13 +79,14 @@ controllers:
       posture_taper: null
     escape:
       distance: null
+  sealed: false
 - name: kmf-paper
   label: kmf-paper-fused
   params:
-    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: move
     model:
       k: 4
       k_over_actuators: null
@@ -123,13 +124,14 @@ controllers:
       posture_taper: null
     escape:
       distance: null
+  sealed: false
 - name: kmf-paper
   label: kmf-paper-per-actuator
   params:
-    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: move
     model:
       k: 4
       k_over_actuators: null
@@ -167,13 +169,14 @@ controllers:
       posture_taper: null
     escape:
       distance: null
+  sealed: false
 - name: kmf-paper
   label: kmf-paper-given
   params:
-    discovery: given
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: given
     model:
       k: 4
       k_over_actuators: null
@@ -211,13 +214,14 @@ controllers:
       posture_taper: null
     escape:
       distance: null
+  sealed: false
 - name: kmf-paper
   label: kmf-paper-reading
   params:
-    discovery: given
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: given
     model:
       k: 4
       k_over_actuators: null
@@ -255,20 +259,22 @@ controllers:
       posture_taper: null
     escape:
       distance: null
+  sealed: false
 - name: screws
   params:
-    delta: 0.05
     step: 0.15
-    max_action: 0.2
     interpolation: decoupled
+    max_action: 0.2
+    delta: 0.05
     plan: true
     reidentify: 1
+  sealed: false
 - name: kmf
   params:
-    discovery: auto
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
+    discovery: auto
     model:
       k: 4
       k_over_actuators: null
@@ -306,16 +312,18 @@ controllers:
       posture_taper: 0.15
     escape:
       distance: 0.8
+  sealed: false
 - name: broyden
   params:
-    probe: 0.02
     step: 0.15
-    damping: 0.1
-    max_action: 0.2
-    alpha: 1.0
     interpolation: decoupled
+    max_action: 0.2
+    damping: 0.1
     position_first: null
     position_patience: 4
+    probe: 0.02
+    alpha: 1.0
+  sealed: false
 - name: oracle
   params:
     restarts: 8
@@ -324,15 +332,17 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+  sealed: false
 - name: oracle-servo
   params:
     step: 0.15
-    damping: 0.2
-    max_action: 0.2
     interpolation: decoupled
-    feedback: camera
+    max_action: 0.2
+    damping: 0.2
     position_first: null
     position_patience: 4
+    feedback: camera
+  sealed: false
 tasks:
 - name: random-targets
   control_points:

@@ -10,31 +10,29 @@ description: >
   screws the first 20: the same targets), sigma 0.03, budget 150. The references are handed the camera's frame
   and the actuators' order (a calibrated setup); the other nuisances they meet as everyone.
 notes: |
-  **kmf at every nuisance's middle level** (the goal: at least 95 %): on kmf9 100 % [98.1, 100]
-  with a 10 % gain error, with 0.005 backlash, shuffled and with the camera frame drawn per
-  episode, and 98 % [95.0, 99.2] with 1 mm of tracking noise; on tdcr3 100 % under every
-  nuisance, in the 14 steps it takes without one. Its steps barely move (kmf9: 25 without a
-  nuisance, 25 to 26 with a middle one, 31 with 0.02 of backlash, 28.5 with 3 mm of noise). The
-  camera frame changes no episode's steps of kmf's on kmf9 (its model is of displacements, whose
-  DQdist is the same in any frame).
+  **kmf at every nuisance's middle level** (the goal, at least 95 %, is met on both robots): on
+  kmf9 100 % [98.1, 100] with a 10 % gain error, with 0.005 backlash, shuffled and with the
+  camera frame drawn per episode, and 98 % [95.0, 99.2] with 1 mm of tracking noise; on tdcr3
+  100 % under every nuisance, in 14 steps as without one (15 with 3 mm of noise). On kmf9 its
+  steps barely move: 25 without a nuisance, 25 to 26 with a middle one, 31 with 0.02 of
+  backlash, 28.5 with 3 mm of noise. The camera frame changes no episode's steps of kmf's on
+  kmf9 (its model is of displacements, whose DQdist is the same in any frame).
 
-  **Where kmf fails** (kmf9, from results.csv's `end`): with 1 and 3 mm of tracking noise, 3 and
-  5 episodes stopped on an observation within sigma whose true poses were not (`stopped`), and
-  one ran out of budget; with 20 % gain error and with 0.02 backlash one episode each spent the
-  budget.
+  **Where kmf fails** (kmf9, from `end`): with 1 and 3 mm of noise (98 %, 97 %), 3 and 5
+  episodes stopped on an observation within sigma whose true poses were not (`stopped`) and one
+  each spent the budget; with 20 % gain error and 0.02 backlash one each spent the budget.
 
-  **The others.** broyden holds its 86 to 92 % on kmf9 under every nuisance (its failures on
-  kmf9 are those of `reports/robustness-10k`: a segment in its other solution for the rotation),
-  100 % on tdcr3. kmf-paper is hurt most by backlash: on tdcr3 100 % at 0.005 but none of 100
-  at 0.02, on kmf9 4 % at 0.02 (22 % at 0.005, 32 % without): its exploration primitives are
-  +-0.02, the size of the dead band, so that a primitive after a reversal can be taken up by
-  the dead band whole and record no motion. The
-  references are handed the camera's frame and the actuators' order; oracle plans through the
-  actuation errors (100 %), oracle-servo's 97.5 % on kmf9 are the same five episodes with and
-  without a nuisance. screws, on the first 20 targets, reaches all of them, its model made anew
-  where the moves mismeasure (kmf9 shuffled: 26 steps; 3 mm of noise: 24.5).
+  **The others.** broyden holds 85.5 to 91.5 % on kmf9 (cause: `reports/robustness-10k`), 100 %
+  on tdcr3 but 99.5 % with 1 mm. kmf-paper is hurt most by backlash: on tdcr3 100 % at 0.005
+  but none of 100 at 0.02, on kmf9 4 % at 0.02 (22 % at 0.005, 32 % without): its exploration
+  primitives are +-0.02, the dead band's size, so one after a reversal can record no motion.
+  oracle reaches all; oracle-servo's 97.5 % on kmf9 are the same five targets under every
+  nuisance (3 mm adds one stopped). screws reaches all of its 20; shuffled on kmf9 in 15 steps
+  (14 without), the chain's order found from its own steps; with 3 mm of noise its model is
+  made anew (18 discovery steps; 24.5 steps on kmf9, 23 on tdcr3).
 
-  Regenerate: `kmfbench run nuisances` (about 15 minutes on two cores with the process pool).
+  Regenerate: `kmfbench run nuisances`. Moved since the previous run: screws on kmf9 shuffled,
+  median steps 26 -> 15 (discovery 18 -> 9); no success rate moved.
 seed: 0
 robots: [kmf9, tdcr3]
 controllers:

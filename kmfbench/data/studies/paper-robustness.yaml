@@ -8,30 +8,32 @@ description: >
   82 of its 100. kmf-paper as printed in both combining modes; kmf-paper with each of the
   two other readings the paper leaves open (eq. 26 divided per actuator; S given by the
   simulator, as the paper's simulation did) and with both (kmf-paper-reading); the tuned
-  screws; and the baselines broyden (model-free), oracle (inverse kinematics with the true
-  model, then joint-space steps) and oracle-servo (damped least squares with the true
-  Jacobian), on the same targets.
+  screws; kmf (the paper's local models at their best); and the baselines broyden
+  (model-free), oracle (inverse kinematics with the true model, then joint-space steps)
+  and oracle-servo (damped least squares with the true Jacobian), on the same targets.
 notes: |
-  **Which reading of the paper reaches its 82 %.** Three choices the paper leaves open
-  decide kmf-paper's success rate (the tables above; Wilson 95 % intervals):
+  **Which reading of the paper reaches its 82 %** (Wilson 95 % intervals):
 
-  - *The target range.* The paper's one printed target (Section 5.1) lies DQdist 0.425
-    from home (`tests/test_kmf.py`); joints uniform in +-0.5 rad start a median 0.41 away
-    (the start-distance table), +-1 rad a median 0.76. At +-1 rad no reading of kmf-paper
-    comes near 82 %.
-  - *Eq. 26.* As printed, each point's actuation is zero-padded and the sum divided by the
-    total eta, so the joints that move only the end effector get a third of its actuation
-    (`averaging: per_point`); dividing each actuator's sum by the eta of the points it
-    moves (`per_actuator`) lifts kmf-paper at +-0.5 rad from 73 % [64, 81] to 92 % [85, 96].
-  - *Discovery.* The paper's simulation was given S (`discovery: given`); with eq. 26 as
-    printed that gives 78 % [69, 85] at +-0.5 rad, an interval that contains 82 %.
+  - *The target range.* The paper's printed target (Section 5.1) starts about as far from
+    home as the median +-0.5 rad target (`tests/test_kmf.py`; the start-distance table, end
+    effector: 0.41; 0.76 at +-1 rad). As printed, kmf-paper reaches 93, 66 and 32 % at +-0.25,
+    +-0.5 and +-1 rad.
+  - *Eq. 26.* As printed, the joints that move only the end effector get a third of its
+    actuation (`averaging: per_point`); dividing per actuator lifts kmf-paper to
+    92 % [85, 96] at +-0.5 rad and 73 % [64, 81] at +-1 rad.
+  - *Discovery.* S given by the simulator, as in the paper, moves the rate only within
+    noise (77 % [68, 84] at +-0.5 rad, 28 % at +-1 rad), but saves steps (median 85
+    against 106 at +-0.5 rad).
 
-  kmf-paper-reading (targets +-0.5 rad, eq. 26 per actuator, S given, every other choice
-  as kmf-paper) reaches 94 % [88, 97], above the paper's 82 %; kmf-paper-given at +-0.5 rad
-  is the reading whose interval holds the paper's number. The fused mode (eq. 29) stays
-  far below in every reading: one weight vector over 4 neighbours cannot fit three points.
-  screws (100 % at every range: 11, 12 and 14 steps at +-0.25, +-0.5 and +-1 rad), kmf and the baselines do not depend on these readings (they are the same
-  rows at every range but for the targets).
+  The intervals that hold 82 % are kmf-paper-given's at +-0.5 rad and kmf-paper-reading's
+  (both readings) at +-1 rad, 80 % [71, 87]; at +-0.5 rad kmf-paper-reading reaches
+  94 % [88, 97]. The fused mode (eq. 29, one fit for all three points) stays far below:
+  48, 22 and 5 %. Every failure runs out of the budget; kmf-paper's failures stall a median
+  DQdist 0.08 from target; in the averaged modes nearly every prediction misses and
+  re-explores, so two of three steps explore. screws and kmf reach 100 % at every range
+  (median 11, 12, 14 and 11, 14, 25 steps), broyden 88 % at +-1 rad.
+
+  Moved since the previous run: nothing; every episode's result is unchanged.
 
 seed: 0
 robots: [kmf9]
