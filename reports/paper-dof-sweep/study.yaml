@@ -5,9 +5,36 @@ description: 'The paper''s first experiment (Section 5.1, Table 2): one control 
   Euler angles (0.6202, -0.6009, 2.7578) rad (the pose of q8 = 0.7, q9 = -0.5 rad).
   Twenty seeds per cell where the paper reports one run. With one control point the
   averaged and fused modes of kmf-paper are the same algorithm: their rows agree.
-  Beside them the tuned screws and the baselines broyden (model-free), oracle (inverse
-  kinematics with the true model) and oracle-servo (damped least squares with the
-  true Jacobian).
+  Beside them kmf (the paper''s local models at their best), screws (a model-learning
+  planner) and the baselines broyden (model-free), oracle (inverse kinematics with
+  the true model) and oracle-servo (damped least squares with the true Jacobian).
+
+  '
+notes: '**Steps against the paper''s** (Table 2: 21, 40, 42, 35, 41, 76, 127 and 150
+  steps with 2 to
+
+  9 joints, one run each; here the median of 20 seeds). kmf-paper takes 15, 16, 17,
+  19.5,
+
+  19, 20, 22.5 and 22 steps, fewer than the paper''s at every number of joints; it
+  reaches the
+
+  target in all 20 seeds but with 5, 6 (19 of 20) and 9 joints (17 of 20), whose failures
+
+  all spend the budget ending just outside sigma (DQdist 0.0304 to 0.0329 against
+  0.03).
+
+  kmf reaches every seed in 6, 9, 11, 10, 12, 12, 12.5 and 14 steps, broyden in 6
+  to 16,
+
+  screws in 6 to 12 (the m discovery moves and 3 to 4 planned steps, the same in every
+  seed),
+
+  oracle in 4, oracle-servo in 3 or 4.
+
+
+  Moved since the previous run: nothing; every episode''s steps and success are as
+  before.
 
   '
 seed: 0
@@ -17,10 +44,10 @@ controllers:
 - name: kmf-paper
   label: kmf-paper-averaged
   params:
-    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: move
     model:
       k: 4
       k_over_actuators: null
@@ -58,13 +85,14 @@ controllers:
       posture_taper: null
     escape:
       distance: null
+  sealed: false
 - name: kmf-paper
   label: kmf-paper-fused
   params:
-    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: move
     model:
       k: 4
       k_over_actuators: null
@@ -102,20 +130,22 @@ controllers:
       posture_taper: null
     escape:
       distance: null
+  sealed: false
 - name: screws
   params:
-    delta: 0.05
     step: 0.15
-    max_action: 0.2
     interpolation: decoupled
+    max_action: 0.2
+    delta: 0.05
     plan: true
     reidentify: 1
+  sealed: false
 - name: kmf
   params:
-    discovery: auto
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
+    discovery: auto
     model:
       k: 4
       k_over_actuators: null
@@ -153,16 +183,18 @@ controllers:
       posture_taper: 0.15
     escape:
       distance: 0.8
+  sealed: false
 - name: broyden
   params:
-    probe: 0.02
     step: 0.15
-    damping: 0.1
-    max_action: 0.2
-    alpha: 1.0
     interpolation: decoupled
+    max_action: 0.2
+    damping: 0.1
     position_first: null
     position_patience: 4
+    probe: 0.02
+    alpha: 1.0
+  sealed: false
 - name: oracle
   params:
     restarts: 8
@@ -171,15 +203,17 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+  sealed: false
 - name: oracle-servo
   params:
     step: 0.15
-    damping: 0.2
-    max_action: 0.2
     interpolation: decoupled
-    feedback: camera
+    max_action: 0.2
+    damping: 0.2
     position_first: null
     position_patience: 4
+    feedback: camera
+  sealed: false
 tasks:
 - name: paper-target
   control_points:

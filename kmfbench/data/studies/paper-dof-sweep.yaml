@@ -5,9 +5,21 @@ description: >
   paper's target pose, position (0.4218, 0.0240, 0.0605) m and ZYX Euler angles
   (0.6202, -0.6009, 2.7578) rad (the pose of q8 = 0.7, q9 = -0.5 rad). Twenty seeds per
   cell where the paper reports one run. With one control point the averaged and fused
-  modes of kmf-paper are the same algorithm: their rows agree. Beside them the tuned screws
-  and the baselines broyden (model-free), oracle (inverse kinematics with the true model)
-  and oracle-servo (damped least squares with the true Jacobian).
+  modes of kmf-paper are the same algorithm: their rows agree. Beside them kmf (the paper's
+  local models at their best), screws (a model-learning planner) and the baselines broyden
+  (model-free), oracle (inverse kinematics with the true model) and oracle-servo (damped
+  least squares with the true Jacobian).
+notes: |
+  **Steps against the paper's** (Table 2: 21, 40, 42, 35, 41, 76, 127 and 150 steps with 2 to
+  9 joints, one run each; here the median of 20 seeds). kmf-paper takes 15, 16, 17, 19.5,
+  19, 20, 22.5 and 22 steps, fewer than the paper's at every number of joints; it reaches the
+  target in all 20 seeds but with 5, 6 (19 of 20) and 9 joints (17 of 20), whose failures
+  all spend the budget ending just outside sigma (DQdist 0.0304 to 0.0329 against 0.03).
+  kmf reaches every seed in 6, 9, 11, 10, 12, 12, 12.5 and 14 steps, broyden in 6 to 16,
+  screws in 6 to 12 (the m discovery moves and 3 to 4 planned steps, the same in every seed),
+  oracle in 4, oracle-servo in 3 or 4.
+
+  Moved since the previous run: nothing; every episode's steps and success are as before.
 seed: 0
 robots: [kmf9]
 controllers:
