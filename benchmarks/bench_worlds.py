@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -128,17 +129,25 @@ def main() -> None:
     ap.add_argument("--physics-episodes", type=int, default=20)
     ap.add_argument("--continuum-10k", action="store_true")
     ap.add_argument("--panda-1000", action="store_true")
-    ap.add_argument("--json", type=Path)
+    ap.add_argument("--worlds", default="kinematic,continuum,physics",
+                    help="which worlds to time, comma-separated (default: all three)")
+    ap.add_argument("--json", type=Path, help="write the figures there (merged into the file's earlier ones)")
     args = ap.parse_args()
     torch.set_num_threads(1)
-    out: dict = {"machine": {"cpus": torch.get_num_threads()}, "worlds": {}}
-    cases = {"kinematic (kmf9, 3 points)": episodes("kmf9", ["link_3", "link_6", "link_9"], args.episodes),
-             "continuum (tdcr3, 3 points)": episodes("tdcr3", ["seg_1", "seg_2", "seg_3"], args.episodes)}
-    for label, ep in cases.items():
+    worlds_asked = set(args.worlds.split(","))
+    out: dict = {"machine": {"cpus": os.cpu_count(), "torch_threads": torch.get_num_threads()}, "worlds": {}}
+    cases = {"kinematic (kmf9, 3 points)": ("kmf9", ["link_3", "link_6", "link_9"]),
+             "continuum (tdcr3, 3 points)": ("tdcr3", ["seg_1", "seg_2", "seg_3"])}
+    for label, (robot, points) in cases.items():
+        if label.split()[0] not in worlds_asked:
+            continue
+        ep = episodes(robot, points, args.episodes)
         rows = out["worlds"][label] = [timed(ep, name) for name in PRESETS]
         for r in rows:
             print(f"{label:30s} {r['preset']:13s} {r['episodes_per_s']:9.2f} episodes/s  ({r['episodes']} in "
                   f"{r['wall_s']} s, success {100 * r['success']:.1f} %)", flush=True)
+    if "physics" not in worlds_asked:
+        return finish(out, args)
     ep = episodes("panda", None, args.physics_episodes, world="physics")
     rows = out["worlds"]["physics (panda, end effector)"] = [timed(ep, name) for name in ("kmf", "broyden",
                                                                                          "oracle-servo")]
@@ -157,8 +166,15 @@ def main() -> None:
         c = out["physics_panda_1000"] = through_run(PANDA_1000)
         print(f"1,000 Panda episodes of kmf in the physics world through kmfbench run: {c['wall_s']} s "
               f"(success {100 * c['success']:.1f} %, median {c['median_steps']} steps)", flush=True)
+    finish(out, args)
+
+
+def finish(out: dict, args) -> None:
     if args.json:
-        args.json.write_text(json.dumps(out, indent=1))
+        old = json.loads(args.json.read_text()) if args.json.exists() else {}
+        old.setdefault("worlds", {}).update(out.pop("worlds"))
+        old.update(out)
+        args.json.write_text(json.dumps(old, indent=1))
 
 
 if __name__ == "__main__":
