@@ -165,9 +165,9 @@ def run(ep: Episodes, controller: Controller) -> Result:
         tr_phase[active, t] = phase[active]
         record(t, active)
         check(active, obs)
-    true = world.poses()
-    d_end = dq.dist(true, targets)
-    pos_end, rot_end = dq.pose_error(true, targets)
+    # each episode's final errors where it ended (a robot changed after that step is not its)
+    last = steps.view(B, 1, 1).expand(B, 1, n)
+    d_end, pos_end, rot_end = (tr.gather(1, last).squeeze(1) for tr in (tr_dist, tr_pos, tr_rot))
     return Result(success=success, steps=steps, phase_steps=phase_steps, final_dist=d_end,
                   final_pos_mm=pos_end, final_rot_deg=rot_end, trace_dist=tr_dist,
                   trace_pos_mm=tr_pos, trace_rot_deg=tr_rot, trace_phase=tr_phase, trace_q=tr_q,

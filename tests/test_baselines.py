@@ -174,3 +174,30 @@ def test_positions_first_steps_the_servo_by_the_translation_rows_of_the_jacobian
     # and without the phase the rotations move it
     full = episode.run(ep, controllers.make("oracle-servo")).trace_q[:, 1] - res.trace_q[:, 0]
     assert (full - expect).abs().max() > 1e-3
+
+
+def test_an_episode_that_ended_before_the_robot_changed_keeps_its_final_errors():
+    """kmf9 changes (link 5 doubled, joint 4 offset by 0.3 rad) at step 6; episode 0 starts at
+    its target and ends at step 0, episode 1 reaches a near target with the oracle within a few
+    steps, episode 2 (a target out of reach) runs on past the change. Each one's final errors are those of the poses
+    where it ended (its trace at its last step), not of the changed robot's after the batch."""
+    robot = registry.load("kmf9")
+    changed = robot.modified(scale={"link_5": 2.0}, offset={"joint_4": 0.3})
+    pts = ["link_3", "link_6", "link_9"]
+    q0 = torch.zeros(3, 9, dtype=F64)
+    q_t = torch.zeros(3, 9, dtype=F64)
+    q_t[1, 7], q_t[2] = 0.2, 0.6
+    targets = robot.fk(q_t, pts)
+    far = dq.from_pose(dq.translation(targets[2]) + torch.tensor([2.0, 0.0, 0.0], dtype=F64), targets[2, :, :4])
+    targets[2] = far  # 2 m beyond reach: it runs to the budget, past the change
+    ep = episode.Episodes(robot=robot, points=pts, q0=q0, targets=targets, seeds=[0, 1, 2], budget=12,
+                          change=episode.Change(step=6, robot=changed))
+    res = episode.run(ep, controllers.make("oracle"))
+    assert int(res.steps[0]) == 0 and int(res.steps[1]) < 6 and bool(res.success[1]) and int(res.steps[2]) == 12
+    for b in range(3):
+        t = int(res.steps[b])
+        assert torch.equal(res.final_dist[b], res.trace_dist[b, t])
+        assert torch.equal(res.final_pos_mm[b], res.trace_pos_mm[b, t])
+    assert float(res.final_dist[0].max()) == 0.0 and float(res.final_dist[1].max()) < ep.sigma
+    # the changed robot at episode 1's final joints is farther: what the batch's end would have said
+    assert float(dq.dist(changed.fk(res.trace_q[1:2, int(res.steps[1])], pts), targets[1:2]).max()) > ep.sigma
