@@ -59,8 +59,12 @@ notes: '**kmf reaches every target of every cell** at sigma 0.01 (about 2 cm or 
   iiwa14''s Drake''s.
 
 
-  Regenerate: `kmfbench run physics` (about 20 minutes on two cores with other work
-  beside it).
+  Regenerate: `kmfbench run physics` (9 minutes on two cores with other work beside
+  it).
+
+
+  Moved since the previous run: nothing; every episode''s steps and success are as
+  before.
 
   '
 seed: 0
@@ -71,10 +75,10 @@ robots:
 controllers:
 - name: kmf
   params:
-    discovery: auto
     step: 0.15
     interpolation: decoupled
     max_action: 0.2
+    discovery: auto
     model:
       k: 4
       k_over_actuators: null
@@ -115,10 +119,10 @@ controllers:
   sealed: false
 - name: kmf-paper
   params:
-    discovery: move
     step: 0.1
     interpolation: decoupled
     max_action: 0.2
+    discovery: move
     model:
       k: 4
       k_over_actuators: null
@@ -160,24 +164,24 @@ controllers:
   sealed: false
 - name: screws
   params:
-    delta: 0.05
     step: 0.15
-    max_action: 0.2
     interpolation: decoupled
+    max_action: 0.2
+    delta: 0.05
     plan: true
     reidentify: 1
   episodes: 10
   sealed: false
 - name: broyden
   params:
-    probe: 0.02
     step: 0.15
-    damping: 0.1
-    max_action: 0.2
-    alpha: 1.0
     interpolation: decoupled
+    max_action: 0.2
+    damping: 0.1
     position_first: null
     position_patience: 4
+    probe: 0.02
+    alpha: 1.0
   sealed: false
 - name: oracle
   params:
@@ -191,12 +195,12 @@ controllers:
 - name: oracle-servo
   params:
     step: 0.15
-    damping: 0.2
-    max_action: 0.2
     interpolation: decoupled
-    feedback: camera
+    max_action: 0.2
+    damping: 0.2
     position_first: null
     position_patience: 4
+    feedback: camera
   sealed: false
 tasks:
 - name: random-targets
@@ -243,5 +247,5 @@ sweep:
 reference: []
 device: auto
 dtype: float64
-traces: full
+traces: auto
 shard_size: 1000
