@@ -59,7 +59,7 @@ notes: '**kmf reaches every target of every cell** at sigma 0.01 (about 2 cm or 
   iiwa14''s Drake''s.
 
 
-  Regenerate: `kmfbench run physics` (9 minutes on two cores with other work beside
+  Regenerate: `kmfbench run physics` (8 minutes on two cores with other work beside
   it).
 
 

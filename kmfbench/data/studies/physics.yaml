@@ -28,7 +28,7 @@ notes: |
   kmf9's URDF has no masses: it got the stated rod default (2 kg/m, radius 0.03 m) on every
   link; the Panda's masses are franka_description's (Gaz et al., RA-L 2019), the iiwa14's Drake's.
 
-  Regenerate: `kmfbench run physics` (9 minutes on two cores with other work beside it).
+  Regenerate: `kmfbench run physics` (8 minutes on two cores with other work beside it).
 
   Moved since the previous run: nothing; every episode's steps and success are as before.
 seed: 0
