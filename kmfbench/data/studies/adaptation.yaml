@@ -4,15 +4,33 @@ description: >
   changes in the middle of an episode. kmf9, three control points (ends of links 3, 6 and
   9), 100 random targets (joint vectors uniform in [-1, 1] rad). The change: link 5 grows
   by 100 % (0.05 to 0.10 m), joint 4 gains a fixed offset of 0.3 rad, or both; it happens
-  after 4 steps (the middle of an oracle episode), after 15 (the middle of a screws or
-  broyden episode), or before the start (step 0: the model is wrong from the outset). The
-  targets of a changed task are poses of the changed robot; the three tasks with both
-  changes share their targets, `nominal` has the unchanged robot's. The oracles keep the
-  original model: oracle solves inverse kinematics with it at the start and steps there
-  (then servos with the camera); oracle-servo, with `feedback: camera`, measures the error
-  from the camera and only its Jacobian is stale; with `feedback: model` (oracle-model) it
-  also computes the current poses from its model, as a controller without a camera does. screws and
-  broyden see only poses.
+  after 4 steps (during the first moves of screws, kmf and broyden, near an oracle
+  episode's end), after 15 (once those moves are made), or before the start (step 0: the
+  model is wrong from the outset). The targets of a changed task are poses of the changed
+  robot, `nominal`'s of the unchanged one; each task draws its own (the draw is seeded with
+  the task's name). The oracles keep the original model: oracle solves inverse kinematics
+  with it at the start and steps there (then servos with the camera); oracle-servo, with
+  `feedback: camera`, measures the error from the camera and only its Jacobian is stale;
+  with `feedback: model` (oracle-model) it also computes the current poses from its model,
+  as a controller without a camera does. screws and broyden see only poses.
+notes: |
+  Every failure ends at the budget. **screws**: 100 % [96, 100] in every task; 14 steps on `nominal`
+  and `both-from-start` (it learns the robot it has), 24 with a change at step 4, which it
+  mispredicts and makes its moves anew (18 discovery steps), 26 at 15. **kmf**: 99 to 100 %; 25
+  steps on `nominal`, 24 from the start, 29 to 34 with a change at 4 (it re-explores after the
+  mispredicted steps: up to 6 exploration and 15 to 18 control steps, against 3 and 13), 28 at 15.
+  **broyden**: 93 % [86, 97] in 23 on `nominal`; a change at 4 costs it 2 to 10 points and 13 to 19
+  steps (joint 4: 83 % [74, 89] in 36), from the start or at 15 little (93, 95 %). Its failures,
+  like oracle-servo's 1 to 5 per task (95 to 99 %, 7 to 8 steps everywhere), start far (median
+  DQdist 1.16 and 1.26; successes 0.77, 0.79) and stall about 180 mm off, as on `nominal`. The other
+  oracles keep the original model: link 5 alone costs them nothing (oracle 100 %, oracle-model 98 %
+  as on `nominal`), joint 4 turned before they arrive defeats them. oracle: 51, 35 and 41 % (offset
+  at 4, both from the start, both at 4); at its stale solution (DQdist about 0.15) one servo step
+  (to about 0.04) and its straight line back alternate to the budget (the traced episodes).
+  oracle-model: 0 % [0, 4], held where its model's poses meet the targets, 72 to 84 mm and 17
+  degrees (the 0.3 rad) off. By step 15 the oracles' successes are done (within 14 steps):
+  `both-at-15` tests screws, kmf and broyden only. Moved since the previous run: nothing (4
+  screws episodes differ by 1 to 4 steps; no rate or median).
 seed: 0
 robots: [kmf9]
 controllers:
