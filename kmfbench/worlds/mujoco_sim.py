@@ -565,16 +565,25 @@ class ArmSim:
         d.ctrl[:] = setpoint
         limit, every, steps = self.max_steps, s.check_every, 0
         max_speed, settle_speed = s.max_speed, s.settle_speed
+        def bad(speed: float) -> bool:
+            return int(warnings[_BAD].sum()) != bad0 or not (speed <= max_speed and math.isfinite(float(qpos.sum())))
+
+        speed = 0.0
         while steps < limit:
             n = min(every, limit - steps)
             mujoco.mj_step(m, d, nstep=n)
             steps += n
             speed = float(np.abs(qvel).max())
-            if int(warnings[_BAD].sum()) != bad0 or not (speed <= max_speed and math.isfinite(float(qpos.sum()))):
-                d.qpos[:], d.qvel[:], d.act[:], d.ctrl[:], d.qacc_warmstart[:], d.time = saved
-                return steps, False, True
-            if speed < settle_speed:
+            # MuJoCo's warnings and the positions are looked at where the speeds say rest, too fast
+            # or NaN, and at the end: a diverged command is undone whole, so a later look than
+            # the substep it diverged at undoes the same
+            if speed < settle_speed or not speed <= max_speed:
+                if bad(speed):
+                    break
                 return steps, True, False
+        if bad(speed):
+            d.qpos[:], d.qvel[:], d.act[:], d.ctrl[:], d.qacc_warmstart[:], d.time = saved
+            return steps, False, True
         return steps, False, False
 
     # ------------------------------------------------------------ measurement
