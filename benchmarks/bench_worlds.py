@@ -28,12 +28,14 @@ import tempfile
 import time
 from pathlib import Path
 
+import mujoco
 import pandas as pd
 import torch
 
 from kmfbench import controllers, episode, seeding, worlds
 from kmfbench.robots import registry
 from kmfbench.studies.build import target_range
+from kmfbench.worlds.mujoco_sim import ArmSim
 
 F64 = torch.float64
 PRESETS = ["kmf", "kmf-paper", "screws", "broyden", "oracle", "oracle-servo"]
@@ -62,30 +64,55 @@ def timed(ep: episode.Episodes, name: str) -> dict:
 
 def physics_overhead(count: int) -> dict:
     """The physics world's episodes (oracle-servo: a cheap controller) against MuJoCo stepping
-    the same substeps directly, on the same machine in the same run."""
+    the same commands again, bare, on the same machine in the same run: each episode's
+    commands (its model, setpoints and the substeps it settled in) are recorded as they run,
+    then stepped again with ``mj_step`` from a copy of the episode's start."""
     ep = episodes("panda", None, count, budget=30, world="physics")
-    built = {}
-    real_build = worlds.build
+    built, log = {}, {}  # the world; per MjData: its start state and its commands
+    real_build, real_settle = worlds.build, ArmSim._settle
 
     def keep(e, calibrated=False):
         built["world"] = w = real_build(e, calibrated)
         return w
 
-    worlds.build = keep
+    def settle(sim, m, d, setpoint):
+        start = (d.qpos.copy(), d.qvel.copy(), d.act.copy(), d.ctrl.copy(), d.qacc_warmstart.copy(), d.time)
+        out = real_settle(sim, m, d, setpoint)
+        log.setdefault(id(d), (start, []))[1].append((m, setpoint.copy(), out[0]))
+        return out
+
+    worlds.build, ArmSim._settle = keep, settle
     try:
         t0 = time.perf_counter()
         episode.run(ep, controllers.make("oracle-servo"))
         wall = time.perf_counter() - t0
     finally:
-        worlds.build = real_build
+        worlds.build, ArmSim._settle = real_build, real_settle
     sim = built["world"].sim
     steps = int(sim.total_steps.sum())  # every episode's substeps
-    replay, replayed = sim.replay_seconds()  # MuJoCo stepping the same motion, bare
+    replay, replayed = replay_seconds(log.values())  # MuJoCo stepping the same motion, bare
     assert replayed == steps
     at_rest = sim.raw_step_seconds(steps)  # as many substeps of one episode at rest, in one call
     return {"episodes": count, "substeps": steps, "world_s": round(wall, 3), "mujoco_s": round(replay, 3),
             "overhead": round(wall / replay, 3), "mujoco_at_rest_s": round(at_rest, 3),
             "overhead_against_rest": round(wall / at_rest, 3)}
+
+
+def replay_seconds(episodes) -> tuple[float, int]:
+    """Wall seconds of ``mj_step`` stepping each episode's recorded commands again from a copy
+    of its start (setpoints, then as many substeps as the command settled in, under its
+    model), and the substeps."""
+    todo = []
+    for (qpos, qvel, act, ctrl, warm, t), commands in episodes:
+        d = mujoco.MjData(commands[0][0])
+        d.qpos[:], d.qvel[:], d.act[:], d.ctrl[:], d.qacc_warmstart[:], d.time = qpos, qvel, act, ctrl, warm, t
+        todo.append((d, commands))
+    t0 = time.perf_counter()
+    for d, commands in todo:
+        for m, sp, n in commands:
+            d.ctrl[:] = sp
+            mujoco.mj_step(m, d, nstep=n)
+    return time.perf_counter() - t0, sum(n for _, commands in todo for _, _, n in commands)
 
 
 CONTINUUM_10K = """name: bench-continuum-10k

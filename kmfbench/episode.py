@@ -205,8 +205,7 @@ def checked_act(controller: Controller, obs: Tensor, active: Tensor, m: int) -> 
     if bad.any():
         raise ControllerError(f"{name}.act returned non-finite actions for {int(bad.sum())} active episode(s), "
                               f"first row {int(torch.nonzero(bad)[0])}")
-    known = torch.tensor([int(p) for p in Phase], device=phase.device)
-    odd = active & ~torch.isin(phase, known)
+    odd = active & ((phase < min(Phase)) | (phase > max(Phase)))  # Phase is 0, 1, 2
     if odd.any():
         raise ControllerError(f"{name}.act returned phase {int(phase[odd][0])}, not one of "
                               f"{', '.join(f'{p.name.lower()}={int(p)}' for p in Phase)}")

@@ -90,6 +90,15 @@ def chain_orders(S: Tensor) -> Tensor:
     return torch.stack((listed, reversed_), 1)
 
 
+def relative_miss(before: Tensor, after: Tensor, at: Tensor, to: Tensor) -> Tensor:
+    """How far a model's prediction of a step misses, relative to the step: the poses
+    ``before`` moved by the model's displacement from joints ``at`` to ``to`` (its poses
+    there), against the poses observed ``after``; the worst point's DQdist over the worst
+    point's motion."""
+    pred = dq.mul(before, dq.mul(dq.conj(at), to))
+    return dq.dist(pred, after).amax(-1) / dq.dist(before, after).amax(-1).clamp(min=1e-12)
+
+
 def reorderings(order: Tensor, count: Tensor) -> Tensor:
     """(C, m) the orders that differ from ``order`` (m,) in one run of actuators whose
     ``count`` (m,) of points moved (along the chain) is the same: every other order of a
@@ -304,12 +313,10 @@ class Screws(Controller):
         self.seen_x[rows, slot] = span
         self.seen[rows, slot] = torch.stack((self.before[rows], obs), dim=1)
         self.n_seen[rows] += 1
-        moved = dq.dist(self.before[rows], obs).amax(-1).clamp(min=1e-12)
         misses = []
         for h in range(HYPOTHESES):
             at = self._model(rows, torch.full((len(rows),), h)).fk_at(span)
-            pred = dq.mul(self.before[rows], dq.mul(dq.conj(at[:, 0]), at[:, 1]))
-            misses.append(dq.dist(pred, obs).amax(-1) / moved)
+            misses.append(relative_miss(self.before[rows], obs, at[:, 0], at[:, 1]))
         miss = torch.stack(misses, -1)  # (R, H)
         self.score[rows] += miss
         self.tested[rows] = True
@@ -335,9 +342,7 @@ class Screws(Controller):
                           self.amounts[r].expand(C, -1), (self.lo[r] - o).expand(C, -1),
                           (self.hi[r] - o).expand(C, -1), orders)
         at = model.fk_at(self.seen_x[r, :K].reshape(1, 2 * K, self.m).expand(C, -1, -1)).unflatten(1, (K, 2))
-        before, after = self.seen[r, :K, 0], self.seen[r, :K, 1]
-        pred = dq.mul(before, dq.mul(dq.conj(at[:, :, 0]), at[:, :, 1]))
-        miss = dq.dist(pred, after).amax(-1) / dq.dist(before, after).amax(-1).clamp(min=1e-12)  # (C, K)
+        miss = relative_miss(self.seen[r, :K, 0], self.seen[r, :K, 1], at[:, :, 0], at[:, :, 1])  # (C, K)
         return miss.sum(-1), miss[:, (int(self.n_seen[r]) - 1) % HISTORY]
 
     def _search(self, r: int, h: int) -> Tensor | None:

@@ -43,9 +43,9 @@ def _describe(key: tuple, cols: list[str]) -> str:
     return ", ".join(f"{c} {v if v != '' else '(none)'}" for c, v in zip(cols, key))
 
 
-def match(a: Run, b: Run) -> tuple[list[str], list[tuple], list[tuple], list[tuple]]:
-    """The identity columns, the cells both runs have, and those only A and only B have;
-    raises :class:`KmfbenchError` where a column is in one run only or no cell is shared."""
+def match(a: Run, b: Run) -> tuple[list[str], dict[tuple, pd.DataFrame], dict[tuple, pd.DataFrame]]:
+    """The identity columns and each run's cells by them; raises :class:`KmfbenchError` where
+    a column is in one run only or no cell is shared."""
     ka, kb = _keys(a), _keys(b)
     if set(ka) != set(kb):
         only_a, only_b = sorted(set(ka) - set(kb)), sorted(set(kb) - set(ka))
@@ -54,12 +54,11 @@ def match(a: Run, b: Run) -> tuple[list[str], list[tuple], list[tuple], list[tup
         raise KmfbenchError(f"the cells do not match: {side}", source=str(b.dir / contract.RESULTS),
                             field="columns")
     ca, cb = _cells(a, ka), _cells(b, ka)
-    shared = [k for k in ca if k in cb]
-    if not shared:
+    if not any(k in cb for k in ca):
         first = next(iter(ca))
         raise KmfbenchError(f"the cells do not match: none of A's {len(ca)} cells is in {b.dir}, first: "
                             f"{_describe(first, ka)}", source=str(a.dir / contract.RESULTS), field="cell")
-    return ka, shared, [k for k in ca if k not in cb], [k for k in cb if k not in ca]
+    return ka, ca, cb
 
 
 def _cells(run: Run, keys: list[str]) -> dict[tuple, pd.DataFrame]:
@@ -122,8 +121,9 @@ def verdict(success_ci: tuple[float, float], steps_ci: tuple[float, float]) -> s
 
 def compare_table(a: Run, b: Run) -> tuple[pd.DataFrame, list[tuple], list[tuple], list[str]]:
     """The shared cells' rows, the cells left out (only in A, only in B) and the columns."""
-    keys, shared, only_a, only_b = match(a, b)
-    ca, cb = _cells(a, keys), _cells(b, keys)
+    keys, ca, cb = match(a, b)
+    shared = [k for k in ca if k in cb]
+    only_a, only_b = [k for k in ca if k not in cb], [k for k in cb if k not in ca]
     show = [c for c in keys if c == "controller" or pd.concat([a.results[c], b.results[c]]).nunique() > 1]
     rows = []
     for key in shared:

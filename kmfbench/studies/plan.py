@@ -177,8 +177,6 @@ def set_path(data: Any, path: str, value: Any) -> None:
 # ------------------------------------------------------------------------ plan
 
 
-
-
 def study_path(path: str | Path) -> Path:
     """A study file, or the name of a bundled study (``paper-robustness``) -> its path."""
     p = Path(path)
@@ -227,12 +225,10 @@ def _at_sweep(e: KmfbenchError, axes: list, combo: tuple, source: str, where: st
     study's field."""
     try:
         field = _parts(e.field) if e.field else []
-    except ValueError:
-        field = None
+    except ValueError:  # a field that is no study path (``--device``): the error as it is
+        return KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=e.field)
     for (name, axis), (_, value) in zip(axes, combo):
         for path, _v in axis.settings(value):
-            if field is None:
-                break
             parts = _parts(path)
             rest = ".".join(str(x) for x in parts[len(field):])
             said = e.message.split(" (did you mean")[0]

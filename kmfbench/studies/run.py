@@ -406,7 +406,10 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[tuple[int, int]]:
         uncompress(out)
         for name, columns in ((contract.RESULTS, result_header(plan)), (contract.STEPS, STEP_COLUMNS),
                               (contract.JOINTS, JOINT_COLUMNS)):
-            header = (out / name).open().readline().strip() if (out / name).exists() else ""
+            header = ""
+            if (out / name).exists():
+                with open(out / name) as f:
+                    header = f.readline().strip()
             if header and header != ",".join(columns):
                 raise KmfbenchError(f"cannot resume: {out / name} has other columns than this version of "
                                     f"kmfbench writes ({header}); run anew or choose another --out",

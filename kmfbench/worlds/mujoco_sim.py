@@ -505,8 +505,6 @@ class ArmSim:
             self._full_qpos(d, q0[b])
             d.ctrl[:] = q0[b]
             self._data.append(d)
-        self._q0 = q0.copy()  # the replay's start
-        self._log: list[list[tuple[mujoco.MjModel, np.ndarray, int]]] = [[] for _ in range(B)]
         self.diverged = np.zeros(B, bool)
         self.settled = np.zeros(B, bool)
         self.last_steps = np.zeros(B, np.int64)
@@ -549,7 +547,6 @@ class ArmSim:
         results = list(self._pool.map(one, todo)) if self._pool is not None and len(todo) > 1 \
             else [one(b) for b in todo]
         for b, steps, settled, bad in results:
-            self._log[b].append((models[b], sp[b].copy(), steps))
             self.last_steps[b] = steps
             self.total_steps[b] += steps
             self.settled[b] = settled
@@ -616,25 +613,6 @@ class ArmSim:
         t = time.perf_counter()
         mujoco.mj_step(m, d, nstep=int(n_steps))
         return time.perf_counter() - t
-
-    def replay_seconds(self) -> tuple[float, int]:
-        """Wall seconds MuJoCo takes to step every episode's commands again, bare: from a copy
-        of its start, each command's setpoints then ``mj_step(m, d, nstep)`` by as many
-        substeps as it settled in, under its payload's model; and the substeps. The same
-        motion as the episodes', without the settle checks, the measurement or the
-        controller: the yardstick of :meth:`command`'s overhead."""
-        todo = []
-        for b, log in enumerate(self._log):
-            d = mujoco.MjData(log[0][0])  # as reset made it
-            self._full_qpos(d, self._q0[b])
-            d.ctrl[:] = self._q0[b]
-            todo.append((d, log))
-        t = time.perf_counter()
-        for d, log in todo:
-            for m, sp, n in log:
-                d.ctrl[:] = sp
-                mujoco.mj_step(m, d, nstep=n)
-        return time.perf_counter() - t, sum(n for _, log in todo for _, _, n in log)
 
     def close(self) -> None:
         if self._pool is not None:
