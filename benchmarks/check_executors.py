@@ -33,8 +33,8 @@ def kmfbench(*args: str) -> float:
 
 
 def same(a: Path, b: Path) -> bool:
-    ra = pd.read_csv(a / "results.csv").drop(columns=["wall_s"])
-    rb = pd.read_csv(b / "results.csv").drop(columns=["wall_s"])
+    ra = pd.read_csv(a / "results.csv")
+    rb = pd.read_csv(b / "results.csv")
     return ra.equals(rb) and all((a / f).read_bytes() == (b / f).read_bytes() for f in ("steps.csv", "joints.csv"))
 
 

@@ -62,7 +62,6 @@ RESULT_COLUMNS_DOC: tuple[Column, ...] = (
     Column("pos_err_mm", "mm", "the largest final position error over the control points"),
     Column("rot_err_deg", "deg", "the largest final rotation error over the control points"),
     Column("explore_steps", "steps", "exploration steps"),
-    Column("wall_s", "s", "the shard's run time over its episodes"),
     Column("discovery_steps", "steps", "discovery steps"),
     Column("control_steps", "steps", "control steps"),
     Column("ee_pos_err_mm", "mm", "the last control point's final position error"),

@@ -82,7 +82,7 @@ def test_the_least_spanned_direction_does_not_rest_on_an_arbitrary_basis():
 # The README's list of the output files' columns, written out here as the README gives it
 README_RESULT_COLUMNS = """study, cell, robot, controller, arrangement,
   control_points, dof, task, seed, success, steps, final_dist, pos_err_mm, rot_err_deg,
-  explore_steps, wall_s, discovery_steps, control_steps, ee_pos_err_mm, ee_rot_err_deg,
+  explore_steps, discovery_steps, control_steps, ee_pos_err_mm, ee_rot_err_deg,
   start_dist, ee_start_dist, handed, end"""
 README_STEP_COLUMNS = "cell, seed, step, point, dist, pos_err_mm, rot_err_deg, phase"
 README_JOINT_COLUMNS = "cell, seed, step, joint, value, unit, physical, physical_unit"

@@ -111,9 +111,10 @@ def fake_run(d, controllers, reference):
                              "seed": seed, "success": seed < 3, "steps": 10 + 5 * c + seed, "final_dist": 0.01,
                              "pos_err_mm": 5.0 + c, "rot_err_deg": 1.0, "explore_steps": 2})
     pd.DataFrame(rows).to_csv(d / "results.csv", index=False)
-    study = {"name": "fake", "budget": 40, "sigma": 0.03,
+    target = {"targets": {"config": [0.1] * 9}}
+    study = {"name": "fake", "budget": 40, "sigma": 0.03, "robots": ["kmf9"],
              "controllers": [{"name": n, "label": lab, "params": {}} for n, lab in controllers],
-             "tasks": [{"name": "near"}, {"name": "far"}], "reference": reference}
+             "tasks": [{"name": "near", **target}, {"name": "far", **target}], "reference": reference}
     (d / "study.yaml").write_text(yaml.safe_dump(study))
     return d
 
@@ -202,11 +203,15 @@ def test_reference_values_match_cells_by_value_and_by_controller():
 
     table = pd.DataFrame({"controller": ["kmf", "oracle", "kmf", "paper-fused"], "dof": [2, 2, 3, 2],
                           "arrangement": ["1", "1", "1", "3"]})
-    study = {"controllers": [{"name": "kmf"}, {"name": "oracle"}, {"name": "kmf-paper", "label": "paper-fused"}],
-             "reference": [{"source": "T2", "metric": "steps", "values": [{"match": {"dof": 2}, "value": 21},
+    from kmfbench.studies.schema import Study
+
+    study = Study.model_validate({
+        "name": "s", "robots": ["kmf9"], "tasks": [{"name": "t", "targets": {"config": [0.1] * 9}}],
+        "controllers": [{"name": "kmf"}, {"name": "oracle"}, {"name": "kmf-paper", "label": "paper-fused"}],
+        "reference": [{"source": "T2", "metric": "steps", "values": [{"match": {"dof": 2}, "value": 21},
                                                                           {"match": {"dof": "3"}, "value": 35}]},
                            {"source": "T3", "metric": "success_rate",
-                            "values": [{"match": {"arrangement": 3, "dof": 2}, "value": 0.8}]}]}
+                            "values": [{"match": {"arrangement": 3, "dof": 2}, "value": 0.8}]}]})
     # kmf* by default: the oracle row is described by no reference; "3" matches 3 and 3.0
     assert reference_matches(table, study) == [(0, 0, 0), (0, 0, 3), (0, 1, 2), (1, 0, 3)]
     out = attach_reference(table, study)  # where two describe a row, the first

@@ -12,6 +12,7 @@ from kmfbench import contract, report
 from kmfbench.report import compare as comparing
 from kmfbench.report import poses as posing
 from kmfbench.report.loading import load_run
+from kmfbench.studies.schema import Study
 from kmfbench.report.tables import cell_table
 
 from .clirun import cli
@@ -136,9 +137,9 @@ def synthetic_run(d, episodes=10_000):
                                      "dist_q25": med / 2, "dist_median": med, "dist_q75": med * 2}))
     pd.concat(rows).to_csv(d / contract.RESULTS, index=False)
     pd.concat(summary).to_csv(d / contract.STEPS_SUMMARY, index=False)
-    study = {"name": "big", "description": "Many cells. Many episodes.", "budget": 150, "sigma": 0.03,
+    study = {"name": "big", "description": "Many cells. Many episodes.", "budget": 150, "sigma": 0.03, "robots": ["kmf9"],
              "controllers": [{"name": c} for c in ("kmf", "broyden", "oracle", "servo")],
-             "tasks": [{"name": "t"}],
+             "tasks": [{"name": "t", "targets": {"config": [0.1] * 9}}],
              "sweep": {"sigma": {"path": "sigma", "values": [0.03, 0.01, 0.003, 0.001]},
                        "arrangement": {"path": "tasks[0].chain_fractions", "values": {"ee": [1.0]}}}}
     (d / contract.STUDY).write_text(yaml.safe_dump(study))
@@ -295,10 +296,16 @@ def test_the_success_radius_lines_follow_a_sigma_sweep():
     import matplotlib.pyplot as plt
 
     from kmfbench.report.figures import _sigma_lines
+    from kmfbench.report.loading import Run
 
+    def run(**kw):
+        study = Study(name="s", robots=["kmf9"], controllers=[{"name": "kmf"}], tasks=[{"name": "t", "targets": {"config": [0.1] * 9}}], **kw)
+        return Run(None, pd.DataFrame(), None, None, study, {})
+
+    swept = run(sweep={"radius": {"path": "sigma", "values": {"loose": 0.03, "tight": 0.003}}}, sigma=0.05)
     fig, (a, b) = plt.subplots(1, 2)
-    _sigma_lines(a, pd.DataFrame({"sigma": [0.003, 0.03, 0.003]}), sigma=0.05)
-    _sigma_lines(b, pd.DataFrame({"cell": [0, 1]}), sigma=0.05)
+    _sigma_lines(a, swept, pd.DataFrame({"radius": ["tight", "loose", "tight"]}))  # labels -> their values
+    _sigma_lines(b, run(sigma=0.05), pd.DataFrame({"cell": [0, 1]}))
     assert sorted(line.get_ydata()[0] for line in a.get_lines()) == [0.003, 0.03]
     assert [line.get_ydata()[0] for line in b.get_lines()] == [0.05]
     assert [line.get_label() for line in a.get_lines()][0] == "sigma = 0.003, 0.03"
@@ -343,7 +350,8 @@ def test_the_report_package_imports_neither_the_planner_nor_the_registries():
 def test_the_controller_table_separates_the_presets_values_from_the_studys():
     from kmfbench.report.tables import controller_table
 
-    study = {"controllers": [{"name": "kmf", "label": "kmf-s", "params": {}}, {"name": "broyden"}]}
+    study = Study(name="s", robots=["kmf9"], tasks=[{"name": "t", "targets": {"config": [0.1] * 9}}],
+                  controllers=[{"name": "kmf", "label": "kmf-s", "params": {}}, {"name": "broyden"}])
     meta = {"controllers": [
         {"label": "kmf-s", "params": {"step": 0.1, "model": {"k": 4, "combine": "fused"}},
          "preset": {"step": 0.15, "model": {"k": 4, "combine": "fused"}},

@@ -33,3 +33,32 @@ def test_the_first_episodes_of_a_committed_report_come_out_again(study, preset):
         c = committed.loc[r["seed"]]
         assert (bool(c["success"]), int(c["steps"])) == (r["success"], r["steps"]), (study, preset, r["seed"])
         assert abs(float(c["final_dist"]) - r["final_dist"]) < 1e-9
+
+
+@pytest.mark.slow  # every figure of a committed report drawn again
+def test_a_committed_report_comes_back_byte_for_byte_from_its_folder_alone(tmp_path, monkeypatch):
+    """paper-dof-sweep's report.md and figures, rebuilt from a copy of its run files only
+    (results, traces, study.yaml, meta.json): the committed bytes (the figures where this
+    matplotlib is the one that drew them, as meta.json records)."""
+    import json
+    import shutil
+    from importlib import metadata
+
+    from kmfbench import contract, report
+
+    folder = ROOT / "reports" / "paper-dof-sweep"
+    inputs = [p for p in folder.iterdir() if p.is_file() and p.suffix not in (".md", ".png")]
+    outputs = sorted(p.name for p in folder.iterdir() if p.suffix in (".md", ".png"))
+    assert contract.REPORT in outputs and any(n.endswith(".png") for n in outputs)
+    copy = tmp_path / "reports" / "paper-dof-sweep"  # the same path from a working folder beside it
+    copy.mkdir(parents=True)
+    for p in inputs:
+        shutil.copy(p, copy / p.name)
+    monkeypatch.chdir(tmp_path)
+    report.write_report(Path("reports") / "paper-dof-sweep")
+    assert sorted(p.name for p in copy.iterdir() if p.suffix in (".md", ".png")) == outputs
+    assert (copy / contract.REPORT).read_bytes() == (folder / contract.REPORT).read_bytes()
+    drew = json.loads((folder / contract.META).read_text())["versions"].get("matplotlib")
+    if drew == metadata.version("matplotlib"):
+        for name in outputs:
+            assert (copy / name).read_bytes() == (folder / name).read_bytes(), name

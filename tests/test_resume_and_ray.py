@@ -91,8 +91,8 @@ SMALL = textwrap.dedent("""\
 
 
 def same_files(a: Path, b: Path) -> None:
-    ra = pd.read_csv(a / "results.csv").drop(columns=["wall_s"])
-    rb = pd.read_csv(b / "results.csv").drop(columns=["wall_s"])
+    ra = pd.read_csv(a / "results.csv")
+    rb = pd.read_csv(b / "results.csv")
     pd.testing.assert_frame_equal(ra, rb)
     for name in ("steps.csv", "joints.csv"):
         assert read_text(a, name) == read_text(b, name), name

@@ -49,8 +49,7 @@ def run(tmp_path, name, extra="", command=False):
 
 
 def rows(out, name="results.csv"):
-    df = pd.read_csv(out / name)
-    return df.drop(columns=[c for c in ("wall_s",) if c in df])
+    return pd.read_csv(out / name)
 
 
 @pytest.fixture(scope="module")

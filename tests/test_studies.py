@@ -117,13 +117,20 @@ def test_report_rebuilds_the_same_report_from_the_files(tiny_run):
 
 def test_the_report_states_the_success_radius_and_a_swept_one_as_swept():
     from kmfbench.report.assembly import success_radius
+    from kmfbench.studies.schema import Study
 
-    assert success_radius({}, 0.03) == "DQdist 0.03 of its target (about 60 mm or 3.4 degrees)"
-    swept = {"sweep": {"sigma": {"path": "sigma", "values": [0.03, 0.003]}}}
-    assert success_radius(swept, 0.03) == ("DQdist sigma of its target, sigma swept over 0.03 (about 60 mm or 3.4 "
-                                           "degrees), 0.003 (about 6 mm or 0.34 degrees)")
-    labelled = {"sweep": {"radius": {"path": "sigma", "values": {"wide": 0.01, "tight": 0.001}}}}
-    assert "swept over 0.01 (about 20 mm or 1.1 degrees), 0.001 (about 2 mm" in success_radius(labelled, 0.03)
+    def study(**kw):
+        return Study(name="s", robots=["kmf9"], controllers=[{"name": "kmf"}], tasks=[{"name": "t", "targets": {"config": [0.1] * 9}}], **kw)
+
+    assert success_radius(study()) == "DQdist 0.03 of its target (about 60 mm or 3.4 degrees)"
+    swept = study(sweep={"sigma": {"path": "sigma", "values": [0.03, 0.003]}})
+    assert swept.sigma_axis() == "sigma" and swept.sigmas() == [0.03, 0.003]
+    assert success_radius(swept) == ("DQdist sigma of its target, sigma swept over 0.03 (about 60 mm or 3.4 "
+                                     "degrees), 0.003 (about 6 mm or 0.34 degrees)")
+    labelled = study(sweep={"radius": {"path": "sigma", "values": {"wide": 0.01, "tight": 0.001}},
+                            "sigma": {"path": "budget", "values": [10, 20]}})  # an axis named sigma that is not one
+    assert labelled.sigma_axis() == "radius"
+    assert "swept over 0.01 (about 20 mm or 1.1 degrees), 0.001 (about 2 mm" in success_radius(labelled)
 
 
 @pytest.fixture(scope="module")
@@ -141,8 +148,8 @@ def rerun(tiny_run, tmp_path_factory):
 def test_the_same_study_twice_gives_the_same_results(tiny_run, rerun):
     _, out = tiny_run
     again, _ = rerun
-    a = pd.read_csv(out / "results.csv").drop(columns=["wall_s"])
-    b = pd.read_csv(again / "results.csv").drop(columns=["wall_s"])
+    a = pd.read_csv(out / "results.csv")
+    b = pd.read_csv(again / "results.csv")
     pd.testing.assert_frame_equal(a, b)
     assert read_text(out, "steps.csv") == read_text(again, "steps.csv")
 
@@ -235,7 +242,8 @@ def test_missing_study_file(tmp_path):
 def test_a_fresh_run_keeps_the_previous_results(rerun):
     again, first = rerun
     assert (again / ".previous" / "results.csv").read_text() == first
-    assert (again / "results.csv").read_text() != first  # the new run's own (its wall times)
+    assert (again / "results.csv").read_text() == first  # the same bytes again: no time in results.csv
+    assert {"study.yaml", "meta.json"} <= {p.name for p in (again / ".previous").iterdir()}
 
 
 def test_set_path_wildcards_and_errors():
@@ -247,3 +255,44 @@ def test_set_path_wildcards_and_errors():
         planning.set_path(data, "tasks[5].name", "c")
     with pytest.raises(ValueError):
         planning.set_path(data, "tasks..name", "c")
+
+
+#: meta.json's fields that a rerun of the same study on the same commit changes: its times
+TIME_FIELDS = {"start", "end", "run_s", "cell_wall_s"}
+
+
+@pytest.mark.slow  # two runs with their figures; the rows alone: test_the_same_study_twice_gives_the_same_results
+def test_a_rerun_into_a_git_tracked_folder_changes_nothing_but_the_times(tmp_path):
+    """The bundled paper-dof-sweep, cut to two seeds, two sweep values and two controllers
+    (summary traces as the bundled one), run twice into a folder under git: the second run
+    writes the same file set and the same bytes, but meta.json's times."""
+    import subprocess
+
+    raw = yaml.safe_load((STUDIES / "paper-dof-sweep.yaml").read_text())
+    raw.update(seeds=2, controllers=[{"name": "kmf"}, {"name": "oracle"}])
+    raw["sweep"]["dof"]["values"] = [2, 3]
+    study = tmp_path / "paper-dof-sweep.yaml"
+    study.write_text(yaml.safe_dump(raw, sort_keys=False))
+    repo = tmp_path / "repo"
+    out = repo / "reports" / "paper-dof-sweep"
+
+    def git(*args: str) -> str:
+        return subprocess.run(["git", "-C", str(repo), *args], check=True, capture_output=True, text=True).stdout
+
+    code, _, err = cli("run", study, "--out", out, "--executor", "local")
+    assert code == 0, err
+    repo.mkdir(exist_ok=True)
+    git("init", "-q")
+    git("add", "-A")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "first run")
+    first = json.loads((out / "meta.json").read_text())
+    assert (out / "steps_summary.csv.gz").exists() and not (out / "steps_summary.csv").exists()
+    code, _, err = cli("run", study, "--out", out, "--executor", "local")
+    assert code == 0, err
+    shutil.rmtree(out / ".previous")  # the first run's files, moved aside (kept out of a commit by .gitignore)
+    changed = git("status", "--porcelain", "--untracked-files=all").splitlines()
+    assert changed == [" M reports/paper-dof-sweep/meta.json"], changed
+    second = json.loads((out / "meta.json").read_text())
+    assert {k: v for k, v in first.items() if k not in TIME_FIELDS} == \
+        {k: v for k, v in second.items() if k not in TIME_FIELDS}
+    assert set(second["cell_wall_s"]) == {str(i) for i in range(second["cells"])}

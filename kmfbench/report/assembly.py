@@ -20,6 +20,7 @@ from kmfbench.report.figures import (
 from kmfbench.report.loading import Run, load_run
 from kmfbench.report.poses import RULE, describe, figure_poses
 from kmfbench.report.references import reference_matches, references
+from kmfbench.studies.schema import Study
 from kmfbench.report.tables import (
     _format,
     against_first,
@@ -35,48 +36,43 @@ from kmfbench.report.tables import (
 )
 
 
-def success_radius(study: dict, sigma: float) -> str:
+def success_radius(study: Study) -> str:
     """The success radius in words: the study's sigma, or the values a sweep gives it."""
     def about(v: float) -> str:
         return f"about {contract.dqdist_mm(v):.0f} mm or {contract.dqdist_deg(v):.2g} degrees"
 
-    for axis in (study.get("sweep") or {}).values():
-        if isinstance(axis, dict) and axis.get("path") == "sigma":
-            values = axis.get("values")
-            values = list(values.values()) if isinstance(values, dict) else list(values or [])
-            return "DQdist sigma of its target, sigma swept over " + ", ".join(
-                f"{float(v):g} ({about(float(v))})" for v in values)
-    return f"DQdist {sigma:g} of its target ({about(sigma)})"
+    if study.sigma_axis():
+        return "DQdist sigma of its target, sigma swept over " + ", ".join(f"{v:g} ({about(v)})"
+                                                                           for v in study.sigmas())
+    return f"DQdist {study.sigma:g} of its target ({about(study.sigma)})"
 
 
 def write_report(d: str | Path) -> Path:
     """Write ``report.md`` and its figures into ``d`` from the files there."""
     run = load_run(d)
     st = run.study
-    budget = int(st.get("budget", int(run.results["steps"].max())))
-    sigma = float(st.get("sigma", contract.DEFAULT_SIGMA))
+    budget = st.budget
     cells = cell_table(run)
     ident = run.identity
     refs = references(st)
     matches = reference_matches(cells, st)
     meta = run.meta
-    study_file = portable_name(meta.get("study_file", f"studies/{st.get('name', 'STUDY')}.yaml"))
+    study_file = portable_name(meta.get("study_file", f"studies/{st.name}.yaml"))
     rerun = f"kmfbench run {study_file} --out {run.dir}"
-    lines = [f"# {st.get('name', run.dir.name)}", ""]
-    if st.get("description"):
-        lines += [st["description"].strip(), ""]
+    lines = [f"# {st.name}", ""]
+    if st.description:
+        lines += [st.description.strip(), ""]
     lines += [f"Regenerate the run: `{rerun}`. This report from its files: `kmfbench report {run.dir}`.", ""]
     lines += [f"{len(cells)} cells, {len(run.results)} episodes; budget {budget} steps, success when every "
-              f"control point is within {success_radius(st, sigma)}.",
+              f"control point is within {success_radius(st)}.",
               ""]
     dirty = " (with uncommitted changes)" if meta.get("git_dirty") else ""
     prov = [f"commit {str(meta.get('git_commit'))[:10]}{dirty}" if meta.get("git_commit") else None,
             f"torch {meta.get('versions', {}).get('torch')}" if meta.get("versions") else None,
-            f"{meta['machine']['cpus']} CPUs" if meta.get("machine") else None,
-            f"run time {meta['run_s']:.0f} s" if meta.get("run_s") is not None else None,
-            f"finished {meta['end']}" if meta.get("end") else None]
-    if any(prov):
-        lines += [f"Provenance ({contract.META}): " + "; ".join(p for p in prov if p) + ".", ""]
+            f"{meta['machine']['cpus']} CPUs" if meta.get("machine") else None]
+    if any(prov):  # the run's times stay in meta.json: a rerun writes this report's bytes again
+        lines += [f"Provenance ({contract.META}, with the run's times): " + "; ".join(p for p in prov if p) + ".",
+                  ""]
     errors = ("`pos err mm, worst point` and `rot err deg, worst point` are medians over the episodes of "
               "the final position and rotation errors of the worst control point (the largest over the points).")
     summary = summary_table(run)
@@ -124,7 +120,7 @@ def write_report(d: str | Path) -> Path:
                   "at the start of the failures against the successes (medians), where the failures stalled "
                   "(the worst point's final distance, position and rotation error, medians) and how their "
                   "steps split (means); the figure `failures.png` shows every episode.", "", md(failed), ""]
-    changes = {t["name"]: t["change"]["step"] for t in st.get("tasks", []) if t.get("change")}
+    changes = {t.name: t.change.step for t in st.tasks if t.change is not None}
     if changes:
         lines += ["## Before and after the change", "", change_text(run, changes), ""]
     lines += ["## Cells", "", f"One row per cell (`{rerun}`). Steps count every actuation (discovery, "
@@ -133,7 +129,7 @@ def write_report(d: str | Path) -> Path:
     lines += ["## Figures", "", f"Every figure is redrawn from this folder's files by `kmfbench report {run.dir}`.", ""]
     again = f"Regenerate: `kmfbench report {run.dir}`."
     if run.steps is not None or run.summary is not None:
-        figure_distance(run, cells, run.dir / contract.FIGURE_DISTANCE, budget, sigma)
+        figure_distance(run, cells, run.dir / contract.FIGURE_DISTANCE, budget)
         source = contract.STEPS_SUMMARY if run.summary is not None else contract.STEPS
         lines += [f"![distance against steps]({contract.FIGURE_DISTANCE})", "",
                   "DQdist of the last control point (the end effector) against steps: median over the "
@@ -143,14 +139,15 @@ def write_report(d: str | Path) -> Path:
     lines += [f"![success against budget]({contract.FIGURE_SUCCESS_BUDGET})", "",
               "Success rate against the step budget: the share of a cell's episodes that reached within b "
               f"steps, one line per controller. From `{contract.RESULTS}`. {again}", ""]
-    if "sigma" in run.sweep_columns and run.results["sigma"].nunique() > 1:
-        figure_success_sigma(run, cells, run.dir / contract.FIGURE_SUCCESS_SIGMA)
+    axis = st.sigma_axis()
+    if axis in run.sweep_columns and len(st.sigmas()) > 1:
+        figure_success_sigma(run, cells, run.dir / contract.FIGURE_SUCCESS_SIGMA, axis)
         lines += [f"![success against sigma]({contract.FIGURE_SUCCESS_SIGMA})", "",
-                  "Success rate against the success radius sigma (the sweep axis `sigma`, log scale), one "
+                  f"Success rate against the success radius sigma (the sweep axis `{axis}`, log scale), one "
                   "line per controller, shaded over its Wilson 95 % interval. From "
                   f"`{contract.RESULTS}`. {again}", ""]
     if failed is not None and "start_dist" in run.results:
-        figure_failures(run, run.dir / contract.FIGURE_FAILURES, sigma)
+        figure_failures(run, run.dir / contract.FIGURE_FAILURES)
         lines += [f"![failures]({contract.FIGURE_FAILURES})", "",
                   "Each episode's worst-point DQdist at the start against where it ended, one panel per "
                   "controller, failures in red (below the dotted sigma line: within sigma only after the "
@@ -179,8 +176,8 @@ def write_report(d: str | Path) -> Path:
                           f"Episodes: {RULE}; here {describe(shown)}. The end joints are from "
                           f"`{contract.JOINTS}`, the start, the other joints and the targets rebuilt from "
                           f"`{contract.STUDY}`. {again}", ""]
-    if st.get("notes"):
-        lines += ["## Notes", "", st["notes"].strip(), ""]
+    if st.notes:
+        lines += ["## Notes", "", st.notes.strip(), ""]
     failures_path = run.dir / contract.FAILURES
     if failures_path.exists():
         failures = json.loads(failures_path.read_text())

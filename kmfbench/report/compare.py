@@ -162,7 +162,7 @@ def compare_table(a: Run, b: Run) -> tuple[pd.DataFrame, list[tuple], list[tuple
 def _provenance(run: Run) -> str:
     m = run.meta
     commit = str(m.get("git_commit") or "unknown")[:10] + (" (uncommitted changes)" if m.get("git_dirty") else "")
-    return (f"`{run.dir}`: study {run.study.get('name', '?')}, {run.results['cell'].nunique()} cells, "
+    return (f"`{run.dir}`: study {run.study.name}, {run.results['cell'].nunique()} cells, "
             f"{len(run.results)} episodes, commit {commit}, finished {m.get('end', 'unknown')}")
 
 
@@ -183,8 +183,8 @@ def _flat(d, prefix: str = "") -> dict[str, str]:
 def study_differences(a: Run, b: Run) -> list[str]:
     """The fields of the two resolved studies that differ (description and notes aside)."""
     skip = ("description", "notes", "reference")
-    fa = {k: v for k, v in _flat(a.study).items() if not k.startswith(skip)}
-    fb = {k: v for k, v in _flat(b.study).items() if not k.startswith(skip)}
+    fa = {k: v for k, v in _flat(a.study.model_dump(mode="json", exclude_none=True)).items() if not k.startswith(skip)}
+    fb = {k: v for k, v in _flat(b.study.model_dump(mode="json", exclude_none=True)).items() if not k.startswith(skip)}
     return [f"`{k}`: {fa.get(k, '(absent)')} -> {fb.get(k, '(absent)')}"
             for k in sorted(set(fa) | set(fb)) if fa.get(k) != fb.get(k)]
 
@@ -204,7 +204,7 @@ def compare(dir_a: str | Path, dir_b: str | Path) -> str:
     diffs = study_differences(a, b)
     counts = table["verdict"].value_counts()
     left = [x for x in (_left_out(only_a, keys, "A"), _left_out(only_b, keys, "B")) if x]
-    lines = [f"# {a.study.get('name', a.dir.name)} (A) against {b.study.get('name', b.dir.name)} (B)", "",
+    lines = [f"# {a.study.name} (A) against {b.study.name} (B)", "",
              f"- A: {_provenance(a)}", f"- B: {_provenance(b)}", "",
              "What differs in the studies: " + ("; ".join(diffs) if diffs else "nothing (the same resolved study)")
              + ".", "",

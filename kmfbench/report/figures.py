@@ -112,16 +112,16 @@ def _finish(fig, axes_titles, path: Path) -> None:
     save(fig, path)
 
 
-def _sigma_lines(ax, frame: pd.DataFrame, sigma: float) -> None:
+def _sigma_lines(ax, run: Run, frame: pd.DataFrame) -> None:
     """A dotted line at each success radius of the rows of ``frame``: the study's sigma, or
-    each value of a ``sigma`` sweep column."""
-    values = sorted({float(v) for v in frame["sigma"]}) if "sigma" in frame.columns else [sigma]
+    each value of its sigma sweep."""
+    values = sorted(set(run.sigma(frame)))
     for i, v in enumerate(values):
         ax.axhline(v, color="k", ls=":", lw=1,
                    label=(f"sigma = {', '.join(f'{x:g}' for x in values)}" if i == 0 else None))
 
 
-def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigma: float) -> None:
+def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int) -> None:
     fig, panels, lines = _panels(run, cells)
     quartiles = _ee_quartiles(run, budget)
     x = np.arange(budget + 1)
@@ -132,7 +132,7 @@ def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigm
             q1, med, q3 = quartiles[int(row["cell"])]
             (ln,) = ax.plot(x, med, lw=1.5, label=_label(row, lines))
             ax.fill_between(x, q1, q3, color=ln.get_color(), alpha=0.15, lw=0)
-        _sigma_lines(ax, g, sigma)
+        _sigma_lines(ax, run, g)
         ax.set_yscale("log")
         ax.set_xlabel("step")
         ax.set_ylabel("DQdist of the last control point")
@@ -141,7 +141,7 @@ def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int, sigm
 
 def _title(run: Run, panel: list[str], key) -> str:
     if not panel:
-        return str(run.study.get("name", ""))
+        return run.study.name
     values = key if isinstance(key, tuple) else (key,)
     return ", ".join(str(v) if c in ("robot", "task") else f"{c} {v}" for c, v in zip(panel, values))
 
@@ -195,11 +195,11 @@ def figure_joints(run: Run, cells: pd.DataFrame, path: Path) -> list[int]:
     return picks
 
 
-def figure_success_sigma(run: Run, cells: pd.DataFrame, path: Path) -> None:
-    """Success rate against the success radius ``sigma`` (a sweep axis named so), one line
+def figure_success_sigma(run: Run, cells: pd.DataFrame, path: Path, axis: str) -> None:
+    """Success rate against the success radius (the sweep ``axis`` that sets sigma), one line
     per controller with its Wilson 95 % interval, a panel per group of the other columns."""
     panel, lines = _facets(run)
-    panel = [c for c in panel if c != "sigma"]
+    panel = [c for c in panel if c != axis]
     groups = list(cells.groupby(panel, sort=False)) if panel else [((), cells)]
     fig, axes = _grid(len(groups))
     n_lines = cells["controller"].nunique()
@@ -208,7 +208,7 @@ def figure_success_sigma(run: Run, cells: pd.DataFrame, path: Path) -> None:
     for ax, (key, g) in zip(axes, groups):
         ax.set_prop_cycle(color=colors)
         for ctrl, c in g.groupby("controller", sort=False):
-            c = c.assign(s=c["sigma"].astype(float)).sort_values("s")
+            c = c.assign(s=run.sigma(c)).sort_values("s")
             k = (c["success"] * c["episodes"]).round().astype(int)
             ci = np.array([wilson(int(a), int(n)) for a, n in zip(k, c["episodes"])]).reshape(-1, 2)
             (ln,) = ax.plot(c["s"], 100 * c["success"], marker="o", ms=3, lw=1.5, label=str(ctrl))
@@ -221,7 +221,7 @@ def figure_success_sigma(run: Run, cells: pd.DataFrame, path: Path) -> None:
     _finish(fig, titled, path)
 
 
-def figure_failures(run: Run, path: Path, sigma: float) -> None:
+def figure_failures(run: Run, path: Path) -> None:
     """Per controller: each episode's worst-point DQdist at the start against where it
     ended, successes and failures apart; the failures' cluster shows where they stall."""
     r = run.results
@@ -237,7 +237,7 @@ def figure_failures(run: Run, path: Path, sigma: float) -> None:
                    label=f"successes ({len(ok)})", rasterized=True)
         ax.scatter(bad["start_dist"], bad["final_dist"], s=8, alpha=0.7, color="tab:red", lw=0,
                    label=f"failures ({len(bad)})", rasterized=True)
-        _sigma_lines(ax, g, sigma)
+        _sigma_lines(ax, run, g)
         ax.set_yscale("log")
         ax.set_xlabel("worst point's DQdist at the start")
         ax.set_ylabel("worst point's final DQdist")
@@ -252,5 +252,5 @@ def figure_failures(run: Run, path: Path, sigma: float) -> None:
         pad = 0.03 * max(float(starts[finite].max() - starts[finite].min()), 1e-6)
         for ax in axes:
             ax.set_xlim(float(starts[finite].min()) - pad, float(starts[finite].max()) + pad)
-            ax.set_ylim(float(finals[finite].min()) / 1.5, max(float(finals[finite].max()), sigma) * 1.5)
+            ax.set_ylim(float(finals[finite].min()) / 1.5, max(float(finals[finite].max()), *run.sigma(r)) * 1.5)
     save(fig, path)

@@ -56,7 +56,7 @@ def line(run: Run, name: str) -> dict[str, str]:
              else "-")
     commit = str(meta.get("git_commit") or "-")[:10] + (" (uncommitted changes)" if meta.get("git_dirty") else "")
     report = f"[{name}]({name}/{contract.REPORT})" if (run.dir / contract.REPORT).exists() else name
-    return {"study": report, "what it asks": first_sentence(run.study.get("description")),
+    return {"study": report, "what it asks": first_sentence(run.study.description),
             "headline": headline(run), "main figure": thumb, "finished": str(meta.get("end") or "-"),
             "commit": f"`{commit}`" if commit != "-" else "-"}
 

@@ -8,10 +8,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
-import yaml
 
-from kmfbench import contract
+from kmfbench import contract, inputs
 from kmfbench.errors import KmfbenchError
+from kmfbench.studies.schema import Study
 
 #: the columns that tell cells apart (those that vary in a run)
 IDENTITY = ["robot", "controller", "task", "arrangement", "dof"]
@@ -23,13 +23,22 @@ class Run:
     results: pd.DataFrame
     steps: pd.DataFrame | None
     joints: pd.DataFrame | None
-    study: dict
+    study: Study  #: study.yaml, read through the study schema
     meta: dict
     summary: pd.DataFrame | None = None  #: steps_summary.csv (traces: summary)
 
     @property
     def sweep_columns(self) -> list[str]:
-        return [k for k in self.study.get("sweep", {}) if k not in IDENTITY and k in self.results]
+        return [k for k in self.study.sweep if k not in IDENTITY and k in self.results]
+
+    def sigma(self, frame: pd.DataFrame) -> pd.Series:
+        """The success radius of each row of ``frame`` (float): its sigma sweep's value (the
+        column of :meth:`Study.sigma_axis` holds the value's label), else the study's sigma."""
+        axis = self.study.sigma_axis()
+        if axis is None or axis not in frame.columns:
+            return pd.Series(self.study.sigma, index=frame.index, dtype=float)
+        value = {str(label): float(v) for label, v in self.study.sweep[axis].labelled()}
+        return frame[axis].astype(str).map(value).astype(float)
 
     @property
     def identity(self) -> list[str]:
@@ -68,6 +77,8 @@ def load_run(d: str | Path) -> Run:
         if c in results:
             results[c] = results[c].astype(object).where(results[c].notna(), "").astype(str)
     steps, joints, summary = (_csv(d, n) for n in (contract.STEPS, contract.JOINTS, contract.STEPS_SUMMARY))
-    study = yaml.safe_load((d / contract.STUDY).read_text()) if (d / contract.STUDY).exists() else {}
+    if not (d / contract.STUDY).exists():
+        raise KmfbenchError(f"no {contract.STUDY} here: not the output folder of `kmfbench run`", source=str(d))
+    study = inputs.parse(Study, inputs.load_yaml(d / contract.STUDY), str(d / contract.STUDY))
     meta = json.loads((d / contract.META).read_text()) if (d / contract.META).exists() else {}
-    return Run(d, results, steps, joints, study or {}, meta, summary)
+    return Run(d, results, steps, joints, study, meta, summary)

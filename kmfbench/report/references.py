@@ -6,7 +6,7 @@ import math
 
 import pandas as pd
 
-from kmfbench.studies.schema import Reference
+from kmfbench.studies.schema import Reference, Study
 
 
 def _matches(row: pd.Series, match: dict) -> bool:
@@ -23,16 +23,16 @@ def _matches(row: pd.Series, match: dict) -> bool:
     return True
 
 
-def presets(study: dict) -> dict[str, str]:
+def presets(study: Study) -> dict[str, str]:
     """Controller label (as in results.csv) -> its preset name, from the study."""
-    return {c.get("label") or c["name"]: c["name"] for c in study.get("controllers", [])}
+    return {c.display: c.name for c in study.controllers}
 
 
-def references(study: dict) -> list[Reference]:
-    return [Reference.model_validate(r) for r in study.get("reference", [])]
+def references(study: Study) -> list[Reference]:
+    return study.reference
 
 
-def reference_matches(table: pd.DataFrame, study: dict) -> list[tuple[int, int, int]]:
+def reference_matches(table: pd.DataFrame, study: Study) -> list[tuple[int, int, int]]:
     """``(reference, value, row)`` for every row of ``table`` that a reference value
     describes: its columns equal the value's ``match`` and its controller is one the
     reference names."""
@@ -47,7 +47,7 @@ def reference_matches(table: pd.DataFrame, study: dict) -> list[tuple[int, int, 
     return out
 
 
-def attach_reference(table: pd.DataFrame, study: dict) -> pd.DataFrame:
+def attach_reference(table: pd.DataFrame, study: Study) -> pd.DataFrame:
     """Add ``paper`` (and ``paper_metric``) from the study's reference numbers, on the rows
     they describe only (NaN elsewhere); where several describe a row, the first."""
     table = table.copy()

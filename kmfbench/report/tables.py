@@ -10,6 +10,7 @@ import pandas as pd
 from kmfbench.report.loading import IDENTITY, Run
 from kmfbench.report.references import attach_reference, reference_matches, references
 from kmfbench.report.statistics import episode_stats, newcombe, wilson
+from kmfbench.studies.schema import Study
 
 
 def cell_table(run: Run) -> pd.DataFrame:
@@ -160,16 +161,15 @@ def _changed(values: dict, base: dict) -> str:
     return ", ".join(f"{k}={v}" for k, v in a.items() if k not in b or b[k] != v) or "-"
 
 
-def controller_table(study: dict, meta: dict) -> pd.DataFrame:
+def controller_table(study: Study, meta: dict) -> pd.DataFrame:
     """Each controller of the study: its preset, the preset's values (where they differ from
     the class defaults) and the study's own (where they differ from the preset), from
     meta.json's record of each controller as it ran; a run recorded without one shows the
     parameters the study lists."""
     record = {c["label"]: c for c in meta.get("controllers", []) if "preset" in c}
     rows = []
-    for spec in study.get("controllers", []):
-        name, label = spec.get("name", ""), spec.get("label") or spec.get("name", "")
-        params = spec.get("params", {})
+    for spec in study.controllers:
+        name, label, params = spec.name, spec.display, spec.params
         c = record.get(label)
         if c is None:
             rows.append({"controller": label, "preset": name, "the preset's values": "-",

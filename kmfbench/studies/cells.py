@@ -46,6 +46,7 @@ class CellOutput:
     host: str = ""
     shard: int = 0
     hist: np.ndarray | None = None  #: (budget + 1, n, HIST_BINS) int64 counts (summary)
+    wall_s: float = 0.0  #: the shard's run time (meta.json's ``cell_wall_s``, not results.csv: a rerun writes the same files)
 
 
 def _g(x) -> float:
@@ -128,7 +129,7 @@ def _run_shard(shard: Shard) -> CellOutput:
             "task": cell.task.name}
     rows = []
     for b, row in enumerate(episode.result_rows(res)):
-        rows.append({**base, "seed": ids[b], **row, "wall_s": res.wall_s / B, **extra})
+        rows.append({**base, "seed": ids[b], **row, **extra})
     traced = {"full": range(B), "none": range(0),
               "summary": range(max(0, min(TRACED_EPISODES, shard.hi) - shard.lo))}[cell.traces]
     steps = []
@@ -145,4 +146,5 @@ def _run_shard(shard: Shard) -> CellOutput:
               for b in joint_traced(res.success, shard.lo == 0)
               for t in range(int(res.steps[b]) + 1) for j in ep.enabled]
     hist = distance_histogram(res) if cell.traces == "summary" else None
-    return CellOutput(cell=cell.index, results=rows, steps=steps, joints=joints, shard=shard.index, hist=hist)
+    return CellOutput(cell=cell.index, results=rows, steps=steps, joints=joints, shard=shard.index, hist=hist,
+                      wall_s=res.wall_s)

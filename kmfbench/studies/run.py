@@ -451,8 +451,11 @@ def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False
         executor = auto_executor(len(todo), sum(s.hi - s.lo for s in todo))
     meta = provenance(plan, executor, argv or [])
     meta_path = out / contract.META
+    wall: dict[str, float] = {}  #: seconds spent on each cell's shards (of this run and the one resumed)
     if resume and meta_path.exists():
-        meta["resumed_from"] = json.loads(meta_path.read_text()).get("start")
+        old = json.loads(meta_path.read_text())
+        meta["resumed_from"] = old.get("start")
+        wall = {k: float(v) for k, v in (old.get("cell_wall_s") or {}).items()}
     write_atomic(meta_path, json.dumps(meta, indent=2))
     if executor == "local":
         stream = run_local(todo)
@@ -472,6 +475,7 @@ def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False
         else:
             write_shard(out, plan, item)
             hosts.add(item.host or socket.gethostname())
+            wall[str(item.cell)] = wall.get(str(item.cell), 0.0) + item.wall_s
         n_done += 1
         if progress:
             progress(n_done, len(shards))
@@ -481,5 +485,6 @@ def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False
     meta["failed"] = sorted({f.cell for f in failures})
     meta["end"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
     meta["run_s"] = round(time.perf_counter() - t0, 3)
+    meta["cell_wall_s"] = {k: round(wall[k], 3) for k in sorted(wall, key=int)}
     write_atomic(meta_path, json.dumps(meta, indent=2))
     return meta

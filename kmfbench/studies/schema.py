@@ -309,6 +309,16 @@ class Study(Strict):
                                                     "run in shards of this size (the results do not depend "
                                                     "on it), and each shard is one task on Ray")
 
+    def sigma_axis(self) -> str | None:
+        """The name of the sweep axis that sets the success radius (its path ``sigma``), or None:
+        the one rule by which the report finds a sigma sweep (the axis' column in results.csv)."""
+        return next((name for name, axis in self.sweep.items() if axis.path == "sigma"), None)
+
+    def sigmas(self) -> list[float]:
+        """The success radii of the study's cells: a sigma sweep's values, else ``sigma``."""
+        axis = self.sigma_axis()
+        return [float(v) for _, v in self.sweep[axis].labelled()] if axis else [self.sigma]
+
     @field_validator("world", mode="before")
     @classmethod
     def _world_by_name(cls, v):

@@ -5,8 +5,8 @@ description: >
   steps; a command moves the servos' setpoints and the arm settles below them. The Panda
   (link masses from franka_description, the identified parameters of Gaz et al., RA-L 2019),
   the iiwa14 (Drake's model) and kmf9 (no masses in its URDF: the stated rod default, 2 kg/m),
-  with the end effector and three points along the chain; 30 random targets per cell (joints
-  uniform in +-1 rad within the limits; kmf-paper and screws the first 10), sigma 0.01,
+  with the end effector and three points along the chain; 200 random targets per cell (joints
+  uniform in +-1 rad within the limits; kmf-paper and screws the first 30), sigma 0.03 and 0.01,
   budget 150. The references plan on the kinematic model (nominal: no gravity, no payload).
 notes: |
   **kmf reaches every target of every cell** at sigma 0.01 (about 2 cm or 1.1 degrees): 30 of 30
@@ -35,18 +35,21 @@ seed: 0
 robots: [panda, iiwa14, kmf9]
 controllers:
   - {name: kmf}
-  - {name: kmf-paper, episodes: 10}
-  - {name: screws, episodes: 10}
+  - {name: kmf-paper, episodes: 30}
+  - {name: screws, episodes: 30}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}
 tasks:
   - name: random-targets
-    targets: {random: {count: 30, seed: 0}}
+    targets: {random: {count: 200, seed: 0}}
 world: {name: physics}
 budget: 150
-sigma: 0.01
+traces: summary  # per-step quartiles per cell, full steps of three episodes per cell
 sweep:
+  sigma:
+    path: sigma
+    values: [0.03, 0.01]
   arrangement:
     path: tasks[0].chain_fractions
     values:
