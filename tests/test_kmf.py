@@ -152,6 +152,7 @@ def test_three_points_resolve_what_one_point_leaves_unresolved():
     assert (mid_three[three.success] < 0.03).all()  # with three points, every point does
 
 
+@pytest.mark.slow  # every preset's batch invariance, quicker: tests/test_contract.py
 def test_batch_equals_one_by_one_and_same_seed_same_result():
     # (the averaged kmf-paper alone and in batches: tests/test_contract.py, with every preset)
     # 30 steps: the 9 discovery moves, then 21 of exploration and control (no episode ends sooner)

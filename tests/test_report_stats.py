@@ -240,3 +240,21 @@ def test_the_failure_table_gives_the_failures_medians_beside_the_successes():
     assert row["stalled at DQdist"] == "0.060" and row["stalled at mm, deg"] == "100, 3.0"
     assert row["discovery / explore / control steps"] == "9 / 3 / 138"
     assert failure_table(Run(None, res[res["cell"] == 1], None, None, {}, {}), ["controller"]) is None
+
+
+def test_an_episode_that_ends_at_the_changes_step_ended_on_the_changed_robot():
+    """The robot changes after 10 actuations (the kinematic world: the pose observed after the
+    tenth is the changed robot's): 9 steps is before the change, 10 steps after it (0 steps
+    of it), 14 steps after it (4 of them)."""
+    import pandas as pd
+
+    from kmfbench.report.loading import Run
+    from kmfbench.report.tables import change_text
+
+    res = pd.DataFrame({"controller": ["a"] * 4, "task": ["t"] * 4, "steps": [9, 10, 14, 40],
+                        "success": [True, True, True, False]})
+    header, rows = tables(change_text(Run(None, res, None, None, None, {}), {"t": 10}))[0]
+    got = dict(zip(header, rows[0]))
+    assert got["done before the change"] == "1"
+    assert got["reached after it"] == "2 of 3"
+    assert got["steps after it, successes"] == "2"  # the median of 0 and 4

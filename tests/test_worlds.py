@@ -455,8 +455,8 @@ def _invariance_episodes(world):
 
 
 @pytest.mark.parametrize("world", ["tdcr3", "kmf9-nuisances", "panda-physics"])
-@pytest.mark.parametrize("name", PRESETS)
-def test_every_preset_is_batch_invariant(name, world):
+@pytest.mark.parametrize("name", [n if n == "kmf" else pytest.param(n, marks=pytest.mark.slow) for n in PRESETS])
+def test_every_preset_is_batch_invariant(name, world):  # the fast loop: kmf on each world
     """Every preset on every world (the kinematic world: tests/test_contract.py): each
     episode's result alone is its result in a batch with the others, in another order."""
     ep = _invariance_episodes(world)

@@ -96,7 +96,9 @@ def beside_reference(run: Run, cells: pd.DataFrame, ident: list[str]) -> pd.Data
 
 def change_text(run: Run, changes: dict[str, int]) -> str:
     """Per controller and task: success and steps, and how the episodes fared after the
-    change (tasks without a change are the reference)."""
+    change (tasks without a change are the reference). The robot changes after ``at``
+    actuations: the pose observed after the ``at``-th is the changed robot's, so an episode
+    of ``at`` steps ended after the change (in 0 steps of it), one of fewer before it."""
     rows = []
     for (ctrl, task), g in run.results.groupby(["controller", "task"], sort=False):
         at = changes.get(task)
@@ -106,7 +108,7 @@ def change_text(run: Run, changes: dict[str, int]) -> str:
                "success % [95% CI]": f"{_pct(k / n)} [{_pct(lo)}, {_pct(hi)}]",
                "steps median": _num(float(g["steps"].median()))}
         if at is not None:
-            after = g[g["steps"] > at]
+            after = g[g["steps"] >= at]
             row["done before the change"] = f"{n - len(after)}"
             row["reached after it"] = f"{int(after['success'].sum())} of {len(after)}"
             ok = after[after["success"]]

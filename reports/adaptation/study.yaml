@@ -62,7 +62,14 @@ notes: 'Every failure ends at the budget. **screws**: 100 % [96, 100] in every t
   `both-at-15` tests screws, kmf and broyden only. Moved since the previous run: nothing
   (4
 
-  screws episodes differ by 1 to 4 steps; no rate or median).
+  screws episodes differ by 1 to 4 steps; no rate or median). The table before and
+  after the
+
+  change now counts an episode that ends at the change''s step as ended after it (its
+  last pose is
+
+  the changed robot''s): the oracle''s "done before" on `link5-x2-at-4` 26 -> 1 (its
+  plan is 4 steps).
 
   '
 seed: 0
