@@ -12,8 +12,8 @@ from kmfbench import contract, report
 from kmfbench.report import compare as comparing
 from kmfbench.report import poses as posing
 from kmfbench.report.loading import load_run
-from kmfbench.studies.schema import Study
 from kmfbench.report.tables import cell_table
+from kmfbench.studies.schema import Study
 
 from .clirun import cli
 
@@ -137,7 +137,8 @@ def synthetic_run(d, episodes=10_000):
                                      "dist_q25": med / 2, "dist_median": med, "dist_q75": med * 2}))
     pd.concat(rows).to_csv(d / contract.RESULTS, index=False)
     pd.concat(summary).to_csv(d / contract.STEPS_SUMMARY, index=False)
-    study = {"name": "big", "description": "Many cells. Many episodes.", "budget": 150, "sigma": 0.03, "robots": ["kmf9"],
+    study = {"name": "big", "description": "Many cells. Many episodes.", "budget": 150, "sigma": 0.03,
+             "robots": ["kmf9"],
              "controllers": [{"name": c} for c in ("kmf", "broyden", "oracle", "servo")],
              "tasks": [{"name": "t", "targets": {"config": [0.1] * 9}}],
              "sweep": {"sigma": {"path": "sigma", "values": [0.03, 0.01, 0.003, 0.001]},
@@ -299,7 +300,8 @@ def test_the_success_radius_lines_follow_a_sigma_sweep():
     from kmfbench.report.loading import Run
 
     def run(**kw):
-        study = Study(name="s", robots=["kmf9"], controllers=[{"name": "kmf"}], tasks=[{"name": "t", "targets": {"config": [0.1] * 9}}], **kw)
+        study = Study(name="s", robots=["kmf9"], controllers=[{"name": "kmf"}],
+                     tasks=[{"name": "t", "targets": {"config": [0.1] * 9}}], **kw)
         return Run(None, pd.DataFrame(), None, None, study, {})
 
     swept = run(sweep={"radius": {"path": "sigma", "values": {"loose": 0.03, "tight": 0.003}}}, sigma=0.05)

@@ -120,7 +120,8 @@ def test_the_report_states_the_success_radius_and_a_swept_one_as_swept():
     from kmfbench.studies.schema import Study
 
     def study(**kw):
-        return Study(name="s", robots=["kmf9"], controllers=[{"name": "kmf"}], tasks=[{"name": "t", "targets": {"config": [0.1] * 9}}], **kw)
+        return Study(name="s", robots=["kmf9"], controllers=[{"name": "kmf"}],
+                     tasks=[{"name": "t", "targets": {"config": [0.1] * 9}}], **kw)
 
     assert success_radius(study()) == "DQdist 0.03 of its target (about 60 mm or 3.4 degrees)"
     swept = study(sweep={"sigma": {"path": "sigma", "values": [0.03, 0.003]}})

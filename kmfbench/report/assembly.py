@@ -20,7 +20,6 @@ from kmfbench.report.figures import (
 from kmfbench.report.loading import Run, load_run
 from kmfbench.report.poses import RULE, describe, figure_poses
 from kmfbench.report.references import reference_matches, references
-from kmfbench.studies.schema import Study
 from kmfbench.report.tables import (
     _format,
     against_first,
@@ -34,6 +33,7 @@ from kmfbench.report.tables import (
     start_table,
     summary_table,
 )
+from kmfbench.studies.schema import Study
 
 
 def success_radius(study: Study) -> str:

@@ -46,7 +46,7 @@ class CellOutput:
     host: str = ""
     shard: int = 0
     hist: np.ndarray | None = None  #: (budget + 1, n, HIST_BINS) int64 counts (summary)
-    wall_s: float = 0.0  #: the shard's run time (meta.json's ``cell_wall_s``, not results.csv: a rerun writes the same files)
+    wall_s: float = 0.0  #: the shard's run time (in meta.json's ``cell_wall_s``: results.csv holds no time)
 
 
 def _g(x) -> float:

@@ -25,7 +25,7 @@ from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import BUNDLED_STUDIES
 from kmfbench.robots import registry
 from kmfbench.robots.model import Robot, chain_point
-from kmfbench.studies.schema import ControllerSpec, Study, Task
+from kmfbench.studies.schema import DEVICE_PATTERN, ControllerSpec, Study, Task
 
 
 @dataclass
@@ -198,7 +198,7 @@ def load(path: str | Path) -> tuple[Study, dict]:
 def resolve_device(spec: str, field: str = "device", source: str | None = None) -> str:
     """A study's ``device`` as a torch device on this machine: ``auto`` is CUDA where it is
     available, else the CPU; a CUDA device that is not there is an error."""
-    if not re.fullmatch(r"auto|cpu|cuda(:\d+)?", spec):
+    if not re.fullmatch(DEVICE_PATTERN, spec):
         raise KmfbenchError(f"unknown device '{spec}' (auto, cpu, cuda or cuda:N)", source=source, field=field)
     if spec == "auto":
         return "cuda" if torch.cuda.is_available() else "cpu"
@@ -256,6 +256,7 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True) 
     axes = list(study.sweep.items())
     cells: list[Cell] = []
     robots: dict[str, Robot] = {}
+    checked: Checked = {}  # each controller looked up once
     for combo in itertools.product(*[axis.labelled() for _, axis in axes]):
         labels = {name: label for (name, _), (label, _) in zip(axes, combo)}
         where = ", ".join(f"{n} = {lab}" for n, lab in labels.items())
@@ -274,18 +275,19 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True) 
             except KmfbenchError as e:
                 raise _at_sweep(e, axes, combo, source, where) from None
         try:
-            cells += _cells(variant, labels, robots, source, start=len(cells), device=run_device,
+            cells += _cells(variant, labels, robots, checked, source, start=len(cells), device=run_device,
                             controllers=controllers)
         except KmfbenchError as e:
             if not axes:
                 raise
             raise _at_sweep(e, axes, combo, source, where) from None
-    params = [_check_controller(spec, ci, source)[1] for ci, spec in enumerate(study.controllers)] \
+    params = [_check_controller(spec, ci, source, checked)[1] for ci, spec in enumerate(study.controllers)] \
         if controllers else []
     return Plan(study=study, source=source, cells=cells, params=params)
 
 
-def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot], source: str,
+def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot],
+           checked: Checked, source: str,
            start: int, device: str, controllers: bool = True) -> list[Cell]:
     cells = []
     try:
@@ -293,7 +295,7 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot], sou
         world = worlds.lookup(variant.world.name, field="world")
     except KmfbenchError as e:
         raise e.at(source=source) from None
-    resolved = [_check_controller(spec, ci, source) if controllers else (None, None)
+    resolved = [_check_controller(spec, ci, source, checked) if controllers else (None, None)
                 for ci, spec in enumerate(variant.controllers)]
     for ri, robot_name in enumerate(variant.robots):
         if robot_name not in robots:
@@ -323,14 +325,21 @@ def _robot(name: str, source: str, field: str) -> Robot:
         raise e.at(source=source, field=field) from None
 
 
-def _check_controller(spec: ControllerSpec, i: int, source: str) -> tuple[type[Controller], Params]:
-    """The controller's class and its validated parameters; errors name the study's field
+Checked = dict[tuple[int, str], tuple[type[Controller], Params]]  #: (controller index, spec) -> class, params
+
+
+def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checked) -> tuple[type[Controller], Params]:
+    """The controller's class and its validated parameters, looked up once per controller and
+    parameters (``checked``: a sweep's variants share them); errors name the study's field
     (``controllers[i].name`` for a name that resolves to no controller)."""
-    try:
-        cls, _ = controllers.lookup(spec.name, field=f"controllers[{i}].name")
-        return cls, controllers.params_for(spec.name, spec.params, field=f"controllers[{i}].params")
-    except KmfbenchError as e:
-        raise e.at(source=source) from None
+    key = (i, spec.model_dump_json())
+    if key not in checked:
+        try:
+            cls, _ = controllers.lookup(spec.name, field=f"controllers[{i}].name")
+            checked[key] = cls, controllers.params_for(spec.name, spec.params, field=f"controllers[{i}].params")
+        except KmfbenchError as e:
+            raise e.at(source=source) from None
+    return checked[key]
 
 
 def cell_points(cell: Cell) -> list[str]:

@@ -16,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from kmfbench.contract import DEFAULT_BUDGET, DEFAULT_SIGMA, FULL_TRACES_UP_TO
 
 _STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
+DEVICE_PATTERN = r"^(auto|cpu|cuda(:\d+)?)$"  #: a study's ``device`` and ``--device``
 
 
 class Strict(BaseModel):
@@ -297,7 +298,7 @@ class Study(Strict):
         "auto", description="clamp to joint limits: auto = where the robot has them")
     sweep: dict[str, SweepAxis] = Field(default_factory=dict)
     reference: list[Reference] = Field(default_factory=list)
-    device: str = Field("auto", pattern=r"^(auto|cpu|cuda(:\d+)?)$",
+    device: str = Field("auto", pattern=DEVICE_PATTERN,
                         description="torch device: auto (CUDA where available, else the CPU), cpu, cuda, cuda:N")
     dtype: Literal["float64", "float32"] = Field("float64", description="floating point of every tensor")
     traces: Literal["auto", "full", "summary", "none"] = Field(
