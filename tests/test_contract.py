@@ -23,8 +23,8 @@ def alone(ep: episode.Episodes, b: int) -> episode.Episodes:
     return rows(ep, [b])
 
 
-# the planners' and kmf-paper's runs take longest: every preset alone and in a batch on three
-# episodes, quicker, in tests/test_worlds.py
+# the planners' and kmf-paper's runs take longest (the whole suite runs them; the fast loop
+# checks the other presets here and kmf on every world, tests/test_worlds.py)
 SLOW = {"screws", "kmf-paper"}
 
 

@@ -149,6 +149,7 @@ def test_sclerp_end_points_and_monotone_distance(r1, t1, r2, t2, s):
     assert torch.allclose(p, (1 - s) * dq.translation(a) + s * dq.translation(b), atol=1e-12)
 
 
+@settings(max_examples=25)  # two modes per example, the screw mode's iteration the slow part
 @given(vec4, vec3, vec4, vec3, st.floats(0.005, 0.2))
 def test_step_toward_is_at_most_step_and_on_the_path(r1, t1, r2, t2, step):
     a, b = pose(r1, t1), pose(r2, t2)

@@ -738,6 +738,7 @@ def test_the_posture_damping_gives_the_damped_least_squares_toward_the_start_whe
     assert (loss(w_t, half) <= loss(w)[half] + 1e-15).all() and (loss(w_t, half) < loss(w)[half] - 1e-12).any()
 
 
+@pytest.mark.slow  # two robots' episodes; the posture damping's step, quicker: the test above
 def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_without_self_motion_alone():
     """kmf9 with three points (m = 9 <= 18: no self-motion, (m - r) / r = 0): the preset runs
     as with no posture damping, trace for trace. snake20's end effector (m = 20, r = 6): the

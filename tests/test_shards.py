@@ -72,7 +72,7 @@ def sharded(tmp_path_factory):
     return get
 
 
-@pytest.mark.parametrize("size", [2, 7])
+@pytest.mark.parametrize("size", [2, pytest.param(7, marks=pytest.mark.slow)])  # the fast loop: one size
 def test_any_shard_size_gives_the_same_rows(whole, sharded, size):
     out = sharded(size)
     pd.testing.assert_frame_equal(rows(out), rows(whole))
