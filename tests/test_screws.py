@@ -245,6 +245,7 @@ def test_reorderings_change_one_run_of_equals_in_every_order_or_by_neighbour_swa
     assert len(reorderings(order[:2], torch.tensor([2, 1]))) == 0
 
 
+@pytest.mark.slow  # 30 steps of searches; the orders searched and the true one's fit, quicker: the tests above
 def test_screws_finds_a_shuffled_chain_from_its_own_steps():
     """kmf9, three points, listed in a shuffled order (so that neither hypothesis, as listed
     or reversed, is the chain's): within 30 steps every episode plans on the chain's true

@@ -5,51 +5,113 @@ description: 'Arms in MuJoCo (the physics world): gravity, position servos of fi
   the arm settles below them. The Panda (link masses from franka_description, the
   identified parameters of Gaz et al., RA-L 2019), the iiwa14 (Drake''s model) and
   kmf9 (no masses in its URDF: the stated rod default, 2 kg/m), with the end effector
-  and three points along the chain; 30 random targets per cell (joints uniform in
-  +-1 rad within the limits; kmf-paper and screws the first 10), sigma 0.01, budget
-  150. The references plan on the kinematic model (nominal: no gravity, no payload).
+  and three points along the chain; 200 random targets per cell (joints uniform in
+  +-1 rad within the limits; kmf-paper and screws the first 30), sigma 0.03 and 0.01,
+  budget 150. The references plan on the kinematic model (nominal: no gravity, no
+  payload).
 
   '
-notes: '**kmf reaches every target of every cell** at sigma 0.01 (about 2 cm or 1.1
-  degrees): 30 of 30
+notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (about
+  2 cm or 1.1
 
-  [88.6, 100] per cell on the Panda, the iiwa14 and kmf9, with the end effector and
-  with three
+  degrees; the goal: at least 95 %), 4,795 of 4,800 in all, and every one at sigma
+  0.03: on the
 
-  points, with no payload, 1 and 3 kg, and with 3 kg picked up after 10 steps (the
-  goal: at
+  Panda, the iiwa14 and kmf9, with the end effector and with three points, with no
+  payload, 1 and
 
-  least 95 %). With the end effector it takes fewer steps than broyden (Panda 24.5
-  to 26 against
+  3 kg and 3 kg picked up after 10 steps. The lowest cell is the Panda''s end effector
+  with 1 kg,
 
-  27.5 to 30, iiwa14 29.5 to 31.5 against 34.5 to 40, kmf9 28 to 32 against 27 to
-  31), with three
+  198 of 200 (99.0 % [96.4, 99.7]). Its five failures (Panda end effector: two with
+  1 kg, target
 
-  points a few more (Panda 20.5 to 21 against 18 to 19, iiwa14 22 to 23 against 20.5
-  to 21,
+  140 with 3 kg and with 3 kg picked up; kmf9 with 3 kg) all spend the budget after
+  20 to 56
 
-  kmf9 27.5 to 29.5 against 24 to 26): the goal of at most broyden''s median is not
-  met there.
+  exploration steps (the mean over its successes: 5.6); two end just outside sigma
+  (DQdist 0.014
 
-  (Medians over the successes.) broyden fails 37 to 40 % of the Panda''s end-effector
-  targets
+  and 0.010, 28 and 20 mm off), the Panda''s target 140 with 3 kg 225 and 242 mm and
+  144 to 168
 
-  with every payload and up to 20 % elsewhere, every failure by spending the budget.
+  degrees off, held at a wrong orientation; their targets start farther (median DQdist
+  0.79
+
+  against 0.71).
 
 
-  **The nominal references do not fall at sigma 0.01**: oracle plans on the kinematic
-  model (no
+  **Steps against broyden''s**: with the end effector kmf''s median (over every episode,
+  a failure
 
-  gravity, no payload) and reaches every target in a median 5 to 6 steps, oracle-servo
-  99.4 % in
+  at the budget) is at most broyden''s in every cell at sigma 0.01 (Panda 26 against
+  38 to 42,
 
-  8: both, arrived where the nominal model puts the target, take damped least-squares
-  steps on the
+  iiwa14 30.5 to 32 against 36 to 38.5, kmf9 29.5 to 31 against 31 to 33), with three
+  points on
 
-  camera''s poses, and the sag of a few millimetres to centimetres (2000 N m/rad servos)
-  is within
+  kmf9 too (29 and 29), but not on the Panda (22.5 to 23 against 19) and the iiwa14
+  (23.5 to 24
 
-  those steps'' reach. The nominal model''s error shows as steps, not as failures.
+  against 20): there the goal of at most broyden''s median is not met. Both make the
+  same
+
+  discovery moves (a median 7 to 9); after them kmf explores 1 to 3 steps more and
+  its local
+
+  model takes 2 more control steps than broyden''s rank-one updates (the medians of
+  the phases at
+
+  sigma 0.03: Panda 8 + 1 + 11 against 8 + 0 + 9). broyden reaches 84.5 % [83.5, 85.5]
+  at sigma
+
+  0.01 (89.7 % at 0.03), 63 to 64.5 % of the Panda''s end-effector targets with every
+  payload;
+
+  its 742 failures spend the budget a median 56 mm and 2.8 degrees off (DQdist 0.056),
+  from
+
+  targets that start farther (median DQdist 0.80 against 0.69 for its successes).
+
+
+  **The nominal references do not fall**: oracle plans on the kinematic model (no
+  gravity, no
+
+  payload) and reaches all 4,800 targets at each sigma (100 % [99.9, 100]) in a median
+  5 steps
+
+  (6 in one cell): arrived where the nominal model puts the target, it servos on the
+  camera''s
+
+  poses and ends a median 0.6 mm off; the sag under 2000 N m/rad servos (a few millimetres
+  to
+
+  centimetres) is within those steps'' reach, and the nominal model''s error costs
+  steps, not
+
+  targets. oracle-servo reaches 99.2 % [98.9, 99.4] at sigma 0.01 (40 failures, half
+  of them with
+
+  three points on kmf9, starting far: median DQdist 1.35 against 0.70, ending 92 mm
+  off).
+
+
+  **screws** reaches 94.6 % [92.7, 96.0] of its 720 episodes at sigma 0.01 (30 per
+  cell), every
+
+  failure with three points (the iiwa14 21, the Panda 10, kmf9 8 of 120 each), after
+  its moves
+
+  and plans, spending the budget a median 113 mm and 128 degrees off: held at an orientation
+  far
+
+  from the target''s. **kmf-paper** (the paper as printed) reaches 33.1 % [29.7, 36.6]
+  at sigma
+
+  0.01 and 67.1 % at 0.03; its failures spend the budget just outside sigma (median
+  DQdist
+
+  0.035) after a mean 56 exploration steps.
 
 
   kmf9''s URDF has no masses: it got the stated rod default (2 kg/m, radius 0.03 m)
@@ -59,12 +121,16 @@ notes: '**kmf reaches every target of every cell** at sigma 0.01 (about 2 cm or 
   iiwa14''s Drake''s.
 
 
-  Regenerate: `kmfbench run physics` (8 minutes on two cores with other work beside
-  it).
+  Regenerate: `kmfbench run physics` (41 minutes on two cores: 41,280 episodes).
 
 
-  Moved since the previous run: nothing; every episode''s steps and success are as
-  before.
+  Moved since the previous run: the study grew from 30 targets per cell (kmf-paper
+  and screws
+
+  10) at sigma 0.01 to 200 (30) at sigma 0.03 and 0.01; each of the previous run''s
+  3,360 episodes
+
+  came out again with the same steps and success.
 
   '
 seed: 0
@@ -160,7 +226,7 @@ controllers:
       posture_taper: null
     escape:
       distance: null
-  episodes: 10
+  episodes: 30
   sealed: false
 - name: screws
   params:
@@ -170,7 +236,7 @@ controllers:
     delta: 0.05
     plan: true
     reidentify: 1
-  episodes: 10
+  episodes: 30
   sealed: false
 - name: broyden
   params:
@@ -206,11 +272,11 @@ tasks:
 - name: random-targets
   targets:
     random:
-      count: 30
+      count: 200
       seed: 0
 seeds: 1
 budget: 150
-sigma: 0.01
+sigma: 0.03
 noise:
   mm: 0.0
   deg: 0.0
@@ -224,6 +290,11 @@ camera: world
 actuators: listed
 limits: auto
 sweep:
+  sigma:
+    path: sigma
+    values:
+    - 0.03
+    - 0.01
   arrangement:
     path: tasks[0].chain_fractions
     values:
@@ -247,5 +318,5 @@ sweep:
 reference: []
 device: auto
 dtype: float64
-traces: auto
+traces: summary
 shard_size: 1000
