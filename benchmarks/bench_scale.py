@@ -3,12 +3,15 @@
     python benchmarks/bench_scale.py [--sizes 1e2 1e3 1e4 1e5] [--devices cpu cuda]
                                      [--controller kmf] [--shard-size 1000]
                                      [--executor local|processes] [--workers N] [--out FILE.jsonl]
+    python benchmarks/bench_scale.py --defaults --sizes 1e5   # what `kmfbench run` does unflagged
 
 The paper's robustness task (kmf9, three control points at the ends of links 3, 6 and 9,
 random targets with joints uniform in +-1 rad, budget 150 steps) as one cell of N
 episodes, run by ``kmfbench run`` with ``traces: summary`` in shards of ``shard-size``,
-each size in a fresh process. Its peak resident memory is that of the whole process tree
-(the run and its worker processes, summed), sampled every 100 ms from /proc; where there is
+each size in a fresh process. ``--defaults``: the study sets neither ``traces`` nor
+``shard_size`` and the executor is ``auto``, as a study run without flags. Its peak
+resident memory is that of the whole process tree (the run and its worker processes,
+summed), sampled every 100 ms from /proc; where there is
 no /proc, the largest of the run's and its workers' own peaks. Devices: those given that
 this machine has (CUDA only where torch sees it). One JSON line per size and device:
 episodes, seconds (the run, without starting Python), episodes per second, peak resident
@@ -30,6 +33,8 @@ from pathlib import Path
 
 import torch
 
+from kmfbench.studies.schema import Study
+
 ROOT = Path(__file__).resolve().parents[1]
 
 STUDY = textwrap.dedent("""\
@@ -42,14 +47,14 @@ STUDY = textwrap.dedent("""\
         control_points: [link_3, link_6, link_9]
         targets: {{random: {{count: {count}, low: -1.0, high: 1.0, seed: 0}}}}
     budget: 150
-    traces: summary
-    shard_size: {shard}
     device: {device}
     """)
+FLAGGED = "traces: summary\nshard_size: {shard}\n"  #: the study's lines that --defaults leaves out
 
 CHILD = textwrap.dedent("""\
     import json, resource, sys, time
     from pathlib import Path
+    from kmfbench.report.loading import found
     from kmfbench.studies.plan import plan
     from kmfbench.studies.run import execute
     study, out, executor, workers = sys.argv[1:]
@@ -57,11 +62,12 @@ CHILD = textwrap.dedent("""\
     meta = execute(plan(study), Path(out), executor=executor, workers=int(workers) or None)
     seconds = time.perf_counter() - t0
     import pandas as pd
-    res = pd.read_csv(Path(out) / "results.csv")
+    res = pd.read_csv(found(out, "results.csv"))
     peak = max(resource.getrusage(r).ru_maxrss for r in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
     print(json.dumps({"seconds": seconds, "peak_rss_mb": peak / 1024,
                       "success_rate": float((res["success"].astype(str) == "True").mean()),
-                      "median_steps": float(res["steps"].median()), "device": meta["device"]}))
+                      "median_steps": float(res["steps"].median()), "device": meta["device"],
+                      "executor": meta["executor"]}))
     """)
 
 
@@ -118,10 +124,14 @@ def main() -> None:
     ap.add_argument("--devices", nargs="+", default=["cpu", "cuda"])
     ap.add_argument("--controller", default="kmf")
     ap.add_argument("--shard-size", type=int, default=1000)
-    ap.add_argument("--executor", choices=["local", "processes"], default="local")
+    ap.add_argument("--executor", choices=["local", "processes", "auto"], default="local")
+    ap.add_argument("--defaults", action="store_true",
+                    help="the study's default traces and shard size, and --executor auto")
     ap.add_argument("--workers", type=int, default=0, help="worker processes (0: one per CPU)")
     ap.add_argument("--out", type=Path, help="also append the JSON lines to this file")
     args = ap.parse_args()
+    if args.defaults:
+        args.executor = "auto"
     devices = [d for d in args.devices if d == "cpu" or (d.startswith("cuda") and torch.cuda.is_available())]
     skipped = [d for d in args.devices if d not in devices]
     if skipped:
@@ -131,19 +141,21 @@ def main() -> None:
             n = int(size)
             with tempfile.TemporaryDirectory() as tmp:
                 study = Path(tmp) / "scale.yaml"
-                study.write_text(STUDY.format(controller=args.controller, count=n, shard=args.shard_size,
-                                              device=device))
+                flagged = "" if args.defaults else FLAGGED.format(shard=args.shard_size)
+                study.write_text(STUDY.format(controller=args.controller, count=n, device=device) + flagged)
                 proc, tree_peak = _run_sampled([sys.executable, "-c", CHILD, str(study), str(Path(tmp) / "out"),
                                                 args.executor, str(args.workers)])
             if proc.returncode != 0:
                 print(proc.stderr, file=sys.stderr)
                 raise SystemExit(proc.returncode)
             child = json.loads(proc.stdout.strip().splitlines()[-1])
+            shard = Study.model_fields["shard_size"].default if args.defaults else args.shard_size
             line = {"device": device, "device_name": child["device"]["name"], "controller": args.controller,
-                    "episodes": n, "shard_size": args.shard_size, "executor": args.executor,
+                    "episodes": n, "defaults": args.defaults, "shard_size": shard,
+                    "executor": child["executor"],  # what auto chose, with --defaults
                     # the pool starts no more workers than there are shards
-                    "workers": min(args.workers or os.cpu_count(), math.ceil(n / args.shard_size))
-                    if args.executor == "processes" else 1,
+                    "workers": min(args.workers or os.cpu_count(), math.ceil(n / shard))
+                    if child["executor"] == "processes" else 1,
                     "cpus": os.cpu_count(),
                     "seconds": round(child["seconds"], 2), "episodes_per_s": round(n / child["seconds"], 1),
                     "peak_rss_mb": round(tree_peak if tree_peak is not None else child["peak_rss_mb"], 1),
