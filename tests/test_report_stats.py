@@ -258,3 +258,25 @@ def test_an_episode_that_ends_at_the_changes_step_ended_on_the_changed_robot():
     assert got["done before the change"] == "1"
     assert got["reached after it"] == "2 of 3"
     assert got["steps after it, successes"] == "2"  # the median of 0 and 4
+
+
+def test_the_report_says_which_traces_each_cell_kept_from_the_files():
+    """traces: auto, cell 0 small (every episode's steps), cell 1 large (quartiles and its
+    first 3 episodes' steps): the report's line says so, from the files alone."""
+    import pandas as pd
+
+    from kmfbench.report.assembly import traces_text
+    from kmfbench.report.loading import Run
+    from kmfbench.studies.schema import Study
+
+    study = Study(name="s", robots=["kmf9"], controllers=[{"name": "kmf"}], traces="auto",
+                  tasks=[{"name": "t", "targets": {"config": [0.1] * 9}}])
+    results = pd.DataFrame({"cell": [0] * 5 + [1] * 8})
+    steps = pd.DataFrame({"cell": [0] * 5 + [1] * 3, "seed": [0, 1, 2, 3, 4, 0, 1, 2]})
+    summary = pd.DataFrame({"cell": [1, 1]})
+    assert traces_text(Run(None, results, steps, None, study, {}, summary)) == (
+        "Per-step traces (`traces: auto`): every episode's steps for 1 of 2 cells (`steps.csv`); per-step "
+        "quartiles for 1 of 2 cells (`steps_summary.csv`), with the steps of their first 3 episodes.")
+    assert traces_text(Run(None, results, steps, None, study, {}, None)).endswith(
+        "every episode's steps for every cell (`steps.csv`).")
+    assert traces_text(Run(None, results, None, None, study, {}, None)) == "No per-step traces (`traces: auto`)."

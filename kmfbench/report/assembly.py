@@ -47,6 +47,30 @@ def success_radius(study: Study) -> str:
     return f"DQdist {study.sigma:g} of its target ({about(study.sigma)})"
 
 
+def traces_text(run: Run) -> str:
+    """Which per-step traces the run kept, read from its files (``traces: auto`` decides per
+    cell by its number of episodes): the cells with every episode's steps, and those with
+    per-step quartiles and the steps of their first episodes only."""
+    n = run.results["cell"].nunique()
+    said = f"(`traces: {run.study.traces}`)"
+    summary = set(run.summary["cell"]) if run.summary is not None else set()
+    traced = set(run.steps["cell"]) if run.steps is not None else set()
+    if not summary and not traced:
+        return f"No per-step traces {said}."
+    parts = []
+    full = len(traced - summary)
+    if full:
+        parts.append(f"every episode's steps for {'every cell' if full == n else f'{full} of {n} cells'} "
+                     f"(`{contract.STEPS}`)")
+    if summary:
+        first = int(run.steps[run.steps["cell"].isin(summary)].groupby("cell")["seed"].nunique().max()) \
+            if run.steps is not None and traced & summary else 0
+        parts.append(f"per-step quartiles for {'every cell' if len(summary) == n else f'{len(summary)} of {n} cells'} "
+                     f"(`{contract.STEPS_SUMMARY}`)" + (f", with the steps of their first {first} episodes" if first
+                                                        else ""))
+    return f"Per-step traces {said}: " + "; ".join(parts) + "."
+
+
 def write_report(d: str | Path) -> Path:
     """Write ``report.md`` and its figures into ``d`` from the files there."""
     run = load_run(d)
@@ -64,7 +88,7 @@ def write_report(d: str | Path) -> Path:
         lines += [st.description.strip(), ""]
     lines += [f"Regenerate the run: `{rerun}`. This report from its files: `kmfbench report {run.dir}`.", ""]
     lines += [f"{len(cells)} cells, {len(run.results)} episodes; budget {budget} steps, success when every "
-              f"control point is within {success_radius(st)}.",
+              f"control point is within {success_radius(st)}. {traces_text(run)}",
               ""]
     dirty = " (with uncommitted changes)" if meta.get("git_dirty") else ""
     prov = [f"commit {str(meta.get('git_commit'))[:10]}{dirty}" if meta.get("git_commit") else None,
