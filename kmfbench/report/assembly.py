@@ -19,7 +19,7 @@ from kmfbench.report.figures import (
 )
 from kmfbench.report.loading import Run, load_run
 from kmfbench.report.poses import RULE, describe, figure_poses
-from kmfbench.report.references import reference_matches, references
+from kmfbench.report.references import reference_matches
 from kmfbench.report.tables import (
     _format,
     against_first,
@@ -63,8 +63,8 @@ def traces_text(run: Run) -> str:
         parts.append(f"every episode's steps for {'every cell' if full == n else f'{full} of {n} cells'} "
                      f"(`{contract.STEPS}`)")
     if summary:
-        first = int(run.steps[run.steps["cell"].isin(summary)].groupby("cell")["seed"].nunique().max()) \
-            if run.steps is not None and traced & summary else 0
+        first = 0 if not traced & summary else \
+            int(run.steps[run.steps["cell"].isin(summary)].groupby("cell")["seed"].nunique().max())
         parts.append(f"per-step quartiles for {'every cell' if len(summary) == n else f'{len(summary)} of {n} cells'} "
                      f"(`{contract.STEPS_SUMMARY}`)" + (f", with the steps of their first {first} episodes" if first
                                                         else ""))
@@ -78,7 +78,7 @@ def write_report(d: str | Path) -> Path:
     budget = st.budget
     cells = cell_table(run)
     ident = run.identity
-    refs = references(st)
+    refs = st.reference
     matches = reference_matches(cells, st)
     meta = run.meta
     study_file = portable_name(meta.get("study_file", f"studies/{st.name}.yaml"))

@@ -6,7 +6,7 @@ import math
 
 import pandas as pd
 
-from kmfbench.studies.schema import Reference, Study
+from kmfbench.studies.schema import Study
 
 
 def _matches(row: pd.Series, match: dict) -> bool:
@@ -28,17 +28,13 @@ def presets(study: Study) -> dict[str, str]:
     return {c.display: c.name for c in study.controllers}
 
 
-def references(study: Study) -> list[Reference]:
-    return study.reference
-
-
 def reference_matches(table: pd.DataFrame, study: Study) -> list[tuple[int, int, int]]:
     """``(reference, value, row)`` for every row of ``table`` that a reference value
     describes: its columns equal the value's ``match`` and its controller is one the
     reference names."""
     preset = presets(study)
     out = []
-    for i, ref in enumerate(references(study)):
+    for i, ref in enumerate(study.reference):
         for j, v in enumerate(ref.values):
             for r, row in table.iterrows():
                 ctrl = str(row["controller"])
@@ -53,7 +49,7 @@ def attach_reference(table: pd.DataFrame, study: Study) -> pd.DataFrame:
     table = table.copy()
     table["paper"] = math.nan
     table["paper_metric"] = ""
-    refs = references(study)
+    refs = study.reference
     for i, j, r in reversed(reference_matches(table, study)):
         table.at[r, "paper"] = refs[i].values[j].value
         table.at[r, "paper_metric"] = refs[i].metric

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 
 from kmfbench.report.loading import IDENTITY, Run
-from kmfbench.report.references import attach_reference, reference_matches, references
+from kmfbench.report.references import attach_reference, reference_matches
 from kmfbench.report.statistics import episode_stats, newcombe, wilson
 from kmfbench.studies.schema import Study
 
@@ -77,7 +77,7 @@ def _ours(row: pd.Series, metric: str) -> str:
 def beside_reference(run: Run, cells: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
     """One row per published number and group of cells it describes (the cells' identity
     columns but the controller): the number, then each controller it describes."""
-    refs = references(run.study)
+    refs = run.study.reference
     group = [c for c in ident if c != "controller"]
     several = len(refs) > 1
     rows: dict[tuple, dict] = {}
