@@ -170,3 +170,18 @@ def test_jacobian_matches_finite_differences_and_pytorch_kinematics(name):
     import pytorch_kinematics as pk
     serial = pk.SerialChain(robot.chain, robot.end_link, dtype=F64)
     assert torch.allclose(J[:, 0], serial.jacobian(q), atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["kmf9", "panda", "ur5", "snake50", "tdcr2", "tdcr3"])
+def test_the_forward_kinematics_of_rows_alone_are_those_rows_of_the_batch_bit_for_bit(name):
+    """The kinematic world computes the poses of an episode's active rows only, so that the
+    tail of a batch costs what its active episodes cost: the rows must come out with the
+    same last digits alone as in any batch (a single row included)."""
+    robot = registry.load(name)
+    points = robot.link_names[1:] if robot.continuum else [robot.chain_point(f) for f in (1 / 3, 2 / 3, 1.0)]
+    g = torch.Generator().manual_seed(3)
+    q = torch.rand(300, robot.n_joints, generator=g, dtype=torch.float64) * 2 - 1
+    batch = robot.fk(q, points)
+    for k in [1, 2, 3, 5, 8, 17, 299]:
+        rows = torch.randperm(300, generator=g)[:k].sort().values
+        assert torch.equal(robot.fk(q[rows], points), batch[rows]), k

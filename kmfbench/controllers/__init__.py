@@ -10,35 +10,47 @@ A name is one of
   that an installed package declares, pointing at such a class.
 
 Every controller's parameters are validated by its ``Params`` model, with the same
-one-line errors (unknown parameter, wrong value) for all three kinds.
+one-line errors (unknown parameter, wrong value) for all three kinds. A preset's
+parameters are checked without importing its class (nor torch): planning a study needs
+only :func:`spec`; :class:`Controller`, :class:`Context`, :class:`Phase` and the classes load
+on first use.
 """
 
 from __future__ import annotations
 
 import importlib
 import warnings
+from collections.abc import Callable
 from importlib import metadata
-from typing import Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import pydantic
 
-from kmfbench.controllers.base import Context, Controller, Params, Phase
-from kmfbench.controllers.broyden import Broyden
-from kmfbench.controllers.kmf import KMF
-from kmfbench.controllers.kmf_params import KMF_PRESET
-from kmfbench.controllers.oracle import Oracle
-from kmfbench.controllers.planner import Planner
-from kmfbench.controllers.screws import Screws
+from kmfbench.controllers import params as _p
+from kmfbench.controllers.kmf_params import KMF_PRESET, KMFParams
+from kmfbench.controllers.params import Params
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean, field_path, first_error
 
+if TYPE_CHECKING:
+    from kmfbench.controllers.base import Controller
+
 ENTRY_POINTS = "kmfbench.controllers"  #: the entry-point group of users' controllers
 
-#: name -> (class, preset parameters); docs/controllers.md says what each is and why
-PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
+class Preset(NamedTuple):
+    """A preset: its class (``module:Class``, imported where it runs), the class's ``Params``
+    and the parameter values it starts from."""
+
+    target: str
+    params: type[Params]
+    values: dict[str, Any]
+
+
+#: name -> preset; docs/controllers.md says what each is and why
+PRESETS: dict[str, Preset] = {
     # the paper as printed: k = 4, one fit per point, averaged (eqs. 26 to 28); the values
     # the paper leaves open are the class defaults, chosen by measurement
-    "kmf-paper": (KMF, {}),
+    "kmf-paper": Preset("kmfbench.controllers.kmf:KMF", KMFParams, {}),
     # the paper's method at its best: discovery moves where the local model needs every
     # actuator's direction (m <= 6 n), else min(m, 6 n) orthogonal exploration steps; a local
     # model of the latest min(m, 6 n) + 3 observations, one fit for all points (DQreg on the
@@ -46,16 +58,16 @@ PRESETS: dict[str, tuple[type[Controller], dict[str, Any]]] = {
     # observation on with a small excitation, positions first (0.2 m), an adaptive ridge,
     # the dampings of the actuation's size and of a redundant robot's offset from its start,
     # and the escape from a joint limit (kmfbench.controllers.kmf_params)
-    "kmf": (KMF, KMF_PRESET),
+    "kmf": Preset("kmfbench.controllers.kmf:KMF", KMFParams, KMF_PRESET),
     # a model-learning planner: the discovery moves read as the robot's product of
     # exponentials, inverse kinematics on it, kmf where the model fails
     # (kmfbench.controllers.screws)
-    "screws": (Screws, {}),
+    "screws": Preset("kmfbench.controllers.screws:Screws", _p.ScrewsParams, {}),
     # the model-based references: inverse kinematics, then joint-space steps (the floor of
     # the step counts); the classic damped-least-squares servo with the true Jacobian
-    "oracle": (Planner, {}),
-    "oracle-servo": (Oracle, {}),
-    "broyden": (Broyden, {}),
+    "oracle": Preset("kmfbench.controllers.planner:Planner", _p.PlannerParams, {}),
+    "oracle-servo": Preset("kmfbench.controllers.oracle:Oracle", _p.OracleParams, {}),
+    "broyden": Preset("kmfbench.controllers.broyden:Broyden", _p.BroydenParams, {}),
 }
 
 #: former names -> their preset (they work, with a warning, for one release)
@@ -74,6 +86,8 @@ def merged(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
 
 
 def _checked(cls: Any, name: str, field: str | None) -> type[Controller]:
+    from kmfbench.controllers.base import Controller
+
     if not (isinstance(cls, type) and issubclass(cls, Controller)):
         raise KmfbenchError(f"'{name}' is not a kmfbench Controller subclass", field=field)
     params = getattr(cls, "Params", None)
@@ -110,15 +124,22 @@ def entry_points() -> dict[str, metadata.EntryPoint]:
     return {ep.name: ep for ep in metadata.entry_points(group=ENTRY_POINTS)}
 
 
+def _canonical(name: str) -> str:
+    if name in ALIASES:
+        warnings.warn(f"controller '{name}' is now called '{ALIASES[name]}'; the old name goes in the next "
+                      "release", FutureWarning, stacklevel=3)
+        return ALIASES[name]
+    return name
+
+
 def lookup(name: str, field: str | None = None) -> tuple[type[Controller], dict[str, Any]]:
     """A controller name (preset, ``package.module:Class`` or entry point) -> its class and
     the parameter values it starts from."""
-    if name in ALIASES:
-        warnings.warn(f"controller '{name}' is now called '{ALIASES[name]}'; the old name goes in the next "
-                      "release", FutureWarning, stacklevel=2)
-        name = ALIASES[name]
+    name = _canonical(name)
     if name in PRESETS:
-        return PRESETS[name]
+        preset = PRESETS[name]
+        module, _, attr = preset.target.partition(":")
+        return getattr(importlib.import_module(module), attr), preset.values
     if ":" in name:
         return _import(name, field), {}
     eps = entry_points()
@@ -134,16 +155,31 @@ def lookup(name: str, field: str | None = None) -> tuple[type[Controller], dict[
                         + did_you_mean(name, known), field=field)
 
 
+Check = Callable[[Params, int], "tuple[str, str] | None"]  #: ``Controller.check``: (params, n points) -> problem
+
+
+def spec(name: str, field: str | None = None) -> tuple[type[Params], dict[str, Any], Check | None]:
+    """What planning needs of a controller: its ``Params``, the values it starts from and its
+    ``check`` (None for a preset, whose class keeps the default, which finds nothing). A
+    preset's class is not imported; a user's class is."""
+    name = _canonical(name)
+    if name in PRESETS:
+        preset = PRESETS[name]
+        return preset.params, preset.values, None
+    cls, values = lookup(name, field)
+    return cls.Params, values, cls.check
+
+
 def params_for(name: str, overrides: dict[str, Any] | None = None, field: str | None = None) -> Params:
     """The validated parameters of a controller with ``overrides``."""
-    cls, preset = lookup(name, field)
+    params, preset, _ = spec(name, field)
     try:
-        return cls.Params(**merged(preset, overrides or {}))
+        return params(**merged(preset, overrides or {}))
     except pydantic.ValidationError as err:
         e = first_error(err)
         loc = field_path(tuple(e["loc"]))
         if e["type"] == "extra_forbidden":
-            model = cls.Params  # the sub-model the unknown key is in, for the suggestion
+            model = params  # the sub-model the unknown key is in, for the suggestion
             for part in e["loc"][:-1]:
                 sub = model.model_fields.get(part) if isinstance(part, str) else None
                 ann = getattr(sub, "annotation", None)
@@ -164,5 +200,15 @@ def make(name: str, overrides: dict[str, Any] | None = None) -> Controller:
     return cls(params_for(name, overrides))
 
 
-__all__ = ["ALIASES", "ENTRY_POINTS", "PRESETS", "Context", "Controller", "Params", "Phase", "entry_points", "lookup",
-           "make", "merged", "params_for"]
+_LAZY = ("Context", "Controller", "Phase")  #: from kmfbench.controllers.base, on first use
+
+__all__ = ["ALIASES", "ENTRY_POINTS", "PRESETS", "Context", "Controller", "Params", "Phase", "Preset", "entry_points",
+           "lookup", "make", "merged", "params_for", "spec"]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        from kmfbench.controllers import base
+
+        return getattr(base, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -13,12 +13,12 @@ from __future__ import annotations
 import enum
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from typing import Any, ClassVar, Literal, Protocol
+from typing import Any, ClassVar, Protocol
 
 import torch
-from pydantic import BaseModel, ConfigDict, Field
 
 from kmfbench import dq
+from kmfbench.controllers.params import POSITION_FIRST, POSITION_PATIENCE, LeastSquaresServo, Params, Servo  # noqa: F401 (re-exported)
 from kmfbench.seeding import derive
 
 Tensor = torch.Tensor
@@ -148,46 +148,6 @@ class PositionsFirst:
     def missed(self, rows: Tensor) -> None:
         """The model of the episodes ``rows`` mispredicted their last step: no stall so far."""
         self.stalled[rows] = 0
-
-
-#: the ``position_first`` parameter of the baselines that take kmf's phase as an option
-POSITION_FIRST = Field(None, gt=0, description="positions first (m), as kmf's: the rotations weigh nothing in the "
-                                               "step until every point has come within this distance of its "
-                                               "target's position")
-#: and its end on a stall (kmf's too)
-POSITION_PATIENCE = Field(4, ge=1, description="positions first also ends after this many steps in a row in which "
-                                               "the worst point's distance to its target's position has not fallen "
-                                               "below 0.95 times its best, once it has fallen below 0.95 times its "
-                                               "first (a stalled phase; null: only within reach)")
-
-
-class Params(BaseModel):
-    """Base of every controller's parameters: unknown keys are errors."""
-
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
-
-
-class Servo(Params):
-    """The servo toward intermediate targets that kmf, screws, broyden and the references share:
-    each step aims at the pose at DQdist ``step`` along the ScLERP path to the target and
-    moves no actuator by more than ``max_action``."""
-
-    step: float = Field(0.15, gt=0, description="DQdist from the current pose to the intermediate target")
-    interpolation: Literal["decoupled", "screw"] = Field(
-        "decoupled", description="ScLERP of the intermediate targets: decoupled (translation and rotation "
-                                 "apart) or screw (along the screw motion)")
-    max_action: float = Field(0.2, gt=0, description="largest increment of one actuator per step (its units)")
-
-
-class LeastSquaresServo(Servo):
-    """:class:`Servo` by damped least squares on a Jacobian (broyden's estimate, the true model's,
-    screws' model's), with kmf's positions-first phase as an option."""
-
-    damping: float = Field(0.2, ge=0, description="damping of the least squares (m or rad); 0.2 reached more "
-                                                  "random targets than 0.01 or 0.1 on kmf9, and as many on panda, "
-                                                  "ur5 and iiwa14 (oracle-servo)")
-    position_first: float | None = POSITION_FIRST
-    position_patience: int | None = POSITION_PATIENCE
 
 
 class Controller(ABC):

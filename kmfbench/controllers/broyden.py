@@ -14,21 +14,14 @@ KMF's actuator discovery.
 from __future__ import annotations
 
 import torch
-from pydantic import Field
 
 from kmfbench import dq
-from kmfbench.controllers.base import Context, Controller, LeastSquaresServo, Phase, PositionsFirst
+from kmfbench.controllers.base import Context, Controller, Phase, PositionsFirst
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
+from kmfbench.controllers.params import BroydenParams
 from kmfbench.controllers.probing import Probing
 
 Tensor = torch.Tensor
-
-
-class BroydenParams(LeastSquaresServo):
-    probe: float = Field(0.02, gt=0, description="size of the initial move of each actuator (its units)")
-    damping: float = Field(0.1, ge=0, description="damping of the least squares (m or rad); 0.1 reached more "
-                                                  "random targets on kmf9 than 0.01")
-    alpha: float = Field(1.0, gt=0, le=1, description="Broyden update gain")
 
 
 class Broyden(Controller):

@@ -17,7 +17,7 @@ from typing import Any, Literal
 
 from pydantic import Field, field_validator, model_validator
 
-from kmfbench.controllers.base import POSITION_PATIENCE, Params, Servo
+from kmfbench.controllers.params import POSITION_PATIENCE, Params, Servo
 
 #: DQdist that counts as "moved" in the discovery, as a fraction of the discovery move:
 #: half of what a revolute or prismatic joint's move gives every point it moves

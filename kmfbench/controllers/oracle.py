@@ -12,19 +12,13 @@ Every step is a control step: it needs no discovery and no exploration.
 
 from __future__ import annotations
 
-from typing import Literal
-
 import torch
-from pydantic import Field
 
-from kmfbench.controllers.base import Context, Controller, LeastSquaresServo, Phase, PositionsFirst
+from kmfbench.controllers.base import Context, Controller, Phase, PositionsFirst
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
+from kmfbench.controllers.params import OracleParams
 
 Tensor = torch.Tensor
-
-
-class OracleParams(LeastSquaresServo):
-    feedback: Literal["camera", "model"] = Field("camera", description="where the current poses come from")
 
 
 class Oracle(Controller):

@@ -25,23 +25,13 @@ from __future__ import annotations
 import math
 
 import torch
-from pydantic import Field
 
 from kmfbench import dq
-from kmfbench.controllers.base import Context, Controller, Params, Phase, action_scale
+from kmfbench.controllers.base import Context, Controller, Phase, action_scale
 from kmfbench.controllers.dls import dls_step, stacked_error
+from kmfbench.controllers.params import PlannerParams
 
 Tensor = torch.Tensor
-
-
-class PlannerParams(Params):
-    restarts: int = Field(8, ge=0, description="where the start does not lead to a solution, inverse kinematics "
-                                               "from this many random configurations")
-    iterations: int = Field(30, ge=1, description="Levenberg-Marquardt iterations per stage")
-    tolerance: float = Field(1e-6, gt=0, description="DQdist at every point that counts as solved")
-    max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
-    step: float = Field(0.15, gt=0, description="DQdist to the intermediate target of the servo fallback")
-    damping: float = Field(0.2, ge=0, description="damping of the servo fallback (as oracle-servo)")
 
 
 def solve_ik(model, targets: Tensor, q0: Tensor, iterations: int, points: Tensor | None = None

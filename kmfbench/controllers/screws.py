@@ -41,15 +41,15 @@ import itertools
 import math
 
 import torch
-from pydantic import Field
 
 from kmfbench import dq
 from kmfbench.controllers import planner, poe
-from kmfbench.controllers.base import Context, Controller, LeastSquaresServo, Phase, PositionsFirst, Servo, action_scale
+from kmfbench.controllers.base import Context, Controller, Phase, PositionsFirst, action_scale
 from kmfbench.controllers.dls import dls_step, stacked_error, without_rotations
 from kmfbench.controllers.escape import Stall, cut_short
 from kmfbench.controllers.kmf import KMF
 from kmfbench.controllers.kmf_params import DISCOVERY_THRESHOLD, KMF_PRESET
+from kmfbench.controllers.params import LeastSquaresServo, ScrewsParams
 from kmfbench.controllers.probing import Probing
 
 Tensor = torch.Tensor
@@ -69,14 +69,6 @@ SEARCH_GAIN = 0.8  #: a change is taken where its summed miss over the history i
 #: order's before it
 PERMUTED = 4  #: a run of at most this many actuators that move the same points is tried in every order;
 #: a longer one by swaps of two neighbours
-
-
-class ScrewsParams(Servo):
-    delta: float = Field(0.05, gt=0, description="the move of each actuator (its units), as kmf's discovery")
-    plan: bool = Field(True, description="inverse kinematics on the model and the straight line to its solution; "
-                                         "false: damped least squares on the model's Jacobian at every step")
-    reidentify: int = Field(1, ge=0, description="new moves where the model fails, at most this many times; then "
-                                                 "kmf takes the episode over")
 
 
 def chain_orders(S: Tensor) -> Tensor:

@@ -53,49 +53,16 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from pydantic import BaseModel, ConfigDict, Field
 
-from kmfbench import dq, inputs
+from kmfbench import dq
 from kmfbench.errors import KmfbenchError
-from kmfbench.inputs import did_you_mean
-from kmfbench.robots.model import EndEffector
+from kmfbench.robots.structure import SUFFIX, ContinuumFile, ContinuumStructure, Segment, is_continuum_file, load_file
+
+__all__ = ["SUFFIX", "UNIT", "ContinuumFile", "ContinuumRobot", "Segment", "is_continuum_file", "load_file"]
 
 Tensor = torch.Tensor
 
-SUFFIX = ".tdcr.yaml"
 UNIT = "rad of bend"
-
-_STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
-
-
-class Segment(BaseModel):
-    """One constant-curvature segment and its tendons (metres, radians)."""
-
-    model_config = _STRICT
-    length: float = Field(gt=0, strict=True)
-    tendon_radius: float = Field(gt=0, strict=True)
-    tendons: int = Field(ge=2, strict=True)
-    offset: float = Field(0.0, strict=True)
-    max_pull: float = Field(gt=0, strict=True)
-
-
-class ContinuumFile(BaseModel):
-    """A ``NAME.tdcr.yaml`` file."""
-
-    model_config = _STRICT
-    name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
-    source: str | None = None
-    segments: list[Segment] = Field(min_length=1)
-
-
-def is_continuum_file(path: str | Path) -> bool:
-    """Whether ``path`` names a continuum robot file (``*.tdcr.yaml``)."""
-    return str(path).lower().endswith(SUFFIX)
-
-
-def load_file(path: str | Path) -> ContinuumFile:
-    """Read and validate a continuum robot file (errors name the file and the field)."""
-    return inputs.load(ContinuumFile, path)
 
 
 # ------------------------------------------------------------ smooth functions of theta^2
@@ -156,7 +123,7 @@ def segment_transforms(kappa: Tensor, lengths: Tensor) -> Tensor:
 # --------------------------------------------------------------------------- the robot
 
 
-class ContinuumRobot:
+class ContinuumRobot(ContinuumStructure):
     """A tendon-driven continuum robot from a ``.tdcr.yaml`` file, used like
     :class:`kmfbench.robots.model.Robot`.
 
@@ -173,19 +140,10 @@ class ContinuumRobot:
 
     def __init__(self, path: str | Path, name: str | None = None, dtype: torch.dtype = torch.float64,
                  spec: ContinuumFile | None = None):
-        self.path = Path(path)
+        super().__init__(path, name, spec)
         self.dtype = dtype
-        self.spec = load_file(self.path) if spec is None else spec
-        self.name = name or self.spec.name
-        self.source = self.spec.source
-        self.notes: list[str] = []
-        self.mimics: dict[str, tuple[str, float, float]] = {}
         segs = self.spec.segments
         S = len(segs)
-        self.joint_names: list[str] = [f"t{j}_{i}" for j, seg in enumerate(segs, start=1)
-                                       for i in range(1, seg.tendons + 1)]
-        self.link_names: list[str] = ["base", *(f"seg_{k}" for k in range(1, S + 1))]
-        self._index = {n: i for i, n in enumerate(self.link_names)}
         self.unit = UNIT
         self.units: list[str] = [UNIT] * self.n_joints
         radius = np.array([seg.tendon_radius for seg in segs for _ in range(seg.tendons)])
@@ -210,17 +168,8 @@ class ContinuumRobot:
         # which actuators change which segment's bend, then which point they move
         bends = (np.abs(P) > 0).reshape(S, 2, self.n_joints).any(axis=1)  # (S, M)
         self._moving = np.vstack([np.zeros((1, self.n_joints), bool), np.cumsum(bends, axis=0) > 0])
-        self.end_effector = EndEffector(self.link_names[-1], f"the end of the last of {S} segments")
 
     # ------------------------------------------------------------------ names
-
-    @property
-    def n_joints(self) -> int:
-        return len(self.joint_names)
-
-    @property
-    def n_segments(self) -> int:
-        return len(self.spec.segments)
 
     @property
     def has_limits(self) -> bool:
@@ -230,35 +179,11 @@ class ContinuumRobot:
     def device(self) -> torch.device:
         return self.lower.device
 
-    @property
-    def end_link(self) -> str:
-        return self.end_effector.link
-
-    def link_index(self, link: str, field: str | None = None) -> int:
-        """The index of a control point in ``link_names``; an unknown name is a :class:`KmfbenchError`."""
-        if link not in self._index:
-            raise KmfbenchError(f"unknown link '{link}' ({self.name} has {self.describe_links()})"
-                                + did_you_mean(link, self.link_names), field=field)
-        return self._index[link]
-
-    def describe_links(self) -> str:
-        """A short list of the point names, the segment ends folded (``base, seg_1..seg_3``)."""
-        S = self.n_segments
-        segs = f"seg_1..seg_{S}" if S > 2 else ", ".join(self.link_names[1:])
-        return f"base, {segs}"
-
     def joints_moving(self, link: str) -> list[bool]:
         """For each actuator, whether it moves ``link``: it changes the bend of a segment
         between the base and ``link`` (a tendon of segment j bends segment j and, through
         the tendons of segment j + 1 that run beside it, segment j + 1)."""
         return [bool(x) for x in self._moving[self.link_index(link)]]
-
-    def chain_point(self, fraction: float) -> str:
-        """The end of the first ``round(fraction * S)`` segments (at least one)."""
-        S = self.n_segments
-        return self.link_names[max(1, min(S, round(fraction * S)))]
-
-    # ----------------------------------------------------------------- values
 
     def check_joints(self, q: Tensor, source: str | None = None) -> Tensor:
         """``q`` as a (B, M) tensor of this dtype; the wrong width is an error."""
@@ -289,7 +214,12 @@ class ContinuumRobot:
         q = q.to(self.dtype)
         if q.shape[-1] != self.n_joints:
             raise KmfbenchError(f"{self.name} has {self.n_joints} actuators, got {q.shape[-1]} values")
-        return (q @ self._P.T).unflatten(-1, (self.n_segments, 2))
+        flat = q.reshape(-1, self.n_joints)
+        if flat.shape[0] == 1:  # one row's product takes BLAS's matrix-vector path, whose last digits differ
+            kappa = (flat.repeat(2, 1) @ self._P.T)[:1]  # from a batch's: as two rows, the batch's digits
+        else:
+            kappa = flat @ self._P.T
+        return kappa.reshape(*q.shape[:-1], self.n_segments, 2)
 
     # ------------------------------------------------------------------- copies
 
@@ -297,19 +227,10 @@ class ContinuumRobot:
                  offset: dict[str, float] | None = None) -> ContinuumRobot:
         """A copy with changed geometry (the same actuators): ``scale["seg_k"]`` multiplies
         segment k's length. Continuum robots have no joint offsets: ``offset`` must be empty."""
-        if offset:
-            raise KmfbenchError(f"continuum robots have no joint offsets ({self.name}: "
-                                f"{', '.join(offset)})", field="offset")
+        self.check_change(scale, offset)
         segs = [s.model_copy() for s in self.spec.segments]
         names = self.link_names[1:]
         for link, factor in (scale or {}).items():
-            if link not in names:
-                raise KmfbenchError(f"unknown link '{link}' ({self.name} has segments "
-                                    f"{self.describe_links().removeprefix('base, ')})"
-                                    + did_you_mean(link, names), field="scale")
-            if not (math.isfinite(factor) and factor > 0):
-                raise KmfbenchError(f"the scale of a segment's length must be positive, got {factor}",
-                                    field=f"scale.{link}")
             k = names.index(link)
             segs[k] = segs[k].model_copy(update={"length": segs[k].length * factor})
         spec = self.spec.model_copy(update={"segments": segs})

@@ -13,20 +13,15 @@ vector ``q``) are its *independent* movable joints, in the order of the file. A 
 the independent joints (the chain rule through ``k``). A mimic joint's own limits are not
 used (the leader's are).
 
-**The default end effector** (``end_link``) is the end of the longest chain of movable
-joints from the root. Where that chain ends, the links fixed below it are helper frames
-(collision or sensor frames, a flange): a fixed leaf is the end effector only if it is the
-only one there, otherwise the link of the last movable joint is. Two or more equally long
-chains (two arms, a hand with fingers) leave the robot without a default: ``end_link``
-raises a :class:`KmfbenchError` listing the candidates, so that a study names its control
-points.
+**The default end effector** (``end_link``) and the links along the chain
+(:func:`chain_point`) come from the robot's structure
+(:class:`kmfbench.robots.structure.UrdfStructure`), read from the file without torch.
 """
 
 from __future__ import annotations
 
 import copy
 from collections import defaultdict
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -38,38 +33,25 @@ from pytorch_kinematics.transforms import Transform3d
 
 from kmfbench import dq
 from kmfbench.errors import KmfbenchError
-from kmfbench.inputs import did_you_mean
 from kmfbench.robots import urdf as urdf_io
+from kmfbench.robots.structure import EndEffector, UrdfStructure
+
+__all__ = ["EndEffector", "Robot", "chain_point"]
 
 _JOINT_TYPES = {"revolute": "revolute", "continuous": "revolute", "prismatic": "prismatic",
                 "fixed": "fixed"}
 
 
 def _build_chain(robot: yourdfpy.Robot, source: str, dtype: torch.dtype) -> pk.Chain:
-    """A pytorch-kinematics chain with float64-exact joint origins (every movable joint a DoF)."""
-    names = {link.name for link in robot.links}
+    """A pytorch-kinematics chain with float64-exact joint origins (every movable joint a DoF),
+    of a robot whose structure has been checked (:class:`UrdfStructure`)."""
     children: dict[str, list[yourdfpy.Joint]] = defaultdict(list)
-    child_links = set()
     for j in robot.joints:
-        if j.type not in _JOINT_TYPES:
-            raise KmfbenchError(f"joint type '{j.type}' is not supported (revolute, continuous,"
-                                " prismatic, fixed)", source=source, field=f"joint '{j.name}'")
-        for end in (j.parent, j.child):
-            if end not in names:
-                raise KmfbenchError(f"refers to a link '{end}' that is not defined",
-                                    source=source, field=f"joint '{j.name}'")
-        if j.child in child_links:
-            raise KmfbenchError(f"link '{j.child}' has two parents", source=source,
-                                field=f"joint '{j.name}' <child> link")
-        child_links.add(j.child)
         children[j.parent].append(j)
+    child_links = {j.child for j in robot.joints}
     roots = [link.name for link in robot.links if link.name not in child_links]
-    if len(roots) != 1:
-        raise KmfbenchError(f"expected one root link, found {len(roots)}: {roots}", source=source)
 
-    def frame(link_name: str, joint: yourdfpy.Joint | None, depth: int = 0) -> Frame:
-        if depth > 10_000:
-            raise KmfbenchError("the joints form a cycle", source=source)
+    def frame(link_name: str, joint: yourdfpy.Joint | None) -> Frame:
         f = Frame(link_name)
         f.link = Link(link_name)
         if joint is None:
@@ -82,20 +64,10 @@ def _build_chain(robot: yourdfpy.Robot, source: str, dtype: torch.dtype) -> pk.C
             f.joint = Joint(joint.name, offset=Transform3d(matrix=torch.tensor(origin, dtype=dtype)),
                             joint_type=_JOINT_TYPES[joint.type], axis=torch.tensor(axis, dtype=dtype),
                             dtype=dtype, limits=None)
-        f.children = [frame(j.child, j, depth + 1) for j in children[link_name]]
+        f.children = [frame(j.child, j) for j in children[link_name]]
         return f
 
     return pk.Chain(frame(roots[0], None), dtype=dtype)
-
-
-@dataclass
-class EndEffector:
-    """The default control point and why: ``link`` is None when the robot is ambiguous."""
-
-    link: str | None
-    reason: str
-    candidates: list[str] = field(default_factory=list)
-    branch: str | None = None  #: where the equally long chains part (ambiguous robots)
 
 
 def _limits(j: yourdfpy.Joint) -> tuple[float, float]:
@@ -106,58 +78,34 @@ def _limits(j: yourdfpy.Joint) -> tuple[float, float]:
     return -float("inf"), float("inf")
 
 
-def _resolve_mimics(robot: yourdfpy.Robot, source: str) -> dict[str, tuple[str, float, float]]:
-    """Mimic joint -> (independent leader, multiplier, offset), chains of mimics composed."""
-    direct = {j.name: j.mimic for j in robot.joints if j.type != "fixed" and j.mimic is not None}
-    out: dict[str, tuple[str, float, float]] = {}
-    for name in direct:
-        k, c, cur, seen = 1.0, 0.0, name, {name}
-        while cur in direct:
-            m = direct[cur]
-            mult = 1.0 if m.multiplier is None else float(m.multiplier)
-            off = 0.0 if m.offset is None else float(m.offset)
-            c, k = c + k * off, k * mult  # q_cur = mult * q_next + off
-            cur = m.joint
-            if cur in seen:
-                raise KmfbenchError("mimic joints form a cycle", source=source, field=f"joint '{name}' <mimic>")
-            seen.add(cur)
-        out[name] = (cur, k, c)
-    return out
-
-
-class Robot:
-    continuum = False  #: (a tendon-driven continuum robot is a ContinuumRobot)
-    """A serial (or tree) robot loaded from a URDF.
+class Robot(UrdfStructure):
+    """A serial (or tree) robot loaded from a URDF: its structure (:class:`UrdfStructure`)
+    and its kinematics.
 
     Attributes: ``name``, ``path``, ``joint_names`` (the m independent movable joints, in
     the order of the file), ``lower`` and ``upper`` (m,) limits (``-inf``/``inf`` where
     none), ``link_names``, ``mimics`` (mimic joint -> ``(leader, multiplier, offset)``),
     ``notes`` (what the URDF check accepted with a remark), ``end_effector`` (the default
     control point and why) and ``end_link`` (that link; an error when ambiguous).
+    ``description``: yourdfpy's parse; ``structure``: a robot whose structure this one has
+    (a modified copy's).
     """
 
     def __init__(self, path: str | Path, name: str | None = None, dtype: torch.dtype = torch.float64,
-                 description: yourdfpy.Robot | None = None):
-        self.path = Path(path)
+                 description: yourdfpy.Robot | None = None, structure: UrdfStructure | None = None):
+        if structure is None:
+            root, notes = urdf_io.check(path)
+            super().__init__(path, name, root=root, notes=notes)
+            description = urdf_io.parse(root, path).robot if description is None else description
+        else:
+            self.adopt(structure)
+            self.name = name or structure.name
         self.dtype = dtype
-        self.notes: list[str] = []
-        if description is None:
-            parsed, self.notes = urdf_io.read(self.path)
-            description = parsed.robot
         self.description = description
-        self.name = name or self.description.name or self.path.stem
         source = str(self.path)
         self.chain = _build_chain(self.description, source, dtype)
-        self.mimics = _resolve_mimics(self.description, source)
-        movable = [j for j in self.description.joints if j.type != "fixed"]
-        self.joint_names: list[str] = [j.name for j in movable if j.name not in self.mimics]
-        if not self.joint_names:
-            raise KmfbenchError("has no movable joint (revolute, continuous or prismatic)", source=source)
-        self.link_names: list[str] = list(self.chain.get_link_names())
-        by_name = {j.name: j for j in movable}
-        #: each joint's unit: rad (revolute, continuous) or m (prismatic)
-        self.units: list[str] = ["m" if by_name[n].type == "prismatic" else "rad" for n in self.joint_names]
-        bounds = [_limits(by_name[n]) for n in self.joint_names]
+        movable = {j.name: j for j in self.description.joints if j.type != "fixed"}
+        bounds = [_limits(movable[n]) for n in self.joint_names]
         self.lower = torch.tensor([b[0] for b in bounds], dtype=dtype)
         self.upper = torch.tensor([b[1] for b in bounds], dtype=dtype)
         # the chain's DoFs (every movable joint, in pytorch-kinematics order) as an affine map
@@ -175,72 +123,8 @@ class Robot:
         self._A, self._b = A, b
         self._ancestors = {n: {int(i) for i in self.chain.parents_indices[idx]}
                            for idx, n in self.chain.idx_to_frame.items()}
-        self.end_effector = self._default_end()
-
-    # ------------------------------------------------------------ end effector
-
-    def _default_end(self) -> EndEffector:
-        kids: dict[str, list[yourdfpy.Joint]] = defaultdict(list)
-        for j in self.description.joints:
-            kids[j.parent].append(j)
-        children = {j.child for j in self.description.joints}
-        root = next(link.name for link in self.description.links if link.name not in children)
-        height: dict[str, int] = {}
-
-        def h(link: str) -> int:  # most movable joints on a way down from link
-            if link not in height:
-                height[link] = max((int(j.type != "fixed") + h(j.child) for j in kids[link]), default=0)
-            return height[link]
-
-        def leaves(link: str) -> list[str]:
-            if not kids[link]:
-                return [link]
-            return [x for j in kids[link] for x in leaves(j.child)]
-
-        branch: list[str] = []
-
-        def ends(link: str) -> list[str]:  # the child links of the last movable joints
-            if h(link) == 0:
-                return [link]
-            best = h(link)
-            tied = [j for j in kids[link] if int(j.type != "fixed") + h(j.child) == best]
-            if len(tied) > 1 and not branch:
-                branch.append(link)
-            return [e for j in tied for e in ends(j.child)]
-
-        def tip(link: str) -> str:
-            below = leaves(link)
-            return below[0] if len(below) == 1 else link
-
-        found = ends(root)
-        n = h(root)
-        if len(found) > 1:
-            return EndEffector(None, f"{len(found)} chains of {n} movable joints each, parting at "
-                               f"{branch[0]}", candidates=[tip(x) for x in found], branch=branch[0])
-        last = found[0]
-        link = tip(last)
-        why = f"the end of the longest chain of movable joints ({n}, from {root})"
-        if link != last:
-            return EndEffector(link, f"the only link fixed below {last}, {why}")
-        extra = [x for x in leaves(last) if x != last]
-        if extra:
-            why += f"; the links fixed below it ({', '.join(extra)}) are helper frames"
-        return EndEffector(link, why)
-
-    @property
-    def end_link(self) -> str:
-        """The default control point; a :class:`KmfbenchError` for a robot without one."""
-        e = self.end_effector
-        if e.link is None:
-            raise KmfbenchError(f"{self.name} has no single end effector ({e.reason}): name the "
-                                f"control points, for example among {', '.join(e.candidates)} or {e.branch}")
-        return e.link
 
     # ------------------------------------------------------------------ names
-
-    @property
-    def n_joints(self) -> int:
-        return len(self.joint_names)
 
     @property
     def has_limits(self) -> bool:
@@ -249,22 +133,8 @@ class Robot:
     def link_index(self, link: str, field: str | None = None) -> int:
         """The frame index of a link; an unknown name is a :class:`KmfbenchError`."""
         if link not in self.chain.frame_to_idx:
-            raise KmfbenchError(f"unknown link '{link}' ({self.name} has {self.describe_links()})"
-                                + did_you_mean(link, self.link_names), field=field)
+            super().link_index(link, field)  # the error
         return self.chain.frame_to_idx[link]
-
-    def describe_links(self) -> str:
-        """A short list of the link names, ranges folded (``link_0..link_9``)."""
-        plain = [n for n in self.link_names if not n.endswith("_q")]
-        nums = [n for n in plain if n.startswith("link_") and n[5:].isdigit()]
-        rest = [n for n in plain if n not in nums]
-        parts = []
-        if len(nums) > 2:
-            idx = sorted(int(n[5:]) for n in nums)
-            if idx == list(range(idx[0], idx[-1] + 1)):
-                parts.append(f"link_{idx[0]}..link_{idx[-1]}")
-                nums = []
-        return ", ".join(parts + nums + rest)
 
     def _moving_full(self, link: str) -> list[bool]:
         anc = self._ancestors[self.chain.idx_to_frame[self.link_index(link)]]
@@ -317,20 +187,15 @@ class Robot:
         ``offset[joint]`` turns that joint's origin by the angle (rad) about its axis, a
         fixed offset of its zero.
         """
+        self.check_change(scale, offset)
         desc = copy.deepcopy(self.description)
         by_child = {j.child: j for j in desc.joints}
         by_name = {j.name: j for j in desc.joints}
         for link, factor in (scale or {}).items():
-            if link not in by_child:
-                raise KmfbenchError(f"unknown link '{link}' ({self.name} has {self.describe_links()})"
-                                    + did_you_mean(link, list(by_child)))
             j = by_child[link]
             j.origin = np.array(j.origin if j.origin is not None else np.eye(4), dtype=float)
             j.origin[:3, 3] *= factor
         for name, angle in (offset or {}).items():
-            if name not in by_name or by_name[name].type == "fixed":
-                raise KmfbenchError(f"unknown joint '{name}' ({self.name} has {', '.join(self.joint_names)})"
-                                    + did_you_mean(name, self.joint_names))
             j = by_name[name]
             origin = np.array(j.origin if j.origin is not None else np.eye(4), dtype=float)
             axis = np.asarray(j.axis if j.axis is not None else [1.0, 0, 0], dtype=float)
@@ -338,7 +203,7 @@ class Robot:
             R = np.eye(4)
             R[:3, :3] = dq.quat_to_matrix(turn).numpy()
             j.origin = origin @ R
-        return Robot(self.path, name=self.name, dtype=self.dtype, description=desc)
+        return Robot(self.path, name=self.name, dtype=self.dtype, description=desc, structure=self)
 
     def to(self, device: str | torch.device | None = None, dtype: torch.dtype | None = None) -> Robot:
         """A copy whose tensors (the chain, the limits) live on ``device`` with ``dtype``."""
@@ -385,15 +250,5 @@ class Robot:
 
 
 def chain_point(robot: Robot, fraction: float) -> str:
-    """The link that ends the first ``round(fraction * m)`` movable joints along the chain to
-    the end effector: the parent link of the next movable joint (the end effector itself
-    for fraction 1). In a standard-DH robot from a DH table this is ``link_i``, the end of
-    link i."""
-    chain = robot.chain
-    path = [chain.idx_to_frame[int(i)] for i in chain.parents_indices[chain.frame_to_idx[robot.end_link]]]
-    movable = [k for k, name in enumerate(path) if chain.find_frame(name).joint.joint_type != "fixed"
-               and chain.find_frame(name).joint.name not in robot.mimics]
-    j = max(1, min(len(movable), round(fraction * len(movable))))
-    if j == len(movable):
-        return robot.end_link
-    return path[movable[j] - 1]
+    """:meth:`UrdfStructure.chain_point` of ``robot``."""
+    return robot.chain_point(fraction)

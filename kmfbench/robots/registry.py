@@ -22,14 +22,18 @@ import os
 import shutil
 from importlib import resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import platformdirs
 
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean
-from kmfbench.robots.continuum import SUFFIX as CONTINUUM_SUFFIX
-from kmfbench.robots.continuum import ContinuumRobot, is_continuum_file
-from kmfbench.robots.model import Robot
+from kmfbench.robots.structure import SUFFIX as CONTINUUM_SUFFIX
+from kmfbench.robots.structure import ContinuumStructure, Structure, UrdfStructure, is_continuum_file
+
+if TYPE_CHECKING:
+    from kmfbench.robots.continuum import ContinuumRobot
+    from kmfbench.robots.model import Robot
 
 SHIPPED_ROBOTS = Path(str(resources.files("kmfbench") / "data" / "robots"))
 
@@ -100,7 +104,11 @@ def load_file(path: str | Path, name: str | None = None) -> Robot | ContinuumRob
     """A robot from its file, uncached: a :class:`ContinuumRobot` for ``*.tdcr.yaml``, a
     URDF :class:`Robot` otherwise."""
     if is_continuum_file(path):
+        from kmfbench.robots.continuum import ContinuumRobot
+
         return ContinuumRobot(path, name=name)
+    from kmfbench.robots.model import Robot
+
     return Robot(path, name=name)
 
 
@@ -113,6 +121,21 @@ def load(name_or_path: str, field: str | None = None) -> Robot | ContinuumRobot:
     """Load a robot by registry name or file path (cached while the file is unchanged)."""
     path = resolve(name_or_path, field=field)
     return _load_cached(str(path.resolve()), path.stat().st_mtime_ns, registry_name(path))
+
+
+@functools.lru_cache(maxsize=64)
+def _structure_cached(path: str, mtime_ns: int, name: str) -> Structure:
+    if is_continuum_file(path):
+        return ContinuumStructure(path, name=name)
+    return UrdfStructure(path, name=name)
+
+
+def structure(name_or_path: str, field: str | None = None) -> Structure:
+    """A robot's structure by registry name or file path, read without torch (cached while
+    the file is unchanged): its names and topology, every check of its file but the
+    kinematics' (:mod:`kmfbench.robots.structure`)."""
+    path = resolve(name_or_path, field=field)
+    return _structure_cached(str(path.resolve()), path.stat().st_mtime_ns, registry_name(path))
 
 
 def _folder_kind(folder: Path) -> str:
@@ -150,10 +173,7 @@ def add(urdf: str | Path, name: str | None = None, force: bool = False) -> Path:
     urdf = Path(urdf)
     continuum = is_continuum_file(urdf)
     # raises on a malformed file (or a URDF without movable joints)
-    if continuum:
-        ContinuumRobot(urdf)
-    else:
-        Robot(urdf)
+    load_file(urdf)
     name = name or registry_name(urdf)
     if not name.replace("_", "").replace("-", "").isalnum():
         raise KmfbenchError(f"robot name '{name}' must be letters, digits, '_' or '-'", field="--name")

@@ -25,11 +25,14 @@ import math
 import re
 from collections.abc import Collection
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import yourdfpy
 from lxml import etree
 
 from kmfbench.errors import KmfbenchError
+
+if TYPE_CHECKING:
+    import yourdfpy
 
 JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed")
 _UNSUPPORTED = ("floating", "planar")
@@ -239,7 +242,13 @@ def check(path: str | Path) -> tuple[etree._Element, list[str]]:
 def read(path: str | Path) -> tuple[yourdfpy.URDF, list[str]]:
     """:func:`check` a URDF, then parse it with yourdfpy without meshes: ``(urdf, notes)``."""
     root, notes = check(path)
-    path = Path(path)
+    return parse(root, path), notes
+
+
+def parse(root: etree._Element, path: str | Path) -> yourdfpy.URDF:
+    """yourdfpy's parse of a URDF's element as :func:`check` gave it, without meshes."""
+    import yourdfpy  # (with trimesh: only where a robot's kinematics are built)
+
     try:
         urdf = yourdfpy.URDF.load(io.BytesIO(etree.tostring(root)), build_scene_graph=False,
                                   load_meshes=False, build_collision_scene_graph=False)
@@ -248,4 +257,4 @@ def read(path: str | Path) -> tuple[yourdfpy.URDF, list[str]]:
                             source=str(path)) from None
     if urdf.robot is None or not urdf.robot.links:
         raise KmfbenchError("not a valid URDF: no <link>", source=str(path))
-    return urdf, notes
+    return urdf

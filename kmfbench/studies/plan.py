@@ -5,27 +5,32 @@ per random target) run in shards. Everything a cell needs is plain data (picklab
 that a cell can be sent to another process, with its controller's parameters resolved
 and validated here, once; :mod:`kmfbench.studies.build` builds the tensors where it runs.
 All checks that need a robot (link and joint names, vector lengths, controller
-parameters) happen here.
+parameters) happen here, on the robots' structure (:mod:`kmfbench.robots.structure`) and
+the controllers' and worlds' parameter models: planning imports no torch (``kmfbench
+validate`` runs in a fraction of a second) unless the study names a user's controller or
+world, or a CUDA device.
 """
 
 from __future__ import annotations
 
 import copy
+import functools
 import itertools
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
-
-import torch
+from typing import TYPE_CHECKING, Any
 
 from kmfbench import contract, controllers, inputs, worlds
-from kmfbench.controllers.base import Controller, Params
+from kmfbench.controllers.params import Params
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import BUNDLED_STUDIES
 from kmfbench.robots import registry
-from kmfbench.robots.model import Robot, chain_point
+from kmfbench.robots.structure import Structure
 from kmfbench.studies.schema import DEVICE_PATTERN, ControllerSpec, Study, Task
+
+if TYPE_CHECKING:
+    from kmfbench.controllers.base import Controller
 
 
 @dataclass
@@ -38,11 +43,10 @@ class Cell:
     spec: Study  #: the study, its sweep values applied
     robot: str  #: registry name or URDF path, as in the study
     controller: ControllerSpec
-    controller_class: type[Controller]  #: the class the controller's name resolves to
-    params: Params  #: its parameters: preset, overrides and defaults, validated
+    params: Params | None  #: its parameters: preset, overrides and defaults, validated
     task: Task
     sweep: dict[str, str] = field(default_factory=dict)  #: column -> label of the value
-    device: str = "cpu"  #: a torch device as the study gives it (auto resolved where it runs)
+    requested_device: str = "cpu"  #: the torch device as the study (or ``--device``) gives it
     traces: str = field(init=False)  #: the study's traces, ``auto`` resolved for this cell
 
     def __post_init__(self) -> None:
@@ -72,6 +76,16 @@ class Cell:
     @property
     def label(self) -> str:
         return self.controller.display
+
+    @property
+    def device(self) -> str:
+        """The torch device the cell runs on: ``auto`` resolved where it is asked (where it runs)."""
+        return resolve_device(self.requested_device)
+
+    @property
+    def controller_class(self) -> type[Controller]:
+        """The class the controller's name resolves to (imported on first use)."""
+        return controllers.lookup(self.controller.name)[0]
 
     def make_controller(self) -> Controller:
         """A fresh instance of the cell's controller with its parameters (sealed where the study says)."""
@@ -200,16 +214,24 @@ def resolve_device(spec: str, field: str = "device", source: str | None = None) 
     available, else the CPU; a CUDA device that is not there is an error."""
     if not re.fullmatch(DEVICE_PATTERN, spec):
         raise KmfbenchError(f"unknown device '{spec}' (auto, cpu, cuda or cuda:N)", source=source, field=field)
+    if spec == "cpu":
+        return spec
+    return _resolved(spec, field, source)
+
+
+@functools.cache
+def _resolved(spec: str, field: str, source: str | None) -> str:
+    import torch
+
     if spec == "auto":
         return "cuda" if torch.cuda.is_available() else "cpu"
-    if spec.startswith("cuda"):
-        if not torch.cuda.is_available():
-            raise KmfbenchError(f"device '{spec}': this machine has no CUDA device that torch can use "
-                                "(use cpu or auto)", source=source, field=field)
-        index = int(spec.partition(":")[2] or 0)
-        if index >= torch.cuda.device_count():
-            raise KmfbenchError(f"device '{spec}': this machine has {torch.cuda.device_count()} CUDA devices",
-                                source=source, field=field)
+    if not torch.cuda.is_available():
+        raise KmfbenchError(f"device '{spec}': this machine has no CUDA device that torch can use "
+                            "(use cpu or auto)", source=source, field=field)
+    index = int(spec.partition(":")[2] or 0)
+    if index >= torch.cuda.device_count():
+        raise KmfbenchError(f"device '{spec}': this machine has {torch.cuda.device_count()} CUDA devices",
+                            source=source, field=field)
     return spec
 
 
@@ -252,10 +274,11 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True) 
         resolve_device(device, field="--device")
         raw = {**raw, "device": device}
         study = study.model_copy(update={"device": device})
-    run_device = resolve_device(study.device, source=source)
+    if study.device != "auto":  # (auto is resolved where the cells run)
+        resolve_device(study.device, source=source)
     axes = list(study.sweep.items())
     cells: list[Cell] = []
-    robots: dict[str, Robot] = {}
+    robots: dict[str, Structure] = {}
     checked: Checked = {}  # each controller looked up once
     for combo in itertools.product(*[axis.labelled() for _, axis in axes]):
         labels = {name: label for (name, _), (label, _) in zip(axes, combo)}
@@ -275,7 +298,7 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True) 
             except KmfbenchError as e:
                 raise _at_sweep(e, axes, combo, source, where) from None
         try:
-            cells += _cells(variant, labels, robots, checked, source, start=len(cells), device=run_device,
+            cells += _cells(variant, labels, robots, checked, source, start=len(cells), device=study.device,
                             controllers=controllers)
         except KmfbenchError as e:
             if not axes:
@@ -286,13 +309,13 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True) 
     return Plan(study=study, source=source, cells=cells, params=params)
 
 
-def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot],
+def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Structure],
            checked: Checked, source: str,
            start: int, device: str, controllers: bool = True) -> list[Cell]:
     cells = []
     try:
         worlds.settings_for(variant.world.name, variant.world.settings, field="world")
-        world = worlds.lookup(variant.world.name, field="world")
+        _, world_check = worlds.spec(variant.world.name, field="world")
     except KmfbenchError as e:
         raise e.at(source=source) from None
     resolved = [_check_controller(spec, ci, source, checked) if controllers else (None, None)
@@ -302,41 +325,42 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Robot],
             robots[robot_name] = _robot(robot_name, source, f"robots[{ri}]")
         robot = robots[robot_name]
         for ci, spec in enumerate(variant.controllers):
-            cls, params = resolved[ci]
+            check, params = resolved[ci]
             for ti, task in enumerate(variant.tasks):
                 check_task(task, robot, f"tasks[{ti}]", source)
-                problem = world.check(robot, task)
+                problem = world_check(robot, task)
                 if problem is not None:
                     field = f"robots[{ri}]" if problem[0] == "robot" else f"tasks[{ti}].{problem[0]}"
                     raise KmfbenchError(f"{problem[1]} (world {variant.world.name})", source=source, field=field)
-                problem = cls.check(params, len(control_points(task, robot))) if controllers else None
+                problem = check(params, len(control_points(task, robot))) if check is not None else None
                 if problem is not None:
                     raise KmfbenchError(f"{problem[1]} (in {task.name})", source=source,
                                         field=f"controllers[{ci}].params.{problem[0]}")
                 cells.append(Cell(index=start + len(cells), spec=variant, robot=robot_name, controller=spec,
-                                  controller_class=cls, params=params, task=task, sweep=labels, device=device))
+                                  params=params, task=task, sweep=labels, requested_device=device))
     return cells
 
 
-def _robot(name: str, source: str, field: str) -> Robot:
+def _robot(name: str, source: str, field: str) -> Structure:
     try:
-        return registry.load(name, field=field)
+        return registry.structure(name, field=field)
     except KmfbenchError as e:
         raise e.at(source=source, field=field) from None
 
 
-Checked = dict[tuple[int, str], tuple[type[Controller], Params]]  #: (controller index, spec) -> class, params
+Checked = dict[tuple[int, str], tuple["controllers.Check | None", Params]]  #: (index, spec) -> check, params
 
 
-def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checked) -> tuple[type[Controller], Params]:
-    """The controller's class and its validated parameters, looked up once per controller and
-    parameters (``checked``: a sweep's variants share them); errors name the study's field
-    (``controllers[i].name`` for a name that resolves to no controller)."""
+def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checked
+                      ) -> tuple[controllers.Check | None, Params]:
+    """The controller's ``check`` (None for a preset) and its validated parameters, looked up
+    once per controller and parameters (``checked``: a sweep's variants share them); errors
+    name the study's field (``controllers[i].name`` for a name that resolves to no controller)."""
     key = (i, spec.model_dump_json())
     if key not in checked:
         try:
-            cls, _ = controllers.lookup(spec.name, field=f"controllers[{i}].name")
-            checked[key] = cls, controllers.params_for(spec.name, spec.params, field=f"controllers[{i}].params")
+            _, _, check = controllers.spec(spec.name, field=f"controllers[{i}].name")
+            checked[key] = check, controllers.params_for(spec.name, spec.params, field=f"controllers[{i}].params")
         except KmfbenchError as e:
             raise e.at(source=source) from None
     return checked[key]
@@ -344,18 +368,18 @@ def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checke
 
 def cell_points(cell: Cell) -> list[str]:
     """The control points of a cell's task on its robot."""
-    return control_points(cell.task, registry.load(cell.robot))
+    return control_points(cell.task, registry.structure(cell.robot))
 
 
-def control_points(task: Task, robot: Robot) -> list[str]:
+def control_points(task: Task, robot: Structure) -> list[str]:
     """The task's control points on this robot (default: the end effector)."""
     if task.chain_fractions is not None:
-        points = [robot.chain_point(f) if robot.continuum else chain_point(robot, f) for f in task.chain_fractions]
+        points = [robot.chain_point(f) for f in task.chain_fractions]
         return list(dict.fromkeys(points))  # two fractions may name the same link
     return task.control_points or [robot.end_link]
 
 
-def check_task(task: Task, robot: Robot, field: str, source: str) -> None:
+def check_task(task: Task, robot: Structure, field: str, source: str) -> None:
     def err(msg: str, sub: str) -> KmfbenchError:
         return KmfbenchError(msg, source=source, field=f"{field}.{sub}")
 
@@ -395,6 +419,6 @@ def check_task(task: Task, robot: Robot, field: str, source: str) -> None:
                 raise err(f"no pose for control point '{link}'", "targets.poses")
     if task.change is not None:
         try:
-            robot.modified(task.change.scale, task.change.offset)
+            robot.check_change(task.change.scale, task.change.offset)
         except KmfbenchError as e:
             raise err(e.message, "change") from None

@@ -9,6 +9,8 @@ A study's ``world`` is one of
 - the name of an entry point in the group ``kmfbench.worlds`` (:data:`ENTRY_POINTS`).
 
 Every world takes the nuisances of real hardware (:mod:`kmfbench.worlds.nuisances`) around it.
+A built-in world's settings and check are read without importing it (nor torch):
+planning a study needs only :func:`spec`.
 """
 
 from __future__ import annotations
@@ -18,18 +20,20 @@ from importlib import metadata
 from typing import TYPE_CHECKING, Any
 
 import pydantic
-import torch
 
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean, field_path, first_error
+from kmfbench.worlds import physics_settings
 from kmfbench.worlds.base import Settings, World
-from kmfbench.worlds.nuisances import NuisancedWorld, Nuisances
 
 if TYPE_CHECKING:
     from kmfbench.episode import Episodes
 
 ENTRY_POINTS = "kmfbench.worlds"  #: the entry-point group of users' worlds
 BUILTIN = {"kinematic": "kmfbench.worlds.kinematic:KinematicWorld", "physics": "kmfbench.worlds.physics:PhysicsWorld"}
+#: a built-in world's settings and check (as its class has them: tests/test_worlds.py)
+_BUILTIN_SPEC = {"kinematic": (Settings, World.check),
+                 "physics": (physics_settings.Settings, physics_settings.check)}
 
 
 def _checked(obj: Any, name: str, field: str | None) -> type[World]:
@@ -74,18 +78,27 @@ def lookup(name: str, field: str | None = None) -> type[World]:
                         + did_you_mean(name, known), field=field)
 
 
+def spec(name: str, field: str | None = None) -> tuple[type[Settings], Any]:
+    """What planning needs of a world: its ``Settings`` and its ``check(robot, task)``; a
+    built-in world's class is not imported, a user's is."""
+    if name in _BUILTIN_SPEC:
+        return _BUILTIN_SPEC[name]
+    cls = lookup(name, field)
+    return cls.Settings, cls.check
+
+
 def settings_for(name: str, settings: dict[str, Any], field: str | None = None) -> Settings:
     """The validated settings of the world ``name``."""
-    cls = lookup(name, field)
+    model, _ = spec(name, field)
     try:
-        return cls.Settings(**settings)
+        return model(**settings)
     except pydantic.ValidationError as err:
         e = first_error(err)
         loc = field_path(tuple(e["loc"]))
         where = f"{field}.{loc}" if field else loc
         if e["type"] == "extra_forbidden":
             raise KmfbenchError(f"unknown setting '{loc}' of world {name}"
-                                + did_you_mean(loc, cls.Settings.model_fields), field=where) from None
+                                + did_you_mean(loc, model.model_fields), field=where) from None
         raise KmfbenchError(f"{e['msg'].removeprefix('Value error, ')} (got {e.get('input')!r})",
                             field=where) from None
 
@@ -93,6 +106,10 @@ def settings_for(name: str, settings: dict[str, Any], field: str | None = None) 
 def build(ep: Episodes, calibrated: bool = False) -> World:
     """The world of the episodes ``ep``, with their nuisances (``calibrated``: the camera's
     frame and the actuators' order known, as the model-based references have them)."""
+    import torch
+
+    from kmfbench.worlds.nuisances import NuisancedWorld, Nuisances
+
     cls = lookup(ep.world)
     world = cls(ep, settings_for(ep.world, ep.world_settings))
     nz = Nuisances(gain_error=ep.gain_error, actuation_noise=ep.actuation_noise, backlash=ep.backlash,
@@ -107,4 +124,12 @@ def build(ep: Episodes, calibrated: bool = False) -> World:
     return NuisancedWorld(world, nz, list(ep.seeds), ep.budget, lo, hi, start, calibrated)
 
 
-__all__ = ["BUILTIN", "ENTRY_POINTS", "Nuisances", "Settings", "World", "build", "lookup", "settings_for"]
+__all__ = ["BUILTIN", "ENTRY_POINTS", "Nuisances", "Settings", "World", "build", "lookup", "settings_for", "spec"]
+
+
+def __getattr__(name: str) -> Any:
+    if name in ("Nuisances", "NuisancedWorld"):
+        from kmfbench.worlds import nuisances
+
+        return getattr(nuisances, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

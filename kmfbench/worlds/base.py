@@ -19,14 +19,13 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from typing import TYPE_CHECKING, ClassVar
 
-import torch
 from pydantic import BaseModel, ConfigDict
 
 if TYPE_CHECKING:
+    from torch import Tensor
+
     from kmfbench.controllers.base import Model
     from kmfbench.episode import Episodes
-
-Tensor = torch.Tensor
 
 
 class Settings(BaseModel):
@@ -95,4 +94,6 @@ class World(ABC):
 
     def diverged(self) -> Tensor:
         """(B,) bool: episodes whose simulation failed (they end, failed)."""
+        import torch
+
         return torch.zeros(self.observe().shape[0], dtype=torch.bool)

@@ -19,13 +19,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
-from pydantic import Field
 
 from kmfbench.errors import KmfbenchError
-from kmfbench.worlds.base import Settings as _Base
 from kmfbench.worlds.base import World
 from kmfbench.worlds.kinematic import RobotModel
-from kmfbench.worlds.mujoco_sim import ArmSim, PhysicsSettings
+from kmfbench.worlds.mujoco_sim import ArmSim
+from kmfbench.worlds.physics_settings import PhysicsSettings, Pickup, Settings, check
+
+__all__ = ["PhysicsWorld", "Pickup", "Settings"]
 
 if TYPE_CHECKING:
     from kmfbench.episode import Episodes
@@ -33,29 +34,14 @@ if TYPE_CHECKING:
 Tensor = torch.Tensor
 
 
-class Pickup(_Base):
-    step: int = Field(ge=1, description="after this many steps of an episode")
-    payload: float = Field(gt=0, description="kg, put on the end link (on top of any payload)")
-
-
-class Settings(PhysicsSettings):
-    pickup: Pickup | None = Field(None, description="a payload picked up during each episode")
-
-
 class PhysicsWorld(World):
     Settings = Settings
     model_kind = "nominal"
 
-    @classmethod
-    def check(cls, robot, task) -> tuple[str, str] | None:
-        if getattr(robot, "continuum", False):
-            return "robot", "the physics world takes URDF robots (not continuum robots)"
-        if task is not None and task.change is not None:
-            return "change", "the physics world has no robot changes (use world.pickup for a payload)"
-        return None
+    check = staticmethod(check)
 
     def __init__(self, ep: Episodes, settings: Settings):
-        problem = self.check(ep.robot, None)
+        problem = check(ep.robot, None)
         if problem is None and ep.change is not None:
             problem = ("change", "the physics world has no robot changes (use world.pickup for a payload)")
         if problem is not None:

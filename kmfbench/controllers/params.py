@@ -1,0 +1,79 @@
+"""The parameters of the built-in controllers, without torch: what a study's ``params`` are
+checked against when it is planned (:mod:`kmfbench.controllers` names them by preset).
+Each controller's module says what its parameters do; kmf's are in
+:mod:`kmfbench.controllers.kmf_params`.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+#: the ``position_first`` parameter of the baselines that take kmf's phase as an option
+POSITION_FIRST = Field(None, gt=0, description="positions first (m), as kmf's: the rotations weigh nothing in the "
+                                               "step until every point has come within this distance of its "
+                                               "target's position")
+#: and its end on a stall (kmf's too)
+POSITION_PATIENCE = Field(4, ge=1, description="positions first also ends after this many steps in a row in which "
+                                               "the worst point's distance to its target's position has not fallen "
+                                               "below 0.95 times its best, once it has fallen below 0.95 times its "
+                                               "first (a stalled phase; null: only within reach)")
+
+
+class Params(BaseModel):
+    """Base of every controller's parameters: unknown keys are errors."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+class Servo(Params):
+    """The servo toward intermediate targets that kmf, screws, broyden and the references share:
+    each step aims at the pose at DQdist ``step`` along the ScLERP path to the target and
+    moves no actuator by more than ``max_action``."""
+
+    step: float = Field(0.15, gt=0, description="DQdist from the current pose to the intermediate target")
+    interpolation: Literal["decoupled", "screw"] = Field(
+        "decoupled", description="ScLERP of the intermediate targets: decoupled (translation and rotation "
+                                 "apart) or screw (along the screw motion)")
+    max_action: float = Field(0.2, gt=0, description="largest increment of one actuator per step (its units)")
+
+
+class LeastSquaresServo(Servo):
+    """:class:`Servo` by damped least squares on a Jacobian (broyden's estimate, the true model's,
+    screws' model's), with kmf's positions-first phase as an option."""
+
+    damping: float = Field(0.2, ge=0, description="damping of the least squares (m or rad); 0.2 reached more "
+                                                  "random targets than 0.01 or 0.1 on kmf9, and as many on panda, "
+                                                  "ur5 and iiwa14 (oracle-servo)")
+    position_first: float | None = POSITION_FIRST
+    position_patience: int | None = POSITION_PATIENCE
+
+
+class BroydenParams(LeastSquaresServo):
+    probe: float = Field(0.02, gt=0, description="size of the initial move of each actuator (its units)")
+    damping: float = Field(0.1, ge=0, description="damping of the least squares (m or rad); 0.1 reached more "
+                                                  "random targets on kmf9 than 0.01")
+    alpha: float = Field(1.0, gt=0, le=1, description="Broyden update gain")
+
+
+class OracleParams(LeastSquaresServo):
+    feedback: Literal["camera", "model"] = Field("camera", description="where the current poses come from")
+
+
+class PlannerParams(Params):
+    restarts: int = Field(8, ge=0, description="where the start does not lead to a solution, inverse kinematics "
+                                               "from this many random configurations")
+    iterations: int = Field(30, ge=1, description="Levenberg-Marquardt iterations per stage")
+    tolerance: float = Field(1e-6, gt=0, description="DQdist at every point that counts as solved")
+    max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
+    step: float = Field(0.15, gt=0, description="DQdist to the intermediate target of the servo fallback")
+    damping: float = Field(0.2, ge=0, description="damping of the servo fallback (as oracle-servo)")
+
+
+class ScrewsParams(Servo):
+    delta: float = Field(0.05, gt=0, description="the move of each actuator (its units), as kmf's discovery")
+    plan: bool = Field(True, description="inverse kinematics on the model and the straight line to its solution; "
+                                         "false: damped least squares on the model's Jacobian at every step")
+    reidentify: int = Field(1, ge=0, description="new moves where the model fails, at most this many times; then "
+                                                 "kmf takes the episode over")

@@ -1,0 +1,357 @@
+"""What a robot is made of, without its kinematics: its actuators, its links, its default
+end effector, the links along its chain, read from its file without torch.
+
+Planning a study (``kmfbench validate``) checks every name a study gives against these
+(control points, joints, a change's links), so it needs no forward kinematics.
+:class:`kmfbench.robots.model.Robot` (a URDF) and
+:class:`kmfbench.robots.continuum.ContinuumRobot` build their kinematics on them.
+
+**A URDF's structure** (:class:`UrdfStructure`) is read from the checked XML
+(:func:`kmfbench.robots.urdf.check`): its *joints* are the independent movable joints in the
+order of the file (a mimic joint follows its leader, see :mod:`kmfbench.robots.model`); its
+*links* are in depth-first order from the root, each link's children in the order of the
+file's joints (pytorch-kinematics' frame order); the *default end effector* is the end of
+the longest chain of movable joints from the root. Where that chain ends, the links fixed
+below it are helper frames (collision or sensor frames, a flange): a fixed leaf is the end
+effector only if it is the only one there, otherwise the link of the last movable joint
+is. Two or more equally long chains (two arms, a hand with fingers) leave the robot without
+a default, so that a study names its control points.
+
+**A continuum robot's structure** (:class:`ContinuumStructure`) comes from its
+``NAME.tdcr.yaml`` file (:mod:`kmfbench.robots.continuum`): the tendons ``t<j>_<i>`` and
+the points ``base``, ``seg_1`` .. ``seg_S``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from kmfbench import inputs
+from kmfbench.errors import KmfbenchError
+from kmfbench.inputs import did_you_mean
+from kmfbench.robots import urdf as urdf_io
+
+
+@dataclass
+class EndEffector:
+    """The default control point and why: ``link`` is None when the robot is ambiguous."""
+
+    link: str | None
+    reason: str
+    candidates: list[str] = field(default_factory=list)
+    branch: str | None = None  #: where the equally long chains part (ambiguous robots)
+
+
+class Structure:
+    """The names of a robot: ``name``, ``path``, ``joint_names`` (its m actuators),
+    ``link_names`` (its control points), ``mimics``, ``notes`` and ``end_effector``."""
+
+    continuum = False
+    name: str
+    path: Path
+    joint_names: list[str]
+    link_names: list[str]
+    mimics: dict[str, tuple[str, float, float]]
+    notes: list[str]
+    end_effector: EndEffector
+
+    @property
+    def n_joints(self) -> int:
+        return len(self.joint_names)
+
+    @property
+    def end_link(self) -> str:
+        """The default control point; a :class:`KmfbenchError` for a robot without one."""
+        e = self.end_effector
+        if e.link is None:
+            raise KmfbenchError(f"{self.name} has no single end effector ({e.reason}): name the "
+                                f"control points, for example among {', '.join(e.candidates)} or {e.branch}")
+        return e.link
+
+    def link_index(self, link: str, field: str | None = None) -> int:
+        """The position of a link in ``link_names``; an unknown name is a :class:`KmfbenchError`."""
+        if link not in self.link_names:
+            raise KmfbenchError(f"unknown link '{link}' ({self.name} has {self.describe_links()})"
+                                + did_you_mean(link, self.link_names), field=field)
+        return self.link_names.index(link)
+
+    def describe_links(self) -> str:
+        raise NotImplementedError
+
+    def chain_point(self, fraction: float) -> str:
+        raise NotImplementedError
+
+    def check_change(self, scale: dict[str, float] | None, offset: dict[str, float] | None) -> None:
+        """A :class:`KmfbenchError` where ``modified(scale, offset)`` names what the robot lacks."""
+        raise NotImplementedError
+
+
+# ------------------------------------------------------------------------- URDF
+
+
+@dataclass
+class _Joint:
+    name: str
+    type: str
+    parent: str
+    child: str
+    mimic: tuple[str, float, float] | None  #: (leader, multiplier, offset)
+
+
+def _joints(root) -> list[_Joint]:
+    out = []
+    for el in root.findall("joint"):
+        m = el.find("mimic")
+        mimic = None
+        if m is not None and el.get("type") != "fixed":
+            mult, off = m.get("multiplier"), m.get("offset")
+            mimic = (m.get("joint"), 1.0 if mult is None else float(mult), 0.0 if off is None else float(off))
+        out.append(_Joint(el.get("name"), el.get("type"), el.find("parent").get("link"),
+                          el.find("child").get("link"), mimic))
+    return out
+
+
+def resolve_mimics(joints: list[_Joint], source: str) -> dict[str, tuple[str, float, float]]:
+    """Mimic joint -> (independent leader, multiplier, offset), chains of mimics composed."""
+    direct = {j.name: j.mimic for j in joints if j.mimic is not None}
+    out: dict[str, tuple[str, float, float]] = {}
+    for name in direct:
+        k, c, cur, seen = 1.0, 0.0, name, {name}
+        while cur in direct:
+            leader, mult, off = direct[cur]
+            c, k = c + k * off, k * mult  # q_cur = mult * q_next + off
+            cur = leader
+            if cur in seen:
+                raise KmfbenchError("mimic joints form a cycle", source=source, field=f"joint '{name}' <mimic>")
+            seen.add(cur)
+        out[name] = (cur, k, c)
+    return out
+
+
+class UrdfStructure(Structure):
+    """The structure of a URDF (see the module docstring); ``root``: its element as
+    :func:`kmfbench.robots.urdf.check` gave it (read from ``path`` when not given)."""
+
+    def __init__(self, path: str | Path, name: str | None = None, root=None, notes: list[str] | None = None):
+        self.path = Path(path)
+        source = str(self.path)
+        if root is None:
+            root, notes = urdf_io.check(self.path)
+        self.notes = list(notes or [])
+        self.name = name or root.get("name") or self.path.stem
+        joints = _joints(root)
+        links = [el.get("name") for el in root.findall("link")]
+        kids: dict[str, list[_Joint]] = defaultdict(list)
+        parent_of: dict[str, _Joint] = {}
+        for j in joints:
+            if j.child in parent_of:
+                raise KmfbenchError(f"link '{j.child}' has two parents", source=source,
+                                    field=f"joint '{j.name}' <child> link")
+            parent_of[j.child] = j
+            kids[j.parent].append(j)
+        roots = [n for n in links if n not in parent_of]
+        if len(roots) != 1:
+            raise KmfbenchError(f"expected one root link, found {len(roots)}: {roots}", source=source)
+        self.root_link = roots[0]
+        order: list[str] = []
+        todo = [self.root_link]
+        while todo:  # depth first, children in the order of the file
+            link = todo.pop()
+            order.append(link)
+            todo += [j.child for j in reversed(kids[link])]
+        if len(order) != len(links):
+            raise KmfbenchError("the joints form a cycle", source=source)
+        self.link_names = order
+        self._kids, self._parent_of = kids, parent_of
+        self.mimics = resolve_mimics(joints, source)
+        movable = [j for j in joints if j.type != "fixed"]
+        self.joint_names = [j.name for j in movable if j.name not in self.mimics]
+        if not self.joint_names:
+            raise KmfbenchError("has no movable joint (revolute, continuous or prismatic)", source=source)
+        #: each joint's unit: rad (revolute, continuous) or m (prismatic)
+        self.units = ["m" if j.type == "prismatic" else "rad" for j in movable if j.name not in self.mimics]
+        self._joint_types = {j.name: j.type for j in joints}
+        self.end_effector = self._default_end()
+
+    def adopt(self, other: UrdfStructure) -> None:
+        """Take ``other``'s structure (a copy with the same joints and links)."""
+        for key in ("path", "notes", "name", "root_link", "link_names", "_kids", "_parent_of", "mimics",
+                    "joint_names", "units", "_joint_types", "end_effector"):
+            setattr(self, key, getattr(other, key))
+
+    def _default_end(self) -> EndEffector:
+        kids, root = self._kids, self.root_link
+        height: dict[str, int] = {}
+
+        def h(link: str) -> int:  # most movable joints on a way down from link
+            if link not in height:
+                height[link] = max((int(j.type != "fixed") + h(j.child) for j in kids[link]), default=0)
+            return height[link]
+
+        def leaves(link: str) -> list[str]:
+            if not kids[link]:
+                return [link]
+            return [x for j in kids[link] for x in leaves(j.child)]
+
+        branch: list[str] = []
+
+        def ends(link: str) -> list[str]:  # the child links of the last movable joints
+            if h(link) == 0:
+                return [link]
+            best = h(link)
+            tied = [j for j in kids[link] if int(j.type != "fixed") + h(j.child) == best]
+            if len(tied) > 1 and not branch:
+                branch.append(link)
+            return [e for j in tied for e in ends(j.child)]
+
+        def tip(link: str) -> str:
+            below = leaves(link)
+            return below[0] if len(below) == 1 else link
+
+        found = ends(root)
+        n = h(root)
+        if len(found) > 1:
+            return EndEffector(None, f"{len(found)} chains of {n} movable joints each, parting at "
+                               f"{branch[0]}", candidates=[tip(x) for x in found], branch=branch[0])
+        last = found[0]
+        link = tip(last)
+        why = f"the end of the longest chain of movable joints ({n}, from {root})"
+        if link != last:
+            return EndEffector(link, f"the only link fixed below {last}, {why}")
+        extra = [x for x in leaves(last) if x != last]
+        if extra:
+            why += f"; the links fixed below it ({', '.join(extra)}) are helper frames"
+        return EndEffector(link, why)
+
+    def describe_links(self) -> str:
+        """A short list of the link names, ranges folded (``link_0..link_9``)."""
+        plain = [n for n in self.link_names if not n.endswith("_q")]
+        nums = [n for n in plain if n.startswith("link_") and n[5:].isdigit()]
+        rest = [n for n in plain if n not in nums]
+        parts = []
+        if len(nums) > 2:
+            idx = sorted(int(n[5:]) for n in nums)
+            if idx == list(range(idx[0], idx[-1] + 1)):
+                parts.append(f"link_{idx[0]}..link_{idx[-1]}")
+                nums = []
+        return ", ".join(parts + nums + rest)
+
+    def path_to(self, link: str) -> list[str]:
+        """The links from the root to ``link``, both included."""
+        path = [link]
+        while path[-1] in self._parent_of:
+            path.append(self._parent_of[path[-1]].parent)
+        return path[::-1]
+
+    def chain_point(self, fraction: float) -> str:
+        """The link that ends the first ``round(fraction * m)`` movable joints along the chain to
+        the end effector: the parent link of the next movable joint (the end effector itself
+        for fraction 1). In a standard-DH robot from a DH table this is ``link_i``, the end of
+        link i."""
+        path = self.path_to(self.end_link)
+        movable = [k for k, name in enumerate(path) if name in self._parent_of
+                   and self._parent_of[name].type != "fixed" and self._parent_of[name].name not in self.mimics]
+        j = max(1, min(len(movable), round(fraction * len(movable))))
+        if j == len(movable):
+            return self.end_link
+        return path[movable[j] - 1]
+
+    def check_change(self, scale: dict[str, float] | None, offset: dict[str, float] | None) -> None:
+        """``scale`` names links that a joint leads to, ``offset`` movable joints."""
+        for link in scale or {}:
+            if link not in self._parent_of:
+                raise KmfbenchError(f"unknown link '{link}' ({self.name} has {self.describe_links()})"
+                                    + did_you_mean(link, list(self._parent_of)))
+        for name in offset or {}:
+            if self._joint_types.get(name, "fixed") == "fixed":
+                raise KmfbenchError(f"unknown joint '{name}' ({self.name} has {', '.join(self.joint_names)})"
+                                    + did_you_mean(name, self.joint_names))
+
+
+# -------------------------------------------------------------------- continuum
+
+SUFFIX = ".tdcr.yaml"  #: a continuum robot file's name ends so
+_STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+class Segment(BaseModel):
+    """One constant-curvature segment and its tendons (metres, radians)."""
+
+    model_config = _STRICT
+    length: float = Field(gt=0, strict=True)
+    tendon_radius: float = Field(gt=0, strict=True)
+    tendons: int = Field(ge=2, strict=True)
+    offset: float = Field(0.0, strict=True)
+    max_pull: float = Field(gt=0, strict=True)
+
+
+class ContinuumFile(BaseModel):
+    """A ``NAME.tdcr.yaml`` file."""
+
+    model_config = _STRICT
+    name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
+    source: str | None = None
+    segments: list[Segment] = Field(min_length=1)
+
+
+def is_continuum_file(path: str | Path) -> bool:
+    """Whether ``path`` names a continuum robot file (``*.tdcr.yaml``)."""
+    return str(path).lower().endswith(SUFFIX)
+
+
+def load_file(path: str | Path) -> ContinuumFile:
+    """Read and validate a continuum robot file (errors name the file and the field)."""
+    return inputs.load(ContinuumFile, path)
+
+
+class ContinuumStructure(Structure):
+    """The structure of a continuum robot file (``spec``: the file as validated)."""
+
+    continuum = True
+
+    def __init__(self, path: str | Path, name: str | None = None, spec: ContinuumFile | None = None):
+        self.path = Path(path)
+        self.spec = load_file(self.path) if spec is None else spec
+        self.name = name or self.spec.name
+        self.source = self.spec.source
+        self.notes = []
+        self.mimics = {}
+        segs = self.spec.segments
+        self.joint_names = [f"t{j}_{i}" for j, seg in enumerate(segs, start=1) for i in range(1, seg.tendons + 1)]
+        self.link_names = ["base", *(f"seg_{k}" for k in range(1, len(segs) + 1))]
+        self.end_effector = EndEffector(self.link_names[-1], f"the end of the last of {len(segs)} segments")
+
+    @property
+    def n_segments(self) -> int:
+        return len(self.spec.segments)
+
+    def describe_links(self) -> str:
+        """A short list of the point names, the segment ends folded (``base, seg_1..seg_3``)."""
+        S = self.n_segments
+        segs = f"seg_1..seg_{S}" if S > 2 else ", ".join(self.link_names[1:])
+        return f"base, {segs}"
+
+    def chain_point(self, fraction: float) -> str:
+        """The end of the first ``round(fraction * S)`` segments (at least one)."""
+        S = self.n_segments
+        return self.link_names[max(1, min(S, round(fraction * S)))]
+
+    def check_change(self, scale: dict[str, float] | None, offset: dict[str, float] | None) -> None:
+        """``scale["seg_k"]`` a positive factor of a segment's length; no ``offset``."""
+        if offset:
+            raise KmfbenchError(f"continuum robots have no joint offsets ({self.name}: "
+                                f"{', '.join(offset)})", field="offset")
+        names = self.link_names[1:]
+        for link, factor in (scale or {}).items():
+            if link not in names:
+                raise KmfbenchError(f"unknown link '{link}' ({self.name} has segments "
+                                    f"{self.describe_links().removeprefix('base, ')})"
+                                    + did_you_mean(link, names), field="scale")
+            if not (math.isfinite(factor) and factor > 0):
+                raise KmfbenchError(f"the scale of a segment's length must be positive, got {factor}",
+                                    field=f"scale.{link}")

@@ -1,0 +1,74 @@
+"""The ``physics`` world's settings and its check of a study, without torch or MuJoCo
+(what planning a study needs; :mod:`kmfbench.worlds.physics` is the world)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pydantic
+from pydantic import BaseModel, ConfigDict, Field
+
+from kmfbench import inputs
+from kmfbench.worlds.base import Settings as _Base
+
+_STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+class PhysicsSettings(BaseModel):
+    """The physics of a simulated arm; unknown keys, NaN and infinities are errors.
+
+    Angles in rad, lengths in m; for a prismatic joint read N/m for N m/rad and m/s for
+    rad/s."""
+
+    model_config = _STRICT
+
+    gravity: float = Field(9.81, ge=0, description="m/s^2, along -z of the world (the root link's frame)")
+    kp: float = Field(2000.0, gt=0, description="servo stiffness, N m/rad")
+    kv: float | None = Field(None, ge=0, description="servo damping, N m s/rad (null: kp / 10)")
+    damping: float = Field(0.0, ge=0, description="joint viscous damping, N m s/rad")
+    frictionloss: float = Field(0.0, ge=0, description="joint dry friction, N m")
+    armature: float = Field(0.1, ge=0, description="rotor inertia reflected to each joint, kg m^2")
+    payload: float = Field(0.0, ge=0, description="point mass at the end link's origin, kg")
+    rod_density: float = Field(2.0, gt=0, description="rod default: linear density, kg/m")
+    rod_radius: float = Field(0.03, gt=0, description="rod default: radius of the solid cylinder, m")
+    min_link_mass: float = Field(0.05, gt=0, description="rod default: the least mass of a moving link, kg")
+    dt: float = Field(0.002, gt=0, le=0.05, description="MuJoCo timestep, s")
+    settle_speed: float = Field(1e-3, gt=0, description="at rest when every joint speed is below this, rad/s")
+    max_settle_time: float = Field(2.0, gt=0, description="simulated time a command may take at most, s")
+    check_every: int = Field(10, ge=1, description="substeps between two checks of the speeds")
+    max_speed: float = Field(1e3, gt=0, description="a joint faster than this counts as diverged, rad/s")
+    urdf_dynamics: bool = Field(False, description="use a joint's URDF <dynamics damping friction> "
+                                                   "instead of damping and frictionloss where it has them")
+
+    @property
+    def servo_damping(self) -> float:
+        """``kv``, or ``kp / 10`` where it is null."""
+        return self.kp / 10.0 if self.kv is None else self.kv
+
+
+def settings_from(data: PhysicsSettings | dict[str, Any] | None, source: str = "physics") -> PhysicsSettings:
+    """Settings from a mapping (errors are a :class:`KmfbenchError` naming the field)."""
+    if isinstance(data, PhysicsSettings):
+        return data
+    try:
+        return PhysicsSettings.model_validate(data or {})
+    except pydantic.ValidationError as err:
+        raise inputs.validation_error(err, PhysicsSettings, source) from None
+
+
+class Pickup(_Base):
+    step: int = Field(ge=1, description="after this many steps of an episode")
+    payload: float = Field(gt=0, description="kg, put on the end link (on top of any payload)")
+
+
+class Settings(PhysicsSettings):
+    pickup: Pickup | None = Field(None, description="a payload picked up during each episode")
+
+
+def check(robot, task) -> tuple[str, str] | None:
+    """A reason the physics world cannot run ``task`` on ``robot`` (:meth:`World.check`)."""
+    if getattr(robot, "continuum", False):
+        return "robot", "the physics world takes URDF robots (not continuum robots)"
+    if task is not None and task.change is not None:
+        return "change", "the physics world has no robot changes (use world.pickup for a payload)"
+    return None

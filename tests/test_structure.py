@@ -1,0 +1,107 @@
+"""A robot's structure read without torch (what planning a study checks names against),
+against pytorch-kinematics' and yourdfpy's own reading of the same files; planning without
+torch; the presets' and worlds' parameter models as their classes have them."""
+
+import subprocess
+import sys
+
+import pytest
+from typer.testing import CliRunner
+
+from kmfbench import controllers, worlds
+from kmfbench.cli import app
+from kmfbench.controllers.base import Controller
+from kmfbench.inputs import BUNDLED_STUDIES
+from kmfbench.robots import registry
+from kmfbench.robots.model import Robot
+from kmfbench.robots.structure import UrdfStructure
+from kmfbench.worlds.base import World
+
+from .test_urdf_mimic import ROLL_CHAINED, _arm, _joint, _urdf
+
+runner = CliRunner()
+
+
+def _reference_chain_point(robot: Robot, fraction: float) -> str:
+    """The chain point by pytorch-kinematics' frame tree (parents_indices), independently of
+    the structure's own walk up the parents."""
+    chain = robot.chain
+    path = [chain.idx_to_frame[int(i)] for i in chain.parents_indices[chain.frame_to_idx[robot.end_link]]]
+    movable = [k for k, name in enumerate(path) if chain.find_frame(name).joint.joint_type != "fixed"
+               and chain.find_frame(name).joint.name not in robot.mimics]
+    j = max(1, min(len(movable), round(fraction * len(movable))))
+    return robot.end_link if j == len(movable) else path[movable[j] - 1]
+
+
+def _urdfs(tmp_path):
+    """Every shipped URDF robot, a tree with mimic joints and helper frames, and two arms."""
+    arm, two = tmp_path / "arm.urdf", tmp_path / "two.urdf"
+    arm.write_text(_arm(ROLL_CHAINED))
+    two.write_text(_urdf(["torso", "l1", "l2", "r1", "r2", "head"],
+                         [_joint("h", "torso", "head", kind="fixed"), _joint("l1", "torso", "l1"),
+                          _joint("l2", "l1", "l2"), _joint("r1", "torso", "r1"), _joint("r2", "r1", "r2")]))
+    shipped = [p for p in registry.robot_files().values() if p.suffix == ".urdf"]
+    assert len(shipped) == 7
+    return [*shipped, arm, two]
+
+
+def test_a_urdf_structure_names_what_pytorch_kinematics_builds(tmp_path):
+    for path in _urdfs(tmp_path):
+        s, robot = UrdfStructure(path), Robot(path)
+        assert s.link_names == list(robot.chain.get_link_names()), path
+        independent = [j.name for j in robot.description.joints if j.type != "fixed" and j.mimic is None]
+        assert s.joint_names == independent, path
+        assert s.end_effector == robot.end_effector and s.mimics == robot.mimics, path
+        if s.end_effector.link is not None:
+            for f in (0.0, 0.2, 1 / 3, 0.5, 2 / 3, 0.9, 1.0):
+                assert s.chain_point(f) == _reference_chain_point(robot, f), (path, f)
+
+
+def test_the_shipped_dh_robots_chain_points_are_the_ends_of_their_links():
+    kmf9 = registry.structure("kmf9")
+    assert [kmf9.chain_point(f) for f in (1 / 3, 2 / 3, 1.0)] == ["link_3", "link_6", "link_9"]
+    assert registry.structure("tdcr3").chain_point(2 / 3) == "seg_2"
+
+
+@pytest.mark.parametrize("links,joints,message", [
+    (["a", "b", "c"], [_joint("j1", "a", "b"), _joint("j2", "b", "c"), _joint("j3", "c", "b")], "two parents"),
+    (["a", "b", "c", "d"], [_joint("j1", "a", "b"), _joint("j2", "c", "d"), _joint("j3", "d", "c")],
+     "the joints form a cycle"),
+    (["a", "b", "c"], [_joint("j1", "a", "b")], "expected one root link, found 2"),
+])
+def test_a_broken_tree_is_refused_when_a_study_is_checked(tmp_path, links, joints, message):
+    path = tmp_path / "bad.urdf"
+    path.write_text(_urdf(links, joints))
+    study = tmp_path / "s.yaml"
+    study.write_text(f"name: s\nrobots: [{path}]\ncontrollers: [{{name: kmf}}]\ntasks:\n"
+                     "  - {name: t, control_points: [b], targets: {random: {count: 1}}}\n")
+    res = runner.invoke(app, ["validate", str(study)])
+    assert res.exit_code == 2 and message in res.stderr and str(path) in res.stderr, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_planning_every_bundled_study_imports_no_torch():
+    names = sorted(p.stem for p in BUNDLED_STUDIES.glob("*.yaml"))
+    code = ("import sys\nfrom kmfbench.studies.plan import plan\n"
+            f"for n in {names!r}:\n    plan(n)\n"
+            "heavy = sorted(m for m in ('torch', 'pytorch_kinematics', 'yourdfpy', 'trimesh', 'mujoco', 'matplotlib')"
+            " if m in sys.modules)\nprint(heavy)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]", out.stdout + out.stderr
+
+
+@pytest.mark.parametrize("name", sorted(controllers.PRESETS))
+def test_a_presets_parameters_and_check_are_its_classs(name):
+    cls, values = controllers.lookup(name)
+    params, preset_values, check = controllers.spec(name)
+    assert params is cls.Params and preset_values is values and check is None
+    # planning skips a preset's check: its class must keep the default, which finds nothing
+    assert cls.check.__func__ is Controller.check.__func__
+
+
+@pytest.mark.parametrize("name", sorted(worlds.BUILTIN))
+def test_a_built_in_worlds_settings_and_check_are_its_classs(name):
+    cls = worlds.lookup(name)
+    settings, check = worlds.spec(name)
+    assert settings is cls.Settings
+    assert check == cls.check or (cls.check.__func__ is World.check.__func__ and check.__func__ is World.check.__func__)
