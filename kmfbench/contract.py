@@ -115,6 +115,7 @@ SUMMARY_COLUMNS = _names(SUMMARY_COLUMNS_DOC)
 DEFAULT_BUDGET = 150  #: steps per episode
 DEFAULT_SIGMA = 0.03  #: success radius, DQdist at every control point
 FULL_TRACES_UP_TO = 1000  #: ``traces: auto``: full traces for a cell of at most this many episodes, summary above
+SHARD_SIZE = 2500  #: a study's default ``shard_size``: episodes run as one batch at most
 POOL_FROM = 100  #: ``--executor auto``: the process pool from this many episodes (and 2 cores, 2 shards) on
 
 # ------------------------------------------------------------------- the units

@@ -13,7 +13,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from kmfbench.contract import DEFAULT_BUDGET, DEFAULT_SIGMA, FULL_TRACES_UP_TO
+from kmfbench.contract import DEFAULT_BUDGET, DEFAULT_SIGMA, FULL_TRACES_UP_TO, SHARD_SIZE
 
 _STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
 DEVICE_PATTERN = r"^(auto|cpu|cuda(:\d+)?)$"  #: a study's ``device`` and ``--device``
@@ -306,7 +306,7 @@ class Study(Strict):
                             "(steps_summary.csv: per-step quartiles per cell, and steps.csv for the first "
                             "episodes of each cell), none; auto: full for a cell of at most "
                             f"{FULL_TRACES_UP_TO:,} episodes, summary above")
-    shard_size: int = Field(1000, ge=1, description="episodes run as one batch at most: a cell's episodes "
+    shard_size: int = Field(SHARD_SIZE, ge=1, description="episodes run as one batch at most: a cell's episodes "
                                                     "run in shards of this size (the results do not depend "
                                                     "on it), and each shard is one task on Ray")
 

@@ -4,7 +4,10 @@ URDF robots by pytorch-kinematics (:class:`kmfbench.robots.model.Robot`), tendon
 continuum robots by their constant-curvature closed form
 (:class:`kmfbench.robots.continuum.ContinuumRobot`). A command moves the enabled actuators
 by its increments, clamped at the limits when ``limits`` is on; the disabled ones stay
-where they started. The robot may change during an episode (``Episodes.change``). Its
+where they started. The poses are computed for the active episodes only (an ended one keeps
+its last), so that the tail of a batch costs what its active episodes cost: a robot's
+forward kinematics of rows alone equal those rows of a batch, bit for bit
+(``tests/test_robots.py``). The robot may change during an episode (``Episodes.change``). Its
 model, for the references, is the robot itself (or ``Episodes.model_robot``): differentiable,
 Jacobians from the robot (pytorch-kinematics, or autograd for continuum robots).
 """
@@ -110,7 +113,13 @@ class KinematicWorld(World):
         ch = self.ep.change
         if ch is not None and self.t == ch.step:
             self.robot = ch.robot
-        self.true = self.robot.fk(self.q, self.points)
+        rows = active.nonzero().flatten()
+        if len(rows) == len(active):
+            self.true = self.robot.fk(self.q, self.points)
+        else:  # the episodes that ended keep their poses: a batch's tail costs what its active rows cost
+            true = self.true.clone()
+            true[rows] = self.robot.fk(self.q[rows], self.points)
+            self.true = true
         return applied
 
     def model(self) -> RobotModel:

@@ -262,4 +262,4 @@ reference: []
 device: auto
 dtype: float64
 traces: summary
-shard_size: 1000
+shard_size: 2500
