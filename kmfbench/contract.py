@@ -16,6 +16,7 @@ RESULTS = "results.csv"  #: one row per episode
 STEPS = "steps.csv"  #: one row per step and control point
 JOINTS = "joints.csv"  #: the enabled joints over the first episode, first success and first failure of each cell
 STEPS_SUMMARY = "steps_summary.csv"  #: per-step quartiles per cell (traces: summary)
+POSES = "poses.csv"  #: every link's pose at the start and the end of the episodes joints.csv keeps, and their targets
 STUDY = "study.yaml"  #: the resolved study
 META = "meta.json"  #: provenance
 REPORT = "report.md"
@@ -29,9 +30,9 @@ FIGURE_FAILURES = "failures.png"  #: where episodes failed: their start and fina
 INDEX = "README.md"  #: ``kmfbench index``: one line per study folder
 MAX_FIGURE_BYTES = 300_000  #: no PNG larger
 #: the CSV files whose rows carry ``cell`` and ``seed`` (ordered, resumed by shard)
-EPISODE_FILES = (RESULTS, STEPS, JOINTS)
+EPISODE_FILES = (RESULTS, STEPS, JOINTS, POSES)
 #: the traces: gzipped when a run ends (``NAME.gz``), as every report keeps them
-TRACE_FILES = (STEPS, JOINTS, STEPS_SUMMARY)
+TRACE_FILES = (STEPS, JOINTS, STEPS_SUMMARY, POSES)
 RESULTS_GZIP_ROWS = 20_000  #: results.csv is gzipped too where it holds more rows than this
 
 
@@ -95,6 +96,21 @@ JOINT_COLUMNS_DOC: tuple[Column, ...] = (
     Column("physical", "physical_unit", "the position in physical units: a tendon's pull in m, a joint's value"),
     Column("physical_unit", "", "rad or m"),
 )
+POSE_COLUMNS_DOC: tuple[Column, ...] = (
+    Column("cell", "", "the cell's index"),
+    Column("seed", "", "as in results.csv"),
+    Column("pose", "", "start, end (where the episode ended: the forward kinematics of its last joints in "
+                       "joints.csv) or target (a control point's)"),
+    Column("link", "", "the link, or the control point of a target"),
+    Column("parent", "", "the link it hangs from (empty: the root, or a target)"),
+    Column("x", "m", "position"),
+    Column("y", "m", "position"),
+    Column("z", "m", "position"),
+    Column("qw", "", "orientation, a unit quaternion"),
+    Column("qx", "", ""),
+    Column("qy", "", ""),
+    Column("qz", "", ""),
+)
 SUMMARY_COLUMNS_DOC: tuple[Column, ...] = (
     Column("cell", "", "the cell's index"),
     Column("step", "steps", "0 = the start"),
@@ -108,6 +124,7 @@ SUMMARY_COLUMNS_DOC: tuple[Column, ...] = (
 RESULT_COLUMNS = _names(RESULT_COLUMNS_DOC)  #: then one column per other sweep axis
 STEP_COLUMNS = _names(STEP_COLUMNS_DOC)
 JOINT_COLUMNS = _names(JOINT_COLUMNS_DOC)
+POSE_COLUMNS = _names(POSE_COLUMNS_DOC)
 SUMMARY_COLUMNS = _names(SUMMARY_COLUMNS_DOC)
 
 # ---------------------------------------------------------------- the defaults

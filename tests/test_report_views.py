@@ -85,7 +85,7 @@ def test_the_pose_figure_shows_a_success_and_a_failure_by_the_stated_rule(pair):
         rc = r[(r["cell"] == p.cell) & (r["success"] == p.success)]
         assert p.seed == rc["seed"].iloc[0]
         # the start is the robot's home; the end is the FK of the joints that joints.csv ends on
-        assert np.allclose(p.start[-1], [0.55, 0, 0], atol=1e-9)
+        assert np.allclose(p.start[-1], [0.55, 0, 0], atol=1e-6)
         J = run.joints[(run.joints["cell"] == p.cell) & (run.joints["seed"] == p.seed)]
         q = J[J["step"] == J["step"].max()]["value"].to_numpy()
         ee = [0.30 * np.cos(q[0]) + 0.25 * np.cos(q[0] + q[1]), 0.30 * np.sin(q[0]) + 0.25 * np.sin(q[0] + q[1])]
@@ -95,10 +95,10 @@ def test_the_pose_figure_shows_a_success_and_a_failure_by_the_stated_rule(pair):
         assert (gap < 0.06) if p.success else (p.final_dist > 0.03)
     reach = [p for p in shown if r.loc[r["cell"] == p.cell, "task"].iloc[0] == "reach"]
     target = [0.30 * np.cos(0.9) + 0.25 * np.cos(0.2), 0.30 * np.sin(0.9) + 0.25 * np.sin(0.2), 0]
-    assert reach and np.allclose(reach[0].targets[-1][:3, 3], target, atol=1e-9)
+    assert reach and np.allclose(reach[0].targets[-1][:3, 3], target, atol=1e-6)  # poses.csv: 6 digits
 
 
-def test_the_pose_figure_rebuilds_a_run_whose_controller_parameters_this_code_lacks(pair, tmp_path):
+def test_the_pose_figure_draws_a_run_whose_controller_parameters_or_robot_this_code_lacks(pair, tmp_path):
     a, _ = pair
     d = tmp_path / "old"
     shutil.copytree(a, d)
@@ -108,11 +108,17 @@ def test_the_pose_figure_rebuilds_a_run_whose_controller_parameters_this_code_la
     (d / contract.FIGURE_POSES).unlink()
     text = report.write_report(d).read_text()
     assert (d / contract.FIGURE_POSES).exists() and "No pose figure" not in text
+    # the figure is drawn from poses.csv: a robot that is not at hand here does not matter
     study["robots"] = ["no-such-robot"]
     (d / contract.STUDY).write_text(yaml.safe_dump(study))
     (d / contract.FIGURE_POSES).unlink()
     text = report.write_report(d).read_text()
-    assert not (d / contract.FIGURE_POSES).exists() and "No pose figure" in text and "no-such-robot" in text
+    assert (d / contract.FIGURE_POSES).exists() and "No pose figure" not in text
+    # a folder without it (a run of an earlier version) says so
+    (d / (contract.POSES + ".gz")).unlink()
+    (d / contract.FIGURE_POSES).unlink()
+    text = report.write_report(d).read_text()
+    assert not (d / contract.FIGURE_POSES).exists() and f"No pose figure: no {contract.POSES}" in text
 
 
 def synthetic_run(d, episodes=10_000):

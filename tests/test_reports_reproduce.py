@@ -12,6 +12,8 @@ from kmfbench.studies import plan as planning
 from kmfbench.studies.cells import run_shard
 from kmfbench.studies.plan import Shard
 
+from .clirun import loaded_after
+
 ROOT = Path(__file__).resolve().parents[1]
 CASES = [("paper-robustness", "kmf"), ("paper-robustness", "kmf-paper"), ("paper-dof-sweep", "screws"),
          ("continuum", "kmf"), ("nuisances", "kmf")]
@@ -62,3 +64,22 @@ def test_a_committed_report_comes_back_byte_for_byte_from_its_folder_alone(tmp_p
     if drew == metadata.version("matplotlib"):
         for name in outputs:
             assert (copy / name).read_bytes() == (folder / name).read_bytes(), name
+
+
+def test_a_report_is_drawn_from_its_folder_without_the_planner_the_robots_or_the_controllers(tmp_path):
+    """The report (the pose figure included: from poses.csv) needs the run's files only: it
+    imports neither the study's planning, nor the robot registry, nor any controller."""
+    import shutil
+
+    folder = ROOT / "reports" / "adaptation"  # a robot that changes during its episodes
+    copy = tmp_path / "adaptation"
+    copy.mkdir()
+    for p in folder.iterdir():
+        if p.is_file() and p.suffix not in (".md", ".png"):
+            shutil.copy(p, copy / p.name)
+    code = f"from kmfbench import report\nreport.write_report({str(copy)!r})"
+    assert loaded_after(code, ("kmfbench.studies.plan", "kmfbench.studies.build", "kmfbench.controllers",
+                               "kmfbench.robots", "pytorch_kinematics", "mujoco")) == []
+    assert (copy / "poses.png").exists()
+    assert (copy / "report.md").read_text() == (folder / "report.md").read_text().replace(
+        "reports/adaptation", str(copy))

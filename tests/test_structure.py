@@ -2,9 +2,6 @@
 against pytorch-kinematics' and yourdfpy's own reading of the same files; planning without
 torch; the presets' and worlds' parameter models as their classes have them."""
 
-import subprocess
-import sys
-
 import pytest
 from typer.testing import CliRunner
 
@@ -17,6 +14,7 @@ from kmfbench.robots.model import Robot
 from kmfbench.robots.structure import UrdfStructure
 from kmfbench.worlds.base import World
 
+from .clirun import loaded_after
 from .test_urdf_mimic import ROLL_CHAINED, _arm, _joint, _urdf
 
 runner = CliRunner()
@@ -82,12 +80,9 @@ def test_a_broken_tree_is_refused_when_a_study_is_checked(tmp_path, links, joint
 
 def test_planning_every_bundled_study_imports_no_torch():
     names = sorted(p.stem for p in BUNDLED_STUDIES.glob("*.yaml"))
-    code = ("import sys\nfrom kmfbench.studies.plan import plan\n"
-            f"for n in {names!r}:\n    plan(n)\n"
-            "heavy = sorted(m for m in ('torch', 'pytorch_kinematics', 'yourdfpy', 'trimesh', 'mujoco', 'matplotlib')"
-            " if m in sys.modules)\nprint(heavy)\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]", out.stdout + out.stderr
+    code = f"from kmfbench.studies.plan import plan\nfor n in {names!r}:\n    plan(n)"
+    heavy = ("torch", "pytorch_kinematics", "yourdfpy", "trimesh", "mujoco", "matplotlib")
+    assert loaded_after(code, heavy) == []
 
 
 @pytest.mark.parametrize("name", sorted(controllers.PRESETS))

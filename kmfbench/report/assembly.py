@@ -189,7 +189,7 @@ def write_report(d: str | Path) -> Path:
         try:
             shown = figure_poses(run, cells, run.dir / contract.FIGURE_POSES)
         except KmfbenchError as e:
-            lines += [f"No pose figure: the study cannot be rebuilt here ({e}).", ""]
+            lines += [f"No pose figure: {e.message}.", ""]
         else:
             if shown:
                 lines += [f"![poses]({contract.FIGURE_POSES})", "",
@@ -197,9 +197,8 @@ def write_report(d: str | Path) -> Path:
                           "start, solid where the episode ended (green: a success; red: a failure, where it "
                           "stalled), hollow and filled dots its control points there, crosses their targets with "
                           "the targets' x, y, z axes in red, green, blue (the paper's Figures 4, 5 and 8). "
-                          f"Episodes: {RULE}; here {describe(shown)}. The end joints are from "
-                          f"`{contract.JOINTS}`, the start, the other joints and the targets rebuilt from "
-                          f"`{contract.STUDY}`. {again}", ""]
+                          f"Episodes: {RULE}; here {describe(shown)}. From `{contract.POSES}`: the forward "
+                          f"kinematics of the start and of the last joints in `{contract.JOINTS}`. {again}", ""]
     if st.notes:
         lines += ["## Notes", "", st.notes.strip(), ""]
     failures_path = run.dir / contract.FAILURES

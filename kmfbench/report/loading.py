@@ -26,6 +26,7 @@ class Run:
     study: Study  #: study.yaml, read through the study schema
     meta: dict
     summary: pd.DataFrame | None = None  #: steps_summary.csv (traces: summary)
+    poses: pd.DataFrame | None = None  #: poses.csv
 
     @property
     def sweep_columns(self) -> list[str]:
@@ -76,9 +77,12 @@ def load_run(d: str | Path) -> Run:
     for c in ("arrangement", "task", "controller", "robot"):
         if c in results:
             results[c] = results[c].astype(object).where(results[c].notna(), "").astype(str)
-    steps, joints, summary = (_csv(d, n) for n in (contract.STEPS, contract.JOINTS, contract.STEPS_SUMMARY))
+    steps, joints, summary, poses = (_csv(d, n) for n in (contract.STEPS, contract.JOINTS, contract.STEPS_SUMMARY,
+                                                          contract.POSES))
     if not (d / contract.STUDY).exists():
         raise KmfbenchError(f"no {contract.STUDY} here: not the output folder of `kmfbench run`", source=str(d))
     study = inputs.parse(Study, inputs.load_yaml(d / contract.STUDY), str(d / contract.STUDY))
     meta = json.loads((d / contract.META).read_text()) if (d / contract.META).exists() else {}
-    return Run(d, results, steps, joints, study, meta, summary)
+    if poses is not None:
+        poses["parent"] = poses["parent"].fillna("").astype(str)
+    return Run(d, results, steps, joints, study, meta, summary, poses)

@@ -2,9 +2,10 @@
 where an episode ended, with its control points and their targets (the paper's Figures 4,
 5 and 8).
 
-The joint values come from ``joints.csv`` (each cell's first success and first failure);
-the start, the disabled joints and the targets are rebuilt from ``study.yaml`` by the
-planning and building code, so the figure needs no file beyond the run's own.
+Every link's position at the start and where the episode ended, and the targets, come
+from ``poses.csv`` (written by the run for the episodes ``joints.csv`` keeps: each cell's
+first success and first failure), so the figure needs neither the robot nor the study's
+planning.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import torch
 
 from kmfbench import contract, dq
 from kmfbench.errors import KmfbenchError
@@ -68,54 +70,39 @@ def _episodes(run: Run, picks: list[int]) -> list[tuple[int, int]]:
 
 
 def poses(run: Run, cells: pd.DataFrame) -> list[Pose]:
-    """The episodes of the figure, with every link's position at the start and the end.
-    Raises :class:`KmfbenchError` where the study cannot be planned here (a robot or a
-    controller that is not at hand)."""
-    from kmfbench.studies import build
-    from kmfbench.studies.plan import plan
-
-    study_file = run.dir / contract.STUDY
-    if not study_file.exists():
-        raise KmfbenchError(f"no {contract.STUDY}", source=str(run.dir))
-    planned = {c.index: c for c in plan(study_file, device="cpu", controllers=False).cells}
+    """The episodes of the figure, with every link's position at the start and the end; a
+    :class:`KmfbenchError` where the run has no ``poses.csv``."""
+    if run.poses is None:
+        raise KmfbenchError(f"no {contract.POSES} (a run of an earlier version of kmfbench: run it again)",
+                            source=str(run.dir))
+    P = run.poses
     r = run.results.set_index(["cell", "seed"])
     out = []
     for cell_index, seed in _episodes(run, pick_cells(run, cells)):
-        cell = planned.get(cell_index)
-        if cell is None or cell.label != r.loc[(cell_index, seed), "controller"]:
-            raise KmfbenchError(f"cell {cell_index} of {contract.RESULTS} is not the study's cell {cell_index}",
-                                source=str(study_file))
-        if seed not in cell.ids:
-            raise KmfbenchError(f"cell {cell_index} has no episode of seed {seed} (its seeds or targets differ from "
-                                f"{contract.JOINTS})", source=str(study_file))
-        lo = cell.ids.index(seed)
-        ep, _ = build.episodes(cell, lo, lo + 1)
-        robot = ep.robot
-        row = r.loc[(cell_index, seed)]
-        J = run.joints
-        jc = J[(J["cell"] == cell_index) & (J["seed"] == seed)]
-        last = jc[jc["step"] == jc["step"].max()]
-        q_end = ep.q0.clone()
-        for name, value in zip(last["joint"], last["value"]):
-            q_end[0, robot.joint_names.index(name)] = float(value)
-        plant_end = ep.change.robot if ep.change is not None and int(row["steps"]) >= ep.change.step else robot
-        links = robot.link_names
-        start = robot.fk_matrices(ep.q0, links)[0, :, :3, 3].numpy()
-        end = plant_end.fk_matrices(q_end, links)[0, :, :3, 3].numpy()
+        mine = P[(P["cell"] == cell_index) & (P["seed"] == seed)]
+        start, end, target = (mine[mine["pose"] == kind] for kind in ("start", "end", "target"))
+        if not len(start) or len(start) != len(end):
+            raise KmfbenchError(f"{contract.POSES} has no poses of cell {cell_index}, seed {seed}, "
+                                f"which {contract.JOINTS} keeps", source=str(run.dir))
+        links = list(start["link"])
         index = {n: i for i, n in enumerate(links)}
-        if robot.continuum:  # the backbone through the segments' ends
-            segments = [(i, i + 1) for i in range(len(links) - 1)]
-        else:
-            segments = [(index[j.parent], index[j.child]) for j in robot.description.joints
-                        if j.parent in index and j.child in index]
-        pts = [index[p] for p in ep.points]
+        segments = [(index[p], index[c]) for c, p in zip(start["link"], start["parent"]) if p in index]
+        xyz = ["x", "y", "z"]
+        p_start, p_end = start[xyz].to_numpy(float), end[xyz].to_numpy(float)
+        quat = torch.tensor(target[["qw", "qx", "qy", "qz"]].to_numpy(float))
+        T = np.zeros((len(target), 4, 4))
+        T[:, :3, :3] = dq.quat_to_matrix(quat).numpy()
+        T[:, :3, 3] = target[xyz].to_numpy(float)
+        T[:, 3, 3] = 1.0
+        pts = [index[p] for p in target["link"]]
+        row = r.loc[(cell_index, seed)]
         verdict = (f"reached in {int(row['steps'])} steps" if row["success"]
                    else f"failed: stalled at DQdist {float(row['final_dist']):.3f} after {int(row['steps'])} steps")
         out.append(Pose(cell=cell_index, seed=seed, success=bool(row["success"]), steps=int(row["steps"]),
                         final_dist=float(row["final_dist"]),
-                        title=f"cell {cell_index}: {cell.label}, {cell.task.name}, seed {seed}\n{verdict}",
-                        start=start, end=end, segments=segments, points_start=start[pts],
-                        points_end=end[pts], targets=dq.to_matrix(ep.targets[0]).numpy()))
+                        title=f"cell {cell_index}: {row['controller']}, {row['task']}, seed {seed}\n{verdict}",
+                        start=p_start, end=p_end, segments=segments, points_start=p_start[pts],
+                        points_end=p_end[pts], targets=T))
     return out
 
 

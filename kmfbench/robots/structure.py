@@ -83,6 +83,10 @@ class Structure:
     def describe_links(self) -> str:
         raise NotImplementedError
 
+    def parent(self, link: str) -> str:
+        """The link that ``link`` hangs from ("" for the root)."""
+        raise NotImplementedError
+
     def chain_point(self, fraction: float) -> str:
         raise NotImplementedError
 
@@ -241,6 +245,9 @@ class UrdfStructure(Structure):
                 nums = []
         return ", ".join(parts + nums + rest)
 
+    def parent(self, link: str) -> str:
+        return self._parent_of[link].parent if link in self._parent_of else ""
+
     def path_to(self, link: str) -> list[str]:
         """The links from the root to ``link``, both included."""
         path = [link]
@@ -335,6 +342,10 @@ class ContinuumStructure(Structure):
         S = self.n_segments
         segs = f"seg_1..seg_{S}" if S > 2 else ", ".join(self.link_names[1:])
         return f"base, {segs}"
+
+    def parent(self, link: str) -> str:
+        i = self.link_index(link)
+        return self.link_names[i - 1] if i > 0 else ""
 
     def chain_point(self, fraction: float) -> str:
         """The end of the first ``round(fraction * S)`` segments (at least one)."""

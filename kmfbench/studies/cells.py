@@ -12,18 +12,20 @@ shard size. Per-step traces follow the cell's ``traces`` policy:
 - ``none``: no per-step rows.
 
 In all three, ``joints.csv`` keeps the enabled joints' values over the cell's first
-episode and over its first success and first failure (:func:`joint_traced`).
+episode and over its first success and first failure (:func:`joint_traced`), and
+``poses.csv`` the same episodes' every link at the start and where they ended, and their
+targets (:func:`pose_rows`): the pose figure's data, so that a report needs no robot.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import torch
 
-from kmfbench import episode
+from kmfbench import dq, episode
 from kmfbench.contract import RESULT_COLUMNS
 from kmfbench.controllers.base import PHASE_NAMES
 from kmfbench.studies.build import episodes
@@ -46,6 +48,7 @@ class CellOutput:
     host: str = ""
     shard: int = 0
     hist: np.ndarray | None = None  #: (budget + 1, n, HIST_BINS) int64 counts (summary)
+    poses: list[list] = field(default_factory=list)  #: poses.csv rows
     wall_s: float = 0.0  #: the shard's run time (in meta.json's ``cell_wall_s``: results.csv holds no time)
 
 
@@ -104,6 +107,29 @@ def actuator_units(robot) -> tuple[list[str], list[str], list[float], list[str]]
     return names, units, scale, physical
 
 
+def pose_rows(cell: int, seed: int, ep: episode.Episodes, b: int, q_end: dict[str, float], steps: int) -> list[list]:
+    """``poses.csv`` rows of episode ``b`` of ``ep``: every link at the start and at its last
+    joints ``q_end`` (the enabled joints' values as joints.csv holds them; the others where
+    they started), on the robot as it was then (changed, where the change came at or before
+    its last step), and its targets."""
+    robot = ep.robot
+    q0 = ep.q0[b:b + 1].cpu()
+    end = q0.clone()
+    for name, value in q_end.items():
+        end[0, robot.joint_names.index(name)] = value
+    plant = ep.change.robot if ep.change is not None and steps >= ep.change.step else robot
+    links = robot.link_names
+    rows = []
+    for kind, r, q in (("start", robot, q0), ("end", plant, end)):
+        poses = r.fk(q.to(r.lower.device), links)[0].cpu()
+        for link, pose in zip(links, poses):
+            rows.append([cell, seed, kind, link, robot.parent(link), *map(_g, dq.translation(pose)),
+                         *map(_g, pose[:4])])
+    for point, pose in zip(ep.points, ep.targets[b].cpu()):
+        rows.append([cell, seed, "target", point, "", *map(_g, dq.translation(pose)), *map(_g, pose[:4])])
+    return rows
+
+
 def run_shard(shard: Shard) -> CellOutput:
     """Run one shard of a cell's episodes as one batch, on the cell's device."""
     if shard.cell.device == "cpu":
@@ -141,10 +167,14 @@ def _run_shard(shard: Shard) -> CellOutput:
                 steps.append([cell.index, ids[b], t, point, _g(res.trace_dist[b, t, i]),
                               _g(res.trace_pos_mm[b, t, i]), _g(res.trace_rot_deg[b, t, i]), name])
     names, units, scale, physical = actuator_units(ep.robot)
+    traced_joints = joint_traced(res.success, shard.lo == 0)
     joints = [[cell.index, ids[b], t, names[j], _g(res.trace_q[b, t, j]), units[j],
                _g(res.trace_q[b, t, j] * scale[j]), physical[j]]
-              for b in joint_traced(res.success, shard.lo == 0)
-              for t in range(int(res.steps[b]) + 1) for j in ep.enabled]
+              for b in traced_joints for t in range(int(res.steps[b]) + 1) for j in ep.enabled]
+    poses = [row for b in traced_joints
+             for row in pose_rows(cell.index, ids[b], ep, b,
+                                  {names[j]: _g(res.trace_q[b, int(res.steps[b]), j]) for j in ep.enabled},
+                                  int(res.steps[b]))]
     hist = distance_histogram(res) if cell.traces == "summary" else None
     return CellOutput(cell=cell.index, results=rows, steps=steps, joints=joints, shard=shard.index, hist=hist,
-                      wall_s=res.wall_s)
+                      wall_s=res.wall_s, poses=poses)

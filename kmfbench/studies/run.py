@@ -6,6 +6,8 @@ Files in the output folder (their names and columns are :mod:`kmfbench.contract`
 - ``steps.csv``: one row per step and control point (``STEP_COLUMNS``), step 0 = start;
 - ``joints.csv``: the enabled joints' values in the first episode of each cell, per step
   (``JOINT_COLUMNS``), for the joint-position figure;
+- ``poses.csv``: every link's pose at the start and the end of the same episodes, and their
+  targets (``POSE_COLUMNS``), for the pose figure;
 - ``study.yaml`` (the resolved study), ``meta.json`` (provenance), ``report.md`` and figures.
 
 Each finished cell's rows are appended and flushed to disk (``fsync``) before the next
@@ -38,7 +40,7 @@ import torch
 import yaml
 
 from kmfbench import contract, controllers, worlds
-from kmfbench.contract import JOINT_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS, SUMMARY_COLUMNS
+from kmfbench.contract import JOINT_COLUMNS, POSE_COLUMNS, RESULT_COLUMNS, STEP_COLUMNS, SUMMARY_COLUMNS
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import portable_name
 from kmfbench.robots import registry
@@ -103,6 +105,8 @@ def write_shard(out: Path, plan: Plan, co: CellOutput) -> None:
         append_csv(out / contract.STEPS, STEP_COLUMNS, co.steps)
     if co.joints:
         append_csv(out / contract.JOINTS, JOINT_COLUMNS, co.joints)
+    if co.poses:
+        append_csv(out / contract.POSES, POSE_COLUMNS, co.poses)
     # results last: a shard counts as finished once its rows are in results.csv
     append_csv(out / contract.RESULTS, header, [[r.get(c, "") for c in header] for r in co.results])
 
@@ -186,7 +190,8 @@ def finalize(out: Path, plan: Plan) -> None:
         header, rows = _read_rows(out / name)
         if header:
             c, s = header.index("cell"), header.index("seed")
-            if name == contract.JOINTS:  # the shards' candidates -> the cell's first success and failure
+            if name in (contract.JOINTS, contract.POSES):  # the shards' candidates -> the cell's first success
+                # and failure
                 rows = [r for r in rows if (r[c], r[s]) in kept]
             _rewrite(out / name, header, sorted(rows, key=lambda r: (int(r[c]), pos.get((r[c], r[s]), -1))))
     summary = []
@@ -405,7 +410,7 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[tuple[int, int]]:
                                 source=str(out))
         uncompress(out)
         for name, columns in ((contract.RESULTS, result_header(plan)), (contract.STEPS, STEP_COLUMNS),
-                              (contract.JOINTS, JOINT_COLUMNS)):
+                              (contract.JOINTS, JOINT_COLUMNS), (contract.POSES, POSE_COLUMNS)):
             header = ""
             if (out / name).exists():
                 with open(out / name) as f:
