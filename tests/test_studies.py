@@ -162,6 +162,24 @@ def test_validate(tmp_path):
     assert code == 0 and "8 cells" in out and "20 episodes" in out
 
 
+def test_a_robot_whose_kinematics_fail_stops_the_run_before_it_writes(tmp_path, monkeypatch):
+    """What a robot file's structure passes and its kinematics refuse stops ``run`` with exit 2,
+    naming the file and the field, with nothing written."""
+    from kmfbench.errors import KmfbenchError
+    from kmfbench.robots import registry
+
+    def refuse(name, field=None):
+        raise KmfbenchError("refused by the kinematics", source="planar2.urdf")
+
+    monkeypatch.setattr(registry, "load", refuse)
+    study = tmp_path / "tiny.yaml"
+    study.write_text(TINY)
+    assert cli("validate", study)[0] == 0  # the structure is fine
+    code, _, err = cli("run", study, "--out", tmp_path / "out")
+    assert code == 2 and err.strip().splitlines() == ["error: planar2.urdf: robots[0]: refused by the kinematics"]
+    assert not (tmp_path / "out").exists()
+
+
 def test_bundled_studies_validate():
     for path in sorted(STUDIES.glob("*.yaml")):
         planning.plan(path)

@@ -366,6 +366,17 @@ def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checke
     return checked[key]
 
 
+def check_kinematics(plan: Plan) -> None:
+    """Build every robot's kinematics (torch, pytorch-kinematics): what a file's structure
+    passes and its kinematics refuse is an error here, before a run writes anything."""
+    for name in dict.fromkeys(c.robot for c in plan.cells):
+        try:
+            registry.load(name)
+        except KmfbenchError as e:
+            field = f"robots[{plan.study.robots.index(name)}]" if name in plan.study.robots else "robots"
+            raise e.at(source=plan.source, field=field) from None
+
+
 def cell_points(cell: Cell) -> list[str]:
     """The control points of a cell's task on its robot."""
     return control_points(cell.task, registry.structure(cell.robot))
