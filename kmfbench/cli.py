@@ -73,12 +73,13 @@ def run(
     import sys
 
     from kmfbench import report
-    from kmfbench.studies.plan import plan
+    from kmfbench.studies.plan import check_kinematics, plan
     from kmfbench.studies.run import execute
 
     if executor not in ("auto", "local", "processes", "ray"):
         raise KmfbenchError(f"unknown executor '{executor}' (auto, local, processes or ray)", field="--executor")
     p = plan(study, device=device)
+    check_kinematics(p)  # before anything is written
     out = out or Path("reports") / p.study.name
     progress = None
     bar = None

@@ -46,7 +46,7 @@ from kmfbench.inputs import portable_name
 from kmfbench.robots import registry
 from kmfbench.studies.cells import CellOutput, histogram_quantiles
 from kmfbench.studies.executors import CellFailure, run_local, run_processes, run_ray
-from kmfbench.studies.plan import Plan, cell_points, check_kinematics
+from kmfbench.studies.plan import Plan, cell_points
 
 SHARDS_DIR = ".shards"  #: per-shard distance histograms (traces: summary), merged at the end
 
@@ -449,7 +449,6 @@ def execute(plan: Plan, out: Path, executor: str = "local", resume: bool = False
     ``meta["failed"]`` lists the cells that failed (after a retry on Ray); their errors are
     in ``failures.json`` and the report.
     """
-    check_kinematics(plan)
     done = prepare(plan, out, resume)
     shards = [s for c in plan.cells for s in c.shards()]
     todo = [s for s in shards if (s.cell.index, s.index) not in done]
