@@ -14,7 +14,7 @@ the independent joints (the chain rule through ``k``). A mimic joint's own limit
 used (the leader's are).
 
 **The default end effector** (``end_link``) and the links along the chain
-(:func:`chain_point`) come from the robot's structure
+(``chain_point``) come from the robot's structure
 (:class:`kmfbench.robots.structure.UrdfStructure`), read from the file without torch.
 """
 
@@ -36,7 +36,7 @@ from kmfbench.errors import KmfbenchError
 from kmfbench.robots import urdf as urdf_io
 from kmfbench.robots.structure import EndEffector, UrdfStructure
 
-__all__ = ["EndEffector", "Robot", "chain_point"]
+__all__ = ["EndEffector", "Robot"]
 
 _JOINT_TYPES = {"revolute": "revolute", "continuous": "revolute", "prismatic": "prismatic",
                 "fixed": "fixed"}
@@ -248,7 +248,3 @@ class Robot(UrdfStructure):
             out.append(full @ self._A)  # (B, 6, m): d q_full / d q = A
         return torch.stack(out, dim=1)
 
-
-def chain_point(robot: Robot, fraction: float) -> str:
-    """:meth:`UrdfStructure.chain_point` of ``robot``."""
-    return robot.chain_point(fraction)

@@ -31,7 +31,7 @@ if TYPE_CHECKING:
 
 ENTRY_POINTS = "kmfbench.worlds"  #: the entry-point group of users' worlds
 BUILTIN = {"kinematic": "kmfbench.worlds.kinematic:KinematicWorld", "physics": "kmfbench.worlds.physics:PhysicsWorld"}
-#: a built-in world's settings and check (as its class has them: tests/test_worlds.py)
+#: a built-in world's settings and check (as its class has them: tests/test_structure.py)
 _BUILTIN_SPEC = {"kinematic": (Settings, World.check),
                  "physics": (physics_settings.Settings, physics_settings.check)}
 

@@ -67,14 +67,13 @@ from typing import Any
 
 import mujoco
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, Field
 
 from kmfbench import inputs
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots.model import Robot
-from kmfbench.worlds.physics_settings import PhysicsSettings, settings_from  # noqa: F401 (re-exported)
+from kmfbench.worlds.physics_settings import STRICT, PhysicsSettings, settings_from  # noqa: F401 (re-exported)
 
-_STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
 _MIN_MASS = 1e-9  # kg: a moving body lighter than this gets min_link_mass
 PAYLOAD_BODY = "kmfbench_payload"
 # MuJoCo's own divergence checks (it resets the data and counts a warning)
@@ -83,7 +82,7 @@ _BAD = np.array([int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWa
 
 
 class _Inertia(BaseModel):
-    model_config = _STRICT
+    model_config = STRICT
     xx: float = Field(gt=0)
     yy: float = Field(gt=0)
     zz: float = Field(gt=0)
@@ -93,7 +92,7 @@ class _Inertia(BaseModel):
 
 
 class _LinkInertial(BaseModel):
-    model_config = _STRICT
+    model_config = STRICT
     mass: float = Field(gt=0, description="kg")
     com: tuple[float, float, float] = Field(description="centre of mass in the link frame, m")
     inertia: _Inertia = Field(description="kg m^2, about the centre of mass, axes of the link frame")
@@ -102,7 +101,7 @@ class _LinkInertial(BaseModel):
 class PhysicsFile(BaseModel):
     """``NAME.physics.yaml``: published inertial parameters of a robot's links."""
 
-    model_config = _STRICT
+    model_config = STRICT
     source: str
     links: dict[str, _LinkInertial]
 

@@ -41,9 +41,7 @@ class PhysicsWorld(World):
     check = staticmethod(check)
 
     def __init__(self, ep: Episodes, settings: Settings):
-        problem = check(ep.robot, None)
-        if problem is None and ep.change is not None:
-            problem = ("change", "the physics world has no robot changes (use world.pickup for a payload)")
+        problem = check(ep.robot, ep)  # the episodes' change stands for their task's
         if problem is not None:
             raise KmfbenchError(problem[1], field="world")
         self.ep, self.settings = ep, settings

@@ -11,7 +11,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from kmfbench import inputs
 from kmfbench.worlds.base import Settings as _Base
 
-_STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
+STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)  #: unknown keys, NaN and infinities are errors
 
 
 class PhysicsSettings(BaseModel):
@@ -20,7 +20,7 @@ class PhysicsSettings(BaseModel):
     Angles in rad, lengths in m; for a prismatic joint read N/m for N m/rad and m/s for
     rad/s."""
 
-    model_config = _STRICT
+    model_config = STRICT
 
     gravity: float = Field(9.81, ge=0, description="m/s^2, along -z of the world (the root link's frame)")
     kp: float = Field(2000.0, gt=0, description="servo stiffness, N m/rad")
@@ -66,7 +66,8 @@ class Settings(PhysicsSettings):
 
 
 def check(robot, task) -> tuple[str, str] | None:
-    """A reason the physics world cannot run ``task`` on ``robot`` (:meth:`World.check`)."""
+    """A reason the physics world cannot run ``task`` on ``robot`` (:meth:`World.check`; ``task``: a
+    study's task, or the episodes, whose ``change`` is the task's)."""
     if getattr(robot, "continuum", False):
         return "robot", "the physics world takes URDF robots (not continuum robots)"
     if task is not None and task.change is not None:
