@@ -68,7 +68,7 @@ def test_a_committed_report_comes_back_byte_for_byte_from_its_folder_alone(tmp_p
 
 def test_a_report_is_drawn_from_its_folder_without_the_planner_the_robots_or_the_controllers(tmp_path):
     """The report (the pose figure included: from poses.csv) needs the run's files only: it
-    imports neither the study's planning, nor the robot registry, nor any controller."""
+    imports neither the study's planning, nor the robot registry, nor any controller, nor torch."""
     import shutil
 
     folder = ROOT / "reports" / "adaptation"  # a robot that changes during its episodes
@@ -79,7 +79,25 @@ def test_a_report_is_drawn_from_its_folder_without_the_planner_the_robots_or_the
             shutil.copy(p, copy / p.name)
     code = f"from kmfbench import report\nreport.write_report({str(copy)!r})"
     assert loaded_after(code, ("kmfbench.studies.plan", "kmfbench.studies.build", "kmfbench.controllers",
-                               "kmfbench.robots", "pytorch_kinematics", "mujoco")) == []
+                               "kmfbench.robots", "pytorch_kinematics", "mujoco", "torch")) == []
     assert (copy / "poses.png").exists()
     assert (copy / "report.md").read_text() == (folder / "report.md").read_text().replace(
         "reports/adaptation", str(copy))
+
+
+def test_the_reports_rotation_matrices_are_the_kinematics_own():
+    """The pose figure's numpy rotation matrices (the report imports no torch) are, bit for bit,
+    kmfbench.dq's of the same quaternions: random ones, unnormalised ones and the identity."""
+    import numpy as np
+    import torch
+
+    from kmfbench import dq
+    from kmfbench.report.poses import quat_to_matrix
+
+    q = np.random.default_rng(0).normal(size=(500, 4))
+    q[:250] /= np.linalg.norm(q[:250], axis=1, keepdims=True)
+    q[0] = (1.0, 0.0, 0.0, 0.0)
+    R = quat_to_matrix(q)
+    assert np.array_equal(R, dq.quat_to_matrix(torch.tensor(q)).numpy())
+    assert np.array_equal(R[0], np.eye(3))
+    assert np.allclose(R @ np.swapaxes(R, 1, 2), np.eye(3), atol=1e-12)

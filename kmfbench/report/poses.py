@@ -15,9 +15,8 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import torch
 
-from kmfbench import contract, dq
+from kmfbench import contract
 from kmfbench.errors import KmfbenchError
 from kmfbench.report.loading import Run
 
@@ -42,6 +41,17 @@ class Pose:
     points_end: np.ndarray  #: (n, 3) where they ended
     targets: np.ndarray  #: (n, 4, 4) the targets' poses
 
+
+
+def quat_to_matrix(q: np.ndarray) -> np.ndarray:
+    """Quaternions (..., 4), w first, to rotation matrices (..., 3, 3) (:func:`kmfbench.dq.quat_to_matrix`
+    in numpy: the report needs no torch)."""
+    w, x, y, z = np.moveaxis(q, -1, 0)
+    two = 2.0 / (w * w + x * x + y * y + z * z)
+    return np.stack((1 - two * (y * y + z * z), two * (x * y - z * w), two * (x * z + y * w),
+                     two * (x * y + z * w), 1 - two * (x * x + z * z), two * (y * z - x * w),
+                     two * (x * z - y * w), two * (y * z + x * w), 1 - two * (x * x + y * y)),
+                    -1).reshape(q.shape[:-1] + (3, 3))
 
 def pick_cells(run: Run, cells: pd.DataFrame) -> list[int]:
     """The cells the figure shows (:data:`RULE`)."""
@@ -89,9 +99,8 @@ def poses(run: Run, cells: pd.DataFrame) -> list[Pose]:
         segments = [(index[p], index[c]) for c, p in zip(start["link"], start["parent"]) if p in index]
         xyz = ["x", "y", "z"]
         p_start, p_end = start[xyz].to_numpy(float), end[xyz].to_numpy(float)
-        quat = torch.tensor(target[["qw", "qx", "qy", "qz"]].to_numpy(float))
         T = np.zeros((len(target), 4, 4))
-        T[:, :3, :3] = dq.quat_to_matrix(quat).numpy()
+        T[:, :3, :3] = quat_to_matrix(target[["qw", "qx", "qy", "qz"]].to_numpy(float))
         T[:, :3, 3] = target[xyz].to_numpy(float)
         T[:, 3, 3] = 1.0
         pts = [index[p] for p in target["link"]]
