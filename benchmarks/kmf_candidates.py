@@ -14,6 +14,10 @@ candidate runs unchanged on
 - ``unbundled``: a 7-joint arm from a random DH table (seeded here, not shipped);
 - ``robustness``: kmf9's three points link_3, link_6, link_9 (the paper's robustness setting,
   ``reports/robustness-10k`` at ``--targets`` x 8 targets), sigma 0.03;
+- ``hyper-redundancy``: the snakes snake20 and snake50, the end effector and three points,
+  joints uniform in +-0.5 rad, sigma 0.03 (``reports/hyper-redundancy``'s 100 targets);
+- ``precision``: kmf9 and the Panda, the end effector and three points, sigma 0.003
+  (``reports/precision``'s 100 targets);
 - ``continuum``: tdcr2 and tdcr3, the end effector and three points, sigma 0.01;
 - ``nuisances``: the Panda's three points with a 10 % gain error, backlash 0.005 rad, 1 mm
   tracking noise, an unknown camera frame;
@@ -21,7 +25,8 @@ candidate runs unchanged on
   payload and 3 kg, sigma 0.01: the physics study's 200 targets.
 
 The targets are the bundled studies' (task ``random-targets``, study seed 0): the robustness
-setting's are robustness-10k's first, the physics setting's the physics study's.
+setting's are robustness-10k's first, the physics, hyper-redundancy and precision settings' those
+studies': their kmf and broyden episodes are checked against the committed reports' rows.
 
 Each setting is one study (budget 150, no traces) run by ``kmfbench.run`` on every core. Prints
 per setting and cell the success, the median steps (a failure counted at the budget) and the
@@ -46,6 +51,7 @@ import kmfbench
 
 #: label -> kmf parameter overrides; the preset itself runs as ``kmf``
 CANDIDATES: dict[str, dict] = {
+    "first=0.4,step=0.2": {"positions": {"first": 0.4}, "step": 0.2},
     "first=0.4,reexplore=0.1": {"positions": {"first": 0.4}, "explore": {"reexplore_threshold": 0.1}},
     "first=0.4,reexplore=0.1,step=0.2": {"positions": {"first": 0.4}, "explore": {"reexplore_threshold": 0.1},
                                          "step": 0.2},
@@ -84,6 +90,16 @@ def settings(targets: int, folder: Path) -> dict[str, dict]:
                        "tasks": [{"name": "random-targets", "control_points": ["link_3", "link_6", "link_9"],
                                   "targets": {"random": {"count": 8 * targets, "low": -1.0, "high": 1.0,
                                                          "seed": 0}}}]},
+        "hyper-redundancy": {"robots": ["snake20", "snake50"], "sigma": 0.03,
+                             "tasks": [{"name": "random-targets",
+                                        "targets": {"random": {"count": 100, "low": -0.5, "high": 0.5, "seed": 0}}}],
+                             "sweep": {"arrangement": {"path": "tasks[0].chain_fractions",
+                                                       "values": {"ee": [1.0], "3-points": THREE}}}},
+        "precision": {"robots": ["kmf9", "panda"], "sigma": 0.003,
+                      "tasks": [{"name": "random-targets",
+                                 "targets": {"random": {"count": 100, "low": -1.0, "high": 1.0, "seed": 0}}}],
+                      "sweep": {"arrangement": {"path": "tasks[0].chain_fractions",
+                                                "values": {"ee": [1.0], "3-points": THREE}}}},
         "continuum": {"robots": ["tdcr2", "tdcr3"], "sigma": 0.01,
                       "tasks": [{"name": "random-targets", "targets": random_targets}],
                       "sweep": {"arrangement": arrangements}},
@@ -116,6 +132,8 @@ def run_setting(name: str, body: dict, candidates: dict[str, dict], folder: Path
 COMMITTED = {
     "physics": ("reports/physics", lambda r: (r["sigma"] == 0.01) & r["payload"].isin(["0 kg", "3 kg"])),
     "robustness": ("reports/robustness-10k", lambda r: r["seed"] >= 0),
+    "hyper-redundancy": ("reports/hyper-redundancy", lambda r: r["seed"] >= 0),
+    "precision": ("reports/precision", lambda r: r["sigma"] == 0.003),
 }
 
 
@@ -125,8 +143,8 @@ def against_committed(name: str, df: pd.DataFrame) -> str | None:
     if name not in COMMITTED:
         return None
     folder, rows = COMMITTED[name]
-    path = Path(__file__).resolve().parents[1] / folder / "results.csv.gz"
-    old = pd.read_csv(path)
+    base = Path(__file__).resolve().parents[1] / folder
+    old = pd.read_csv(next(p for p in (base / "results.csv.gz", base / "results.csv") if p.exists()))
     old = old[rows(old) & old["controller"].isin(["kmf", "broyden"])]
     keys = ["controller", "robot", "seed"] + [c for c in ("arrangement", "payload") if c in df.columns]
     new = df[df["controller"].isin(["kmf", "broyden"])]

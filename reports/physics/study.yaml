@@ -62,8 +62,38 @@ notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (
   model takes 2 more control steps than broyden''s rank-one updates (the medians of
   the phases at
 
-  sigma 0.03: Panda 8 + 1 + 11 against 8 + 0 + 9). broyden reaches 84.5 % [83.5, 85.5]
-  at sigma
+  sigma 0.03: Panda 8 + 1 + 11 against 8 + 0 + 9). Those steps come from three of
+  kmf''s values,
+
+  chosen on kmf9 alone (`reports/kmf-ablation`), measured with `python
+
+  benchmarks/kmf_candidates.py` (`benchmarks/results/kmf-candidates-cpu.json`; its
+  kmf and broyden
+
+  episodes are this report''s): positions first until every point is within 0.2 m
+  of its target''s
+
+  position, the step of 0.15 and the re-exploration at a miss of 0.05. With `positions:
+  {first:
+
+  0.4}` and `step: 0.2` kmf''s median on these four cells (no payload and 3 kg) is
+  18 to 19 against
+
+  broyden''s 19 to 20, every target reached. No values measured there remove the gap
+  without a
+
+  cost elsewhere: with those two, kmf reaches 98 % of the Panda''s end-effector targets
+  (with no
+
+  payload, and on the kinematic world, against 100 %), and with three points on the
+  kinematic
+
+  Panda and iiwa14 its median (20 and 21) stays above broyden''s (19 and 19.5); a
+  re-exploration
+
+  threshold of 0.1 as well takes snake50''s three points from 96 to 93 % (`reports/hyper-redundancy`''s
+
+  targets). The preset is unchanged. broyden reaches 84.5 % [83.5, 85.5] at sigma
 
   0.01 (89.7 % at 0.03), 63 to 64.5 % of the Panda''s end-effector targets with every
   payload;
