@@ -6,6 +6,7 @@ import dataclasses
 import math
 import textwrap
 
+import numpy as np
 import pytest
 import torch
 
@@ -13,6 +14,7 @@ from kmfbench import controllers, dq, episode, seeding, worlds
 from kmfbench.checks import TOLERANCE, rows
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
+from kmfbench.worlds.mujoco_sim import ArmSim
 
 from .clirun import cli
 
@@ -388,6 +390,58 @@ def test_a_payload_picked_up_mid_episode_lowers_the_tool_after_that_step():
     assert (z["pickup"][2] < z["pickup"][1] - 3e-3).all()  # the command after it carries the payload
     assert ((z["none"][2] - z["none"][1]).abs() < 1e-4).all()  # without, it stays
     torch.testing.assert_close(z["pickup"][3], z["pickup"][2], rtol=0, atol=1e-4)
+
+
+def damaged_panda(step, B=2, **settings):
+    """Panda episodes whose link_5 (the forearm, 0.384 m from the elbow) grows by 20 % after
+    ``step`` commands: the same change a kinematic-world task makes."""
+    ep = panda_episodes(B, **settings)
+    return dataclasses.replace(ep, change=episode.Change(step=step, robot=ep.robot.modified({"link_5": 1.2})))
+
+
+def test_a_link_lengthened_mid_episode_settles_where_the_kinematic_world_puts_the_changed_arm():
+    """Gravity 0, stiff servos: before and after the forearm grows the settled poses are the
+    kinematic world's with the same change (within 1 mm), MuJoCo's own kinematics of its
+    changed model agree, and the tool moves by the forearm's growth at the change itself."""
+    ep = damaged_panda(2, B=3, gravity=0.0, kp=20000.0)
+    phys = worlds.build(ep)
+    kin = worlds.build(dataclasses.replace(ep, world="kinematic", world_settings={}))
+    cmds = panda_commands(3, 4)
+    for t, cmd in enumerate(cmds, start=1):
+        before = tool_position(phys)
+        q_before = phys.state().clone()
+        told = phys.actuate(cmd if t != 2 else torch.zeros_like(cmd), everyone(3))
+        kin.actuate(cmd if t != 2 else torch.zeros_like(cmd), everyone(3))
+        assert not phys.diverged().any() and not told.isnan().any()
+        assert (dq.translation(phys.poses()) - dq.translation(kin.poses())).norm(dim=-1).max() < 1e-3
+        assert (dq.dist(phys.poses(), kin.poses()) < 1e-3).all()
+        if t == 2:  # no command: the joints stay, the tool moves with the longer forearm
+            assert (phys.state() - q_before).abs().max() < 1e-4
+            assert ((tool_position(phys) - before).norm(dim=-1) > 0.05).all()
+    mj = phys.sim.link_positions("tool")  # MuJoCo's kinematics of the changed model
+    fk = ep.change.robot.fk_matrices(phys.state(), ["tool"])[:, 0, :3, 3].numpy()
+    assert abs(mj - fk).max() < 1e-9
+    intact = ArmSim(ep.robot, settings={"gravity": 0.0}).model.body("link_5").pos
+    assert np.linalg.norm(intact) > 0.3
+    np.testing.assert_allclose(phys.sim.model.body("link_5").pos, 1.2 * intact, rtol=0, atol=1e-12)
+
+
+def test_a_link_lengthened_under_gravity_changes_the_sag_and_leaves_the_nominal_model_alone():
+    """With gravity the changed arm settles again at the change (the tool drops, the joints
+    move under the new load) and the references' nominal model stays the original robot."""
+    cmds = [torch.zeros(2, 7, dtype=F64)] * 3
+    tool, q = {}, {}
+    for label, ep in (("damaged", damaged_panda(1)), ("intact", panda_episodes(2))):
+        world = worlds.build(ep)
+        tool[label], q[label] = [], []
+        for cmd in cmds:
+            world.actuate(cmd, everyone(2))
+            tool[label].append(tool_position(world))
+            q[label].append(world.state().clone())
+        assert world.model().robot is ep.robot  # nominal: the robot as it was
+    assert ((tool["damaged"][0] - tool["intact"][0]).norm(dim=-1) > 0.05).all()
+    assert ((q["damaged"][0] - q["intact"][0]).abs().max() > 1e-5)  # a longer forearm sags more
+    torch.testing.assert_close(q["damaged"][2], q["damaged"][1], rtol=0, atol=1e-4)  # at rest since
 
 
 def test_the_physics_world_gives_an_episode_the_same_result_alone_and_in_a_batch():

@@ -363,13 +363,9 @@ class ArmSim:
             self.physics_path = Path(physics_file)
         if self.physics_path is not None:
             physics = inputs.load(PhysicsFile, self.physics_path)
-        self._spec = _Spec(self.robot, joint_names, self.end_link, self.settings, physics,
-                           None if self.physics_path is None else str(self.physics_path))
-        self.mass_source: dict[str, str] = self._spec.mass_source
-        self.rod_default_links: list[str] = [n for n, v in self.mass_source.items() if v == "rod"]
-        self.min_mass_links: list[str] = list(self._spec.min_mass_links)
-        self.body_masses: dict[str, float] = {n: float(v[0]) for n, v in self._spec.inertials.items()}
-        self._models: OrderedDict[float, mujoco.MjModel] = OrderedDict()
+        self._physics = physics
+        self._use_spec(_Spec(self.robot, joint_names, self.end_link, self.settings, physics,
+                             None if self.physics_path is None else str(self.physics_path)))
         self._cache_size = max(1, int(model_cache))
         self._lock = threading.Lock()
         self.model = self._model_for(self.settings.payload)
@@ -389,6 +385,29 @@ class ArmSim:
         self.total_steps = np.zeros(0, np.int64)
 
     # ------------------------------------------------------------ models
+
+    def _use_spec(self, spec: _Spec) -> None:
+        self._spec = spec
+        self.mass_source: dict[str, str] = spec.mass_source
+        self.rod_default_links: list[str] = [n for n, v in self.mass_source.items() if v == "rod"]
+        self.min_mass_links: list[str] = list(spec.min_mass_links)
+        self.body_masses: dict[str, float] = {n: float(v[0]) for n, v in spec.inertials.items()}
+        self._models: OrderedDict[float, mujoco.MjModel] = OrderedDict()
+
+    def set_robot(self, robot: Robot) -> None:
+        """The arm's geometry from now on: ``robot``, a copy of this one with other joint
+        origins (:meth:`Robot.modified`: a link lengthened, a joint's zero turned), the
+        same joints and masses (a rod default follows the new lengths). Each episode's
+        MjData carries on under the new model, as after :meth:`set_payload`; the next
+        :meth:`command` settles the arm under it."""
+        if list(robot.joint_names) != list(self.robot.joint_names) or robot.link_names != self.robot.link_names:
+            raise KmfbenchError("a changed robot must keep the robot's joints and links", source=str(robot.path))
+        old = self.model
+        self._use_spec(_Spec(robot, self.joint_names, self.end_link, self.settings, self._physics,
+                             None if self.physics_path is None else str(self.physics_path)))
+        self.robot = robot
+        self.model = self._model_for(self.settings.payload)
+        assert (self.model.nq, self.model.nv, self.model.nu) == (old.nq, old.nv, old.nu)
 
     @property
     def mjcf(self) -> str:

@@ -5,8 +5,11 @@ what the controller is told); the arm then settles (:class:`~kmfbench.worlds.muj
 until every joint speed is below ``settle_speed`` or ``max_settle_time`` has passed) and
 the camera sees the settled poses: the kinematic forward kinematics of the joints where
 the arm came to rest, below its setpoints under gravity and its payload. ``pickup`` puts a
-payload on the end link after that many steps of every episode. An episode whose
-simulation diverges ends, failed (``end: diverged`` in results.csv).
+payload on the end link after that many steps of every episode, effective from the next
+command on. A task's ``change`` (a link lengthened, a joint's zero turned: damage) changes
+the arm in MuJoCo after that many steps: it settles at once, at the same setpoints, under its
+new geometry, and the camera sees the changed arm. An episode whose simulation diverges
+ends, failed (``end: diverged`` in results.csv).
 
 The references are handed the robot's kinematic model (no gravity, no payload, no servo):
 a model-based user's nominal model (``model_kind: nominal``), at the joints the encoders
@@ -41,7 +44,7 @@ class PhysicsWorld(World):
     check = staticmethod(check)
 
     def __init__(self, ep: Episodes, settings: Settings):
-        problem = check(ep.robot, ep)  # the episodes' change stands for their task's
+        problem = check(ep.robot, ep)
         if problem is not None:
             raise KmfbenchError(problem[1], field="world")
         self.ep, self.settings = ep, settings
@@ -51,11 +54,12 @@ class PhysicsWorld(World):
         q0 = ep.robot.check_joints(ep.q0).clone()
         self.setpoints = ep.robot.clamp(q0) if ep.limits else q0
         base = settings.model_dump(exclude={"pickup"})
-        self.sim = ArmSim(ep.robot, joint_names=ep.robot.joint_names, settings=PhysicsSettings(**base))
+        self.plant = ep.change.robot if ep.change is not None and ep.change.step == 0 else ep.robot  # the arm now
+        self.sim = ArmSim(self.plant, joint_names=ep.robot.joint_names, settings=PhysicsSettings(**base))
         self.q = self._tensor(self.sim.reset(self.setpoints.detach().cpu().numpy()))
         self._diverged = torch.zeros(len(ep.seeds), dtype=torch.bool)
         self.t = 0
-        self.true = self.robot.fk(self.q, self.points)
+        self.true = self.plant.fk(self.q, self.points)
 
     def _tensor(self, a: np.ndarray) -> Tensor:
         return torch.as_tensor(a, dtype=self.dtype, device=self.device)
@@ -88,12 +92,17 @@ class PhysicsWorld(World):
         self.setpoints = sp
         self.t += 1
         q, diverged = self.sim.command(sp.detach().cpu().numpy(), run.cpu().numpy())
+        ch = self.ep.change
+        if ch is not None and self.t == ch.step:  # the arm changes under its setpoints and settles again
+            self.sim.set_robot(ch.robot)
+            self.plant = ch.robot
+            q, diverged = self.sim.command(sp.detach().cpu().numpy(), run.cpu().numpy())
         self.q = self._tensor(q)
         self._diverged |= torch.as_tensor(diverged)
         pick = self.settings.pickup
         if pick is not None and self.t == pick.step:  # effective from the next command on
             self.sim.set_payload(np.full(len(self.ep.seeds), self.settings.payload + pick.payload))
-        self.true = self.robot.fk(self.q, self.points)
+        self.true = self.plant.fk(self.q, self.points)
         return told
 
     def diverged(self) -> Tensor:

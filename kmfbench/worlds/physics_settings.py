@@ -67,9 +67,7 @@ class Settings(PhysicsSettings):
 
 def check(robot, task) -> tuple[str, str] | None:
     """A reason the physics world cannot run ``task`` on ``robot`` (:meth:`World.check`; ``task``: a
-    study's task, or the episodes, whose ``change`` is the task's)."""
+    study's task, or the episodes)."""
     if getattr(robot, "continuum", False):
         return "robot", "the physics world takes URDF robots (not continuum robots)"
-    if task is not None and task.change is not None:
-        return "change", "the physics world has no robot changes (use world.pickup for a payload)"
     return None
