@@ -444,6 +444,23 @@ def test_a_link_lengthened_under_gravity_changes_the_sag_and_leaves_the_nominal_
     torch.testing.assert_close(q["damaged"][2], q["damaged"][1], rtol=0, atol=1e-4)  # at rest since
 
 
+def test_a_damaged_arm_gives_an_episode_the_same_result_alone_and_in_a_batch():
+    robot = registry.load("panda")
+    home = robot.clamp(torch.tensor([PANDA_HOME], dtype=F64))
+    g = torch.Generator().manual_seed(4)
+    q_t = robot.clamp(home + 0.4 * (2 * torch.rand(3, 7, generator=g, dtype=F64) - 1))
+    ep = panda_episodes(3, q_targets=q_t, budget=14)
+    changed = ep.robot.modified({"link_5": 1.2})
+    ep = dataclasses.replace(ep, change=episode.Change(step=3, robot=changed),
+                             targets=changed.fk(q_t, PANDA_POINTS))
+    batch = episode.run(rows(ep, [1, 2, 0]), controllers.make("kmf"))
+    assert (batch.steps > 3).all()
+    for i, b in enumerate([1, 2, 0]):
+        alone = episode.run(rows(ep, [b]), controllers.make("kmf"))
+        assert int(alone.steps[0]) == int(batch.steps[i]) and bool(alone.success[0]) == bool(batch.success[i])
+        torch.testing.assert_close(alone.trace_q[0], batch.trace_q[i], rtol=0, atol=0, equal_nan=True)
+
+
 def test_the_physics_world_gives_an_episode_the_same_result_alone_and_in_a_batch():
     robot = registry.load("panda")
     home = robot.clamp(torch.tensor([PANDA_HOME], dtype=F64))
