@@ -1,0 +1,302 @@
+name: physics-damage
+description: 'Damage in the physics world: a link grows by 20 % in the middle of an
+  episode, after 10 steps, or before the first: the Panda''s forearm (the origin of
+  link_5: 0.384 m along, 0.0825 m across), the iiwa14''s (link_5_q: 0.4 m) and kmf9''s
+  link_5 (0.05 m). The arm, in MuJoCo under gravity on position servos of finite gain
+  (the physics world''s defaults, no payload), settles again under its new geometry
+  at its setpoints; the camera sees the changed arm. The Panda, the iiwa14 and kmf9
+  with three points along the chain; 100 random targets per cell (joints uniform in
+  +-1 rad within the limits, poses of the changed arm where it changes; kmf-paper
+  and screws the first 30), sigma 0.01, budget 150. The references plan on the kinematic
+  model of the intact arm (nominal).
+
+  '
+notes: '**kmf reaches every target, damaged or not**: 900 of 900 (the 600 of the changed
+  arms: 100 %
+
+  [99.4, 100]), in a median 24 to 25 steps on the Panda and the iiwa14 and 28 to 29.5
+  on kmf9.
+
+  After the link grows at step 10 it reaches all 300 episodes still running in a median
+  17
+
+  more steps; from the start it needs the intact arm''s steps (24, 24 and 28.5 against
+  24, 24
+
+  and 29.5): it learns the arm it has, from its own moves.
+
+
+  **The nominal oracle falls on the damaged iiwa14**: it reaches 494 of the 600 changed-arm
+
+  targets (82.3 % [79.1, 85.2]; every intact one), 50 and 48 % on the iiwa14, whose
+  forearm
+
+  grows by 8 cm, 96 and 100 % on the Panda, 100 % on kmf9 (whose link grows by 1 cm).
+  It
+
+  moves the joints to the solution of the intact arm''s model, where the longer forearm
+  leaves
+
+  the points 10 to 11 mm and 1.6 to 1.8 degrees off (DQdist 0.014 to 0.016), and stays
+  there:
+
+  its switch to its camera servo waits until the joints are within 1e-12 rad of that
+  solution,
+
+  and joints on soft servos settle 1e-5 to 1e-4 rad from it (measured on one of the
+  iiwa14''s
+
+  failures).
+
+  In the kinematic world the joints land on the solution exactly and it servos on;
+  here the
+
+  model''s error and that test together cost it the targets. oracle-servo, the same
+  nominal
+
+  model in a servo at every step, reaches 593 of 600 (98.8 % [97.6, 99.4]); its failures
+  are
+
+  kmf9''s, 3 to 4 per cell (3 on the intact arm), stalled 173 to 181 mm off (DQdist
+  0.09 to 0.10).
+
+
+  **broyden** reaches 95.0 % [93.0, 96.5] of the changed arms'' targets (95.7 % of
+  the intact
+
+  ones). Its failures spend the budget from targets that start farther (median DQdist
+  0.88 to
+
+  1.27 against 0.68 to 0.79 for its successes), stalled at DQdist 0.29 on the changed
+  Panda
+
+  (129 to 142 mm, 32 degrees off), 0.06 to 0.17 on the iiwa14 and 0.09 on kmf9 (about
+  180 mm,
+
+  2 to 3 degrees).
+
+
+  **screws** (30 targets per cell) reaches 91.7 % [86.7, 94.9] of the changed arms''
+  targets
+
+  (93.3 % intact); its failures (the iiwa14''s 6 to 7 per cell, 6 intact, and one
+  per changed
+
+  Panda cell) spend the budget held at a wrong orientation, 162 to 171 degrees off
+  (the intact
+
+  iiwa14''s 132), the iiwa14''s from the start 40 degrees. **kmf-paper** reaches 37.8
+  % (45.6 % intact), its
+
+  failures just outside sigma (DQdist 0.02 to 0.07) after a mean 86 to 94 exploration
+  steps.
+
+
+  Regenerate: `kmfbench run physics-damage` (about 6 minutes on two cores: 4,140 episodes).
+
+  '
+seed: 0
+robots:
+- panda
+controllers:
+- name: kmf
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    discovery: auto
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: 3
+      neighbours: recent
+      kernel: null
+      min_observations: 1
+      combine: fused
+      fused_loss: squares
+      averaging: null
+    fit:
+      lbfgs_iters: 5
+      proximal: 3.0
+      ridge: 0.01
+      ridge_min: 0.0001
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.05
+      steps: rank
+      kind: orthogonal
+      reexplore_steps: 1
+      reexplore_threshold: 0.05
+      excite: 0.02
+      excite_taper: 0.15
+      discovery_delta: null
+    positions:
+      first: 0.2
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.01
+      scale: rank
+      posture: 0.02
+      posture_taper: 0.15
+    escape:
+      distance: 0.8
+  sealed: false
+- name: kmf-paper
+  params:
+    step: 0.1
+    interpolation: decoupled
+    max_action: 0.2
+    discovery: move
+    model:
+      k: 4
+      k_over_actuators: null
+      k_over_rank: null
+      neighbours: pose
+      kernel: null
+      min_observations: null
+      combine: averaged
+      fused_loss: null
+      averaging: null
+    fit:
+      lbfgs_iters: 20
+      proximal: 0.0
+      ridge: 0.01
+      ridge_min: null
+      ridge_good: 0.3
+      ridge_bad: 0.6
+    explore:
+      delta: 0.02
+      steps: 2
+      kind: random
+      reexplore_steps: 2
+      reexplore_threshold: 0.005
+      excite: 0.0
+      excite_taper: null
+      discovery_delta: null
+    positions:
+      first: null
+      patience: 4
+      ridge: 1.0
+    damping:
+      action: 0.0
+      scale: actuators
+      posture: 0.0
+      posture_taper: null
+    escape:
+      distance: null
+  episodes: 30
+  sealed: false
+- name: screws
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    delta: 0.05
+    plan: true
+    reidentify: 1
+  episodes: 30
+  sealed: false
+- name: broyden
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    damping: 0.1
+    position_first: null
+    position_patience: 4
+    probe: 0.02
+    alpha: 1.0
+  sealed: false
+- name: oracle
+  params:
+    restarts: 8
+    iterations: 30
+    tolerance: 1.0e-06
+    max_action: 0.2
+    step: 0.15
+    damping: 0.2
+  sealed: false
+- name: oracle-servo
+  params:
+    step: 0.15
+    interpolation: decoupled
+    max_action: 0.2
+    damping: 0.2
+    position_first: null
+    position_patience: 4
+    feedback: camera
+  sealed: false
+tasks:
+- name: intact
+  chain_fractions:
+  - 0.34
+  - 0.67
+  - 1.0
+  targets:
+    random:
+      count: 100
+      seed: 0
+- name: lengthened-at-10
+  chain_fractions:
+  - 0.34
+  - 0.67
+  - 1.0
+  targets:
+    random:
+      count: 100
+      seed: 0
+  change:
+    step: 10
+    scale:
+      link_5: 1.2
+    offset: {}
+- name: lengthened-from-start
+  chain_fractions:
+  - 0.34
+  - 0.67
+  - 1.0
+  targets:
+    random:
+      count: 100
+      seed: 0
+  change:
+    step: 0
+    scale:
+      link_5: 1.2
+    offset: {}
+seeds: 1
+budget: 150
+sigma: 0.01
+noise:
+  mm: 0.0
+  deg: 0.0
+world:
+  name: physics
+actuation:
+  gain_error: 0.0
+  noise: 0.0
+  backlash: 0.0
+camera: world
+actuators: listed
+limits: auto
+sweep:
+  arm:
+    values:
+      panda: {}
+      iiwa14:
+        robots:
+        - iiwa14
+        tasks[1].change.scale:
+          link_5_q: 1.2
+        tasks[2].change.scale:
+          link_5_q: 1.2
+      kmf9:
+        robots:
+        - kmf9
+reference: []
+device: auto
+dtype: float64
+traces: summary
+shard_size: 2500
