@@ -14,7 +14,7 @@ from kmfbench.robots.model import Robot
 from kmfbench.robots.structure import UrdfStructure
 from kmfbench.worlds.base import World
 
-from .clirun import loaded_after
+from .clirun import cli, loaded_after
 from .test_urdf_mimic import ROLL_CHAINED, _arm, _joint, _urdf
 
 runner = CliRunner()
@@ -100,3 +100,23 @@ def test_a_built_in_worlds_settings_and_check_are_its_classs(name):
     settings, check = worlds.spec(name)
     assert settings is cls.Settings
     assert check == cls.check or (cls.check.__func__ is World.check.__func__ and check.__func__ is World.check.__func__)
+
+
+def test_a_change_that_scales_a_zero_length_origin_is_refused_with_the_link_that_has_the_length(tmp_path):
+    """In a standard-DH URDF the offset d of a row sits in the revolute joint's origin (child
+    link_i_q), the length a in the fixed joint's (child link_i): the iiwa14's link_5 has no
+    length of its own (its forearm, d5 = 0.4 m, leads to link_5_q), kmf9's link_5 has a = 0.05 m."""
+    from kmfbench.errors import KmfbenchError
+
+    iiwa = registry.structure("iiwa14")
+    with pytest.raises(KmfbenchError, match="scaling 'link_5' changes nothing.*scale 'link_5_q'"):
+        iiwa.check_change({"link_5": 1.2}, None)
+    iiwa.check_change({"link_5_q": 1.2}, None)
+    registry.structure("kmf9").check_change({"link_5": 2.0}, None)
+    registry.structure("panda").check_change({"link_5": 1.2}, None)
+    study = tmp_path / "zero.yaml"
+    study.write_text("name: zero\nrobots: [iiwa14]\ncontrollers: [{name: kmf}]\ntasks:\n  - name: t\n"
+                     "    targets: {random: {count: 2, seed: 0}}\n    change: {step: 3, scale: {link_5: 1.2}}\n")
+    code, out, err = cli("validate", study)
+    assert code == 2 and "\n" not in err.strip() and "Traceback" not in err
+    assert err.strip().startswith(f"error: {study}: tasks[0].change: ") and "link_5_q" in err

@@ -105,6 +105,18 @@ class _Joint:
     parent: str
     child: str
     mimic: tuple[str, float, float] | None  #: (leader, multiplier, offset)
+    length: float = math.nan  #: the length of its origin's translation (m; nan: unread)
+
+
+def _origin_length(el) -> float:
+    origin = el.find("origin")
+    xyz = origin.get("xyz") if origin is not None else None
+    if xyz is None:
+        return 0.0
+    try:
+        return math.sqrt(sum(float(v) ** 2 for v in xyz.split()))
+    except ValueError:
+        return math.nan
 
 
 def _joints(root) -> list[_Joint]:
@@ -116,7 +128,7 @@ def _joints(root) -> list[_Joint]:
             mult, off = m.get("multiplier"), m.get("offset")
             mimic = (m.get("joint"), 1.0 if mult is None else float(mult), 0.0 if off is None else float(off))
         out.append(_Joint(el.get("name"), el.get("type"), el.find("parent").get("link"),
-                          el.find("child").get("link"), mimic))
+                          el.find("child").get("link"), mimic, _origin_length(el)))
     return out
 
 
@@ -269,11 +281,22 @@ class UrdfStructure(Structure):
         return path[movable[j] - 1]
 
     def check_change(self, scale: dict[str, float] | None, offset: dict[str, float] | None) -> None:
-        """``scale`` names links that a joint leads to, ``offset`` movable joints."""
+        """``scale`` names links that a joint leads to by an origin of some length (scaling a
+        zero-length origin would change nothing), ``offset`` movable joints."""
         for link in scale or {}:
             if link not in self._parent_of:
                 raise KmfbenchError(f"unknown link '{link}' ({self.name} has {self.describe_links()})"
                                     + did_you_mean(link, list(self._parent_of)))
+            joint = self._parent_of[link]
+            if joint.length == 0.0:
+                above, hint = joint.parent, ""
+                while above in self._parent_of:  # the nearest origin above it that has a length
+                    if self._parent_of[above].length != 0.0:
+                        hint = f" (scale '{above}': the origin that leads to it has the length)"
+                        break
+                    above = self._parent_of[above].parent
+                raise KmfbenchError(f"scaling '{link}' changes nothing: the origin of joint '{joint.name}' "
+                                    f"that leads to it has no length{hint}")
         for name in offset or {}:
             if self._joint_types.get(name, "fixed") == "fixed":
                 raise KmfbenchError(f"unknown joint '{name}' ({self.name} has {', '.join(self.joint_names)})"
