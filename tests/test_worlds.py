@@ -461,6 +461,28 @@ def test_a_damaged_arm_gives_an_episode_the_same_result_alone_and_in_a_batch():
         torch.testing.assert_close(alone.trace_q[0], batch.trace_q[i], rtol=0, atol=0, equal_nan=True)
 
 
+def test_the_nominal_oracle_servos_on_from_its_solution_on_a_damaged_arm_on_soft_servos(monkeypatch):
+    """The iiwa14's forearm (link_5_q, 0.4 m) 20 % longer from the start: the intact model's
+    inverse kinematics leaves the three points outside sigma, and the joints on soft servos
+    settle 1e-5 to 1e-4 rad from that solution. The oracle counts itself arrived within
+    planner.ARRIVED and servos on the camera's poses to the targets; with an arrival test of
+    1e-12 rad it never does, and 4 of these 6 episodes spend the budget."""
+    from kmfbench.controllers import planner
+
+    robot = registry.load("iiwa14")
+    points = ["link_2", "link_5", "link_7"]
+    q_t = robot.clamp(2 * torch.rand(6, 7, generator=torch.Generator().manual_seed(0), dtype=F64) - 1)
+    changed = robot.modified({"link_5_q": 1.2})
+    ep = episode.Episodes(robot=robot, points=points, q0=robot.clamp(torch.zeros(6, 7, dtype=F64)),
+                          targets=changed.fk(q_t, points), seeds=list(range(6)), budget=30, sigma=0.01,
+                          world="physics", world_settings={}, change=episode.Change(0, changed))
+    res = episode.run(ep, controllers.make("oracle"))
+    assert bool(res.success.all()) and int(res.steps.max()) <= 8, res.steps.tolist()
+    monkeypatch.setattr(planner, "ARRIVED", 1e-12)
+    exact = episode.run(ep, controllers.make("oracle"))
+    assert int((~exact.success).sum()) == 4 and (exact.steps[~exact.success] == 30).all()
+
+
 def test_the_physics_world_gives_an_episode_the_same_result_alone_and_in_a_batch():
     robot = registry.load("panda")
     home = robot.clamp(torch.tensor([PANDA_HOME], dtype=F64))

@@ -13,8 +13,8 @@ within ``tolerance`` (DQdist, every point), it takes the one nearest the start (
 largest joint move smallest: the fewest steps; of equals, the earliest); if none does,
 the one with the smallest error. It then moves along
 the straight line in joint space to that solution, at most ``max_action`` per joint per
-step. Arrived and not within sigma (a tracking error, a model unlike the robot), it
-steps as the damped-least-squares servo does.
+step. Arrived (every joint within :data:`ARRIVED` of the solution) and not within sigma (a
+tracking error, a model unlike the robot), it steps as the damped-least-squares servo does.
 
 Its step count is the floor the other controllers are compared against: with the robot's
 model, a target is reached in ``ceil(max_j |q*_j - q0_j| / max_action)`` steps.
@@ -32,6 +32,11 @@ from kmfbench.controllers.dls import dls_step, stacked_error
 from kmfbench.controllers.params import PlannerParams
 
 Tensor = torch.Tensor
+
+#: the joint move (rad, or m) within which the planner counts itself arrived at its solution: a
+#: kinematic world's joints land on it exactly, joints on soft servos settle 1e-5 to 1e-4 rad
+#: from their setpoints (the physics world) and would never arrive at a tighter test
+ARRIVED = 1e-3
 
 
 def solve_ik(model, targets: Tensor, q0: Tensor, iterations: int, points: Tensor | None = None
@@ -134,7 +139,7 @@ class Planner(Controller):
         p: PlannerParams = self.params
         move = self.goal - self.model.joints()
         cmd = move * action_scale(move, p.max_action).unsqueeze(-1)  # the straight line, bounded
-        arrived = move.abs().amax(-1) < 1e-12
+        arrived = move.abs().amax(-1) < ARRIVED
         if (arrived & active).any():  # at the solution and not within sigma: servo
             rows = torch.nonzero(arrived & active).squeeze(-1)
             J = self.model.jacobian()[rows].flatten(1, 2)
