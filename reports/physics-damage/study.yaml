@@ -26,36 +26,31 @@ notes: '**kmf reaches every target, damaged or not**: 900 of 900 (the 600 of the
   and 29.5): it learns the arm it has, from its own moves.
 
 
-  **The nominal oracle falls on the damaged iiwa14**: it reaches 494 of the 600 changed-arm
+  **The nominal oracle servos its way there**: it plans on the intact arm''s kinematic
+  model,
 
-  targets (82.3 % [79.1, 85.2]; every intact one), 50 and 48 % on the iiwa14, whose
-  forearm
+  moves the joints to that model''s solution, where the longer link leaves the points
+  off (on
 
-  grows by 8 cm, 96 and 100 % on the Panda, 100 % on kmf9 (whose link grows by 1 cm).
-  It
+  the iiwa14, whose forearm grows by 8 cm, 10 to 11 mm and 1.6 to 1.8 degrees: DQdist
+  0.014 to
 
-  moves the joints to the solution of the intact arm''s model, where the longer forearm
-  leaves
+  0.016, outside sigma), and from there servos on the camera''s poses: 599 of the
+  600
 
-  the points 10 to 11 mm and 1.6 to 1.8 degrees off (DQdist 0.014 to 0.016), and stays
-  there:
+  changed-arm targets (99.8 % [99.1, 100]) in a median 5 steps, the iiwa14''s 6 from
+  the start and
 
-  its switch to its camera servo waits until the joints are within 1e-12 rad of that
-  solution,
+  12 with the change at step 10 (the Panda''s 10: before the change its three points
+  are no pose
 
-  and joints on soft servos settle 1e-5 to 1e-4 rad from it (measured on one of the
-  iiwa14''s
+  of the intact arm). Its one failure (the iiwa14, change at step 10) ends 1.5 mm
+  and 1.7
 
-  failures).
+  degrees off (DQdist 0.015). oracle-servo, the same nominal model in a servo at every
+  step,
 
-  In the kinematic world the joints land on the solution exactly and it servos on;
-  here the
-
-  model''s error and that test together cost it the targets. oracle-servo, the same
-  nominal
-
-  model in a servo at every step, reaches 593 of 600 (98.8 % [97.6, 99.4]); its failures
-  are
+  reaches 593 of 600 (98.8 % [97.6, 99.4]); its failures are
 
   kmf9''s, 3 to 4 per cell (3 on the intact arm), stalled 173 to 181 mm off (DQdist
   0.09 to 0.10).
@@ -86,13 +81,25 @@ notes: '**kmf reaches every target, damaged or not**: 900 of 900 (the 600 of the
   (the intact
 
   iiwa14''s 132), the iiwa14''s from the start 40 degrees. **kmf-paper** reaches 37.8
-  % (45.6 % intact), its
+  % (45.6 %
 
-  failures just outside sigma (DQdist 0.02 to 0.07) after a mean 86 to 94 exploration
-  steps.
+  intact), its failures just outside sigma (DQdist 0.02 to 0.07) after a mean 86 to
+  94 exploration steps.
 
 
   Regenerate: `kmfbench run physics-damage` (about 6 minutes on two cores: 4,140 episodes).
+
+
+  Moved since the previous run: the oracle counts itself arrived at its solution within
+  1e-3
+
+  rad; it waited for 1e-12 rad, which joints on soft servos (settling 1e-5 to 1e-4
+  rad from their
+
+  setpoints) never meet, and stayed at the intact model''s solution: 82.3 % of the
+  changed arms''
+
+  targets, 50 and 48 % on the iiwa14. Only oracle episodes moved (238 of the 4,140).
 
   '
 seed: 0

@@ -110,10 +110,13 @@ notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (
   payload) and reaches all 4,800 targets at each sigma (100 % [99.9, 100]) in a median
   5 steps
 
-  (6 in one cell): arrived where the nominal model puts the target, it servos on the
-  camera''s
+  (6 in one cell): on its way to where the nominal model puts the target it commands
+  the
 
-  poses and ends a median 0.6 mm off; the sag under 2000 N m/rad servos (a few millimetres
+  joints'' remaining gap to that solution at each step (the setpoints step past it
+  by the sag)
+
+  and ends a median 0.6 mm off; the sag under 2000 N m/rad servos (a few millimetres
   to
 
   centimetres) is within those steps'' reach, and the nominal model''s error costs

@@ -45,8 +45,9 @@ notes: |
 
   **The nominal references do not fall**: oracle plans on the kinematic model (no gravity, no
   payload) and reaches all 4,800 targets at each sigma (100 % [99.9, 100]) in a median 5 steps
-  (6 in one cell): arrived where the nominal model puts the target, it servos on the camera's
-  poses and ends a median 0.6 mm off; the sag under 2000 N m/rad servos (a few millimetres to
+  (6 in one cell): on its way to where the nominal model puts the target it commands the
+  joints' remaining gap to that solution at each step (the setpoints step past it by the sag)
+  and ends a median 0.6 mm off; the sag under 2000 N m/rad servos (a few millimetres to
   centimetres) is within those steps' reach, and the nominal model's error costs steps, not
   targets. oracle-servo reaches 99.2 % [98.9, 99.4] at sigma 0.01 (40 failures, half of them with
   three points on kmf9, starting far: median DQdist 1.35 against 0.70, ending 92 mm off).
