@@ -48,6 +48,7 @@ import pandas as pd
 import yaml
 
 import kmfbench
+from kmfbench.report.loading import found
 
 #: label -> kmf parameter overrides; the preset itself runs as ``kmf``
 CANDIDATES: dict[str, dict] = {
@@ -125,7 +126,7 @@ def run_setting(name: str, body: dict, candidates: dict[str, dict], folder: Path
     path = folder / f"{name}.yaml"
     path.write_text(yaml.safe_dump(study, sort_keys=False))
     out = kmfbench.run(str(path), out=folder / name, executor="processes")
-    return pd.read_csv(out / "results.csv.gz" if (out / "results.csv.gz").exists() else out / "results.csv")
+    return pd.read_csv(found(out, "results.csv"))
 
 
 #: settings whose kmf and broyden episodes are a committed report's: (report, its rows that are these)
@@ -143,8 +144,7 @@ def against_committed(name: str, df: pd.DataFrame) -> str | None:
     if name not in COMMITTED:
         return None
     folder, rows = COMMITTED[name]
-    base = Path(__file__).resolve().parents[1] / folder
-    old = pd.read_csv(next(p for p in (base / "results.csv.gz", base / "results.csv") if p.exists()))
+    old = pd.read_csv(found(Path(__file__).resolve().parents[1] / folder, "results.csv"))
     old = old[rows(old) & old["controller"].isin(["kmf", "broyden"])]
     keys = ["controller", "robot", "seed"] + [c for c in ("arrangement", "payload") if c in df.columns]
     new = df[df["controller"].isin(["kmf", "broyden"])]

@@ -42,7 +42,6 @@ class Pose:
     targets: np.ndarray  #: (n, 4, 4) the targets' poses
 
 
-
 def quat_to_matrix(q: np.ndarray) -> np.ndarray:
     """Quaternions (..., 4), w first, to rotation matrices (..., 3, 3) (:func:`kmfbench.dq.quat_to_matrix`
     in numpy: the report needs no torch)."""
@@ -52,6 +51,7 @@ def quat_to_matrix(q: np.ndarray) -> np.ndarray:
                      two * (x * y + z * w), 1 - two * (x * x + z * z), two * (y * z - x * w),
                      two * (x * z - y * w), two * (y * z + x * w), 1 - two * (x * x + y * y)),
                     -1).reshape(q.shape[:-1] + (3, 3))
+
 
 def pick_cells(run: Run, cells: pd.DataFrame) -> list[int]:
     """The cells the figure shows (:data:`RULE`)."""

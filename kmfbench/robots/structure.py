@@ -105,7 +105,7 @@ class _Joint:
     parent: str
     child: str
     mimic: tuple[str, float, float] | None  #: (leader, multiplier, offset)
-    length: float = math.nan  #: the length of its origin's translation (m; nan: unread)
+    length: float  #: the length of its origin's translation (m; nan: unreadable)
 
 
 def _origin_length(el) -> float:

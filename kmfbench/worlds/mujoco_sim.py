@@ -364,8 +364,7 @@ class ArmSim:
         if self.physics_path is not None:
             physics = inputs.load(PhysicsFile, self.physics_path)
         self._physics = physics
-        self._use_spec(_Spec(self.robot, joint_names, self.end_link, self.settings, physics,
-                             None if self.physics_path is None else str(self.physics_path)))
+        self._use_spec(self.robot)
         self._cache_size = max(1, int(model_cache))
         self._lock = threading.Lock()
         self.model = self._model_for(self.settings.payload)
@@ -386,8 +385,10 @@ class ArmSim:
 
     # ------------------------------------------------------------ models
 
-    def _use_spec(self, spec: _Spec) -> None:
-        self._spec = spec
+    def _use_spec(self, robot: Robot) -> None:
+        """The MJCF of ``robot`` (this arm's joints, settings and physics file) from now on."""
+        self._spec = spec = _Spec(robot, self.joint_names, self.end_link, self.settings, self._physics,
+                                  None if self.physics_path is None else str(self.physics_path))
         self.mass_source: dict[str, str] = spec.mass_source
         self.rod_default_links: list[str] = [n for n, v in self.mass_source.items() if v == "rod"]
         self.min_mass_links: list[str] = list(spec.min_mass_links)
@@ -403,8 +404,7 @@ class ArmSim:
         if list(robot.joint_names) != list(self.robot.joint_names) or robot.link_names != self.robot.link_names:
             raise KmfbenchError("a changed robot must keep the robot's joints and links", source=str(robot.path))
         old = self.model
-        self._use_spec(_Spec(robot, self.joint_names, self.end_link, self.settings, self._physics,
-                             None if self.physics_path is None else str(self.physics_path)))
+        self._use_spec(robot)
         self.robot = robot
         self.model = self._model_for(self.settings.payload)
         assert (self.model.nq, self.model.nv, self.model.nu) == (old.nq, old.nv, old.nu)

@@ -91,12 +91,13 @@ class PhysicsWorld(World):
         told = (sp - self.setpoints)[:, self.enabled]
         self.setpoints = sp
         self.t += 1
-        q, diverged = self.sim.command(sp.detach().cpu().numpy(), run.cpu().numpy())
+        sp_np, run_np = sp.detach().cpu().numpy(), run.cpu().numpy()
+        q, diverged = self.sim.command(sp_np, run_np)
         ch = self.ep.change
         if ch is not None and self.t == ch.step:  # the arm changes under its setpoints and settles again
             self.sim.set_robot(ch.robot)
             self.plant = ch.robot
-            q, diverged = self.sim.command(sp.detach().cpu().numpy(), run.cpu().numpy())
+            q, diverged = self.sim.command(sp_np, run_np)
         self.q = self._tensor(q)
         self._diverged |= torch.as_tensor(diverged)
         pick = self.settings.pickup
