@@ -6,8 +6,8 @@ description: >
   (link masses from franka_description, the identified parameters of Gaz et al., RA-L 2019),
   the iiwa14 (Drake's model) and kmf9 (no masses in its URDF: the stated rod default, 2 kg/m),
   with the end effector and three points along the chain; 200 random targets per cell (joints
-  uniform in +-1 rad within the limits; kmf-paper and screws the first 30), sigma 0.03 and 0.01,
-  budget 150. The references plan on the kinematic model (nominal: no gravity, no payload).
+  uniform in +-1 rad within the limits), sigma 0.03 and 0.01, budget 150. The references plan on
+  the kinematic model (nominal: no gravity, no payload).
 notes: |
   **kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (about 2 cm or 1.1
   degrees; the goal: at least 95 %), 4,795 of 4,800 in all, and every one at sigma 0.03: on the
@@ -71,8 +71,8 @@ seed: 0
 robots: [panda, iiwa14, kmf9]
 controllers:
   - {name: kmf}
-  - {name: kmf-paper, episodes: 30}
-  - {name: screws, episodes: 30}
+  - {name: kmf-paper}
+  - {name: screws}
   - {name: broyden}
   - {name: oracle}
   - {name: oracle-servo}
