@@ -6,9 +6,8 @@ description: 'Arms in MuJoCo (the physics world): gravity, position servos of fi
   identified parameters of Gaz et al., RA-L 2019), the iiwa14 (Drake''s model) and
   kmf9 (no masses in its URDF: the stated rod default, 2 kg/m), with the end effector
   and three points along the chain; 200 random targets per cell (joints uniform in
-  +-1 rad within the limits; kmf-paper and screws the first 30), sigma 0.03 and 0.01,
-  budget 150. The references plan on the kinematic model (nominal: no gravity, no
-  payload).
+  +-1 rad within the limits), sigma 0.03 and 0.01, budget 150. The references plan
+  on the kinematic model (nominal: no gravity, no payload).
 
   '
 notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (about
@@ -129,22 +128,37 @@ notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (
   off).
 
 
-  **screws** reaches 94.6 % [92.7, 96.0] of its 720 episodes at sigma 0.01 (30 per
-  cell), every
+  **screws** reaches 95.2 % [94.6, 95.8] at sigma 0.01 (95.6 % at 0.03) in a median
+  15 steps.
 
-  failure with three points (the iiwa14 21, the Panda 10, kmf9 8 of 120 each), after
-  its moves
+  224 of its 229 failures at sigma 0.01 are with three points: the iiwa14''s 144 of
+  800 (79 to 84 %
 
-  and plans, spending the budget a median 113 mm and 128 degrees off: held at an orientation
-  far
+  per cell), the Panda''s 41 and kmf9''s 39; after its moves and plans they spend
+  the budget a
 
-  from the target''s. **kmf-paper** (the paper as printed) reaches 33.1 % [29.7, 36.6]
-  at sigma
+  median 49 mm and 129 degrees off: held at an orientation far from the target''s.
+  With the end
 
-  0.01 and 67.1 % at 0.03; its failures spend the budget just outside sigma (median
-  DQdist
+  effector two targets fail: the Panda''s target 63 with 1 kg, 3 kg and 3 kg picked
+  up (105 to 129
 
-  0.035) after a mean 56 exploration steps.
+  mm and 39 to 51 degrees off; reached with no payload) and kmf9''s target 138 with
+  no payload and
+
+  with 3 kg picked up (111 mm and 14 degrees off; reached with 1 and 3 kg). **kmf-paper**
+  (the
+
+  paper as printed) reaches 31.5 % [30.2, 32.9] at sigma 0.01 (65.4 % at 0.03), from
+  3.5 to 4 % of
+
+  kmf9''s three-point targets to 54 % in its best cell (the iiwa14''s three points
+  with 3 kg); its
+
+  failures spend the budget just outside sigma (median DQdist 0.036) after a mean
+  58 exploration
+
+  steps.
 
 
   kmf9''s URDF has no masses: it got the stated rod default (2 kg/m, radius 0.03 m)
@@ -154,16 +168,25 @@ notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (
   iiwa14''s Drake''s.
 
 
-  Regenerate: `kmfbench run physics` (41 minutes on two cores: 41,280 episodes).
+  Regenerate: `kmfbench run physics` (61 minutes on two cores: 57,600 episodes).
 
 
-  Moved since the previous run: the study grew from 30 targets per cell (kmf-paper
-  and screws
+  Moved since the previous run: kmf-paper and screws ran on all 200 targets per cell
+  (the first
 
-  10) at sigma 0.01 to 200 (30) at sigma 0.03 and 0.01; each of the previous run''s
-  3,360 episodes
+  30 before), 16,320 episodes more. Each of the previous run''s 41,280 episodes came
+  out again with
 
-  came out again with the same steps and success.
+  the same steps, success and end; in 13 of kmf-paper''s a final rotation error moved
+  by one unit
+
+  in its last place (a place-in-batch seam of torch''s vectorised atan2: docs/studies.md).
+  screws at sigma
+
+  0.01 went from 94.6 % [92.7, 96.0] to 95.2 % [94.6, 95.8], kmf-paper from 33.1 %
+  [29.7, 36.6] to
+
+  31.5 % [30.2, 32.9].
 
   '
 seed: 0
@@ -259,7 +282,6 @@ controllers:
       posture_taper: null
     escape:
       distance: null
-  episodes: 30
   sealed: false
 - name: screws
   params:
@@ -269,7 +291,6 @@ controllers:
     delta: 0.05
     plan: true
     reidentify: 1
-  episodes: 30
   sealed: false
 - name: broyden
   params:
