@@ -2,6 +2,7 @@
 
     python benchmarks/kmf_candidates.py [--targets 150] [--only physics] [--json OUT]
     python benchmarks/kmf_candidates.py --candidate 'first=0.4: {"positions": {"first": 0.4}}'
+    python benchmarks/kmf_candidates.py --only physics-all --candidate 'first=0.3: {"positions": {"first": 0.3}}'
 
 The question it measures: where does kmf need more steps than broyden (the physics
 study's goal: kmf's median at most broyden's), and what do candidate values of kmf's
@@ -22,7 +23,9 @@ candidate runs unchanged on
 - ``nuisances``: the Panda's three points with a 10 % gain error, backlash 0.005 rad, 1 mm
   tracking noise, an unknown camera frame;
 - ``physics``: the Panda and the iiwa14 in MuJoCo, the end effector and three points, no
-  payload and 3 kg, sigma 0.01: the physics study's 200 targets.
+  payload and 3 kg, sigma 0.01: the physics study's 200 targets;
+- ``physics-all`` (only when named in ``--only``): every cell of the physics study at sigma
+  0.01, kmf9 and the payloads of 1 kg and 3 kg picked up at step 10 as well (24 cells).
 
 The targets are the bundled studies' (task ``random-targets``, study seed 0): the robustness
 setting's are robustness-10k's first, the physics, hyper-redundancy and precision settings' those
@@ -115,7 +118,18 @@ def settings(targets: int, folder: Path) -> dict[str, dict]:
                     "tasks": [{"name": "random-targets", "targets": {"random": {"count": 200, "seed": 0}}}],
                     "sweep": {"arrangement": arrangements,
                               "payload": {"values": {"0 kg": {}, "3 kg": {"world.payload": 3.0}}}}},
+        "physics-all": {"robots": ["panda", "iiwa14", "kmf9"], "sigma": 0.01, "world": {"name": "physics"},
+                        "tasks": [{"name": "random-targets", "targets": {"random": {"count": 200, "seed": 0}}}],
+                        "sweep": {"arrangement": arrangements,
+                                  "payload": {"values": {"0 kg": {}, "1 kg": {"world.payload": 1.0},
+                                                         "3 kg": {"world.payload": 3.0},
+                                                         "3 kg picked up at step 10": {
+                                                             "world.pickup": {"step": 10, "payload": 3.0}}}}}},
     }
+
+
+#: settings that run only when ``--only`` names them
+NAMED_ONLY = {"physics-all"}
 
 
 def run_setting(name: str, body: dict, candidates: dict[str, dict], folder: Path) -> pd.DataFrame:
@@ -132,6 +146,7 @@ def run_setting(name: str, body: dict, candidates: dict[str, dict], folder: Path
 #: settings whose kmf and broyden episodes are a committed report's: (report, its rows that are these)
 COMMITTED = {
     "physics": ("reports/physics", lambda r: (r["sigma"] == 0.01) & r["payload"].isin(["0 kg", "3 kg"])),
+    "physics-all": ("reports/physics", lambda r: r["sigma"] == 0.01),
     "robustness": ("reports/robustness-10k", lambda r: r["seed"] >= 0),
     "hyper-redundancy": ("reports/hyper-redundancy", lambda r: r["seed"] >= 0),
     "precision": ("reports/precision", lambda r: r["sigma"] == 0.003),
@@ -182,7 +197,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         for name, body in settings(a.targets, folder).items():
-            if a.only and name not in a.only:
+            if (a.only and name not in a.only) or (name in NAMED_ONLY and not a.only):
                 continue
             t0 = time.perf_counter()
             df = run_setting(name, body, candidates, folder)

@@ -61,34 +61,54 @@ notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (
   model takes 2 more control steps than broyden''s rank-one updates (the medians of
   the phases at
 
-  sigma 0.03: Panda 8 + 1 + 11 against 8 + 0 + 9). Those steps come from three of
-  kmf''s values,
+  sigma 0.03: Panda 8 + 1 + 11 against 8 + 0 + 9). Most of those steps come from one
+  of kmf''s
 
-  chosen on kmf9 alone (`reports/kmf-ablation`), measured with `python
+  values, chosen on kmf9 alone (`reports/kmf-ablation`): positions first until every
+  point is
 
-  benchmarks/kmf_candidates.py` (`benchmarks/results/kmf-candidates-cpu.json`; its
-  kmf and broyden
+  within 0.2 m of its target''s position. Measured one value at a time with `python
 
-  episodes are this report''s): positions first until every point is within 0.2 m
-  of its target''s
+  benchmarks/kmf_candidates.py` (`benchmarks/results/kmf-candidates-single-cpu.json`
+  and
 
-  position, the step of 0.15 and the re-exploration at a miss of 0.05. With `positions:
-  {first:
+  `kmf-candidates-physics-all-cpu.json`; their kmf and broyden episodes are this report''s):
+  with
 
-  0.4}` and `step: 0.2` kmf''s median on these four cells (no payload and 3 kg) is
-  18 to 19 against
+  `positions: {first: 0.3}` kmf''s median is at most broyden''s in 23 of the 24 cells
+  at sigma 0.01
 
-  broyden''s 19 to 20, every target reached. No values measured there remove the gap
-  without a
+  (three points: the Panda 18 to 19 against 19, the iiwa14 20 against 20, and 21 against
+  20 with
 
-  cost elsewhere: with those two, kmf reaches 98 % of the Panda''s end-effector targets
-  (with no
+  3 kg picked up), and it reaches 4,790 of the 4,800 targets (the Panda''s end effector
+  98 and 99 %
 
-  payload, and on the kinematic world, against 100 %), and with three points on the
-  kinematic
+  with 1 kg and none, against 99 and 100 %, the iiwa14''s three points 99.5 % with
+  1 kg); the step
 
-  Panda and iiwa14 its median (20 and 21) stays above broyden''s (19 and 19.5); a
-  re-exploration
+  of 0.2 or a re-exploration threshold of 0.1 alone leave the three-point medians
+  above broyden''s
+
+  (the Panda 21.5 to 22, the iiwa14 23 to 24, no payload and 3 kg). On the benchmark''s
+  other worlds (the
+
+  kinematic arms, an unbundled DH arm, the robustness setting, the snakes, sigma 0.003,
+  the
+
+  continuum robots, four nuisances) positions first to 0.3 takes no more steps in
+  any cell, fewer
+
+  in 29 of 46, and loses one or two targets of 150 to 200 in three end-effector cells;
+  with three
+
+  points on the kinematic Panda and iiwa14 its median (21 and 22) stays above broyden''s
+  (19 and
+
+  19.5). The earlier candidates (`benchmarks/results/kmf-candidates-cpu.json`): with
+  `positions:
+
+  {first: 0.4}` and `step: 0.2` the Panda''s end effector falls to 98 %, and a re-exploration
 
   threshold of 0.1 as well takes snake50''s three points from 96 to 93 % (`reports/hyper-redundancy`''s
 
