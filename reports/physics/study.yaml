@@ -53,74 +53,76 @@ notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (
   (23.5 to 24
 
   against 20): there the goal of at most broyden''s median is not met. Both make the
-  same
+  same discovery
 
-  discovery moves (a median 7 to 9); after them kmf explores 1 to 3 steps more and
-  its local
+  moves (a median 7 to 9); after them kmf explores 1 to 3 steps more and its local
+  model takes 2
 
-  model takes 2 more control steps than broyden''s rank-one updates (the medians of
-  the phases at
+  more control steps than broyden''s rank-one updates (the medians of the phases at
+  sigma 0.03:
 
-  sigma 0.03: Panda 8 + 1 + 11 against 8 + 0 + 9). Most of those steps come from one
-  of kmf''s
+  Panda 8 + 1 + 11 against 8 + 0 + 9). Most of those steps come from one of kmf''s
+  values, chosen
 
-  values, chosen on kmf9 alone (`reports/kmf-ablation`): positions first until every
-  point is
+  on kmf9 alone (`reports/kmf-ablation`): positions first until every point is within
+  0.2 m of its
 
-  within 0.2 m of its target''s position. Measured one value at a time with `python
+  target''s position. Measured one value at a time with `python benchmarks/kmf_candidates.py`
 
-  benchmarks/kmf_candidates.py` (`benchmarks/results/kmf-candidates-single-cpu.json`
-  and
+  (`benchmarks/results/kmf-candidates-single-cpu.json` and `kmf-candidates-physics-all-cpu.json`;
 
-  `kmf-candidates-physics-all-cpu.json`; their kmf and broyden episodes are this report''s):
-  with
+  their kmf and broyden episodes are this report''s): with `positions: {first: 0.3}`
+  kmf''s median
 
-  `positions: {first: 0.3}` kmf''s median is at most broyden''s in 23 of the 24 cells
-  at sigma 0.01
+  is at most broyden''s in 23 of the 24 cells at sigma 0.01 (three points: the Panda
+  18 to 19
 
-  (three points: the Panda 18 to 19 against 19, the iiwa14 20 against 20, and 21 against
-  20 with
+  against 19, the iiwa14 20 against 20, and 21 against 20 with 3 kg picked up), and
+  it reaches
 
-  3 kg picked up), and it reaches 4,790 of the 4,800 targets (the Panda''s end effector
-  98 and 99 %
+  4,790 of the 4,800 targets (the Panda''s end effector 98 and 99 % with 1 kg and
+  none, against 99
 
-  with 1 kg and none, against 99 and 100 %, the iiwa14''s three points 99.5 % with
-  1 kg); the step
+  and 100 %, the iiwa14''s three points 99.5 % with 1 kg); the step of 0.2 or a re-exploration
 
-  of 0.2 or a re-exploration threshold of 0.1 alone leave the three-point medians
+  threshold of 0.1 alone leave the three-point medians above broyden''s (the Panda
+  21.5 to 22, the
+
+  iiwa14 23 to 24, no payload and 3 kg). On the benchmark''s other worlds (the kinematic
+  arms, an
+
+  unbundled DH arm, the robustness setting, the snakes, sigma 0.003, the continuum
+  robots, four
+
+  nuisances) positions first to 0.3 takes no more steps in any cell, fewer in 21 of
+  27, and loses
+
+  one target of 150 in two end-effector cells (the kinematic Panda''s and the unbundled
+  arm''s);
+
+  with three points on the kinematic Panda and iiwa14 its median (21 and 22) stays
   above broyden''s
 
-  (the Panda 21.5 to 22, the iiwa14 23 to 24, no payload and 3 kg). On the benchmark''s
-  other worlds (the
+  (19 and 19.5). The earlier candidates (`benchmarks/results/kmf-candidates-cpu.json`):
+  with
 
-  kinematic arms, an unbundled DH arm, the robustness setting, the snakes, sigma 0.003,
-  the
+  `positions: {first: 0.4}` and `step: 0.2` the Panda''s end effector falls to 98
+  %, and a
 
-  continuum robots, four nuisances) positions first to 0.3 takes no more steps in
-  any cell, fewer
+  re-exploration threshold of 0.1 as well takes snake50''s three points from 96 to
+  93 %
 
-  in 29 of 46, and loses one or two targets of 150 to 200 in three end-effector cells;
-  with three
+  (`reports/hyper-redundancy`''s targets). The preset is unchanged. broyden reaches
+  84.5 % [83.5,
 
-  points on the kinematic Panda and iiwa14 its median (21 and 22) stays above broyden''s
-  (19 and
+  85.5] at sigma 0.01 (89.7 % at 0.03), 63 to 64.5 % of the Panda''s end-effector
+  targets with
 
-  19.5). The earlier candidates (`benchmarks/results/kmf-candidates-cpu.json`): with
-  `positions:
+  every payload; its 742 failures spend the budget a median 56 mm and 2.8 degrees
+  off (DQdist
 
-  {first: 0.4}` and `step: 0.2` the Panda''s end effector falls to 98 %, and a re-exploration
-
-  threshold of 0.1 as well takes snake50''s three points from 96 to 93 % (`reports/hyper-redundancy`''s
-
-  targets). The preset is unchanged. broyden reaches 84.5 % [83.5, 85.5] at sigma
-
-  0.01 (89.7 % at 0.03), 63 to 64.5 % of the Panda''s end-effector targets with every
-  payload;
-
-  its 742 failures spend the budget a median 56 mm and 2.8 degrees off (DQdist 0.056),
-  from
-
-  targets that start farther (median DQdist 0.80 against 0.69 for its successes).
+  0.056), from targets that start farther (median DQdist 0.80 against 0.69 for its
+  successes).
 
 
   **The nominal references do not fall**: oracle plans on the kinematic model (no
