@@ -83,34 +83,42 @@ notes: '**kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (
   4,790 of the 4,800 targets (the Panda''s end effector 98 and 99 % with 1 kg and
   none, against 99
 
-  and 100 %, the iiwa14''s three points 99.5 % with 1 kg); the step of 0.2 or a re-exploration
+  and 100 %, the iiwa14''s three points 99.5 % with 1 kg). No value from 0.3 to 0.4
+  meets all 24:
 
-  threshold of 0.1 alone leave the three-point medians above broyden''s (the Panda
-  21.5 to 22, the
+  with three points and 3 kg picked up at step 10, just after the discovery moves,
+  an arm stays
 
-  iiwa14 23 to 24, no payload and 3 kg). On the benchmark''s other worlds (the kinematic
-  arms, an
+  above broyden''s (0.35: the Panda 20 against 19 and the iiwa14 20.5 against 20;
+  0.4: the
 
-  unbundled DH arm, the robustness setting, the snakes, sigma 0.003, the continuum
-  robots, four
+  Panda 20 against 19, 4,793 targets reached). The step of 0.2 or a re-exploration
+  threshold of
 
-  nuisances) positions first to 0.3 takes no more steps in any cell, fewer in 21 of
-  27, and loses
+  0.1 alone leave the three-point medians above broyden''s (the Panda 21.5 to 22,
+  the iiwa14 23 to
 
-  one target of 150 in two end-effector cells (the kinematic Panda''s and the unbundled
-  arm''s);
+  24, no payload and 3 kg). On the benchmark''s other worlds (the kinematic arms,
+  an unbundled DH
 
-  with three points on the kinematic Panda and iiwa14 its median (21 and 22) stays
-  above broyden''s
+  arm, the robustness setting, the snakes, sigma 0.003, the continuum robots, four
+  nuisances)
 
-  (19 and 19.5). The earlier candidates (`benchmarks/results/kmf-candidates-cpu.json`):
-  with
+  positions first to 0.3 takes no more steps in any cell, fewer in 21 of 27, and loses
+  one target
 
-  `positions: {first: 0.4}` and `step: 0.2` the Panda''s end effector falls to 98
-  %, and a
+  of 150 in two end-effector cells (the kinematic Panda''s and the unbundled arm''s);
+  with three
 
-  re-exploration threshold of 0.1 as well takes snake50''s three points from 96 to
-  93 %
+  points on the kinematic Panda and iiwa14 its median (21 and 22) stays above broyden''s
+  (19 and
+
+  19.5). The earlier candidates (`benchmarks/results/kmf-candidates-cpu.json`): with
+  `positions:
+
+  {first: 0.4}` and `step: 0.2` the Panda''s end effector falls to 98 %, and a re-exploration
+
+  threshold of 0.1 as well takes snake50''s three points from 96 to 93 %
 
   (`reports/hyper-redundancy`''s targets). The preset is unchanged. broyden reaches
   84.5 % [83.5,

@@ -35,16 +35,19 @@ notes: |
   is at most broyden's in 23 of the 24 cells at sigma 0.01 (three points: the Panda 18 to 19
   against 19, the iiwa14 20 against 20, and 21 against 20 with 3 kg picked up), and it reaches
   4,790 of the 4,800 targets (the Panda's end effector 98 and 99 % with 1 kg and none, against 99
-  and 100 %, the iiwa14's three points 99.5 % with 1 kg); the step of 0.2 or a re-exploration
-  threshold of 0.1 alone leave the three-point medians above broyden's (the Panda 21.5 to 22, the
-  iiwa14 23 to 24, no payload and 3 kg). On the benchmark's other worlds (the kinematic arms, an
-  unbundled DH arm, the robustness setting, the snakes, sigma 0.003, the continuum robots, four
-  nuisances) positions first to 0.3 takes no more steps in any cell, fewer in 21 of 27, and loses
-  one target of 150 in two end-effector cells (the kinematic Panda's and the unbundled arm's);
-  with three points on the kinematic Panda and iiwa14 its median (21 and 22) stays above broyden's
-  (19 and 19.5). The earlier candidates (`benchmarks/results/kmf-candidates-cpu.json`): with
-  `positions: {first: 0.4}` and `step: 0.2` the Panda's end effector falls to 98 %, and a
-  re-exploration threshold of 0.1 as well takes snake50's three points from 96 to 93 %
+  and 100 %, the iiwa14's three points 99.5 % with 1 kg). No value from 0.3 to 0.4 meets all 24:
+  with three points and 3 kg picked up at step 10, just after the discovery moves, an arm stays
+  above broyden's (0.35: the Panda 20 against 19 and the iiwa14 20.5 against 20; 0.4: the
+  Panda 20 against 19, 4,793 targets reached). The step of 0.2 or a re-exploration threshold of
+  0.1 alone leave the three-point medians above broyden's (the Panda 21.5 to 22, the iiwa14 23 to
+  24, no payload and 3 kg). On the benchmark's other worlds (the kinematic arms, an unbundled DH
+  arm, the robustness setting, the snakes, sigma 0.003, the continuum robots, four nuisances)
+  positions first to 0.3 takes no more steps in any cell, fewer in 21 of 27, and loses one target
+  of 150 in two end-effector cells (the kinematic Panda's and the unbundled arm's); with three
+  points on the kinematic Panda and iiwa14 its median (21 and 22) stays above broyden's (19 and
+  19.5). The earlier candidates (`benchmarks/results/kmf-candidates-cpu.json`): with `positions:
+  {first: 0.4}` and `step: 0.2` the Panda's end effector falls to 98 %, and a re-exploration
+  threshold of 0.1 as well takes snake50's three points from 96 to 93 %
   (`reports/hyper-redundancy`'s targets). The preset is unchanged. broyden reaches 84.5 % [83.5,
   85.5] at sigma 0.01 (89.7 % at 0.03), 63 to 64.5 % of the Panda's end-effector targets with
   every payload; its 742 failures spend the budget a median 56 mm and 2.8 degrees off (DQdist
