@@ -114,18 +114,21 @@ def settings(targets: int, folder: Path) -> dict[str, dict]:
                           "backlash 0.005": {"actuation.backlash": 0.005},
                           "noise 1 mm": {"noise.mm": 1.0},
                           "camera random": {"camera": "random"}}}}},
-        "physics": {"robots": ["panda", "iiwa14"], "sigma": 0.01, "world": {"name": "physics"},
-                    "tasks": [{"name": "random-targets", "targets": {"random": {"count": 200, "seed": 0}}}],
-                    "sweep": {"arrangement": arrangements,
-                              "payload": {"values": {"0 kg": {}, "3 kg": {"world.payload": 3.0}}}}},
-        "physics-all": {"robots": ["panda", "iiwa14", "kmf9"], "sigma": 0.01, "world": {"name": "physics"},
-                        "tasks": [{"name": "random-targets", "targets": {"random": {"count": 200, "seed": 0}}}],
-                        "sweep": {"arrangement": arrangements,
-                                  "payload": {"values": {"0 kg": {}, "1 kg": {"world.payload": 1.0},
-                                                         "3 kg": {"world.payload": 3.0},
-                                                         "3 kg picked up at step 10": {
-                                                             "world.pickup": {"step": 10, "payload": 3.0}}}}}},
+        "physics": physics(["panda", "iiwa14"], ["0 kg", "3 kg"], arrangements),
+        "physics-all": physics(["panda", "iiwa14", "kmf9"], list(PAYLOADS), arrangements),
     }
+
+
+#: the physics study's payload sweep
+PAYLOADS = {"0 kg": {}, "1 kg": {"world.payload": 1.0}, "3 kg": {"world.payload": 3.0},
+            "3 kg picked up at step 10": {"world.pickup": {"step": 10, "payload": 3.0}}}
+
+
+def physics(robots: list[str], payloads: list[str], arrangements: dict) -> dict:
+    """The physics study's cells at sigma 0.01 (its 200 targets) for these robots and payloads."""
+    return {"robots": robots, "sigma": 0.01, "world": {"name": "physics"},
+            "tasks": [{"name": "random-targets", "targets": {"random": {"count": 200, "seed": 0}}}],
+            "sweep": {"arrangement": arrangements, "payload": {"values": {k: PAYLOADS[k] for k in payloads}}}}
 
 
 #: settings that run only when ``--only`` names them
