@@ -55,7 +55,7 @@ PRESETS: dict[str, Preset] = {
     # actuator's direction (m <= 6 n), else min(m, 6 n) orthogonal exploration steps; a local
     # model of the latest min(m, 6 n) + 3 observations, one fit for all points (DQreg on the
     # sum of squared DQdist by L-BFGS, with a proximal term), control from the first
-    # observation on with a small excitation, positions first (0.2 m), an adaptive ridge,
+    # observation on with a small excitation, positions first (0.3 m), an adaptive ridge,
     # the dampings of the actuation's size and of a redundant robot's offset from its start,
     # and the escape from a joint limit (kmfbench.controllers.kmf_params)
     "kmf": Preset("kmfbench.controllers.kmf:KMF", KMFParams, KMF_PRESET),

@@ -220,7 +220,7 @@ KMF_PRESET: dict[str, Any] = {
     "fit": {"lbfgs_iters": 5, "proximal": 3.0, "ridge_min": 1e-4},
     "explore": {"steps": "rank", "kind": "orthogonal", "delta": 0.05, "reexplore_threshold": 0.05,
                 "reexplore_steps": 1, "excite": 0.02, "excite_taper": 0.15},
-    "positions": {"first": 0.2},
+    "positions": {"first": 0.3},
     "damping": {"action": 0.01, "scale": "rank", "posture": 0.02, "posture_taper": 0.15},
     "escape": {"distance": 0.8},
 }
