@@ -22,13 +22,15 @@ notes: 'Every failure ends at the budget. **screws**: 100 % [96, 100] in every t
   which it
 
   mispredicts and makes its moves anew (18 discovery steps), 26 at 15. **kmf**: 99
-  to 100 %; 25
+  to 100 %; 23
 
-  steps on `nominal`, 24 from the start, 29 to 34 with a change at 4 (it re-explores
+  steps on `nominal`, 23 from the start, 27 to 32 with a change at 4 (it re-explores
   after the
 
-  mispredicted steps: up to 6 exploration and 15 to 18 control steps, against 3 and
-  13), 28 at 15.
+  mispredicted steps: up to 6 exploration and 14 to 17 control steps, against 3 and
+  11.5), 28
+
+  at 15.
 
   **broyden**: 93 % [86, 97] in 23 on `nominal`; a change at 4 costs it 2 to 10 points
   and 13 to 19
@@ -59,17 +61,28 @@ notes: 'Every failure ends at the budget. **screws**: 100 % [96, 100] in every t
   degrees (the 0.3 rad) off. By step 15 the oracles'' successes are done (within 14
   steps):
 
-  `both-at-15` tests screws, kmf and broyden only. Moved since the previous run: nothing
-  (4
+  `both-at-15` tests screws, kmf and broyden only. The table before and after the
+  change counts
 
-  screws episodes differ by 1 to 4 steps; no rate or median). The table before and
-  after the
+  an episode that ends at the change''s step as ended after it (its last pose is the
+  changed
 
-  change now counts an episode that ends at the change''s step as ended after it (its
-  last pose is
+  robot''s). Moved since the previous run (kmf''s positions first to 0.3 m, was 0.2;
+  the kmf and
 
-  the changed robot''s): the oracle''s "done before" on `link5-x2-at-4` 26 -> 1 (its
-  plan is 4 steps).
+  screws cells rerun): kmf''s median steps `nominal` 25 -> 23, `link5-x2-at-4` 29
+  -> 27,
+
+  `joint4-offset-at-4` 33 -> 31, `both-from-start` 24 -> 23, `both-at-4` 34 -> 32
+  (the one
+
+  cell whose paired interval excludes 0: -2 [-4, -1]), `both-at-15` 28 as before;
+  its control steps
+
+  with a change at 4 15 to 18 -> 14 to 17, on `nominal` 13 -> 11.5; its success rates
+  and its
+
+  one failure (`nominal`) the same. screws: nothing (the same episodes).
 
   '
 seed: 0
@@ -118,7 +131,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

@@ -40,73 +40,78 @@ notes: "**screws against broyden.** screws makes the discovery moves on every ro
   \ failure counting 150):\n\n- kmf succeeds at least as often as broyden on every\
   \ robot and arrangement, and more\n  often beyond the interval of the difference\
   \ (Newcombe) on kmf9 (100 % with either\n  arrangement against 87 and 88 %), on\
-  \ the Panda (100 against 73 % with the end effector,\n  against 92 % with three\
+  \ the Panda (99 against 73 % with the end effector,\n  100 against 92 % with three\
   \ points), on iiwa14's end effector (100 against 92 %), and on\n  snake20's end\
-  \ effector (100 % [96, 100] against 82 % [73, 88]) and with three points\n  (90\
-  \ % [83, 94] against 54 % [44, 63]). Every failure of either ends at the budget.\n\
-  - Its median steps are at most 0.8 x broyden's on two of the twelve pairs:\n  -\
-  \ the Panda's end effector: 22 against 40 (0.55 x);\n  - snake20 with three points:\
-  \ 79 against 131.5 (0.60 x).\n\n  Elsewhere:\n  - 0.83 x on iiwa14's end effector\
-  \ (27 against 32.5);\n  - 0.88 x on kmf9's end effector (23 against 26);\n  - equal\
-  \ on kmf9 with three points and on planar2 with either arrangement;\n  - 1.06 to\
-  \ 1.12 x on ur5's end effector (18 against 17) and three points (15 against 14),\n\
-  \    iiwa14 with three points (22 against 20), the Panda with three points (20 against\
-  \ 18)\n    and snake20's end effector (46.5 against 41.5).\n- What the traces show\
-  \ (the phase columns of results.csv, medians): broyden probes each\n  actuator once\
-  \ (m steps). kmf does so where its local model needs every actuator's\n  direction\
-  \ (m <= 6 n: three points of these arms, planar2, ur5); where fewer suffice (an\n\
-  \  end effector of more than 6 joints, snake20 with three points) it explores min(m,\
-  \ 6 n)\n  orthogonal steps instead, and it explores again after a prediction that\
-  \ missed. Where\n  kmf takes more steps it takes more control steps or re-explores:\n\
-  \  - ur5's end effector: 6 probes, 1.5 exploration and 11 control steps, against\
-  \ 6 and 11;\n  - ur5 with three points: 6 probes and 9 control steps, against 6\
-  \ and 8;\n  - iiwa14 with three points: 7 probes, 1 exploration and 13.5 control\
-  \ steps, against 7\n    and 13;\n  - the Panda with three points: 8 probes, 1 exploration\
-  \ and 11.5 control steps, against\n    8 and 10;\n  - snake20's end effector: 13\
-  \ exploration (6 at the start) and 33 control steps,\n    against 20 probes and\
-  \ 21.5 control steps.\n\n  The goal (kmf's success at least broyden's and its median\
-  \ steps at most 0.8 x broyden's\n  on every robot) is met for success, and for steps\
-  \ on two of the twelve robot and\n  arrangement pairs. On planar2 it cannot be:\
-  \ the oracle with the true model takes 4\n  steps, 0.67 x broyden's 6, and kmf's\
-  \ 2 discovery moves leave it 2.8 for 0.8 x.\n\n**Positions first, ended on a stall.**\
-  \ kmf fits the translations alone until every point\nis within 0.2 m of its target's\
-  \ position, or until that phase stalls (its rule:\n`reports/panda-start`, its notes).\
-  \ `reports/panda-start` and `reports/hyper-redundancy`\n(kmf-positions-until-reach)\
-  \ measure the choice side by side.\n\n**Exploration instead of discovery** (kmf-with-discovery:\
-  \ kmf moving each actuator once to\nlearn S, then fitting the latest m + 3 observations).\
+  \ effector (100 % [96, 100] against 82 % [73, 88]) and with three points\n  (89\
+  \ % [81, 94] against 54 % [44, 63]). Every failure of either ends at the budget;\
+  \ kmf's\n  one on the Panda's end effector (target 54) 216 mm and 160 degrees off,\
+  \ panda_joint6 at\n  its upper limit (`reports/panda-start`: the same episode, from\
+  \ home at sigma 0.03).\n- Its median steps are at most 0.8 x broyden's on three\
+  \ of the twelve pairs:\n  - the Panda's end effector: 20 against 40 (0.50 x);\n\
+  \  - snake20 with three points: 76 against 131.5 (0.58 x);\n  - iiwa14's end effector:\
+  \ 23 against 32.5 (0.71 x).\n\n  Elsewhere:\n  - 0.85 to 0.94 x on kmf9's end effector\
+  \ (22 against 26) and three points (23 against\n    25), iiwa14 with three points\
+  \ (18 against 20) and the Panda with three points (17\n    against 18);\n  - equal\
+  \ on ur5 with three points and on planar2 with either arrangement;\n  - 1.06 x on\
+  \ ur5's end effector (18 against 17) and 1.14 x on snake20's (47.5 against\n   \
+  \ 41.5).\n- What the traces show (the phase columns of results.csv, medians): broyden\
+  \ probes each\n  actuator once (m steps). kmf does so where its local model needs\
+  \ every actuator's\n  direction (m <= 6 n: three points of these arms, planar2,\
+  \ ur5); where fewer suffice (an\n  end effector of more than 6 joints, snake20 with\
+  \ three points) it explores min(m, 6 n)\n  orthogonal steps instead, and it explores\
+  \ again after a prediction that missed. Where\n  kmf takes more steps it takes more\
+  \ control steps or re-explores:\n  - ur5's end effector: 6 probes, 2 exploration\
+  \ and 10 control steps, against 6 and 11;\n  - snake20's end effector: 14 exploration\
+  \ (6 at the start) and 32.5 control steps,\n    against 20 probes and 21.5 control\
+  \ steps.\n\n  The goal (kmf's success at least broyden's and its median steps at\
+  \ most 0.8 x broyden's\n  on every robot) is met for success, and for steps on three\
+  \ of the twelve robot and\n  arrangement pairs. On planar2 it cannot be: the oracle\
+  \ with the true model takes 4\n  steps, 0.67 x broyden's 6, and kmf's 2 discovery\
+  \ moves leave it 2.8 for 0.8 x.\n\n**Positions first, ended on a stall.** kmf fits\
+  \ the translations alone until every point\nis within 0.3 m of its target's position,\
+  \ or until that phase stalls (its rule:\n`reports/panda-start`, its notes). `reports/panda-start`\
+  \ and `reports/hyper-redundancy`\n(kmf-positions-until-reach) measure the choice\
+  \ side by side.\n\n**Exploration instead of discovery** (kmf-with-discovery: kmf\
+  \ moving each actuator once to\nlearn S, then fitting the latest m + 3 observations).\
   \ kmf's fused fit needs S only to\nchoose the point whose actuators it moves, and\
   \ on a chain the last point moves with every\nactuator. Where m > 6 n kmf therefore\
   \ makes no discovery moves but explores min(m, 6 n)\northogonal steps (as many as\
   \ a local model of n points' displacements can use) and fits\nthe latest min(m,\
   \ 6 n) + 3 observations. Against kmf-with-discovery:\n\n- snake20's end effector:\
-  \ 100 % in 46.5 steps against 99 % in 71.5;\n- snake20 with three points: 90 against\
-  \ 80 %, 79 against 81.5 steps;\n- kmf9's end effector 23 against 28 steps, the Panda's\
-  \ 22 against 23, iiwa14's 27 against\n  27.\n\nWhere m <= 6 n the two run the same\
-  \ episodes.\n\n**The action damping** (kmf-undamped: kmf without it). kmf adds the\
-  \ size of the actuation\nits weights give to DQreg's objective (0.01 relative),\
-  \ as damped least squares does with a\nJacobian, relative to the local model's gain\
-  \ over the min(m, 6 n) directions that move the\npoints (`reports/hyper-redundancy`,\
-  \ kmf-damped-over-all-actuators). Without it kmf reaches\nas many targets on every\
-  \ cell (snake20: 100 % with the end effector, 90 % [83, 94] with\nthree points,\
-  \ where each reaches 1 target the other misses) in as many steps or more:\nsnake20\
-  \ 49.5 against 46.5 (end effector) and 84.5 against 79; kmf9's end effector 26\n\
-  against 23; the Panda 24 against 22 and 22 against 20; within half a step elsewhere.\
-  \ Near a\ntarget a local model credits moves along a redundant robot's self-motion\
-  \ with\ndisplacements they do not make (`reports/precision`, `benchmarks/near_target_steps.py`).\n\
-  \n**The posture damping** (`reports/hyper-redundancy`: kmf damps where the actuation\
-  \ takes\nthe robot, measured from where it started, 0.02 times (m - r) / r, r =\
-  \ min(m, 6 n), fading\nwithin DQdist 0.15 of the target). It is 0 where the points\
-  \ take every direction (three\npoints on every robot here but snake20, where it\
-  \ is 0.11; ur5's and planar2's end\neffectors) and 1/6, 0.5 and 2.33 for the end\
-  \ effectors of the 7-joint arms, kmf9 and\nsnake20. `reports/hyper-redundancy` measures\n\
-  it: without it snake50 reaches 79 % [70, 86] of the targets with three points (kmf:\
-  \ 96 %).\n\nMoved since the previous run: kmf on iiwa14's end effector 30 -> 27\
-  \ steps and on snake20\nwith three points 77 -> 79 (87 -> 90 %); kmf-undamped on\
-  \ kmf9's end effector 24 -> 26 steps\nand on snake20 99 -> 100 % (end effector)\
-  \ and 84 -> 90 % (three points); kmf-paper on kmf9's\nend effector 70 -> 60 % (54\
-  \ -> 67 steps), iiwa14's 56 -> 46 % (59.5 -> 150 steps), the\nPanda's 52 -> 54 steps\
-  \ and its three points 96.5 -> 102; broyden on snake20 with three\npoints 123.5\
-  \ -> 131.5 steps (54 % in both).\n"
+  \ 100 % in 47.5 steps against 99 % in 71.5;\n- snake20 with three points: 89 against\
+  \ 80 %, 76 against 79 steps;\n- kmf9's end effector 22 against 27 steps, the Panda's\
+  \ 20 against 23 (99 against 100 %:\n  target 54), iiwa14's 23 against 24.\n\nWhere\
+  \ m <= 6 n the two run the same episodes.\n\n**The action damping** (kmf-undamped:\
+  \ kmf without it). kmf adds the size of the actuation\nits weights give to DQreg's\
+  \ objective (0.01 relative), as damped least squares does with a\nJacobian, relative\
+  \ to the local model's gain over the min(m, 6 n) directions that move the\npoints\
+  \ (`reports/hyper-redundancy`, kmf-damped-over-all-actuators). Without it kmf reaches\n\
+  as many targets on every cell but three: on snake20 99 against 100 % with the end\
+  \ effector\nand 88 % [80, 93] against 89 % with three points (3 targets reached\
+  \ by kmf alone, 2 by\nkmf-undamped alone), on the Panda's end effector 100 against\
+  \ 99 % (target 54). It takes as\nmany steps or more: snake20 49 against 47.5 (end\
+  \ effector) and 79 against 76; kmf9 23\nagainst 22 (end effector) and 25 against\
+  \ 23; the Panda 23 against 20 and 19 against 17;\niiwa14's end effector 24 against\
+  \ 23; within half a step elsewhere. Near a target a local\nmodel credits moves along\
+  \ a redundant robot's self-motion with displacements they do not\nmake (`reports/precision`,\
+  \ `benchmarks/near_target_steps.py`).\n\n**The posture damping** (`reports/hyper-redundancy`:\
+  \ kmf damps where the actuation takes\nthe robot, measured from where it started,\
+  \ 0.02 times (m - r) / r, r = min(m, 6 n), fading\nwithin DQdist 0.15 of the target).\
+  \ It is 0 where the points take every direction (three\npoints on every robot here\
+  \ but snake20, where it is 0.11; ur5's and planar2's end\neffectors) and 1/6, 0.5\
+  \ and 2.33 for the end effectors of the 7-joint arms, kmf9 and\nsnake20. `reports/hyper-redundancy`\
+  \ measures\nit: without it snake50 reaches 81 % [72, 87] of the targets with three\
+  \ points (kmf: 96 %).\n\nMoved since the previous run (kmf's positions first to\
+  \ 0.3 m, was 0.2; the kmf,\nkmf-undamped, kmf-with-discovery and screws cells rerun;\
+  \ median steps, end effector then\nthree points): kmf on iiwa14 27 -> 23 and 22\
+  \ -> 18, on the Panda 22 -> 20 (100 -> 99 %)\nand 20 -> 17, on kmf9 23 -> 22 and\
+  \ 25 -> 23, on ur5's three points 15 -> 14, on snake20\n46.5 -> 47.5 and 79 -> 76\
+  \ (90 -> 89 %); kmf-undamped on iiwa14 27.5 -> 24 and 22 -> 18.5,\non the Panda\
+  \ 24 -> 23 and 22 -> 19, on kmf9's end effector 26 -> 23, on snake20 49.5 -> 49\n\
+  (100 -> 99 %) and 84.5 -> 79 (90 -> 88 %); kmf-with-discovery on iiwa14 27 -> 24\
+  \ and\n22 -> 18, on the Panda's three points 20 -> 17, on kmf9's end effector 28\
+  \ -> 27, on\nsnake20's three points 81.5 -> 79 (80 % in both); screws nothing, every\
+  \ episode as before.\n"
 seed: 0
 robots:
 - kmf9
@@ -158,7 +163,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -203,7 +208,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -248,7 +253,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

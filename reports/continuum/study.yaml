@@ -81,7 +81,21 @@ notes: '**kmf reaches every target of every cell where it controls every segment
   Regenerate: `kmfbench run continuum` (its shards'' run times sum to about 9 minutes).
 
 
-  Moved since the previous run: nothing beyond its noise.
+  Moved since the previous run (kmf''s positions first to 0.3 m, was 0.2; the kmf
+  and screws
+
+  cells rerun): nothing; every success rate, interval and median steps is as before.
+  tdcr2''s
+
+  kmf episodes are as before; on tdcr3 64 of kmf''s 6,000 end in another number of
+  steps: with
+
+  two points and every segment 43, each 1 or 2 steps sooner; with the end effector
+  21, 18 of
+
+  them later (seed 586: 16 -> 77 steps at sigma 0.03, 27 -> 80 at 0.01). screws nothing,
+
+  every episode as before.
 
   '
 seed: 0
@@ -122,7 +136,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

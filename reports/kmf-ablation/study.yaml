@@ -21,7 +21,7 @@ notes: "**screws and its screws model.** screws makes the discovery moves on eve
   \ as screws, since the model\n  never mispredicts a robot that stays put (`reports/adaptation`\
   \ measures one that changes);\n- screws-discovery-delta=0.15 (moves of 0.15 rad\
   \ instead of 0.05): 14 / 13 / 15, a step more\n  here.\n- kmf, the local models\
-  \ (below): 25 / 13 / 31.5.\n\nscrews' local models, which it falls back on where\
+  \ (below): 24 / 13 / 30.5.\n\nscrews' local models, which it falls back on where\
   \ its model mispredicts twice (in no\nepisode here), are kmf's, whose DQreg L-BFGS\
   \ solves with the proximal term (the ablation\nrows below).\n\nWhat the traces show\
   \ for kmf and the paper's controller (the phase columns of\nresults.csv, the distance\
@@ -34,48 +34,54 @@ notes: "**screws and its screws model.** screws makes the discovery moves on eve
   \  weights shrink toward zero, the predicted \"no motion\" comes true, and nothing\
   \ triggers\n  exploration; no random or arch episode reaches (median final DQdist\
   \ 0.15 and 0.24).\n- **Two choices carry the success rate**: a local model of min(m,\
-  \ 6 n) + 3 observations\n  (12 with kmf9's three points) instead of 4 (k=4: 75 %\
-  \ [65.7, 82.5] of the random targets\n  and 70 % [48.1, 85.5] of the arch, the failures\
+  \ 6 n) + 3 observations\n  (12 with kmf9's three points) instead of 4 (k=4: 72 %\
+  \ [62.5, 79.9] of the random targets\n  and 60 % [38.7, 78.1] of the arch, the failures\
   \ at the budget) and one fit for all points\n  instead of averaged per-point fits\
-  \ (averaged reaches 98 and 95 % but takes 46 and 45\n  steps against 25 and 31.5).\
+  \ (averaged reaches 98 and 100 % but takes 44 and 48.5\n  steps against 24 and 30.5).\
   \ Added to the\n  paper's controller together they lift it from 21 % [14.2, 30.0]\
   \ to 96 % [90.2, 98.4] on\n  the random targets and from 5 % [0.9, 23.6] to 85 %\
   \ [64.0, 94.8] on the arch\n  (paper+k=m+3+fused).\n- **The rest shaves steps**:\
   \ paper+k=m+3+fused needs a median 49 steps on the random\n  targets, 27 of them\
-  \ exploring; kmf needs 25, 3 exploring. No single other choice costs\n  more than\
-  \ 2 points of success here.\n- **Positions first** (the translations alone fitted\
-  \ until every point is within 0.2 m of\n  its target's position, with a ridge of\
-  \ 1 meanwhile): without it\n  (rotations-from-the-start) kmf reaches 98 % of the\
-  \ random targets in 24 steps, with it\n  100 % in 25; with the ordinary ridge (position-ridge=0.01)\
-  \ 98 % in 26; its radius costs\n  steps when small (positions-to-0.1: 30 on the\
-  \ random targets, 49 on the arch). Its\n  worth is measured at scale in `reports/robustness-10k`\
-  \ (kmf-rotations-from-the-start).\n  The phase also ends when it stalls (4 control\
-  \ steps in a row in which the worst point's\n  distance to its target's position\
-  \ stays above 0.95 times its smallest value so far,\n  once the phase has gained\
-  \ 5 %, counting only steps the local model predicted): without\n  that end (positions-until-reach)\
-  \ 139 of these 140 episodes are the same as kmf's; it\n  matters on the Panda from\
-  \ franka_ros's start pose, on iiwa14 and on the snakes\n  (`reports/panda-start`,\
-  \ `reports/compare-controllers`, `reports/hyper-redundancy`).\n- **DQreg by L-BFGS**:\
-  \ the default refines the linearised fit with five L-BFGS iterations\n  and a proximal\
-  \ term mu * s * |w - w_lin|^2 (mu = 3). Without the term\n  (lbfgs-without-proximal:\
-  \ 26 / 12 / 32), with the linearised fit alone\n  (linearised-fit-only: 26 / 13\
-  \ / 32), with mu from 1 to 10 or 20 iterations, success\n  and median steps are\
-  \ kmf's within a step.\n- **The excite move's taper** (untapered-excitation: 26\
-  \ / 13 / 32.5) changes nothing here\n  beyond a step, at sigma 0.03: it is for precision,\
-  \ where the full 0.02 rad move pushes\n  the robot off a target it is about to reach\
-  \ (`reports/precision`: kmf against\n  kmf-untapered at sigma 0.003).\n- **The adaptive\
-  \ ridge** (from 0.01 down to 1e-4 while the local model predicts its\n  displacements\
-  \ within 30 %, doubled back after a miss beyond 60 %): with the fixed ridge\n  of\
-  \ 0.01 (fixed-ridge) kmf takes 28 steps on the random targets against 25, 34 on\
-  \ the\n  arch against 31.5. A fixed small ridge (fixed-ridge=0.001) is as fast here\
-  \ (23.5 / 13 /\n  31). Starting the\n  adaptive ridge at 0.1 (adaptive-ridge-from-0.1)\
-  \ costs 2.5 steps on the random and 9-DoF\n  targets (27.5 and 15.5).\n- **The action\
-  \ damping** (the size of the actuation that the weights give, 0.01\n  relative,\
-  \ added to DQreg's objective, as damped least squares) changes nothing here\n  beyond\
-  \ a step (no-action-damping: 26 / 12.5 / 31, all targets reached): kmf9 with three\n\
-  \  points has no self-motion to damp, and on the 9-DoF target it saves nothing.\n\
-  \  kmf makes it relative to the local model's gain over the min(m, 6 n) directions\
-  \ that\n  move the points (`damping_scale: rank`): over all actuators\n  (action-damping-over-all-actuators)\
+  \ exploring; kmf needs 24, 2 exploring. No single other choice costs\n  more than\
+  \ 2 points of success here but the ridge of the positions-first phase\n  (position-ridge=0.01:\
+  \ 96 % of the random targets, below).\n- **Positions first** (the translations alone\
+  \ fitted until every point is within 0.3 m of\n  its target's position, with a ridge\
+  \ of 1 meanwhile): without it\n  (rotations-from-the-start) kmf reaches 98 % of\
+  \ the random targets in 24 steps, with it\n  100 % in 24; with the ordinary ridge\
+  \ (position-ridge=0.01) 96 % in 24, its 4 failures at\n  the budget with the worst\
+  \ point 163 to 190 mm off, on targets that start 1.27 to 1.43\n  away (DQdist; kmf\
+  \ reaches them in 25 to 37 steps); its radius costs steps when small\n  (positions-to-0.1:\
+  \ 30 on the random targets, 49 on the arch, against 24 and 30.5). Its\n  worth is\
+  \ measured at scale in `reports/robustness-10k` (kmf-rotations-from-the-start).\n\
+  \  The phase also ends when it stalls (4 control steps in a row in which the worst\
+  \ point's\n  distance to its target's position stays above 0.95 times its smallest\
+  \ value so far,\n  once the phase has gained 5 %, counting only steps the local\
+  \ model predicted): without\n  that end (positions-until-reach) the 140 episodes\
+  \ are the same as kmf's; it\n  matters on the Panda from franka_ros's start pose,\
+  \ on iiwa14 and on the snakes\n  (`reports/panda-start`, `reports/compare-controllers`,\
+  \ `reports/hyper-redundancy`).\n- **DQreg by L-BFGS**: the default refines the linearised\
+  \ fit with five L-BFGS iterations\n  and a proximal term mu * s * |w - w_lin|^2\
+  \ (mu = 3). With the linearised fit alone\n  (linearised-fit-only: 24 / 13 / 30),\
+  \ with mu from 1 to 10 or 20 iterations, success\n  and median steps are kmf's within\
+  \ a step. Without the term (lbfgs-without-proximal:\n  26 / 12 / 36) every target\
+  \ is reached, in 2 more steps on the random targets and 5.5\n  more on the arch.\n\
+  - **The excite move's taper** (untapered-excitation: 24 / 13 / 30) changes nothing\
+  \ here\n  beyond a step, at sigma 0.03: it is for precision, where the full 0.02\
+  \ rad move pushes\n  the robot off a target it is about to reach (`reports/precision`:\
+  \ kmf against\n  kmf-untapered at sigma 0.003).\n- **The adaptive ridge** (from\
+  \ 0.01 down to 1e-4 while the local model predicts its\n  displacements within 30\
+  \ %, doubled back after a miss beyond 60 %): with the fixed ridge\n  of 0.01 (fixed-ridge)\
+  \ kmf takes 27 steps on the random targets against 24, 32 on the\n  arch against\
+  \ 30.5. A fixed small ridge (fixed-ridge=0.001) is as fast here (23 / 13 /\n  29).\
+  \ Starting the adaptive ridge at 0.1 (adaptive-ridge-from-0.1) costs 4 steps on\
+  \ the\n  random targets, 2.5 on the 9-DoF target and 4.5 on the arch (28 / 15.5\
+  \ / 35).\n- **The action damping** (the size of the actuation that the weights give,\
+  \ 0.01\n  relative, added to DQreg's objective, as damped least squares) changes\
+  \ little here\n  (no-action-damping: 25.5 / 12.5 / 31, all targets reached; 1.5\
+  \ steps more on the random\n  targets): kmf9 with three points has no self-motion\
+  \ to damp, and on the 9-DoF target it\n  saves nothing.\n  kmf makes it relative\
+  \ to the local model's gain over the min(m, 6 n) directions that\n  move the points\
+  \ (`damping_scale: rank`): over all actuators\n  (action-damping-over-all-actuators)\
   \ the 9-DoF target takes 12 steps, the three-point\n  tasks are the same episodes\
   \ (m = min(m, 6 n)); on snake50 it reaches 99 and 94 % (end\n  effector, three points)\
   \ where kmf reaches 100 and 96 % (`reports/hyper-redundancy`).\n  Its worth shows\
@@ -83,11 +89,11 @@ notes: "**screws and its screws model.** screws makes the discovery moves on eve
   \ kmf); on the snakes of `compare-controllers` and `hyper-redundancy` it\n  moves\
   \ success by at most a point.\n- **Discovery or exploration.** With three points\
   \ kmf9's local model needs all 9 actuator\n  directions (m <= 6 n), and kmf moves\
-  \ each actuator once (9 of a median 25 steps on the\n  random targets, as broyden\
+  \ each actuator once (9 of a median 24 steps on the\n  random targets, as broyden\
   \ probes the same 9): one joint at a time,\n  each move is a screw whose powers\
   \ DQLC reproduces exactly. The same number of orthogonal\n  exploration steps in\
-  \ random directions instead (no-discovery) costs 1 step on the\n  random targets\
-  \ and 1.5 on the arch (26 and 33 against 25 and 31.5). With the end\n  effector\
+  \ random directions instead (no-discovery) costs 2 steps on the\n  random targets\
+  \ and 6.5 on the arch (26 and 37 against 24 and 30.5). With the end\n  effector\
   \ alone (the 9-DoF target, m = 9 > 6) the local model can use 6 directions: kmf\n\
   \  explores 6 orthogonal steps and fits the latest 9 observations, in a median 13\
   \ steps,\n  where the 9 moves take 17.5 (discovery-moves) and, with m + 3 = 12 neighbours,\
@@ -100,15 +106,25 @@ notes: "**screws and its screws model.** screws makes the discovery moves on eve
   \ (the end effector, 0.5 of it) it\n  costs a step: 13 against 12 without it, and\
   \ 14 untapered (untapered-posture-damping: at\n  full weight up to the target, which\
   \ it then holds the end effector off). Its worth is\n  on the snakes (`reports/hyper-redundancy`:\
-  \ snake50 with three points, 79 -> 96 %).\n\nMoved since the previous run (success\
-  \ outside its interval, or median steps by 2 or\nmore; kmf and screws did not):\
-  \ random targets no-discovery 99 -> 100 %, paper+fused\n3 -> 0 %, steps of averaged\
-  \ 48 -> 46, delta=0.02 26 -> 24, k=4 103.5 -> 110, k=m\n29 -> 27, paper+k=m+3 121\
-  \ -> 110, position-ridge=0.01 23.5 -> 26; 9-DoF target\nadaptive-ridge-from-0.1\
-  \ 19 -> 15.5, kmf-paper and paper+fused 22 -> 26,\nlbfgs-without-proximal 14 ->\
-  \ 12, reexplore-at-0.005 13 -> 15, wait-for-k 15 -> 17; arch\ndelta=0.02 36 -> 32,\
-  \ k=4 124 -> 113.5, no-discovery 36 -> 33, paper+k=m+3\n117.5 -> 145.5, paper+k=m+3+fused\
-  \ 61 -> 66.5, random-exploration 37.5 -> 35.5,\nreexplore-at-0.005 40 -> 42.\n"
+  \ snake50 with three points, 79 -> 96 %).\n\nMoved since the previous run (kmf's\
+  \ positions first to 0.3 m, was 0.2; every kmf,\nkmf-variant and screws cell rerun).\
+  \ The old kmf row is the preset with positions first\n0.2, so kmf's line in the\
+  \ comparison measures that change on these targets: 100 % both,\nmedian steps 25\
+  \ -> 24 on the random targets (paired difference -1 [-3, +0]), 13 -> 13 on\nthe\
+  \ 9-DoF target, 31.5 -> 30.5 on the arch (-1 [-4, +0.5]), exploration steps on the\n\
+  random targets 3 -> 2. Cells whose paired interval excludes 0 (median steps): arch\
+  \ k=m\n41 -> 33.5, no-discovery 33 -> 37, no-excitation 30 -> 33, reexplore-at-0.005\
+  \ 42 -> 36,\nstep=0.1 35 -> 30.5; random targets no-excitation 27 -> 24, position-ridge=0.01\
+  \ 26 -> 24.\nOther quoted numbers: k=4 75 -> 72 % (random), 70 -> 60 % (arch); averaged\
+  \ on the arch\n95 -> 100 %, steps 46 -> 44 (random), 45 -> 48.5 (arch); position-ridge=0.01\
+  \ 98 -> 96 %\n(random); linearised-fit-only 26 / 32 -> 24 / 30, lbfgs-without-proximal\
+  \ on the arch\n32 -> 36, untapered-excitation 26 / 32.5 -> 24 / 30 (random / arch);\
+  \ fixed-ridge\n28 / 34 -> 27 / 32, fixed-ridge=0.001 23.5 / 31 -> 23 / 29 (random\
+  \ / arch);\nadaptive-ridge-from-0.1 27.5 -> 28 (random); no-action-damping 26 ->\
+  \ 25.5 (random);\npositions-until-reach the same episodes as kmf 139 -> 140 of 140.\
+  \ The 9-DoF target's\nkmf-variant cells came out the same. screws and its variants,\
+  \ rotations-from-the-start\nand positions-to-0.1 (which set the radius themselves):\
+  \ nothing.\n"
 seed: 1
 robots:
 - kmf9
@@ -155,7 +171,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -230,7 +246,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -275,7 +291,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -320,7 +336,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -365,7 +381,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -410,7 +426,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -455,7 +471,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -500,7 +516,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -545,7 +561,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -590,7 +606,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -635,7 +651,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -680,7 +696,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -725,7 +741,7 @@ controllers:
       excite_taper: null
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -770,7 +786,7 @@ controllers:
       excite_taper: null
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -905,7 +921,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: null
       ridge: 1.0
     damping:
@@ -950,7 +966,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 0.01
     damping:
@@ -995,7 +1011,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1040,7 +1056,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1085,7 +1101,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1130,7 +1146,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1175,7 +1191,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1220,7 +1236,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1265,7 +1281,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1310,7 +1326,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1355,7 +1371,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1400,7 +1416,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1445,7 +1461,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1490,7 +1506,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1535,7 +1551,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1580,7 +1596,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1625,7 +1641,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1670,7 +1686,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1715,7 +1731,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -1760,7 +1776,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

@@ -33,8 +33,12 @@ notes: '**Steps against the paper''s** (Table 2: 21, 40, 42, 35, 41, 76, 127 and
   oracle in 4, oracle-servo in 3 or 4.
 
 
-  Moved since the previous run: nothing; every episode''s steps and success are as
-  before.
+  Moved since the previous run (kmf''s positions first to 0.3 m, was 0.2; the kmf
+  and screws
+
+  cells rerun): nothing; every episode''s steps and success are as before (the target''s
+
+  position starts 71 mm from the end effector''s, within either distance).
 
   '
 seed: 0
@@ -173,7 +177,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

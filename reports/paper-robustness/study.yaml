@@ -29,8 +29,10 @@ notes: "**Which reading of the paper reaches its 82 %** (Wilson 95 % intervals):
   48, 22 and 5 %. Every failure runs out of the budget; kmf-paper's failures stall\
   \ a median\nDQdist 0.08 from target; in the averaged modes nearly every prediction\
   \ misses and\nre-explores, so two of three steps explore. screws and kmf reach 100\
-  \ % at every range\n(median 11, 12, 14 and 11, 14, 25 steps), broyden 88 % at +-1\
-  \ rad.\n\nMoved since the previous run: nothing; every episode's result is unchanged.\n"
+  \ % at every range\n(median 11, 12, 14 and 11, 14, 23 steps), broyden 88 % at +-1\
+  \ rad.\n\nMoved since the previous run (kmf's positions first to 0.3 m, was 0.2;\
+  \ the kmf and screws\ncells rerun): kmf's median steps at +-1 rad 25 -> 23 (100\
+  \ % at every range, as before);\nscrews nothing, every episode as before.\n"
 seed: 0
 robots:
 - kmf9
@@ -302,7 +304,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

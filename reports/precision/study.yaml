@@ -51,13 +51,13 @@ notes: '**screws.** screws makes the discovery moves (9 on kmf9; 7 and a retry o
 
   direction to every control actuation, to keep its local model excited. kmf-untapered
 
-  keeps that move at full size to the end: with three points it reaches 34 % [26,
-  44]
+  keeps that move at full size to the end: with three points it reaches 44 % [35,
+  54]
 
   (kmf9) and 18 % [12, 27] (panda) at sigma 0.003 and none at 0.001, since near the
   target
 
-  the move is larger than sigma (its end effectors: 99 and 87 % at 0.003, 8 and 1
+  the move is larger than sigma (its end effectors: 98 and 85 % at 0.003, 12 and 1
   % at
 
   0.001). kmf shrinks it in proportion to the distance left within DQdist 0.15 of
@@ -66,7 +66,7 @@ notes: '**screws.** screws makes the discovery moves (9 on kmf9; 7 and a retry o
   target: then kmf reaches 100 % [96, 100] with three points at every sigma on both
   robots
 
-  (median 32 and 25 steps at 0.003).
+  (median 31 and 23 steps at 0.003).
 
 
   **The end effector alone, and the action damping.** kmf adds the size of the actuation
@@ -85,24 +85,27 @@ notes: '**screws.** screws makes the discovery moves (9 on kmf9; 7 and a retry o
   mispredicts (a median 9 exploration steps on kmf9, 10 on the Panda). At sigma 0.003
   kmf''s
 
-  end effector reaches 100 % [96, 100] on kmf9 (34 steps; 85 % [77, 91] undamped,
-  in 39.5)
+  end effector reaches 100 % [96, 100] on kmf9 (33.5 steps; 87 % [79, 92] undamped,
+  in 34)
 
-  and 98 % [93, 99] on the Panda (32 steps; 97 % [92, 99] undamped, in 34); at 0.001,
-  100 %
+  and 98 % [93, 99] on the Panda (32 steps; undamped the same 98 % [93, 99], in 35);
+  at
 
-  and 97 % [92, 99] (83 and 93 % undamped). kmf-undamped''s 15 failures on kmf9 at
-  0.003 end
+  0.001, 100 % and 94 % [88, 97] (82 and 91 % undamped). kmf-undamped''s 13 failures
+  on kmf9
 
-  at the budget near the target (5 to 30 mm, a median 10), re-exploring more (a median
-  15
+  at 0.003 end at the budget near the target (2 to 26 mm, a median 10.5), re-exploring
+  more
 
-  exploration steps, against 10 in its successes); `python benchmarks/near_target_steps.py`
+  (a median 18 exploration steps, against 10 in its successes);
 
-  measures how much of the actuation commanded near the target lies in the null space
-  of
+  `python benchmarks/near_target_steps.py` measures how much of the actuation commanded
+  near
 
-  the end effector''s true Jacobian, which kmf never sees.
+  the target lies in the null space of the end effector''s true Jacobian, which kmf
+  never
+
+  sees.
 
 
   The posture damping (`reports/hyper-redundancy`: where the actuation takes the robot,
@@ -136,53 +139,79 @@ notes: '**screws.** screws makes the discovery moves (9 on kmf9; 7 and a retry o
   again from there; the posture damping then holds the arm near where the escape took
   it,
 
-  not near its start. With the end effector at 0.003, 28 of the 100 episodes escape
+  not near its start. With the end effector at 0.003, 27 of the 100 episodes escape
   (they
 
-  alone differ from kmf-no-escape''s) and 26 of them reach the target, 22 without
+  alone differ from kmf-no-escape''s) and 25 of them reach the target, 20 without
   the
 
-  escape: 98 % [93, 99] against kmf-no-escape''s 94 % [88, 97] (at 0.001, 97 against
-  92 %).
+  escape: 98 % [93, 99] against kmf-no-escape''s 93 % [86, 97] (at 0.001, 94 against
+  90 %).
 
-  kmf-no-escape''s 6 failures end at the budget 7 to 15 mm off (the traced one with
+  kmf-no-escape''s 7 failures end at the budget 7 to 15 mm off (the traced one with
 
-  panda_joint6 at its lower limit); of kmf''s 2, one ends 8 mm off, and on the traced
-  one kmf
+  panda_joint6 at its lower limit); kmf''s 2 end at the budget 222 and 216 mm and
+  160
 
-  escapes panda_joint6''s lower limit three times and ends at its upper limit, 206
-  mm off.
+  degrees off: on both, traced (seed 19 here, seed 54 at 0.03), kmf escapes panda_joint6''s
 
-  With the Panda''s three points 14 or 15 episodes per sigma escape, all reach the
-  target
+  lower limit three times (and panda_joint4''s upper once or twice) and ends with
 
-  either way, and no median moves by more than 1 step. The goal of 95 % at sigma 0.003
-  is
+  panda_joint6 at its upper limit. Seed 54 kmf fails so at every sigma (99 % at 0.03
+  and
 
-  met with three points on both robots and with both end effectors (100 % [96, 100]
-  each
+  0.01), where kmf-no-escape reaches it. With the Panda''s three points 7 episodes
+  per sigma
 
-  but the Panda''s end effector, 98 % [93, 99]).
+  escape, all reach the target either way, and no median moves. The goal of 95 % at
+  sigma
+
+  0.003 is met with three points on both robots and with both end effectors (100 %
+  [96, 100]
+
+  each but the Panda''s end effector, 98 % [93, 99]).
 
 
-  Moved since the previous run (20 of 112 cells; old kmf = screws, old kmf-local(-X)
-  =
+  Moved since the previous run (kmf''s positions first until 0.3 m, was 0.2; the 80
+  cells of
 
-  kmf(-X)): screws on the Panda''s end effector 99 -> 93 % at sigma 0.003 and 99 ->
-  87 % at
+  kmf, its three variants and screws rerun): screws nothing (its rows came out the
+  same).
 
-  0.001; kmf-untapered''s there 5 -> 1 % at 0.001 and 88.5 -> 79.5 steps at 0.003;
-  on kmf9''s
+  Median steps where the paired interval excludes 0: with the Panda''s three points
+  kmf
 
-  end effector at 0.003 kmf and kmf-no-escape 37 -> 34 steps, kmf-undamped 36 -> 39.5;
-  the
+  20 -> 17 at sigma 0.03, 22 -> 19.5 at 0.01 and 28 -> 24.5 at 0.001, kmf-no-escape
+  20 -> 17
 
-  other 13 by 1 point or 2 to 3.5 steps, the kmf family''s episodes all differing
-  as each
+  and 22 -> 19.5 at 0.03 and 0.01, kmf-undamped 22 -> 19, 24 -> 21 and 26 -> 22 at
+  0.03 to
 
-  controller now draws from a stream hashed from the episode''s seed with the label
+  0.003, kmf-untapered 20 -> 17 at 0.03; on the Panda''s end effector at 0.03 kmf-untapered
 
-  "controller".
+  23 -> 21 and kmf-no-escape 23 -> 20; on kmf9''s end effector kmf-undamped 26 ->
+  23,
+
+  39.5 -> 34 and 44.5 -> 37 at 0.03, 0.003 and 0.001. No success rate''s paired interval
+
+  excludes 0; of the quoted ones, on the Panda''s end effector kmf 100 -> 99 % at
+  0.03 and
+
+  0.01 and 97 -> 94 % at 0.001, kmf-no-escape 94 -> 93 % at 0.003 and 92 -> 90 % at
+  0.001;
+
+  kmf-undamped 85 -> 87 % (kmf9) and 97 -> 98 % (Panda) at 0.003, 83 -> 82 and 93
+  -> 91 % at
+
+  0.001; kmf-untapered with kmf9''s three points 34 -> 44 % at 0.003, its end effectors
+
+  99 -> 98 and 87 -> 85 % at 0.003 and kmf9''s 8 -> 12 % at 0.001; kmf''s medians
+  at 0.003 with
+
+  three points 32 -> 31 (kmf9) and 25 -> 23 (Panda), with kmf9''s end effector 34
+  -> 33.5;
+
+  kmf-undamped''s on the Panda''s end effector at 0.003 34 -> 35.
 
   '
 seed: 0
@@ -232,7 +261,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -277,7 +306,7 @@ controllers:
       excite_taper: null
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -322,7 +351,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:
@@ -367,7 +396,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

@@ -40,7 +40,7 @@ notes: '**screws plans on its screws.** screws makes the nine discovery moves, o
   traits to list. The paragraphs below measure kmf, the local models that screws falls
   back
 
-  on where its model mispredicts: 99.93 % in 25 steps.
+  on where its model mispredicts: 99.89 % in 24 steps.
 
 
   **Positions first.** Each of kmf9''s segments (three joints) gives the link at its
@@ -77,31 +77,37 @@ notes: '**screws plans on its screws.** screws makes the nine discovery moves, o
   start within 90 degrees. kmf fits the translations alone, toward intermediate targets
   that
 
-  keep the current rotations, until every point has come within 0.2 m of its target''s
+  keep the current rotations, until every point has come within 0.3 m of its target''s
 
-  position (the positions choose the solution), then the whole pose: 7 failures, 99.93
-  %
+  position (the positions choose the solution), then the whole pose: 11 failures,
+  99.89 %
 
-  [99.86, 99.97], in a median 25 steps [quartiles 20, 29] (medians: 9 discovery, 2
+  [99.80, 99.94], in a median 24 steps [quartiles 20, 28] (medians: 9 discovery, 3
 
-  exploration, 13 control). All 7 run out the budget stalled at DQdist 0.075 to 0.098,
-  150
+  exploration, 12 control). All 11 run out the budget with a segment in its other
+  solution
 
-  to 196 mm and 1.3 to 2.4 degrees off, the traced one with its third segment in its
+  (the third in 8, the second in 3: `python benchmarks/failure_kinds.py --controllers
+  kmf`),
+
+  10 stalled at DQdist 0.075 to 0.098, 150 to 196 mm and 1.0 to 2.4 degrees off, one
+  at
+
+  0.357, 228 mm and 40 degrees; the traced one ends with its third segment in its
   other
 
-  solution; 6 of them start more than 165 degrees off. For kmf the goal of 99 % (Wilson
+  solution. 5 of them start more than 165 degrees off, 2 within 90 degrees. For kmf
+  the goal
 
-  lower bound 98.7 %) is met; the median of 20 steps is not: kmf''s local model takes
-  a
+  of 99 % (Wilson lower bound 98.7 %) is met; the median of 20 steps is not: kmf''s
+  local
 
-  median 13 control and 2 exploration steps, broyden 16 control steps, the oracle
-  5 steps
+  model takes a median 12 control and 3 exploration steps, broyden 16 control steps,
+  the
 
-  in all. Where kmf''s steps go near the target and how well its model predicts them
-  there:
+  oracle 5 steps in all. Where kmf''s steps go near the target and how well its model
 
-  `python benchmarks/model_miss.py`.
+  predicts them there: `python benchmarks/model_miss.py`.
 
 
   The same phase in broyden (broyden-positions-first, which also ends it on a stall
@@ -143,18 +149,20 @@ notes: '**screws plans on its screws.** screws makes the nine discovery moves, o
   what each is worth: `reports/kmf-ablation`.
 
 
-  Moved since the previous run: nothing beyond its noise (every rate inside the previous
+  Moved since the previous run (kmf''s positions first until 0.3 m, was 0.2; the screws
+  and
 
-  Wilson interval, every median as before; failures of kmf, then kmf-local, 9 -> 7,
-  of
+  kmf cells rerun, kmf-rotations-from-the-start''s rows kept, its parameters unchanged):
 
-  kmf-rotations-from-the-start, then kmf-local-rotations-from-the-start, 234 -> 250),
-  the
+  screws nothing (its rows came out the same); kmf 99.93 -> 99.89 % (7 -> 11 failures:
+  5
 
-  kmf family''s episodes differing as each controller now draws its random choices
-  from a
+  targets newly missed, 1 newly reached; the paired interval of the difference includes
+  0),
 
-  stream hashed from the episode''s seed with the label "controller".
+  median steps 25 -> 24 (paired interval [-1, -1]), quartiles 20, 29 -> 20, 28, phase
+
+  medians 2 -> 3 exploration and 13 -> 12 control steps.
 
   '
 seed: 0
@@ -203,7 +211,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

@@ -10,19 +10,19 @@ description: 'How each controller degrades with Gaussian noise on the observed p
 notes: '**Without noise** screws, kmf and oracle reach all 100 targets (100 % [96.3,
   100]) in a
 
-  median 14, 25 and 5 steps, oracle-servo 99 % in 7, broyden 88 % [80.2, 93.0] in
+  median 14, 23 and 5 steps, oracle-servo 99 % in 7, broyden 88 % [80.2, 93.0] in
   25,
 
   kmf-paper 32 % [23.7, 41.7] (median 150; 118.5 for its successes). **1 mm** changes
   little
 
-  (screws 100 % in 17, kmf 99 % in 26, broyden 90 % in 29). **3 mm**: screws 92 %
-  [85.0, 95.9]
+  (screws 100 % in 17, kmf 98 % in 27, broyden 90 % in 29). **3 mm**: screws 93 %
+  [86.3, 96.6]
 
-  in 35, kmf 93 % [86.3, 96.6] in 31, broyden 85 % in 39.5, kmf-paper 4 %. **10 mm**:
+  in 35, kmf 93 % [86.3, 96.6] in 30, broyden 85 % in 39.5, kmf-paper 4 %. **10 mm**:
   screws
 
-  64 % [54.2, 72.7] in 74, kmf 55 % [45.2, 64.4] in 76, broyden 24 % [16.7, 33.2]
+  61 % [51.2, 70.0] in 72.5, kmf 59 % [49.2, 68.1] in 69, broyden 24 % [16.7, 33.2]
   (median
 
   150), kmf-paper 0 %, while oracle (99 %) and oracle-servo (97 %), which plan on
@@ -37,7 +37,7 @@ notes: '**Without noise** screws, kmf and oracle reach all 100 targets (100 % [9
   are stops, observed poses within sigma whose true poses are just outside (a median
   true
 
-  DQdist of 0.032 at 10 mm; screws 24 of its 36 failures there, kmf 30 of 45); broyden''s
+  DQdist of 0.033 at 10 mm; screws 26 of its 39 failures there, kmf 30 of 41); broyden''s
 
   mostly run out of budget (53 of 76), kmf-paper''s almost all. Under noise screws
   makes its
@@ -48,14 +48,25 @@ notes: '**Without noise** screws, kmf and oracle reach all 100 targets (100 % [9
   model mispredict.
 
 
-  Moved since the previous run: screws at 10 mm 81 -> 74 median steps; kmf at 3 mm
-  33 -> 31
+  Moved since the previous run (kmf''s positions first until 0.3 m, was 0.2; the screws
+  and
 
-  and at 10 mm 73 -> 76; no success rate left its previous interval; the kmf-family
+  kmf cells rerun): kmf''s median steps 25 -> 23 without noise, 26 -> 27 at 1 mm,
+  31 -> 30 at
 
-  episodes differ because each controller now draws from a stream hashed from the
+  3 mm and 76 -> 69 at 10 mm, its success 99 -> 98 % at 1 mm and 55 -> 59 % at 10
+  mm;
 
-  episode''s seed with the label "controller".
+  screws 92 -> 93 % at 3 mm and 64 -> 61 % at 10 mm, in 74 -> 72.5 steps there (it
+  falls
+
+  back on kmf where its model mispredicts; its rows without noise and at 1 mm came
+  out the
+
+  same); the stops among the failures at 10 mm, screws 24 of 36 -> 26 of 39, kmf 30
+  of 45
+
+  -> 30 of 41. No paired interval of a difference excludes 0.
 
   '
 seed: 0
@@ -104,7 +115,7 @@ controllers:
       excite_taper: 0.15
       discovery_delta: null
     positions:
-      first: 0.2
+      first: 0.3
       patience: 4
       ridge: 1.0
     damping:

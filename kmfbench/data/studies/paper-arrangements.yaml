@@ -12,12 +12,12 @@ description: >
 notes: |
   screws reaches every target in at most 15 steps, 9 of them discovery moves, task 3 in 15, 14
   and 14 in arrangements 1 to 3 (paper: 185, 147, 92). kmf (the local models) meets half the
-  paper's steps with 20/20 in all nine cells, task 3 in 30.5, 28.5 and 32.5, closest task 2 with
+  paper's steps with 20/20 in all nine cells, task 3 in 28, 28.5 and 30, closest task 2 with
   arrangement 3 (15; half of 35 is 17.5). kmf-paper meets it only in task 1 with one point (19
-  steps); elsewhere 5 to 90 %, all failures at the budget. Moved since the previous run
-  (task/arrangement, median steps): kmf-paper t2/1 29 -> 43, t3/1 63.5 -> 101.5; -averaged t1/2
-  49 -> 102.5, t2/2 149 -> 259 (80 -> 55 %), t3/2 300 -> 294.5, t1/3 122.5 -> 132, t3/3 234 ->
-  250.5; -fused t1/2 114.5 -> 87; kmf (then kmf-local) t2/1 19 -> 15.5, t3/2 30.5 -> 28.5.
+  steps); elsewhere 5 to 90 %, all failures at the budget. Moved since the previous run (kmf's
+  positions first to 0.3 m, was 0.2; the kmf and screws cells rerun; task/arrangement, median
+  steps): kmf t3/1 30.5 -> 28, t3/3 32.5 -> 30 (20/20 as before; t3/2 28.5 as before); screws
+  nothing, every episode as before.
 
 seed: 0
 robots: [kmf9]

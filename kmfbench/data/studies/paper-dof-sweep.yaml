@@ -19,7 +19,9 @@ notes: |
   screws in 6 to 12 (the m discovery moves and 3 to 4 planned steps, the same in every seed),
   oracle in 4, oracle-servo in 3 or 4.
 
-  Moved since the previous run: nothing; every episode's steps and success are as before.
+  Moved since the previous run (kmf's positions first to 0.3 m, was 0.2; the kmf and screws
+  cells rerun): nothing; every episode's steps and success are as before (the target's
+  position starts 71 mm from the end effector's, within either distance).
 seed: 0
 robots: [kmf9]
 controllers:

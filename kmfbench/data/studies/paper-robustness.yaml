@@ -31,9 +31,11 @@ notes: |
   48, 22 and 5 %. Every failure runs out of the budget; kmf-paper's failures stall a median
   DQdist 0.08 from target; in the averaged modes nearly every prediction misses and
   re-explores, so two of three steps explore. screws and kmf reach 100 % at every range
-  (median 11, 12, 14 and 11, 14, 25 steps), broyden 88 % at +-1 rad.
+  (median 11, 12, 14 and 11, 14, 23 steps), broyden 88 % at +-1 rad.
 
-  Moved since the previous run: nothing; every episode's result is unchanged.
+  Moved since the previous run (kmf's positions first to 0.3 m, was 0.2; the kmf and screws
+  cells rerun): kmf's median steps at +-1 rad 25 -> 23 (100 % at every range, as before);
+  screws nothing, every episode as before.
 
 seed: 0
 robots: [kmf9]

@@ -11,10 +11,12 @@ description: >
   The references plan on the kinematic model of the intact arm (nominal).
 notes: |
   **kmf reaches every target, damaged or not**: 900 of 900 (the 600 of the changed arms: 100 %
-  [99.4, 100]), in a median 24 to 25 steps on the Panda and the iiwa14 and 28 to 29.5 on kmf9.
-  After the link grows at step 10 it reaches all 300 episodes still running in a median 17
-  more steps; from the start it needs the intact arm's steps (24, 24 and 28.5 against 24, 24
-  and 29.5): it learns the arm it has, from its own moves.
+  [99.4, 100]), in a median 18.5 to 23 steps on the Panda and the iiwa14 and 26 to 28 on kmf9.
+  After the link grows at step 10 it reaches all 300 episodes still running in a median 15
+  more steps; from the start it takes 18.5, 23 and 28 steps (Panda, iiwa14, kmf9) against the
+  intact arm's 22, 22 and 26 (the difference of the medians with a percentile bootstrap 95 %
+  interval, 2,000 resamples: -3.5 [-5, -0.5], +1 [-1.5, +3], +2 [0, +3.5]; none lies above
+  0): it learns the arm it has, from its own moves.
 
   **The nominal oracle servos its way there**: it plans on the intact arm's kinematic model,
   moves the joints to that model's solution, where the longer link leaves the points off (on
@@ -41,10 +43,13 @@ notes: |
 
   Regenerate: `kmfbench run physics-damage` (about 6 minutes on two cores: 4,140 episodes).
 
-  Moved since the previous run: the oracle counts itself arrived at its solution within 1e-3
-  rad; it waited for 1e-12 rad, which joints on soft servos (settling 1e-5 to 1e-4 rad from their
-  setpoints) never meet, and stayed at the intact model's solution: 82.3 % of the changed arms'
-  targets, 50 and 48 % on the iiwa14. Only oracle episodes moved (238 of the 4,140).
+  Moved since the previous run (kmf's positions first to 0.3 m, was 0.2; the kmf and screws
+  cells rerun; kmf's median steps, intact, lengthened at step 10, lengthened from the start):
+  the Panda 24 -> 22, 25 -> 20 and 24 -> 18.5, the iiwa14 24 -> 22, 25 -> 23 and 24 -> 23,
+  kmf9 29.5 -> 26, 28 -> 27 and 28.5 -> 28 (the paired interval excludes 0 for the Panda's
+  two changed arms, the iiwa14's intact and from-start cells and kmf9's intact one); after
+  the change at step 10, 17 -> 15 more steps; 100 % in every cell as before. screws nothing,
+  every episode as before.
 seed: 0
 robots: [panda]  # each arm with its own link: the sweep below
 controllers:

@@ -9,49 +9,44 @@ description: >
   uniform in +-1 rad within the limits), sigma 0.03 and 0.01, budget 150. The references plan on
   the kinematic model (nominal: no gravity, no payload).
 notes: |
-  **kmf reaches 99 to 100 % of the targets of every cell at sigma 0.01** (about 2 cm or 1.1
-  degrees; the goal: at least 95 %), 4,795 of 4,800 in all, and every one at sigma 0.03: on the
-  Panda, the iiwa14 and kmf9, with the end effector and with three points, with no payload, 1 and
-  3 kg and 3 kg picked up after 10 steps. The lowest cell is the Panda's end effector with 1 kg,
-  198 of 200 (99.0 % [96.4, 99.7]). Its five failures (Panda end effector: two with 1 kg, target
-  140 with 3 kg and with 3 kg picked up; kmf9 with 3 kg) all spend the budget after 20 to 56
-  exploration steps (the mean over its successes: 5.6); two end just outside sigma (DQdist 0.014
-  and 0.010, 28 and 20 mm off), the Panda's target 140 with 3 kg 225 and 242 mm and 144 to 168
-  degrees off, held at a wrong orientation; their targets start farther (median DQdist 0.79
-  against 0.71).
+  **kmf reaches 98 to 100 % of the targets of every cell at sigma 0.01** (about 2 cm or 1.1
+  degrees; the goal: at least 95 %), 4,790 of 4,800 in all (99.8 % [99.6, 99.9]), and 4,798 of
+  4,800 at sigma 0.03: on the Panda, the iiwa14 and kmf9, with the end effector and with three
+  points, with no payload, 1 and 3 kg and 3 kg picked up after 10 steps. The lowest cell is the
+  Panda's end effector with 1 kg, 196 of 200 (98.0 % [95.0, 99.2]). Eight of kmf's ten failures at
+  sigma 0.01 are the Panda's end effector; all ten spend the budget after 20 to 64 exploration
+  steps (the mean over its successes: 5.7). Five end just outside sigma (DQdist 0.010 to 0.020,
+  5 to 30 mm off: the Panda's target 126 with no payload and 1 kg, its target 140 with 1 kg, kmf9's
+  target 109 with 3 kg, the iiwa14's three points' target 60 with 1 kg); five are held at a wrong
+  orientation, 106 to 410 mm and 19 to 163 degrees off (the Panda's targets 9, 19, 121, 198 and
+  126 with 3 kg picked up; 19 and 126 fail so at sigma 0.03 too). Their targets start nearer
+  than the successes' (median DQdist 0.58 against 0.71).
 
-  **Steps against broyden's**: with the end effector kmf's median (over every episode, a failure
-  at the budget) is at most broyden's in every cell at sigma 0.01 (Panda 26 against 38 to 42,
-  iiwa14 30.5 to 32 against 36 to 38.5, kmf9 29.5 to 31 against 31 to 33), with three points on
-  kmf9 too (29 and 29), but not on the Panda (22.5 to 23 against 19) and the iiwa14 (23.5 to 24
-  against 20): there the goal of at most broyden's median is not met. Both make the same discovery
-  moves (a median 7 to 9); after them kmf explores 1 to 3 steps more and its local model takes 2
-  more control steps than broyden's rank-one updates (the medians of the phases at sigma 0.03:
-  Panda 8 + 1 + 11 against 8 + 0 + 9). Most of those steps come from one of kmf's values, chosen
-  on kmf9 alone (`reports/kmf-ablation`): positions first until every point is within 0.2 m of its
-  target's position. Measured one value at a time with `python benchmarks/kmf_candidates.py`
-  (`benchmarks/results/kmf-candidates-single-cpu.json` and `kmf-candidates-physics-all-cpu.json`;
-  their kmf and broyden episodes are this report's): with `positions: {first: 0.3}` kmf's median
-  is at most broyden's in 23 of the 24 cells at sigma 0.01 (three points: the Panda 18 to 19
-  against 19, the iiwa14 20 against 20, and 21 against 20 with 3 kg picked up), and it reaches
-  4,790 of the 4,800 targets (the Panda's end effector 98 and 99 % with 1 kg and none, against 99
-  and 100 %, the iiwa14's three points 99.5 % with 1 kg). No value from 0.3 to 0.4 meets all 24:
-  with three points and 3 kg picked up at step 10, just after the discovery moves, an arm stays
-  above broyden's (0.35: the Panda 20 against 19 and the iiwa14 20.5 against 20; 0.4: the
-  Panda 20 against 19, 4,793 targets reached). The step of 0.2 or a re-exploration threshold of
-  0.1 alone leave the three-point medians above broyden's (the Panda 21.5 to 22, the iiwa14 23 to
-  24, no payload and 3 kg). On the benchmark's other worlds (the kinematic arms, an unbundled DH
-  arm, the robustness setting, the snakes, sigma 0.003, the continuum robots, four nuisances)
-  positions first to 0.3 takes no more steps in any cell, fewer in 21 of 27, and loses one target
-  of 150 in two end-effector cells (the kinematic Panda's and the unbundled arm's); with three
-  points on the kinematic Panda and iiwa14 its median (21 and 22) stays above broyden's (19 and
-  19.5). The earlier candidates (`benchmarks/results/kmf-candidates-cpu.json`): with `positions:
-  {first: 0.4}` and `step: 0.2` the Panda's end effector falls to 98 %, and a re-exploration
-  threshold of 0.1 as well takes snake50's three points from 96 to 93 %
-  (`reports/hyper-redundancy`'s targets). The preset is unchanged. broyden reaches 84.5 % [83.5,
-  85.5] at sigma 0.01 (89.7 % at 0.03), 63 to 64.5 % of the Panda's end-effector targets with
-  every payload; its 742 failures spend the budget a median 56 mm and 2.8 degrees off (DQdist
-  0.056), from targets that start farther (median DQdist 0.80 against 0.69 for its successes).
+  **Steps against broyden's**: kmf's median (over every episode, a failure at the budget) is at
+  most broyden's in 23 of the 24 cells at sigma 0.01: with the end effector on the Panda (24 to
+  25 against 38 to 42), the iiwa14 (28 to 29 against 36 to 38.5) and kmf9 (27 to 29 against 31
+  to 33), with three points on kmf9 (28 to 29 against 29), the Panda (18 to 19 against 19) and
+  the iiwa14 with no payload, 1 and 3 kg (20 against 20). The goal is missed in one cell by one
+  step: the iiwa14's three points with 3 kg picked up at step 10, 21 against 20. Paired on the
+  same 200 targets, kmf's median minus broyden's is +1 [-1, +2] there (2,000 resamples of the
+  pairs), and kmf's mean is the lower (22.7 against 25.7 steps). The pickup does not cost kmf
+  steps: against 3 kg from the start, on the same targets, it takes a mean 0.2 steps fewer (63
+  targets more, 48 fewer, 89 the same). With three points on the iiwa14 kmf takes more steps
+  than broyden on 96 to 106 of the 200 targets of each payload and fewer on 80 to 85: both make
+  the same 7 discovery moves; then kmf explores a median 1 step after a prediction that missed
+  (broyden never explores) and takes 12 control steps against broyden's 13 (medians at sigma
+  0.01). Most of kmf's earlier gap came from its positions-first distance, 0.2 m until this run,
+  chosen on kmf9 alone (`reports/kmf-ablation`); measured one value at a time on every world
+  with `python benchmarks/kmf_candidates.py` (`benchmarks/results/kmf-candidates-single-cpu.json`
+  and `kmf-candidates-physics-all-cpu.json`, made with 0.2 as the preset), 0.3 met the median in
+  23 cells against 16, took no more steps on any other world and lost one or two targets in
+  end-effector cells (here the Panda's: 98 and 99 % with 1 kg and none, against 99 and 100 %).
+  No value from 0.3 to 0.4 met all 24 cells (0.35: 22, 0.4: 23, each missing a three-point cell
+  with 3 kg picked up by one step). The step of 0.2 or a re-exploration threshold of 0.1 alone
+  left the three-point medians above broyden's. broyden reaches 84.5 % [83.5, 85.5] at sigma
+  0.01 (89.7 % at 0.03), 63 to 64.5 % of the Panda's end-effector targets with every payload; its
+  742 failures spend the budget a median 56 mm and 2.8 degrees off (DQdist 0.056), from targets
+  that start farther (median DQdist 0.80 against 0.69 for its successes).
 
   **The nominal references do not fall**: oracle plans on the kinematic model (no gravity, no
   payload) and reaches all 4,800 targets at each sigma (100 % [99.9, 100]) in a median 5 steps
@@ -79,12 +74,16 @@ notes: |
 
   Regenerate: `kmfbench run physics` (61 minutes on two cores: 57,600 episodes).
 
-  Moved since the previous run: kmf-paper and screws ran on all 200 targets per cell (the first
-  30 before), 16,320 episodes more. Each of the previous run's 41,280 episodes came out again with
-  the same steps, success and end; in 13 of kmf-paper's a final rotation error moved by one unit
-  in its last place (a place-in-batch seam of torch's vectorised atan2: docs/studies.md). screws at sigma
-  0.01 went from 94.6 % [92.7, 96.0] to 95.2 % [94.6, 95.8], kmf-paper from 33.1 % [29.7, 36.6] to
-  31.5 % [30.2, 32.9].
+  Moved since the previous run: kmf's positions first to 0.3 m (was 0.2); the kmf and screws
+  cells were rerun, the others kept (their parameters did not change). kmf at sigma 0.01: 99.9 %
+  [99.8, 100] -> 99.8 % [99.6, 99.9] (4,795 -> 4,790 targets), median steps of its successes 27
+  -> 25; at 0.03 4,800 -> 4,798; per cell (median steps over every episode, sigma 0.01) three
+  points on the Panda 22.5 to 23 -> 18 to 19, on the iiwa14 23.5 to 24 -> 20 to 21, on kmf9 29 ->
+  28 to 29, end effector on the Panda 26 -> 24 to 25, the iiwa14 30.5 to 32 -> 28 to 29, kmf9
+  29.5 to 31 -> 27 to 29; cells at most broyden's median 16 -> 23 of 24; the Panda's end
+  effector with no payload 100 -> 99 % and with 1 kg 99 -> 98 %, the iiwa14's three points with
+  1 kg 100 -> 99.5 %, the Panda's end effector with 3 kg 99.5 -> 99.5 % (target 140 now reached,
+  198 not). screws: every episode as before.
 seed: 0
 robots: [panda, iiwa14, kmf9]
 controllers:

@@ -23,12 +23,12 @@ notes: |
 
   **The excite move's taper.** kmf adds a 0.02 rad move along the least explored actuator
   direction to every control actuation, to keep its local model excited. kmf-untapered
-  keeps that move at full size to the end: with three points it reaches 34 % [26, 44]
+  keeps that move at full size to the end: with three points it reaches 44 % [35, 54]
   (kmf9) and 18 % [12, 27] (panda) at sigma 0.003 and none at 0.001, since near the target
-  the move is larger than sigma (its end effectors: 99 and 87 % at 0.003, 8 and 1 % at
+  the move is larger than sigma (its end effectors: 98 and 85 % at 0.003, 12 and 1 % at
   0.001). kmf shrinks it in proportion to the distance left within DQdist 0.15 of the
   target: then kmf reaches 100 % [96, 100] with three points at every sigma on both robots
-  (median 32 and 25 steps at 0.003).
+  (median 31 and 23 steps at 0.003).
 
   **The end effector alone, and the action damping.** kmf adds the size of the actuation
   its weights give to DQreg's objective (0.01 relative to the local model's gain over the
@@ -36,13 +36,14 @@ notes: |
   does with a Jacobian; kmf-undamped does not. With the end effector alone kmf makes no
   discovery moves: it explores along 6 orthogonal directions and again after a step it
   mispredicts (a median 9 exploration steps on kmf9, 10 on the Panda). At sigma 0.003 kmf's
-  end effector reaches 100 % [96, 100] on kmf9 (34 steps; 85 % [77, 91] undamped, in 39.5)
-  and 98 % [93, 99] on the Panda (32 steps; 97 % [92, 99] undamped, in 34); at 0.001, 100 %
-  and 97 % [92, 99] (83 and 93 % undamped). kmf-undamped's 15 failures on kmf9 at 0.003 end
-  at the budget near the target (5 to 30 mm, a median 10), re-exploring more (a median 15
-  exploration steps, against 10 in its successes); `python benchmarks/near_target_steps.py`
-  measures how much of the actuation commanded near the target lies in the null space of
-  the end effector's true Jacobian, which kmf never sees.
+  end effector reaches 100 % [96, 100] on kmf9 (33.5 steps; 87 % [79, 92] undamped, in 34)
+  and 98 % [93, 99] on the Panda (32 steps; undamped the same 98 % [93, 99], in 35); at
+  0.001, 100 % and 94 % [88, 97] (82 and 91 % undamped). kmf-undamped's 13 failures on kmf9
+  at 0.003 end at the budget near the target (2 to 26 mm, a median 10.5), re-exploring more
+  (a median 18 exploration steps, against 10 in its successes);
+  `python benchmarks/near_target_steps.py` measures how much of the actuation commanded near
+  the target lies in the null space of the end effector's true Jacobian, which kmf never
+  sees.
 
   The posture damping (`reports/hyper-redundancy`: where the actuation takes the robot,
   measured from where it started or last escaped, damped beside its size, 0.02 times
@@ -57,24 +58,34 @@ notes: |
   without a 5 % gain, an actuator that a joint limit cut in the last step moves 0.8 rad away
   from that limit (1.6 and then 3.2 rad at later escapes, three at most), and kmf descends
   again from there; the posture damping then holds the arm near where the escape took it,
-  not near its start. With the end effector at 0.003, 28 of the 100 episodes escape (they
-  alone differ from kmf-no-escape's) and 26 of them reach the target, 22 without the
-  escape: 98 % [93, 99] against kmf-no-escape's 94 % [88, 97] (at 0.001, 97 against 92 %).
-  kmf-no-escape's 6 failures end at the budget 7 to 15 mm off (the traced one with
-  panda_joint6 at its lower limit); of kmf's 2, one ends 8 mm off, and on the traced one kmf
-  escapes panda_joint6's lower limit three times and ends at its upper limit, 206 mm off.
-  With the Panda's three points 14 or 15 episodes per sigma escape, all reach the target
-  either way, and no median moves by more than 1 step. The goal of 95 % at sigma 0.003 is
-  met with three points on both robots and with both end effectors (100 % [96, 100] each
-  but the Panda's end effector, 98 % [93, 99]).
+  not near its start. With the end effector at 0.003, 27 of the 100 episodes escape (they
+  alone differ from kmf-no-escape's) and 25 of them reach the target, 20 without the
+  escape: 98 % [93, 99] against kmf-no-escape's 93 % [86, 97] (at 0.001, 94 against 90 %).
+  kmf-no-escape's 7 failures end at the budget 7 to 15 mm off (the traced one with
+  panda_joint6 at its lower limit); kmf's 2 end at the budget 222 and 216 mm and 160
+  degrees off: on both, traced (seed 19 here, seed 54 at 0.03), kmf escapes panda_joint6's
+  lower limit three times (and panda_joint4's upper once or twice) and ends with
+  panda_joint6 at its upper limit. Seed 54 kmf fails so at every sigma (99 % at 0.03 and
+  0.01), where kmf-no-escape reaches it. With the Panda's three points 7 episodes per sigma
+  escape, all reach the target either way, and no median moves. The goal of 95 % at sigma
+  0.003 is met with three points on both robots and with both end effectors (100 % [96, 100]
+  each but the Panda's end effector, 98 % [93, 99]).
 
-  Moved since the previous run (20 of 112 cells; old kmf = screws, old kmf-local(-X) =
-  kmf(-X)): screws on the Panda's end effector 99 -> 93 % at sigma 0.003 and 99 -> 87 % at
-  0.001; kmf-untapered's there 5 -> 1 % at 0.001 and 88.5 -> 79.5 steps at 0.003; on kmf9's
-  end effector at 0.003 kmf and kmf-no-escape 37 -> 34 steps, kmf-undamped 36 -> 39.5; the
-  other 13 by 1 point or 2 to 3.5 steps, the kmf family's episodes all differing as each
-  controller now draws from a stream hashed from the episode's seed with the label
-  "controller".
+  Moved since the previous run (kmf's positions first until 0.3 m, was 0.2; the 80 cells of
+  kmf, its three variants and screws rerun): screws nothing (its rows came out the same).
+  Median steps where the paired interval excludes 0: with the Panda's three points kmf
+  20 -> 17 at sigma 0.03, 22 -> 19.5 at 0.01 and 28 -> 24.5 at 0.001, kmf-no-escape 20 -> 17
+  and 22 -> 19.5 at 0.03 and 0.01, kmf-undamped 22 -> 19, 24 -> 21 and 26 -> 22 at 0.03 to
+  0.003, kmf-untapered 20 -> 17 at 0.03; on the Panda's end effector at 0.03 kmf-untapered
+  23 -> 21 and kmf-no-escape 23 -> 20; on kmf9's end effector kmf-undamped 26 -> 23,
+  39.5 -> 34 and 44.5 -> 37 at 0.03, 0.003 and 0.001. No success rate's paired interval
+  excludes 0; of the quoted ones, on the Panda's end effector kmf 100 -> 99 % at 0.03 and
+  0.01 and 97 -> 94 % at 0.001, kmf-no-escape 94 -> 93 % at 0.003 and 92 -> 90 % at 0.001;
+  kmf-undamped 85 -> 87 % (kmf9) and 97 -> 98 % (Panda) at 0.003, 83 -> 82 and 93 -> 91 % at
+  0.001; kmf-untapered with kmf9's three points 34 -> 44 % at 0.003, its end effectors
+  99 -> 98 and 87 -> 85 % at 0.003 and kmf9's 8 -> 12 % at 0.001; kmf's medians at 0.003 with
+  three points 32 -> 31 (kmf9) and 25 -> 23 (Panda), with kmf9's end effector 34 -> 33.5;
+  kmf-undamped's on the Panda's end effector at 0.003 34 -> 35.
 
 seed: 0
 robots: [kmf9, panda]

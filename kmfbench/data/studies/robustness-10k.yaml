@@ -19,7 +19,7 @@ notes: |
   model without moving, takes 5. Both goals are met: success at least 99 % (Wilson lower
   bound at least 98.7 %) and a median of at most 20 steps. No episode fails, so no failure
   traits to list. The paragraphs below measure kmf, the local models that screws falls back
-  on where its model mispredicts: 99.93 % in 25 steps.
+  on where its model mispredicts: 99.89 % in 24 steps.
 
   **Positions first.** Each of kmf9's segments (three joints) gives the link at its end the
   same rotation with the joint values (a + pi, -b, c + pi) as with (a, b, c), about 0.2 m
@@ -33,16 +33,18 @@ notes: |
   the traced failure (`joints.csv.gz`) ends with its third segment there. 157 of the 361
   targets whose worst point starts more than 165 degrees off fail, 2 of the 4,889 that
   start within 90 degrees. kmf fits the translations alone, toward intermediate targets that
-  keep the current rotations, until every point has come within 0.2 m of its target's
-  position (the positions choose the solution), then the whole pose: 7 failures, 99.93 %
-  [99.86, 99.97], in a median 25 steps [quartiles 20, 29] (medians: 9 discovery, 2
-  exploration, 13 control). All 7 run out the budget stalled at DQdist 0.075 to 0.098, 150
-  to 196 mm and 1.3 to 2.4 degrees off, the traced one with its third segment in its other
-  solution; 6 of them start more than 165 degrees off. For kmf the goal of 99 % (Wilson
-  lower bound 98.7 %) is met; the median of 20 steps is not: kmf's local model takes a
-  median 13 control and 2 exploration steps, broyden 16 control steps, the oracle 5 steps
-  in all. Where kmf's steps go near the target and how well its model predicts them there:
-  `python benchmarks/model_miss.py`.
+  keep the current rotations, until every point has come within 0.3 m of its target's
+  position (the positions choose the solution), then the whole pose: 11 failures, 99.89 %
+  [99.80, 99.94], in a median 24 steps [quartiles 20, 28] (medians: 9 discovery, 3
+  exploration, 12 control). All 11 run out the budget with a segment in its other solution
+  (the third in 8, the second in 3: `python benchmarks/failure_kinds.py --controllers kmf`),
+  10 stalled at DQdist 0.075 to 0.098, 150 to 196 mm and 1.0 to 2.4 degrees off, one at
+  0.357, 228 mm and 40 degrees; the traced one ends with its third segment in its other
+  solution. 5 of them start more than 165 degrees off, 2 within 90 degrees. For kmf the goal
+  of 99 % (Wilson lower bound 98.7 %) is met; the median of 20 steps is not: kmf's local
+  model takes a median 12 control and 3 exploration steps, broyden 16 control steps, the
+  oracle 5 steps in all. Where kmf's steps go near the target and how well its model
+  predicts them there: `python benchmarks/model_miss.py`.
 
   The same phase in broyden (broyden-positions-first, which also ends it on a stall as kmf
   does) lifts it from 90.35 % [89.76, 90.91] (965 failures) to 92.68 % [92.15, 93.17] (732),
@@ -60,11 +62,13 @@ notes: |
   actuation's size to DQreg's objective (0.01 relative). This study runs kmf only with both;
   what each is worth: `reports/kmf-ablation`.
 
-  Moved since the previous run: nothing beyond its noise (every rate inside the previous
-  Wilson interval, every median as before; failures of kmf, then kmf-local, 9 -> 7, of
-  kmf-rotations-from-the-start, then kmf-local-rotations-from-the-start, 234 -> 250), the
-  kmf family's episodes differing as each controller now draws its random choices from a
-  stream hashed from the episode's seed with the label "controller".
+  Moved since the previous run (kmf's positions first until 0.3 m, was 0.2; the screws and
+  kmf cells rerun, kmf-rotations-from-the-start's rows kept, its parameters unchanged):
+  screws nothing (its rows came out the same); kmf 99.93 -> 99.89 % (7 -> 11 failures: 5
+  targets newly missed, 1 newly reached; the paired interval of the difference includes 0),
+  median steps 25 -> 24 (paired interval [-1, -1]), quartiles 20, 29 -> 20, 28, phase
+  medians 2 -> 3 exploration and 13 -> 12 control steps.
+
 seed: 0
 robots: [kmf9]
 controllers:
