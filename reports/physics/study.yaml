@@ -85,8 +85,18 @@ notes: '**kmf reaches 98 to 100 % of the targets of every cell at sigma 0.01** (
   (broyden never explores) and takes 12 control steps against broyden''s 13 (medians
   at sigma
 
-  0.01). Most of kmf''s earlier gap came from its positions-first distance, 0.2 m
-  until this run,
+  0.01). Those steps pay for themselves: with no re-exploration (`explore: {reexplore_steps:
+
+  0}`) or with it at a threshold of 0.1, kmf''s median in that cell stays 21, its
+  control steps
+
+  rise to 14 (`python benchmarks/kmf_candidates.py --only physics-all`,
+
+  `benchmarks/results/kmf-candidates-reexplore-cpu.json`, whose kmf and broyden episodes
+  are
+
+  this report''s). Most of kmf''s earlier gap came from its positions-first distance,
+  0.2 m until this run,
 
   chosen on kmf9 alone (`reports/kmf-ablation`); measured one value at a time on every
   world

@@ -35,7 +35,11 @@ notes: |
   than broyden on 96 to 106 of the 200 targets of each payload and fewer on 80 to 85: both make
   the same 7 discovery moves; then kmf explores a median 1 step after a prediction that missed
   (broyden never explores) and takes 12 control steps against broyden's 13 (medians at sigma
-  0.01). Most of kmf's earlier gap came from its positions-first distance, 0.2 m until this run,
+  0.01). Those steps pay for themselves: with no re-exploration (`explore: {reexplore_steps:
+  0}`) or with it at a threshold of 0.1, kmf's median in that cell stays 21, its control steps
+  rise to 14 (`python benchmarks/kmf_candidates.py --only physics-all`,
+  `benchmarks/results/kmf-candidates-reexplore-cpu.json`, whose kmf and broyden episodes are
+  this report's). Most of kmf's earlier gap came from its positions-first distance, 0.2 m until this run,
   chosen on kmf9 alone (`reports/kmf-ablation`); measured one value at a time on every world
   with `python benchmarks/kmf_candidates.py` (`benchmarks/results/kmf-candidates-single-cpu.json`
   and `kmf-candidates-physics-all-cpu.json`, made with 0.2 as the preset), 0.3 met the median in
