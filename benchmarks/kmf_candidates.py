@@ -52,6 +52,7 @@ import yaml
 
 import kmfbench
 from kmfbench.report.loading import found
+from kmfbench.studies.plan import study_path
 
 #: label -> kmf parameter overrides; the preset itself runs as ``kmf``
 CANDIDATES: dict[str, dict] = {
@@ -114,21 +115,23 @@ def settings(targets: int, folder: Path) -> dict[str, dict]:
                           "backlash 0.005": {"actuation.backlash": 0.005},
                           "noise 1 mm": {"noise.mm": 1.0},
                           "camera random": {"camera": "random"}}}}},
-        "physics": physics(["panda", "iiwa14"], ["0 kg", "3 kg"], arrangements),
-        "physics-all": physics(["panda", "iiwa14", "kmf9"], list(PAYLOADS), arrangements),
+        "physics": physics(["panda", "iiwa14"], PHYSICS_PAYLOADS, arrangements),
+        "physics-all": physics(["panda", "iiwa14", "kmf9"], None, arrangements),
     }
 
 
-#: the physics study's payload sweep
-PAYLOADS = {"0 kg": {}, "1 kg": {"world.payload": 1.0}, "3 kg": {"world.payload": 3.0},
-            "3 kg picked up at step 10": {"world.pickup": {"step": 10, "payload": 3.0}}}
+#: the payloads of the ``physics`` setting (``physics-all``: every one of the study's)
+PHYSICS_PAYLOADS = ["0 kg", "3 kg"]
 
 
-def physics(robots: list[str], payloads: list[str], arrangements: dict) -> dict:
-    """The physics study's cells at sigma 0.01 (its 200 targets) for these robots and payloads."""
+def physics(robots: list[str], payloads: list[str] | None, arrangements: dict) -> dict:
+    """The physics study's cells at sigma 0.01 (its 200 targets) for these robots and payloads
+    (None: all), the payload sweep read from the bundled study."""
+    sweep = yaml.safe_load(study_path("physics").read_text())["sweep"]["payload"]["values"]
     return {"robots": robots, "sigma": 0.01, "world": {"name": "physics"},
             "tasks": [{"name": "random-targets", "targets": {"random": {"count": 200, "seed": 0}}}],
-            "sweep": {"arrangement": arrangements, "payload": {"values": {k: PAYLOADS[k] for k in payloads}}}}
+            "sweep": {"arrangement": arrangements,
+                      "payload": {"values": {k: v for k, v in sweep.items() if payloads is None or k in payloads}}}}
 
 
 #: settings that run only when ``--only`` names them
@@ -148,7 +151,7 @@ def run_setting(name: str, body: dict, candidates: dict[str, dict], folder: Path
 
 #: settings whose kmf and broyden episodes are a committed report's: (report, its rows that are these)
 COMMITTED = {
-    "physics": ("reports/physics", lambda r: (r["sigma"] == 0.01) & r["payload"].isin(["0 kg", "3 kg"])),
+    "physics": ("reports/physics", lambda r: (r["sigma"] == 0.01) & r["payload"].isin(PHYSICS_PAYLOADS)),
     "physics-all": ("reports/physics", lambda r: r["sigma"] == 0.01),
     "robustness": ("reports/robustness-10k", lambda r: r["seed"] >= 0),
     "hyper-redundancy": ("reports/hyper-redundancy", lambda r: r["seed"] >= 0),

@@ -11,6 +11,7 @@ from kmfbench.report.loading import found
 from kmfbench.studies import plan as planning
 from kmfbench.studies.cells import run_shard
 from kmfbench.studies.plan import Shard
+from kmfbench.studies.run import resolved_yaml
 
 from .clirun import loaded_after
 
@@ -37,16 +38,14 @@ def test_the_first_episodes_of_a_committed_report_come_out_again(study, preset):
         assert abs(float(c["final_dist"]) - r["final_dist"]) < 1e-9
 
 
-COMMITTED = sorted(p.parent.name for p in (ROOT / "reports").glob("*/study.yaml"))
+REPORTS = sorted(p.parent.name for p in (ROOT / "reports").glob("*/study.yaml"))
 
 
-@pytest.mark.parametrize("study", COMMITTED)
+@pytest.mark.parametrize("study", REPORTS)
 def test_a_committed_report_ran_the_study_the_code_resolves_now(study):
     """Each committed report's study.yaml is the study as the current code resolves it: every
     cell's parameters (a preset's values included) and the notes. A preset or a bundled study
     that changes without its reports run again fails here."""
-    from kmfbench.studies.run import resolved_yaml
-
     committed = (ROOT / "reports" / study / "study.yaml").read_text()
     assert resolved_yaml(planning.plan(study)) == committed, (
         f"reports/{study} is not the current study: run it again (kmfbench run {study})")
