@@ -214,7 +214,7 @@ class KMFParams(Servo):
 
 #: the ``kmf`` preset: the paper's local models at their best (``reports/kmf-ablation``)
 KMF_PRESET: dict[str, Any] = {
-    "discovery": "auto", "step": 0.15,
+    "discovery": "auto", "step": 0.2,
     "model": {"neighbours": "recent", "k_over_rank": 3, "combine": "fused", "fused_loss": "squares",
               "min_observations": 1},
     "fit": {"lbfgs_iters": 5, "proximal": 3.0, "ridge_min": 1e-4},
