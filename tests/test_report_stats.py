@@ -143,8 +143,8 @@ def test_the_paper_column_stands_only_beside_the_controllers_it_describes(tmp_pa
     beside = section(text, "Beside the published numbers")
     (header, rows), = tables(beside)
     assert header == ["source", "task", "paper", "kmf-paper-fused", "kmf"]
-    # kmf-paper-fused, task near: seeds 0..3 take 10..13 steps, 3 of 4 succeed
-    assert rows[0] == ["1", "near", "21 steps", "12 (75 %)", "16 (75 %)"]
+    # kmf-paper-fused, task near: seeds 0..3 take 10..13 steps (median 11.5), 3 of 4 succeed
+    assert rows[0] == ["1", "near", "21 steps", "11.5 (75 %)", "16.5 (75 %)"]
     # success 3 of 4: Wilson 30 [..] is computed from the same counts
     lo, hi = report.wilson(3, 4)
     assert rows[1][:3] == ["2", "near", "82 %"] and rows[1][3] == f"75 [{100 * lo:.0f}, {100 * hi:.0f}]"

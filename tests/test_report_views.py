@@ -368,3 +368,18 @@ def test_the_controller_table_separates_the_presets_values_from_the_studys():
     assert t.loc["kmf-s", "the preset's values"] == "step=0.15, model.combine=fused"
     assert t.loc["kmf-s", "the study's values"] == "step=0.1"
     assert t.loc["broyden", "the preset's values"] == "-"  # no record: what the study lists
+
+
+def test_a_median_of_steps_is_printed_as_it_is_not_rounded_to_a_whole_step():
+    from kmfbench.report.statistics import episode_stats
+    from kmfbench.report.tables import _format
+
+    # four episodes of 10, 12, 13 and 150 steps (the last a failure): median 12.5, quartiles
+    # 11.5 and 47.25, the successes' median 12
+    g = pd.DataFrame({"success": [True, True, True, False], "steps": [10, 12, 13, 150],
+                      "pos_err_mm": [1.0, 2.0, 3.0, 40.0], "rot_err_deg": [0.1, 0.2, 0.3, 4.0],
+                      "explore_steps": [0, 1, 0, 9]})
+    stats = episode_stats(g)
+    row = _format(pd.DataFrame([{"controller": "kmf", "episodes": 4, **stats}]), ["controller"]).iloc[0]
+    assert row["steps median [IQR]"] == "12.5 [11.5, 47.25]"
+    assert row["steps, successes"] == "12"

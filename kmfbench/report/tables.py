@@ -123,8 +123,12 @@ def _pct(x: float) -> str:
     return "-" if math.isnan(x) else f"{100 * x:.0f}"
 
 
-def _num(x: float, nd: int = 0) -> str:
-    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
+def _num(x: float, nd: int | None = None) -> str:
+    """``x`` with ``nd`` decimals; without ``nd``, a count's median or quartile as it is (12, 12.5,
+    16.25), never rounded to a whole step."""
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "-"
+    return f"{x:.{nd}f}" if nd is not None else f"{x:.2f}".rstrip("0").rstrip(".")
 
 
 def _format(table: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
