@@ -22,13 +22,13 @@ notes: 'Every failure ends at the budget. **screws**: 100 % [96, 100] in every t
   which it
 
   mispredicts and makes its moves anew (18 discovery steps), 26 at 15. **kmf**: 99
-  to 100 %; 23
+  to 100 %; 24
 
-  steps on `nominal`, 23 from the start, 27 to 32 with a change at 4 (it re-explores
+  steps on `nominal`, 23 from the start, 27 to 31 with a change at 4 (it re-explores
   after the
 
   mispredicted steps: up to 6 exploration and 14 to 17 control steps, against 3 and
-  11.5), 28
+  12), 28
 
   at 15.
 
@@ -67,22 +67,23 @@ notes: 'Every failure ends at the budget. **screws**: 100 % [96, 100] in every t
   an episode that ends at the change''s step as ended after it (its last pose is the
   changed
 
-  robot''s). Moved since the previous run (kmf''s positions first to 0.3 m, was 0.2;
-  the kmf and
+  robot''s). Moved since the previous run (kmf''s servo step to 0.2, was 0.15; the
+  kmf and
 
-  screws cells rerun): kmf''s median steps `nominal` 25 -> 23, `link5-x2-at-4` 29
-  -> 27,
+  screws cells rerun, the others kept): kmf''s median steps `nominal` 23 -> 24, `both-at-4`
 
-  `joint4-offset-at-4` 33 -> 31, `both-from-start` 24 -> 23, `both-at-4` 34 -> 32
-  (the one
+  32 -> 31, the others as before (`link5-x2-at-4` 27, `joint4-offset-at-4` 31, `both-from-start`
 
-  cell whose paired interval excludes 0: -2 [-4, -1]), `both-at-15` 28 as before;
-  its control steps
+  23, `both-at-15` 28); its control steps on `nominal` 11.5 -> 12, with a change at
+  4 14 to 17
 
-  with a change at 4 15 to 18 -> 14 to 17, on `nominal` 13 -> 11.5; its success rates
-  and its
+  as before; its success on `link5-x2-at-4` 100 -> 99 % (one episode spent the budget,
+  174 mm
 
-  one failure (`nominal`) the same. screws: nothing (the same episodes).
+  off), the others as before, its failure on `nominal` the same target (204 mm off,
+  was 183). No
+
+  paired interval of a difference excludes 0. screws: nothing (the same episodes).
 
   '
 seed: 0
@@ -100,7 +101,7 @@ controllers:
   sealed: false
 - name: kmf
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto

@@ -40,78 +40,83 @@ notes: "**screws against broyden.** screws makes the discovery moves on every ro
   \ failure counting 150):\n\n- kmf succeeds at least as often as broyden on every\
   \ robot and arrangement, and more\n  often beyond the interval of the difference\
   \ (Newcombe) on kmf9 (100 % with either\n  arrangement against 87 and 88 %), on\
-  \ the Panda (99 against 73 % with the end effector,\n  100 against 92 % with three\
+  \ the Panda (100 against 73 % with the end effector,\n  100 against 92 % with three\
   \ points), on iiwa14's end effector (100 against 92 %), and on\n  snake20's end\
-  \ effector (100 % [96, 100] against 82 % [73, 88]) and with three points\n  (89\
-  \ % [81, 94] against 54 % [44, 63]). Every failure of either ends at the budget;\
-  \ kmf's\n  one on the Panda's end effector (target 54) 216 mm and 160 degrees off,\
-  \ panda_joint6 at\n  its upper limit (`reports/panda-start`: the same episode, from\
-  \ home at sigma 0.03).\n- Its median steps are at most 0.8 x broyden's on three\
-  \ of the twelve pairs:\n  - the Panda's end effector: 20 against 40 (0.50 x);\n\
-  \  - snake20 with three points: 76 against 131.5 (0.58 x);\n  - iiwa14's end effector:\
-  \ 23 against 32.5 (0.71 x).\n\n  Elsewhere:\n  - 0.85 to 0.94 x on kmf9's end effector\
-  \ (22 against 26) and three points (23 against\n    25), iiwa14 with three points\
-  \ (18 against 20) and the Panda with three points (17\n    against 18);\n  - equal\
-  \ on ur5 with three points and on planar2 with either arrangement;\n  - 1.06 x on\
-  \ ur5's end effector (18 against 17) and 1.14 x on snake20's (47.5 against\n   \
-  \ 41.5).\n- What the traces show (the phase columns of results.csv, medians): broyden\
-  \ probes each\n  actuator once (m steps). kmf does so where its local model needs\
-  \ every actuator's\n  direction (m <= 6 n: three points of these arms, planar2,\
-  \ ur5); where fewer suffice (an\n  end effector of more than 6 joints, snake20 with\
-  \ three points) it explores min(m, 6 n)\n  orthogonal steps instead, and it explores\
-  \ again after a prediction that missed. Where\n  kmf takes more steps it takes more\
-  \ control steps or re-explores:\n  - ur5's end effector: 6 probes, 2 exploration\
-  \ and 10 control steps, against 6 and 11;\n  - snake20's end effector: 14 exploration\
-  \ (6 at the start) and 32.5 control steps,\n    against 20 probes and 21.5 control\
-  \ steps.\n\n  The goal (kmf's success at least broyden's and its median steps at\
-  \ most 0.8 x broyden's\n  on every robot) is met for success, and for steps on three\
-  \ of the twelve robot and\n  arrangement pairs. On planar2 it cannot be: the oracle\
-  \ with the true model takes 4\n  steps, 0.67 x broyden's 6, and kmf's 2 discovery\
-  \ moves leave it 2.8 for 0.8 x.\n\n**Positions first, ended on a stall.** kmf fits\
-  \ the translations alone until every point\nis within 0.3 m of its target's position,\
-  \ or until that phase stalls (its rule:\n`reports/panda-start`, its notes). `reports/panda-start`\
-  \ and `reports/hyper-redundancy`\n(kmf-positions-until-reach) measure the choice\
-  \ side by side.\n\n**Exploration instead of discovery** (kmf-with-discovery: kmf\
-  \ moving each actuator once to\nlearn S, then fitting the latest m + 3 observations).\
-  \ kmf's fused fit needs S only to\nchoose the point whose actuators it moves, and\
-  \ on a chain the last point moves with every\nactuator. Where m > 6 n kmf therefore\
-  \ makes no discovery moves but explores min(m, 6 n)\northogonal steps (as many as\
-  \ a local model of n points' displacements can use) and fits\nthe latest min(m,\
-  \ 6 n) + 3 observations. Against kmf-with-discovery:\n\n- snake20's end effector:\
-  \ 100 % in 47.5 steps against 99 % in 71.5;\n- snake20 with three points: 89 against\
-  \ 80 %, 76 against 79 steps;\n- kmf9's end effector 22 against 27 steps, the Panda's\
-  \ 20 against 23 (99 against 100 %:\n  target 54), iiwa14's 23 against 24.\n\nWhere\
-  \ m <= 6 n the two run the same episodes.\n\n**The action damping** (kmf-undamped:\
-  \ kmf without it). kmf adds the size of the actuation\nits weights give to DQreg's\
-  \ objective (0.01 relative), as damped least squares does with a\nJacobian, relative\
-  \ to the local model's gain over the min(m, 6 n) directions that move the\npoints\
-  \ (`reports/hyper-redundancy`, kmf-damped-over-all-actuators). Without it kmf reaches\n\
-  as many targets on every cell but three: on snake20 99 against 100 % with the end\
-  \ effector\nand 88 % [80, 93] against 89 % with three points (3 targets reached\
-  \ by kmf alone, 2 by\nkmf-undamped alone), on the Panda's end effector 100 against\
-  \ 99 % (target 54). It takes as\nmany steps or more: snake20 49 against 47.5 (end\
-  \ effector) and 79 against 76; kmf9 23\nagainst 22 (end effector) and 25 against\
-  \ 23; the Panda 23 against 20 and 19 against 17;\niiwa14's end effector 24 against\
-  \ 23; within half a step elsewhere. Near a target a local\nmodel credits moves along\
-  \ a redundant robot's self-motion with displacements they do not\nmake (`reports/precision`,\
-  \ `benchmarks/near_target_steps.py`).\n\n**The posture damping** (`reports/hyper-redundancy`:\
-  \ kmf damps where the actuation takes\nthe robot, measured from where it started,\
-  \ 0.02 times (m - r) / r, r = min(m, 6 n), fading\nwithin DQdist 0.15 of the target).\
-  \ It is 0 where the points take every direction (three\npoints on every robot here\
-  \ but snake20, where it is 0.11; ur5's and planar2's end\neffectors) and 1/6, 0.5\
-  \ and 2.33 for the end effectors of the 7-joint arms, kmf9 and\nsnake20. `reports/hyper-redundancy`\
-  \ measures\nit: without it snake50 reaches 81 % [72, 87] of the targets with three\
-  \ points (kmf: 96 %).\n\nMoved since the previous run (kmf's positions first to\
-  \ 0.3 m, was 0.2; the kmf,\nkmf-undamped, kmf-with-discovery and screws cells rerun;\
-  \ median steps, end effector then\nthree points): kmf on iiwa14 27 -> 23 and 22\
-  \ -> 18, on the Panda 22 -> 20 (100 -> 99 %)\nand 20 -> 17, on kmf9 23 -> 22 and\
-  \ 25 -> 23, on ur5's three points 15 -> 14, on snake20\n46.5 -> 47.5 and 79 -> 76\
-  \ (90 -> 89 %); kmf-undamped on iiwa14 27.5 -> 24 and 22 -> 18.5,\non the Panda\
-  \ 24 -> 23 and 22 -> 19, on kmf9's end effector 26 -> 23, on snake20 49.5 -> 49\n\
-  (100 -> 99 %) and 84.5 -> 79 (90 -> 88 %); kmf-with-discovery on iiwa14 27 -> 24\
-  \ and\n22 -> 18, on the Panda's three points 20 -> 17, on kmf9's end effector 28\
-  \ -> 27, on\nsnake20's three points 81.5 -> 79 (80 % in both); screws nothing, every\
-  \ episode as before.\n"
+  \ effector (100 % [96, 100] against 82 % [73, 88]) and with three points\n  (92\
+  \ % [85, 96] against 54 % [44, 63]). Every failure of either ends at the budget;\
+  \ kmf's\n  one outside snake20, on iiwa14 with three points (target 40, 99 against\
+  \ broyden's 98 %),\n  ends with the end effector 15 mm and 125 degrees off (DQdist\
+  \ 1.04 from 1.29).\n- Its median steps are at most 0.8 x broyden's on three of the\
+  \ twelve pairs:\n  - the Panda's end effector: 21.5 against 40 (0.54 x);\n  - snake20\
+  \ with three points: 73 against 131.5 (0.56 x);\n  - iiwa14's end effector: 23 against\
+  \ 32.5 (0.71 x).\n\n  Elsewhere:\n  - 0.85 to 0.93 x on kmf9's end effector (22\
+  \ against 26) and three points (23 against\n    25), and with three points on iiwa14\
+  \ (18 against 20), the Panda (16 against 18) and\n    ur5 (13 against 14);\n  -\
+  \ equal on planar2 with either arrangement;\n  - 1.03 x on ur5's end effector (17.5\
+  \ against 17) and 1.04 x on snake20's (43 against\n    41.5).\n- What the traces\
+  \ show (the phase columns of results.csv, medians): broyden probes each\n  actuator\
+  \ once (m steps). kmf does so where its local model needs every actuator's\n  direction\
+  \ (m <= 6 n: three points of these arms, planar2, ur5); where fewer suffice (an\n\
+  \  end effector of more than 6 joints, snake20 with three points) it explores min(m,\
+  \ 6 n)\n  orthogonal steps instead, and it explores again after a prediction that\
+  \ missed. Where\n  kmf takes more steps it takes more control steps or re-explores:\n\
+  \  - ur5's end effector: 6 probes, 1 exploration and 10 control steps, against 6\
+  \ and 11;\n  - snake20's end effector: 13 exploration (6 at the start) and 29.5\
+  \ control steps,\n    against 20 probes and 21.5 control steps.\n\n  The goal (kmf's\
+  \ success at least broyden's and its median steps at most 0.8 x broyden's\n  on\
+  \ every robot) is met for success, and for steps on three of the twelve robot and\n\
+  \  arrangement pairs. On planar2 it cannot be: the oracle with the true model takes\
+  \ 4\n  steps, 0.67 x broyden's 6, and kmf's 2 discovery moves leave it 2.8 for 0.8\
+  \ x.\n\n**Positions first, ended on a stall.** kmf fits the translations alone until\
+  \ every point\nis within 0.3 m of its target's position, or until that phase stalls\
+  \ (its rule:\n`reports/panda-start`, its notes). `reports/panda-start` and `reports/hyper-redundancy`\n\
+  (kmf-positions-until-reach) measure the choice side by side.\n\n**Exploration instead\
+  \ of discovery** (kmf-with-discovery: kmf moving each actuator once to\nlearn S,\
+  \ then fitting the latest m + 3 observations). kmf's fused fit needs S only to\n\
+  choose the point whose actuators it moves, and on a chain the last point moves with\
+  \ every\nactuator. Where m > 6 n kmf therefore makes no discovery moves but explores\
+  \ min(m, 6 n)\northogonal steps (as many as a local model of n points' displacements\
+  \ can use) and fits\nthe latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:\n\
+  \n- snake20's end effector: 100 % in 43 steps against 98 % in 71.5;\n- snake20 with\
+  \ three points: 92 against 83 %, 73 against 73.5 steps;\n- kmf9's end effector 22\
+  \ against 27 steps, the Panda's 21.5 against 22 (100 % both);\n  iiwa14's 23 in\
+  \ both.\n\nWhere m <= 6 n the two run the same episodes.\n\n**The action damping**\
+  \ (kmf-undamped: kmf without it). kmf adds the size of the actuation\nits weights\
+  \ give to DQreg's objective (0.01 relative), as damped least squares does with a\n\
+  Jacobian, relative to the local model's gain over the min(m, 6 n) directions that\
+  \ move the\npoints (`reports/hyper-redundancy`, kmf-damped-over-all-actuators).\
+  \ Without it kmf reaches\nas many targets on every cell but three, where it reaches\
+  \ fewer: snake20 with three points\n85 % [77, 91] against 92 % (8 targets reached\
+  \ by kmf alone, 1 by kmf-undamped alone),\nkmf9 with three points 99 against 100\
+  \ % (target 3), iiwa14 with three points 98 against\n99 % (targets 21 and 40; kmf\
+  \ misses 40 too). It takes more steps on seven cells: snake20 44\nagainst 43 (end\
+  \ effector) and 78 against 73; kmf9 24 against 22 (end effector) and 24\nagainst\
+  \ 23; the Panda 23 against 21.5 and 18.5 against 16; iiwa14's end effector 25\n\
+  against 23; as many on iiwa14's and ur5's three points and on planar2, half a step\
+  \ fewer\non ur5's end effector (17 against 17.5). Near a target a local model credits\
+  \ moves along\na redundant robot's self-motion with displacements they do not make\
+  \ (`reports/precision`,\n`benchmarks/near_target_steps.py`).\n\n**The posture damping**\
+  \ (`reports/hyper-redundancy`: kmf damps where the actuation takes\nthe robot, measured\
+  \ from where it started, 0.02 times (m - r) / r, r = min(m, 6 n), fading\nwithin\
+  \ DQdist 0.15 of the target). It is 0 where the points take every direction (three\n\
+  points on every robot here but snake20, where it is 0.11; ur5's and planar2's end\n\
+  effectors) and 1/6, 0.5 and 2.33 for the end effectors of the 7-joint arms, kmf9\
+  \ and\nsnake20. `reports/hyper-redundancy` measures\nit: without it snake50 reaches\
+  \ 87 % [79, 92] of the targets with three points (kmf: 96 %).\n\nMoved since the\
+  \ previous run (kmf's servo step to 0.2, was 0.15; the kmf, kmf-undamped,\nkmf-with-discovery\
+  \ and screws cells rerun, the others kept; median steps, end effector then\nthree\
+  \ points): kmf on the Panda 20 -> 21.5 (99 -> 100 %: target 54 reached in 93 steps)\n\
+  and 17 -> 16, on ur5 18 -> 17.5 and 14 -> 13, on snake20 47.5 -> 43 and 76 -> 73\n\
+  (89 -> 92 %), iiwa14's three points 100 -> 99 % (target 40; 18 steps as before),\
+  \ kmf9 22\nand 23 as before; kmf-undamped on iiwa14 24 -> 25 and 18.5 -> 18 (100\
+  \ -> 98 %), on the\nPanda's three points 19 -> 18.5, on kmf9 23 -> 24 and 25 ->\
+  \ 24 (100 -> 99 %), on ur5\n18 -> 17 and 14 -> 13, on snake20 49 -> 44 (99 -> 100\
+  \ %; the one cell whose paired interval\nexcludes 0: -5 [-10, -1.5]) and 79 -> 78\
+  \ (88 -> 85 %); kmf-with-discovery on iiwa14's end\neffector 24 -> 23 and its three\
+  \ points 100 -> 99 % (target 40), on the Panda 23 -> 22 and\n17 -> 16, on ur5 18\
+  \ -> 17.5 and 14 -> 13, on snake20 99 -> 98 % (71.5 steps as before)\nand 79 ->\
+  \ 73.5 (80 -> 83 %), kmf9 as before; planar2 as before for all three; screws\nnothing,\
+  \ every episode as before.\n"
 seed: 0
 robots:
 - kmf9
@@ -132,7 +137,7 @@ controllers:
   sealed: false
 - name: kmf
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto
@@ -177,7 +182,7 @@ controllers:
 - name: kmf
   label: kmf-undamped
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto
@@ -222,7 +227,7 @@ controllers:
 - name: kmf
   label: kmf-with-discovery
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: move

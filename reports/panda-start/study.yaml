@@ -32,31 +32,31 @@ notes: "**screws.** screws moves each joint once (from home a retry at panda_joi
   against the limit, a few millimetres off.\n\n- kmf moves a joint that a limit stopped\
   \ 0.8 rad away from it once it has stalled there\n  for 4 control steps (then 1.6\
   \ and 3.2 rad, three escapes at most: `reports/precision`,\n  its notes, measures\
-  \ kmf without it): from home its end effector reaches 98 % [93, 99]\n  at sigma\
-  \ 0.003; its 2 failures end at the budget 216 and 222 mm (160 and 159 degrees)\n\
-  \  off, panda_joint6 at its upper limit, 3.75 rad (the targets': -0.003 and 0.23).\
-  \ The\n  first (target 54) fails the same way at sigma 0.03, 99 % [95, 100]. screws'\
-  \ 7 failures\n  there have targets with panda_joint4 between -0.72 and -1.0 rad,\
-  \ 4 beyond -0.864.\n- With three points kmf reaches every target from home at both\
-  \ sigmas.\n- broyden's end effector reaches 73 % [64, 81] and 47 % [38, 57] from\
-  \ home (sigma 0.03,\n  0.003).\n\n**From franka_ros's start pose** (panda_joint4\
-  \ at -3 pi / 4, on the bent side), kmf's end\neffector reaches 100 % [96, 100] of\
-  \ the targets at sigma 0.03 in a median 25 steps and\n99 % [95, 100] at 0.003 in\
-  \ 33.5 (its one failure ends at the budget 10 mm off). kmf's\nposture damping (`reports/hyper-redundancy`)\
-  \ holds the arm near where it started, here the\nstart pose, away from the targets'\
-  \ joint vectors (drawn around zero). broyden reaches\n83 % [74, 89] there at 0.003,\
-  \ in 27. kmf meets the precision goal (95 % at sigma 0.003)\nfrom both starts (98\
-  \ and 99 %); screws' end effector only from the start pose.\n\n**Steps from the\
+  \ kmf without it): from home its end effector reaches 99 % [95, 100]\n  at sigma\
+  \ 0.003; its one failure (target 72) ends at the budget 165 mm (113 degrees) off,\n\
+  \  panda_joint6 at its upper limit, 3.75 rad (the target's: 0.37). At sigma 0.03\
+  \ it reaches\n  every target, 100 % [96, 100]. screws' 7 failures at 0.003 have\
+  \ targets with\n  panda_joint4 between -0.72 and -1.0 rad, 4 beyond -0.864.\n- With\
+  \ three points kmf reaches every target from home at both sigmas.\n- broyden's end\
+  \ effector reaches 73 % [64, 81] and 47 % [38, 57] from home (sigma 0.03,\n  0.003).\n\
+  \n**From franka_ros's start pose** (panda_joint4 at -3 pi / 4, on the bent side),\
+  \ kmf's end\neffector reaches 100 % [96, 100] of the targets at sigma 0.03 in a\
+  \ median 24 steps and\n99 % [95, 100] at 0.003 in 33 (its one failure ends at the\
+  \ budget 6 mm off). kmf's\nposture damping (`reports/hyper-redundancy`) holds the\
+  \ arm near where it started, here the\nstart pose, away from the targets' joint\
+  \ vectors (drawn around zero). broyden reaches\n83 % [74, 89] there at 0.003, in\
+  \ 27. kmf meets the precision goal (95 % at sigma 0.003)\nfrom both starts (99 %\
+  \ from each); screws' end effector only from the start pose.\n\n**Steps from the\
   \ start pose.** The targets lie farther from it in joint space: the oracle\nneeds\
   \ 9 steps (10 with three points at 0.003), against 5 to 6 from home. kmf takes more\n\
   steps than broyden there, screws fewer:\n\n| arrangement, sigma | screws | kmf |\
-  \ broyden |\n|---|---|---|---|\n| end effector, 0.03 | 100 %, 15 | 100 %, 25 | 96\
-  \ %, 17 |\n| three points, 0.03 | 100 %, 16 | 100 %, 22.5 | 97 %, 19 |\n| end effector,\
-  \ 0.003 | 99 %, 16 | 99 %, 33.5 | 83 %, 27 |\n| three points, 0.003 | 100 %, 16\
-  \ | 100 %, 27 | 97 %, 22.5 |\n\nThe median episode's phases (end effector, sigma\
-  \ 0.03):\n\n- kmf: 11 exploration steps (6 at the start, the others after predictions\
-  \ that missed)\n  and 14 control steps (5 of the 7 episodes of 25 steps, the median;\
-  \ the phases' own\n  medians are 10 and 14);\n- broyden: 7 probes and 10 control\
+  \ broyden |\n|---|---|---|---|\n| end effector, 0.03 | 100 %, 15 | 100 %, 24 | 96\
+  \ %, 17 |\n| three points, 0.03 | 100 %, 16 | 100 %, 22 | 97 %, 19 |\n| end effector,\
+  \ 0.003 | 99 %, 16 | 99 %, 33 | 83 %, 27 |\n| three points, 0.003 | 100 %, 16 |\
+  \ 100 %, 26 | 97 %, 22.5 |\n\nThe median episode's phases (end effector, sigma 0.03):\n\
+  \n- kmf: 11 exploration steps (6 at the start, the others after predictions that\
+  \ missed)\n  and 13 control steps (4 of the 7 episodes of 24 steps, the median;\
+  \ the phases' own\n  medians are 10.5 and 13);\n- broyden: 7 probes and 10 control\
   \ steps.\n\n**Positions first, ended on a stall.** kmf fits the translations alone\
   \ until every point is\nwithin 0.3 m of its target's position, or until that phase\
   \ stalls. It stalls after 4\ncontrol steps in a row in which the worst point's distance\
@@ -65,25 +65,26 @@ notes: "**screws.** screws moves each joint once (from home a retry at panda_joi
   \ whose displacement kmf's local model mispredicted\nstarts the count anew: there\
   \ the model stalls, not the phase (`reports/adaptation`: a robot\nchanged under\
   \ kmf). kmf-positions-until-reach has no stall rule.\n\n- From the start pose it\
-  \ reaches one target fewer than kmf with the end effector at\n  either sigma (99\
-  \ against 100 %, 98 against 99 % at 0.003; target 64, ended 110 mm\n  off) and every\
-  \ target with three points, as kmf; its medians lie at most 0.5 steps\n  above kmf's:\
-  \ with three points 23 against 22.5 at sigma 0.03 and 27 against 27 at\n  0.003,\
-  \ with the end effector 25 against 25 and 34 against 33.5.\n- From home the two\
-  \ reach the same targets, kmf-positions-until-reach 0 to 1 step\n  slower (33 against\
-  \ 32 with the end effector at 0.003, the same medians elsewhere).\n- With positions\
-  \ first to 0.3 m the stall rule changes fewer episodes: the two differ in\n  7 to\
-  \ 12 of the 100 episodes of a cell (18 to 72 with 0.2 m).\n\nMoved since the previous\
-  \ run (kmf's positions first to 0.3 m, was 0.2; the kmf,\nkmf-positions-until-reach\
-  \ and screws cells rerun; median steps): kmf from the start pose\n28 -> 25 (end\
-  \ effector, sigma 0.03), 36 -> 33.5 (0.003), 26.5 -> 22.5 and 30.5 -> 27\n(three\
-  \ points), from home 20 -> 17 (three points, 0.03); its end effector from home\n\
-  100 -> 99 % at 0.03 (22 -> 20 steps), its failures at 0.003 8 and 206 -> 216 and\
-  \ 222 mm\noff; kmf-positions-until-reach from the start pose 99 -> 100 % with three\
-  \ points at both\nsigmas (34.5 -> 23 and 39 -> 27 steps), with the end effector\
-  \ 29.5 -> 25 and 38 -> 34,\nfrom home 20.5 -> 17 (three points, 0.03), 100 -> 99\
-  \ % and 23 -> 20 (end effector,\n0.03), 33.5 -> 33 (0.003); screws nothing, every\
-  \ episode as before.\n"
+  \ reaches one target fewer than kmf with the end effector at\n  sigma 0.003 (98\
+  \ against 99 %; target 64, ended 115 mm off) and every target at 0.03\n  and with\
+  \ three points, as kmf; its medians are kmf's: with three points 22 at sigma\n \
+  \ 0.03 and 26 at 0.003, with the end effector 24 and 33.\n- From home the two reach\
+  \ the same targets, kmf-positions-until-reach 0 to 1 step\n  slower (32 against\
+  \ 31 with the end effector at 0.003, the same medians elsewhere).\n- With positions\
+  \ first to 0.3 m the stall rule changes fewer episodes: the two differ in\n  6 to\
+  \ 13 of the 100 episodes of a cell (18 to 72 with 0.2 m).\n\nMoved since the previous\
+  \ run (kmf's servo step to 0.2, was 0.15; the kmf,\nkmf-positions-until-reach and\
+  \ screws cells rerun, the others kept; median steps): kmf from\nthe start pose 25\
+  \ -> 24 (end effector, sigma 0.03), 33.5 -> 33 (0.003), 22.5 -> 22 and\n27 -> 26\
+  \ (three points), its one failure there at 0.003 another target (10 -> 6 mm off);\
+  \ from\nhome its end effector 99 -> 100 % at 0.03 (20 -> 21.5 steps) and 98 -> 99\
+  \ % at 0.003\n(32 -> 31; targets 19 and 54 now reached, target 72 failed), three\
+  \ points 17 -> 16 and\n23 -> 22; kmf-positions-until-reach from the start pose 99\
+  \ -> 100 % with the end effector at\n0.03, its medians 25 -> 24 and 34 -> 33 (end\
+  \ effector, sigma 0.03 and 0.003), 23 -> 22 and\n27 -> 26 (three points), from home\
+  \ 99 -> 100 % and 20 -> 21.5 (end effector, 0.03),\n98 -> 99 % and 33 -> 32 (0.003),\
+  \ 17 -> 16 and 23 -> 22 (three points); no paired interval of\na difference excludes\
+  \ 0; screws nothing, every episode as before.\n"
 seed: 0
 robots:
 - panda
@@ -99,7 +100,7 @@ controllers:
   sealed: false
 - name: kmf
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto
@@ -144,7 +145,7 @@ controllers:
 - name: kmf
   label: kmf-positions-until-reach
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto

@@ -24,8 +24,8 @@ notes: '**Steps against the paper''s** (Table 2: 21, 40, 42, 35, 41, 76, 127 and
   all spend the budget ending just outside sigma (DQdist 0.0304 to 0.0329 against
   0.03).
 
-  kmf reaches every seed in 6, 9, 11, 10, 12, 12, 12.5 and 14 steps, broyden in 6
-  to 16,
+  kmf reaches every seed in 6, 9, 13, 12.5, 14, 12, 12.5 and 14 steps, broyden in
+  6 to 16,
 
   screws in 6 to 12 (the m discovery moves and 3 to 4 planned steps, the same in every
   seed),
@@ -33,12 +33,19 @@ notes: '**Steps against the paper''s** (Table 2: 21, 40, 42, 35, 41, 76, 127 and
   oracle in 4, oracle-servo in 3 or 4.
 
 
-  Moved since the previous run (kmf''s positions first to 0.3 m, was 0.2; the kmf
-  and screws
+  Moved since the previous run (kmf''s servo step to 0.2, was 0.15; the kmf and screws
+  cells
 
-  cells rerun): nothing; every episode''s steps and success are as before (the target''s
+  rerun, the others kept): kmf''s median steps with 4, 5 and 6 joints 11 -> 13, 10
+  -> 12.5 and
 
-  position starts 71 mm from the end effector''s, within either distance).
+  12 -> 14 (with 6 the one paired interval that excludes 0: +2 [+0.5, +5]), with 2,
+  3 and 7 to
+
+  9 joints as before (6, 9, 12, 12.5 and 14), every seed reached as before; screws
+  nothing,
+
+  every episode as before.
 
   '
 seed: 0
@@ -146,7 +153,7 @@ controllers:
   sealed: false
 - name: kmf
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto

@@ -30,9 +30,11 @@ notes: "**Which reading of the paper reaches its 82 %** (Wilson 95 % intervals):
   \ a median\nDQdist 0.08 from target; in the averaged modes nearly every prediction\
   \ misses and\nre-explores, so two of three steps explore. screws and kmf reach 100\
   \ % at every range\n(median 11, 12, 14 and 11, 14, 23 steps), broyden 88 % at +-1\
-  \ rad.\n\nMoved since the previous run (kmf's positions first to 0.3 m, was 0.2;\
-  \ the kmf and screws\ncells rerun): kmf's median steps at +-1 rad 25 -> 23 (100\
-  \ % at every range, as before);\nscrews nothing, every episode as before.\n"
+  \ rad.\n\nMoved since the previous run (kmf's servo step to 0.2, was 0.15; the kmf\
+  \ and screws cells\nrerun, the others kept): no quoted number; kmf reaches 100 %\
+  \ at every range in a median 11,\n14 and 23 steps as before (36, 50 and 76 of its\
+  \ 100 episodes per range end in another\nnumber of steps, every paired interval\
+  \ of the median holds 0); screws nothing, every\nepisode as before.\n"
 seed: 0
 robots:
 - kmf9
@@ -273,7 +275,7 @@ controllers:
   sealed: false
 - name: kmf
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto

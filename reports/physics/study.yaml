@@ -10,124 +10,122 @@ description: 'Arms in MuJoCo (the physics world): gravity, position servos of fi
   on the kinematic model (nominal: no gravity, no payload).
 
   '
-notes: '**kmf reaches 98 to 100 % of the targets of every cell at sigma 0.01** (about
+notes: '**kmf reaches 99.5 to 100 % of the targets of every cell at sigma 0.01** (about
   2 cm or 1.1
 
-  degrees; the goal: at least 95 %), 4,790 of 4,800 in all (99.8 % [99.6, 99.9]),
+  degrees; the goal: at least 95 %), 4,792 of 4,800 in all (99.8 % [99.7, 99.9]),
   and 4,798 of
 
   4,800 at sigma 0.03: on the Panda, the iiwa14 and kmf9, with the end effector and
   with three
 
   points, with no payload, 1 and 3 kg and 3 kg picked up after 10 steps. The lowest
-  cell is the
+  cells hold
 
-  Panda''s end effector with 1 kg, 196 of 200 (98.0 % [95.0, 99.2]). Eight of kmf''s
-  ten failures at
+  199 of 200 (99.5 % [97.2, 99.9]). Four of kmf''s eight failures at sigma 0.01 are
+  the Panda''s
 
-  sigma 0.01 are the Panda''s end effector; all ten spend the budget after 20 to 64
-  exploration
+  end effector, three the iiwa14''s three points'' target 40; all eight spend the
+  budget after 13
 
-  steps (the mean over its successes: 5.7). Five end just outside sigma (DQdist 0.010
-  to 0.020,
+  to 63 exploration steps (the mean over its successes: 5.8). Four end just outside
+  sigma (DQdist
 
-  5 to 30 mm off: the Panda''s target 126 with no payload and 1 kg, its target 140
-  with 1 kg, kmf9''s
+  0.012 to 0.044, 6 to 23 mm off: the Panda''s target 126 with no payload and its
+  target 109 with
 
-  target 109 with 3 kg, the iiwa14''s three points'' target 60 with 1 kg); five are
-  held at a wrong
+  3 kg picked up, kmf9''s target 109 with 1 kg, the iiwa14''s three points'' target
+  40 with no
 
-  orientation, 106 to 410 mm and 19 to 163 degrees off (the Panda''s targets 9, 19,
-  121, 198 and
+  payload); four are held at a wrong orientation, 35 to 259 mm and 33 to 164 degrees
+  off (the
 
-  126 with 3 kg picked up; 19 and 126 fail so at sigma 0.03 too). Their targets start
-  nearer
+  Panda''s target 140 with 1 and 3 kg, the iiwa14''s target 40 with 3 kg and with
+  3 kg picked up;
 
-  than the successes'' (median DQdist 0.58 against 0.71).
+  the last two fail so at sigma 0.03 too). Their targets start farther than the successes''
+
+  (median DQdist 0.94 against 0.71).
 
 
   **Steps against broyden''s**: kmf''s median (over every episode, a failure at the
   budget) is at
 
-  most broyden''s in 23 of the 24 cells at sigma 0.01: with the end effector on the
-  Panda (24 to
+  most broyden''s in all 24 cells at sigma 0.01: with the end effector on the Panda
+  (24 to 25
 
-  25 against 38 to 42), the iiwa14 (28 to 29 against 36 to 38.5) and kmf9 (27 to 29
-  against 31
+  against 38 to 42), the iiwa14 (28.5 to 30 against 36 to 38.5) and kmf9 (29 against
+  31 to 33),
 
-  to 33), with three points on kmf9 (28 to 29 against 29), the Panda (18 to 19 against
-  19) and
+  with three points on kmf9 (27 to 28 against 29), the Panda (18 to 19 against 19)
+  and the
 
-  the iiwa14 with no payload, 1 and 3 kg (20 against 20). The goal is missed in one
-  cell by one
+  iiwa14 (20 against 20 with every payload). The three-point cells of the iiwa14 are
+  ties:
 
-  step: the iiwa14''s three points with 3 kg picked up at step 10, 21 against 20.
-  Paired on the
+  paired on the same 200 targets, kmf''s median minus broyden''s is 0 with intervals
+  from [-1, +2]
 
-  same 200 targets, kmf''s median minus broyden''s is +1 [-1, +2] there (2,000 resamples
-  of the
+  to [-1.5, +2] (2,000 resamples of the pairs); kmf''s mean is the lower (22.0 to
+  22.4 against
 
-  pairs), and kmf''s mean is the lower (22.7 against 25.7 steps). The pickup does
-  not cost kmf
+  24.5 to 26.3 steps), and it takes more steps than broyden on 95 to 98 of the 200
+  targets and
 
-  steps: against 3 kg from the start, on the same targets, it takes a mean 0.2 steps
-  fewer (63
+  fewer on 86 to 89: both make the same 7 discovery moves; then kmf explores a median
+  1 step
 
-  targets more, 48 fewer, 89 the same). With three points on the iiwa14 kmf takes
-  more steps
+  after a prediction that missed (broyden never explores) and takes 12 control steps
+  against
 
-  than broyden on 96 to 106 of the 200 targets of each payload and fewer on 80 to
-  85: both make
+  broyden''s 13 (medians at sigma 0.01). The pickup costs kmf little: against 3 kg
+  from the
 
-  the same 7 discovery moves; then kmf explores a median 1 step after a prediction
-  that missed
+  start, on the same targets, it takes a mean 0.4 steps more (60 targets more, 45
+  fewer, 95 the
 
-  (broyden never explores) and takes 12 control steps against broyden''s 13 (medians
-  at sigma
+  same). broyden''s servo step is its preset''s 0.15, not tuned here: this study''s
+  cells run with
 
-  0.01). Those steps pay for themselves: with no re-exploration (`explore: {reexplore_steps:
+  broyden at `params: {step: 0.2}` (not committed) give 19 to 19.5 in those four cells,
+  half a
 
-  0}`) or with it at a threshold of 0.1, kmf''s median in that cell stays 21, its
-  control steps
+  step to a step below kmf''s, and the same success within four targets per cell.
 
-  rise to 14 (`python benchmarks/kmf_candidates.py --only physics-all`,
 
-  `benchmarks/results/kmf-candidates-reexplore-cpu.json`, whose kmf and broyden episodes
-  are
+  kmf''s preset came to this by measurement on every world, one value at a time
 
-  this report''s). Most of kmf''s earlier gap came from its positions-first distance,
-  0.2 m until this run,
+  (`python benchmarks/kmf_candidates.py`): positions first until 0.3 m instead of
+  0.2
 
-  chosen on kmf9 alone (`reports/kmf-ablation`); measured one value at a time on every
-  world
+  (`benchmarks/results/kmf-candidates-single-cpu.json` and `kmf-candidates-physics-all-cpu.json`,
 
-  with `python benchmarks/kmf_candidates.py` (`benchmarks/results/kmf-candidates-single-cpu.json`
+  made with 0.2) brought the cells at most broyden''s from 16 to 23; with it, re-exploration
+  off
 
-  and `kmf-candidates-physics-all-cpu.json`, made with 0.2 as the preset), 0.3 met
-  the median in
+  or at a threshold of 0.1 left the iiwa14''s three points with 3 kg picked up at
+  21 against 20
 
-  23 cells against 16, took no more steps on any other world and lost one or two targets
-  in
+  (`kmf-candidates-reexplore-cpu.json`); a servo step of 0.2 instead of 0.15
 
-  end-effector cells (here the Panda''s: 98 and 99 % with 1 kg and none, against 99
-  and 100 %).
+  (`kmf-candidates-step-cpu.json`, made with 0.15) met the last cell and took as many
+  steps or
 
-  No value from 0.3 to 0.4 met all 24 cells (0.35: 22, 0.4: 23, each missing a three-point
-  cell
+  fewer in 33 of its 35 cells (one more in the snake20''s three points and here in
+  the iiwa14''s
 
-  with 3 kg picked up by one step). The step of 0.2 or a re-exploration threshold
-  of 0.1 alone
+  end effector with no payload), with one target fewer in 7 cells and more in 3. broyden
 
-  left the three-point medians above broyden''s. broyden reaches 84.5 % [83.5, 85.5]
-  at sigma
+  reaches 84.5 % [83.5, 85.5] at sigma 0.01 (89.7 % at 0.03), 63 to 64.5 % of the
+  Panda''s
 
-  0.01 (89.7 % at 0.03), 63 to 64.5 % of the Panda''s end-effector targets with every
-  payload; its
+  end-effector targets with every payload; its 742 failures spend the budget a median
+  56 mm and
 
-  742 failures spend the budget a median 56 mm and 2.8 degrees off (DQdist 0.056),
-  from targets
+  2.8 degrees off (DQdist 0.056), from targets that start farther (median DQdist 0.80
+  against
 
-  that start farther (median DQdist 0.80 against 0.69 for its successes).
+  0.69 for its successes).
 
 
   **The nominal references do not fall**: oracle plans on the kinematic model (no
@@ -158,13 +156,13 @@ notes: '**kmf reaches 98 to 100 % of the targets of every cell at sigma 0.01** (
   **screws** reaches 95.2 % [94.6, 95.8] at sigma 0.01 (95.6 % at 0.03) in a median
   15 steps.
 
-  224 of its 229 failures at sigma 0.01 are with three points: the iiwa14''s 144 of
+  223 of its 228 failures at sigma 0.01 are with three points: the iiwa14''s 143 of
   800 (79 to 84 %
 
   per cell), the Panda''s 41 and kmf9''s 39; after its moves and plans they spend
   the budget a
 
-  median 49 mm and 129 degrees off: held at an orientation far from the target''s.
+  median 49 mm and 130 degrees off: held at an orientation far from the target''s.
   With the end
 
   effector two targets fail: the Panda''s target 63 with 1 kg, 3 kg and 3 kg picked
@@ -195,37 +193,40 @@ notes: '**kmf reaches 98 to 100 % of the targets of every cell at sigma 0.01** (
   iiwa14''s Drake''s.
 
 
-  Regenerate: `kmfbench run physics` (61 minutes on two cores: 57,600 episodes).
+  Regenerate: `kmfbench run physics` (62 minutes on two cores: 57,600 episodes).
 
 
-  Moved since the previous run: kmf''s positions first to 0.3 m (was 0.2); the kmf
-  and screws
+  Moved since the previous run: kmf''s servo step to 0.2 (was 0.15); the kmf and screws
+  cells were
 
-  cells were rerun, the others kept (their parameters did not change). kmf at sigma
-  0.01: 99.9 %
+  rerun, the others kept (their parameters did not change). kmf at sigma 0.01: 4,790
+  -> 4,792
 
-  [99.8, 100] -> 99.8 % [99.6, 99.9] (4,795 -> 4,790 targets), median steps of its
-  successes 27
+  targets (99.8 %, [99.6, 99.9] -> [99.7, 99.9]), median steps of its successes 25
+  as before; at
 
-  -> 25; at 0.03 4,800 -> 4,798; per cell (median steps over every episode, sigma
-  0.01) three
+  0.03 4,798 as before; per cell (median steps over every episode, sigma 0.01) three
+  points on
 
-  points on the Panda 22.5 to 23 -> 18 to 19, on the iiwa14 23.5 to 24 -> 20 to 21,
-  on kmf9 29 ->
+  the iiwa14 20 to 21 -> 20 (with 3 kg picked up 21 -> 20), on kmf9 28 to 29 -> 27
+  to 28, on the
 
-  28 to 29, end effector on the Panda 26 -> 24 to 25, the iiwa14 30.5 to 32 -> 28
-  to 29, kmf9
+  Panda 18 to 19 as before; the end effector on the Panda 24 to 25 as before, on the
+  iiwa14 28 to
 
-  29.5 to 31 -> 27 to 29; cells at most broyden''s median 16 -> 23 of 24; the Panda''s
-  end
+  29 -> 28.5 to 30, on kmf9 27 to 29 -> 29 (with 3 kg 27 -> 29); cells at most broyden''s
+  median
 
-  effector with no payload 100 -> 99 % and with 1 kg 99 -> 98 %, the iiwa14''s three
-  points with
+  23 -> 24 of 24; the lowest cell 98.0 -> 99.5 % (the Panda''s end effector with 1
+  kg: 196 -> 199
 
-  1 kg 100 -> 99.5 %, the Panda''s end effector with 3 kg 99.5 -> 99.5 % (target 140
-  now reached,
+  of 200). The iiwa14''s three points now miss target 40 with no payload, 3 kg and
+  3 kg picked up
 
-  198 not). screws: every episode as before.
+  (199 of 200 each) and reach target 60 with 1 kg (200). screws: 4,571 -> 4,572 at
+  sigma 0.01
+
+  (103 of its 9,600 episodes moved: those its kmf fallback finishes).
 
   '
 seed: 0
@@ -236,7 +237,7 @@ robots:
 controllers:
 - name: kmf
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto

@@ -16,13 +16,13 @@ notes: '**Without noise** screws, kmf and oracle reach all 100 targets (100 % [9
   kmf-paper 32 % [23.7, 41.7] (median 150; 118.5 for its successes). **1 mm** changes
   little
 
-  (screws 100 % in 17, kmf 98 % in 27, broyden 90 % in 29). **3 mm**: screws 93 %
-  [86.3, 96.6]
+  (screws 100 % in 17, kmf 97 % in 26, broyden 90 % in 29). **3 mm**: screws 95 %
+  [88.8, 97.8]
 
-  in 35, kmf 93 % [86.3, 96.6] in 30, broyden 85 % in 39.5, kmf-paper 4 %. **10 mm**:
+  in 35, kmf 90 % [82.6, 94.5] in 30, broyden 85 % in 39.5, kmf-paper 4 %. **10 mm**:
   screws
 
-  61 % [51.2, 70.0] in 72.5, kmf 59 % [49.2, 68.1] in 69, broyden 24 % [16.7, 33.2]
+  59 % [49.2, 68.1] in 70, kmf 52 % [42.3, 61.5] in 72.5, broyden 24 % [16.7, 33.2]
   (median
 
   150), kmf-paper 0 %, while oracle (99 %) and oracle-servo (97 %), which plan on
@@ -37,7 +37,7 @@ notes: '**Without noise** screws, kmf and oracle reach all 100 targets (100 % [9
   are stops, observed poses within sigma whose true poses are just outside (a median
   true
 
-  DQdist of 0.033 at 10 mm; screws 26 of its 39 failures there, kmf 30 of 41); broyden''s
+  DQdist of 0.033 at 10 mm; screws 26 of its 41 failures there, kmf 32 of 48); broyden''s
 
   mostly run out of budget (53 of 76), kmf-paper''s almost all. Under noise screws
   makes its
@@ -48,25 +48,26 @@ notes: '**Without noise** screws, kmf and oracle reach all 100 targets (100 % [9
   model mispredict.
 
 
-  Moved since the previous run (kmf''s positions first until 0.3 m, was 0.2; the screws
-  and
+  Moved since the previous run (kmf''s servo step to 0.2, was 0.15; the screws and
+  kmf cells
 
-  kmf cells rerun): kmf''s median steps 25 -> 23 without noise, 26 -> 27 at 1 mm,
-  31 -> 30 at
+  rerun, the others kept): kmf''s success 98 -> 97 % at 1 mm, 93 -> 90 % at 3 mm and
+  59 -> 52 %
 
-  3 mm and 76 -> 69 at 10 mm, its success 99 -> 98 % at 1 mm and 55 -> 59 % at 10
-  mm;
+  at 10 mm, its median steps 27 -> 26 at 1 mm and 69 -> 72.5 at 10 mm (23 without
+  noise and 30
 
-  screws 92 -> 93 % at 3 mm and 64 -> 61 % at 10 mm, in 74 -> 72.5 steps there (it
-  falls
+  at 3 mm as before); screws 93 -> 95 % at 3 mm and 61 -> 59 % at 10 mm, in 72.5 ->
+  70 steps
 
-  back on kmf where its model mispredicts; its rows without noise and at 1 mm came
-  out the
+  there (35 at 3 mm as before; it falls back on kmf where its model mispredicts; its
+  rows
 
-  same); the stops among the failures at 10 mm, screws 24 of 36 -> 26 of 39, kmf 30
-  of 45
+  without noise and at 1 mm came out the same); the stops among the failures at 10
+  mm, screws
 
-  -> 30 of 41. No paired interval of a difference excludes 0.
+  26 of 39 -> 26 of 41, kmf 30 of 41 -> 32 of 48. No paired interval of a difference
+  excludes 0.
 
   '
 seed: 0
@@ -84,7 +85,7 @@ controllers:
   sealed: false
 - name: kmf
   params:
-    step: 0.15
+    step: 0.2
     interpolation: decoupled
     max_action: 0.2
     discovery: auto

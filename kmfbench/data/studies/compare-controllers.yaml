@@ -40,23 +40,23 @@ notes: |
 
   - kmf succeeds at least as often as broyden on every robot and arrangement, and more
     often beyond the interval of the difference (Newcombe) on kmf9 (100 % with either
-    arrangement against 87 and 88 %), on the Panda (99 against 73 % with the end effector,
+    arrangement against 87 and 88 %), on the Panda (100 against 73 % with the end effector,
     100 against 92 % with three points), on iiwa14's end effector (100 against 92 %), and on
     snake20's end effector (100 % [96, 100] against 82 % [73, 88]) and with three points
-    (89 % [81, 94] against 54 % [44, 63]). Every failure of either ends at the budget; kmf's
-    one on the Panda's end effector (target 54) 216 mm and 160 degrees off, panda_joint6 at
-    its upper limit (`reports/panda-start`: the same episode, from home at sigma 0.03).
+    (92 % [85, 96] against 54 % [44, 63]). Every failure of either ends at the budget; kmf's
+    one outside snake20, on iiwa14 with three points (target 40, 99 against broyden's 98 %),
+    ends with the end effector 15 mm and 125 degrees off (DQdist 1.04 from 1.29).
   - Its median steps are at most 0.8 x broyden's on three of the twelve pairs:
-    - the Panda's end effector: 20 against 40 (0.50 x);
-    - snake20 with three points: 76 against 131.5 (0.58 x);
+    - the Panda's end effector: 21.5 against 40 (0.54 x);
+    - snake20 with three points: 73 against 131.5 (0.56 x);
     - iiwa14's end effector: 23 against 32.5 (0.71 x).
 
     Elsewhere:
-    - 0.85 to 0.94 x on kmf9's end effector (22 against 26) and three points (23 against
-      25), iiwa14 with three points (18 against 20) and the Panda with three points (17
-      against 18);
-    - equal on ur5 with three points and on planar2 with either arrangement;
-    - 1.06 x on ur5's end effector (18 against 17) and 1.14 x on snake20's (47.5 against
+    - 0.85 to 0.93 x on kmf9's end effector (22 against 26) and three points (23 against
+      25), and with three points on iiwa14 (18 against 20), the Panda (16 against 18) and
+      ur5 (13 against 14);
+    - equal on planar2 with either arrangement;
+    - 1.03 x on ur5's end effector (17.5 against 17) and 1.04 x on snake20's (43 against
       41.5).
   - What the traces show (the phase columns of results.csv, medians): broyden probes each
     actuator once (m steps). kmf does so where its local model needs every actuator's
@@ -64,8 +64,8 @@ notes: |
     end effector of more than 6 joints, snake20 with three points) it explores min(m, 6 n)
     orthogonal steps instead, and it explores again after a prediction that missed. Where
     kmf takes more steps it takes more control steps or re-explores:
-    - ur5's end effector: 6 probes, 2 exploration and 10 control steps, against 6 and 11;
-    - snake20's end effector: 14 exploration (6 at the start) and 32.5 control steps,
+    - ur5's end effector: 6 probes, 1 exploration and 10 control steps, against 6 and 11;
+    - snake20's end effector: 13 exploration (6 at the start) and 29.5 control steps,
       against 20 probes and 21.5 control steps.
 
     The goal (kmf's success at least broyden's and its median steps at most 0.8 x broyden's
@@ -85,10 +85,10 @@ notes: |
   orthogonal steps (as many as a local model of n points' displacements can use) and fits
   the latest min(m, 6 n) + 3 observations. Against kmf-with-discovery:
 
-  - snake20's end effector: 100 % in 47.5 steps against 99 % in 71.5;
-  - snake20 with three points: 89 against 80 %, 76 against 79 steps;
-  - kmf9's end effector 22 against 27 steps, the Panda's 20 against 23 (99 against 100 %:
-    target 54), iiwa14's 23 against 24.
+  - snake20's end effector: 100 % in 43 steps against 98 % in 71.5;
+  - snake20 with three points: 92 against 83 %, 73 against 73.5 steps;
+  - kmf9's end effector 22 against 27 steps, the Panda's 21.5 against 22 (100 % both);
+    iiwa14's 23 in both.
 
   Where m <= 6 n the two run the same episodes.
 
@@ -96,14 +96,16 @@ notes: |
   its weights give to DQreg's objective (0.01 relative), as damped least squares does with a
   Jacobian, relative to the local model's gain over the min(m, 6 n) directions that move the
   points (`reports/hyper-redundancy`, kmf-damped-over-all-actuators). Without it kmf reaches
-  as many targets on every cell but three: on snake20 99 against 100 % with the end effector
-  and 88 % [80, 93] against 89 % with three points (3 targets reached by kmf alone, 2 by
-  kmf-undamped alone), on the Panda's end effector 100 against 99 % (target 54). It takes as
-  many steps or more: snake20 49 against 47.5 (end effector) and 79 against 76; kmf9 23
-  against 22 (end effector) and 25 against 23; the Panda 23 against 20 and 19 against 17;
-  iiwa14's end effector 24 against 23; within half a step elsewhere. Near a target a local
-  model credits moves along a redundant robot's self-motion with displacements they do not
-  make (`reports/precision`, `benchmarks/near_target_steps.py`).
+  as many targets on every cell but three, where it reaches fewer: snake20 with three points
+  85 % [77, 91] against 92 % (8 targets reached by kmf alone, 1 by kmf-undamped alone),
+  kmf9 with three points 99 against 100 % (target 3), iiwa14 with three points 98 against
+  99 % (targets 21 and 40; kmf misses 40 too). It takes more steps on seven cells: snake20 44
+  against 43 (end effector) and 78 against 73; kmf9 24 against 22 (end effector) and 24
+  against 23; the Panda 23 against 21.5 and 18.5 against 16; iiwa14's end effector 25
+  against 23; as many on iiwa14's and ur5's three points and on planar2, half a step fewer
+  on ur5's end effector (17 against 17.5). Near a target a local model credits moves along
+  a redundant robot's self-motion with displacements they do not make (`reports/precision`,
+  `benchmarks/near_target_steps.py`).
 
   **The posture damping** (`reports/hyper-redundancy`: kmf damps where the actuation takes
   the robot, measured from where it started, 0.02 times (m - r) / r, r = min(m, 6 n), fading
@@ -111,17 +113,21 @@ notes: |
   points on every robot here but snake20, where it is 0.11; ur5's and planar2's end
   effectors) and 1/6, 0.5 and 2.33 for the end effectors of the 7-joint arms, kmf9 and
   snake20. `reports/hyper-redundancy` measures
-  it: without it snake50 reaches 81 % [72, 87] of the targets with three points (kmf: 96 %).
+  it: without it snake50 reaches 87 % [79, 92] of the targets with three points (kmf: 96 %).
 
-  Moved since the previous run (kmf's positions first to 0.3 m, was 0.2; the kmf,
-  kmf-undamped, kmf-with-discovery and screws cells rerun; median steps, end effector then
-  three points): kmf on iiwa14 27 -> 23 and 22 -> 18, on the Panda 22 -> 20 (100 -> 99 %)
-  and 20 -> 17, on kmf9 23 -> 22 and 25 -> 23, on ur5's three points 15 -> 14, on snake20
-  46.5 -> 47.5 and 79 -> 76 (90 -> 89 %); kmf-undamped on iiwa14 27.5 -> 24 and 22 -> 18.5,
-  on the Panda 24 -> 23 and 22 -> 19, on kmf9's end effector 26 -> 23, on snake20 49.5 -> 49
-  (100 -> 99 %) and 84.5 -> 79 (90 -> 88 %); kmf-with-discovery on iiwa14 27 -> 24 and
-  22 -> 18, on the Panda's three points 20 -> 17, on kmf9's end effector 28 -> 27, on
-  snake20's three points 81.5 -> 79 (80 % in both); screws nothing, every episode as before.
+  Moved since the previous run (kmf's servo step to 0.2, was 0.15; the kmf, kmf-undamped,
+  kmf-with-discovery and screws cells rerun, the others kept; median steps, end effector then
+  three points): kmf on the Panda 20 -> 21.5 (99 -> 100 %: target 54 reached in 93 steps)
+  and 17 -> 16, on ur5 18 -> 17.5 and 14 -> 13, on snake20 47.5 -> 43 and 76 -> 73
+  (89 -> 92 %), iiwa14's three points 100 -> 99 % (target 40; 18 steps as before), kmf9 22
+  and 23 as before; kmf-undamped on iiwa14 24 -> 25 and 18.5 -> 18 (100 -> 98 %), on the
+  Panda's three points 19 -> 18.5, on kmf9 23 -> 24 and 25 -> 24 (100 -> 99 %), on ur5
+  18 -> 17 and 14 -> 13, on snake20 49 -> 44 (99 -> 100 %; the one cell whose paired interval
+  excludes 0: -5 [-10, -1.5]) and 79 -> 78 (88 -> 85 %); kmf-with-discovery on iiwa14's end
+  effector 24 -> 23 and its three points 100 -> 99 % (target 40), on the Panda 23 -> 22 and
+  17 -> 16, on ur5 18 -> 17.5 and 14 -> 13, on snake20 99 -> 98 % (71.5 steps as before)
+  and 79 -> 73.5 (80 -> 83 %), kmf9 as before; planar2 as before for all three; screws
+  nothing, every episode as before.
 
 seed: 0
 robots: [kmf9, planar2, snake20, panda, ur5, iiwa14]

@@ -22,29 +22,31 @@ notes: |
   moves, and a masked fit could not use the first segment.
 
   **The end effector alone** (a redundant robot: 9 tendons, 6 bends, the common mode of each
-  segment's tendons a null space): kmf 99.9 % [99.4, 100] of tdcr3's targets at sigma 0.01
-  (one episode spent the budget 0.135 away) and 100 % at 0.03; broyden 29.7 % [26.9, 32.6]
-  and 60.1 % [57.0, 63.1], kmf-paper 0 % [0, 1.9] and 8.5 % [5.4, 13.2], every failure on
-  the budget. Traced (the first three episodes at 0.01, all failures): broyden's distance
-  moves under 0.001 from step 25 on while, in the first, its third segment's tendons slide
-  along their common mode (its first success rode it up to the limit, 1.57); kmf-paper's
+  segment's tendons a null space): kmf 99.7 % [99.1, 99.9] of tdcr3's targets at sigma 0.01
+  (three episodes spent the budget, 0.012 to 0.037 away) and 100 % at 0.03; broyden 29.7 %
+  [26.9, 32.6] and 60.1 % [57.0, 63.1], kmf-paper 0 % [0, 1.9] and 8.5 % [5.4, 13.2], every
+  failure on the budget. Traced (the first three episodes at 0.01, all failures): broyden's
+  distance moves under 0.001 from step 25 on while, in the first, its third segment's tendons
+  slide along their common mode (its first success rode it up to the limit, 1.57); kmf-paper's
   first is stuck at 0.129 from step 25, the other two wander. oracle and oracle-servo, handed
   the closed form and its autograd Jacobian, reach 100 and 99.3 %.
 
   **screws** (the first 20 targets of each cell) reaches them all; where its model of screws
   mispredicts (a tendon is no screw) it makes its moves anew (18 discovery steps for 9
   tendons) and then hands the episode to kmf: on tdcr3's end effector in a median 28.5 and
-  33.5 steps, where kmf alone takes 15 and 20. Its inverse kinematics on a model that
+  33.5 steps, where kmf alone takes 16 and 20. Its inverse kinematics on a model that
   mispredicts makes it slow here (about a second per episode).
 
   Regenerate: `kmfbench run continuum` (its shards' run times sum to about 9 minutes).
 
-  Moved since the previous run (kmf's positions first to 0.3 m, was 0.2; the kmf and screws
-  cells rerun): nothing; every success rate, interval and median steps is as before. tdcr2's
-  kmf episodes are as before; on tdcr3 64 of kmf's 6,000 end in another number of steps: with
-  two points and every segment 43, each 1 or 2 steps sooner; with the end effector 21, 18 of
-  them later (seed 586: 16 -> 77 steps at sigma 0.03, 27 -> 80 at 0.01). screws nothing,
-  every episode as before.
+  Moved since the previous run (kmf's servo step to 0.2, was 0.15; the kmf and screws cells
+  rerun, the others kept): kmf on tdcr3's end effector 99.9 -> 99.7 % at sigma 0.01 (its one
+  failure now reached, three others on the budget; the paired interval includes 0) and 15 -> 16
+  median steps at 0.03; every other success rate, interval and median steps of kmf's and
+  screws' as before. Yet 1,721 of kmf's 12,000 episodes end in another number of steps: 415 on
+  tdcr2 (1 or 2 steps apart with two points and every segment, up to 33 with the end effector)
+  and 1,306 on tdcr3 (870 with the end effector, up to 105 steps sooner and 97 later); screws 9
+  of its 240, all on tdcr3's end effector.
 seed: 0
 robots: [tdcr2, tdcr3]
 controllers:

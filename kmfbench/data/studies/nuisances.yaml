@@ -11,19 +11,16 @@ description: >
   and the actuators' order (a calibrated setup); the other nuisances they meet as everyone.
 notes: |
   **kmf at every nuisance's middle level** (the goal, at least 95 %, is met on both robots): on
-  kmf9 100 % [98.1, 100] with a 10 % gain error, with 0.005 backlash and with the camera
-  frame drawn per episode, 99.5 % [97.2, 99.9] shuffled and 98.5 % [95.7, 99.5] with 1 mm of
-  tracking noise; on tdcr3 100 % under every nuisance, in 14 steps as without one (15 with
-  3 mm of noise). On kmf9 its steps barely move: 24 without a nuisance, 24 to 25 with a middle
-  one, 30 with 0.02 of backlash, 27 with 3 mm of noise. The camera frame changes no episode's
-  steps of kmf's on kmf9 (its model is of displacements, whose DQdist is the same in any
-  frame).
+  kmf9 100 % [98.1, 100] under each (a 10 % gain error, 0.005 backlash, the actuators shuffled,
+  the camera frame drawn per episode, 1 mm of tracking noise); on tdcr3 100 % under every
+  nuisance, in 14 steps as without one (15 with 3 mm of noise). On kmf9 its steps barely move:
+  24 without a nuisance, 24 to 25 with a middle one, 29 with 0.02 of backlash, 27 with 3 mm of
+  noise. The camera frame changes no episode's steps of kmf's on kmf9 (its model is of
+  displacements, whose DQdist is the same in any frame).
 
-  **Where kmf fails** (kmf9, from `end`): with 1 and 3 mm of noise (98.5 % each), 3 and 2
+  **Where kmf fails** (kmf9, from `end`): only with 3 mm of noise, 96.5 % [93.0, 98.3]: 6
   episodes stopped on an observation within sigma whose true poses were not (`stopped`), and
-  at 3 mm one spent the budget, 174 mm and 3.7 degrees off; shuffled, one spent the budget
-  stalled 183 mm and 1.3 degrees off, the traced one (`joints.csv.gz`) with its third segment
-  in its other solution (`reports/robustness-10k`). Every other cell of kmf's reaches all 200.
+  one spent the budget, 164 mm and 4.6 degrees off. Every other cell of kmf's reaches all 200.
 
   **The others.** broyden holds 85.5 to 91.5 % on kmf9 (cause: `reports/robustness-10k`), 100 %
   on tdcr3 but 99.5 % with 1 mm. kmf-paper is hurt most by backlash: on tdcr3 100 % at 0.005
@@ -32,15 +29,17 @@ notes: |
   oracle reaches all; oracle-servo's 97.5 % on kmf9 are the same five targets under every
   nuisance (3 mm adds one stopped). screws reaches all of its 20; shuffled on kmf9 in 15 steps
   (14 without), the chain's order found from its own steps; with 3 mm of noise its model is
-  made anew (18 discovery steps; 24.5 steps on kmf9, 23 on tdcr3).
+  made anew (18 discovery steps; 25 steps on kmf9, 23 on tdcr3).
 
-  Regenerate: `kmfbench run nuisances`. Moved since the previous run (kmf's positions first
-  until 0.3 m, was 0.2; the kmf and screws cells rerun): screws nothing (its rows came out the
-  same); kmf on kmf9 with 0.005 backlash 26 -> 24 median steps (the one paired interval that
-  excludes 0), without a nuisance 25 -> 24, with a middle one 25 to 26 -> 24 to 25, with 0.02
-  backlash 31 -> 30, with 3 mm of noise 28.5 -> 27; its success shuffled 100 -> 99.5 %, with
-  1 mm of noise 98 -> 98.5 %, with 3 mm 97 -> 98.5 %, with 20 % gain error and 0.02 backlash
-  99.5 -> 100 %; kmf on tdcr3 no rate or median (29 of its 2,000 episodes changed steps).
+  Regenerate: `kmfbench run nuisances`. Moved since the previous run (kmf's servo step to 0.2,
+  was 0.15; the kmf and screws cells rerun, the others kept): kmf on kmf9 shuffled 99.5 ->
+  100 %, with 1 mm of noise 98.5 -> 100 % (its 3 stops gone), with 3 mm 98.5 -> 96.5 % (stops
+  2 -> 6; no paired interval of a difference excludes 0); its median steps with 0.02 backlash
+  30 -> 29, with 0.005 backlash 24 -> 25, with a 10 % gain error 24 -> 24.5, shuffled 25 -> 24,
+  elsewhere as before (24 without a nuisance, 27 over the successes with 3 mm of noise); kmf on
+  tdcr3 no rate or median (210 of its 2,000 episodes changed steps); screws every rate and
+  median as before but 24.5 -> 25 steps with 3 mm of noise on kmf9 (3 of its 400 episodes
+  changed steps, by 1 or 2).
 
 seed: 0
 robots: [kmf9, tdcr3]

@@ -12,11 +12,13 @@ description: >
 notes: |
   screws reaches every target in at most 15 steps, 9 of them discovery moves, task 3 in 15, 14
   and 14 in arrangements 1 to 3 (paper: 185, 147, 92). kmf (the local models) meets half the
-  paper's steps with 20/20 in all nine cells, task 3 in 28, 28.5 and 30, closest task 2 with
-  arrangement 3 (15; half of 35 is 17.5). kmf-paper meets it only in task 1 with one point (19
-  steps); elsewhere 5 to 90 %, all failures at the budget. Moved since the previous run (kmf's
-  positions first to 0.3 m, was 0.2; the kmf and screws cells rerun; task/arrangement, median
-  steps): kmf t3/1 30.5 -> 28, t3/3 32.5 -> 30 (20/20 as before; t3/2 28.5 as before); screws
+  paper's steps with 20/20 in all nine cells, task 3 in 29, 30.5 and 31.5, closest task 2 with
+  arrangement 3 (13.5; half of 35 is 17.5). kmf-paper meets it only in task 1 with one point
+  (19 steps); elsewhere 5 to 90 %, all failures at the budget. Moved since the previous run
+  (kmf's servo step to 0.2, was 0.15; the kmf and screws cells rerun, the others kept;
+  task/arrangement, median steps): kmf t1/1 9 -> 8 (the one paired interval that excludes 0:
+  -1 [-1, -0.5]), t1/2 11.5 -> 11, t2/1 15.5 -> 14.5, t2/2 16 -> 15, t2/3 15 -> 13.5, t3/1
+  28 -> 29, t3/2 28.5 -> 30.5, t3/3 30 -> 31.5 (20/20 as before; t1/3 11 as before); screws
   nothing, every episode as before.
 
 seed: 0

@@ -33,9 +33,11 @@ notes: |
   re-explores, so two of three steps explore. screws and kmf reach 100 % at every range
   (median 11, 12, 14 and 11, 14, 23 steps), broyden 88 % at +-1 rad.
 
-  Moved since the previous run (kmf's positions first to 0.3 m, was 0.2; the kmf and screws
-  cells rerun): kmf's median steps at +-1 rad 25 -> 23 (100 % at every range, as before);
-  screws nothing, every episode as before.
+  Moved since the previous run (kmf's servo step to 0.2, was 0.15; the kmf and screws cells
+  rerun, the others kept): no quoted number; kmf reaches 100 % at every range in a median 11,
+  14 and 23 steps as before (36, 50 and 76 of its 100 episodes per range end in another
+  number of steps, every paired interval of the median holds 0); screws nothing, every
+  episode as before.
 
 seed: 0
 robots: [kmf9]

@@ -11,12 +11,12 @@ description: >
   The references plan on the kinematic model of the intact arm (nominal).
 notes: |
   **kmf reaches every target, damaged or not**: 900 of 900 (the 600 of the changed arms: 100 %
-  [99.4, 100]), in a median 18.5 to 23 steps on the Panda and the iiwa14 and 26 to 28 on kmf9.
-  After the link grows at step 10 it reaches all 300 episodes still running in a median 15
-  more steps; from the start it takes 18.5, 23 and 28 steps (Panda, iiwa14, kmf9) against the
-  intact arm's 22, 22 and 26 (the difference of the medians with a percentile bootstrap 95 %
-  interval, 2,000 resamples: -3.5 [-5, -0.5], +1 [-1.5, +3], +2 [0, +3.5]; none lies above
-  0): it learns the arm it has, from its own moves.
+  [99.4, 100]), in a median 18 to 23 steps on the Panda and the iiwa14 and 26 to 27 on kmf9.
+  After the link grows at step 10 it reaches all 300 episodes still running in a median 14
+  more steps; from the start it takes 18, 22 and 27 steps (Panda, iiwa14, kmf9) against the
+  intact arm's 22, 21.5 and 26 (the difference of the medians with a percentile bootstrap 95 %
+  interval, 2,000 resamples: -4 [-5.5, -1.5], +0.5 [-1, +2.5], +1 [-1, +2.5]; none lies
+  above 0): it learns the arm it has, from its own moves.
 
   **The nominal oracle servos its way there**: it plans on the intact arm's kinematic model,
   moves the joints to that model's solution, where the longer link leaves the points off (on
@@ -35,21 +35,27 @@ notes: |
   (129 to 142 mm, 32 degrees off), 0.06 to 0.17 on the iiwa14 and 0.09 on kmf9 (about 180 mm,
   2 to 3 degrees).
 
-  **screws** (30 targets per cell) reaches 91.7 % [86.7, 94.9] of the changed arms' targets
-  (93.3 % intact); its failures (the iiwa14's 6 to 7 per cell, 6 intact, and one per changed
-  Panda cell) spend the budget held at a wrong orientation, 162 to 171 degrees off (the intact
-  iiwa14's 132), the iiwa14's from the start 40 degrees. **kmf-paper** reaches 37.8 % (45.6 %
-  intact), its failures just outside sigma (DQdist 0.02 to 0.07) after a mean 86 to 94 exploration steps.
+  **screws** (30 targets per cell) reaches 91.1 % [86.0, 94.5] of the changed arms' targets
+  (93.3 % intact); its failures (the iiwa14's 6 to 7 per cell, 6 intact, one on the Panda
+  changed at step 10, two on the Panda changed from the start) spend the budget, most held at
+  a wrong orientation: a median 159 to 171 degrees off on the two arms changed at step 10 (the
+  intact iiwa14's 141), the iiwa14's from the start 40 degrees; of the Panda's two from the
+  start one ends 166 degrees off, the other just outside sigma (DQdist 0.013: 6 mm, 1.4
+  degrees). **kmf-paper** reaches 37.8 % (45.6 % intact), its failures just outside sigma
+  (DQdist 0.02 to 0.07) after a mean 86 to 94 exploration steps.
 
   Regenerate: `kmfbench run physics-damage` (about 6 minutes on two cores: 4,140 episodes).
 
-  Moved since the previous run (kmf's positions first to 0.3 m, was 0.2; the kmf and screws
-  cells rerun; kmf's median steps, intact, lengthened at step 10, lengthened from the start):
-  the Panda 24 -> 22, 25 -> 20 and 24 -> 18.5, the iiwa14 24 -> 22, 25 -> 23 and 24 -> 23,
-  kmf9 29.5 -> 26, 28 -> 27 and 28.5 -> 28 (the paired interval excludes 0 for the Panda's
-  two changed arms, the iiwa14's intact and from-start cells and kmf9's intact one); after
-  the change at step 10, 17 -> 15 more steps; 100 % in every cell as before. screws nothing,
-  every episode as before.
+  Moved since the previous run (kmf's servo step to 0.2, was 0.15; the kmf and screws cells
+  rerun, the others kept; kmf's median steps, intact, lengthened at step 10, lengthened from
+  the start): the Panda 22 as before, 20 -> 20.5 and 18.5 -> 18, the iiwa14 22 -> 21.5, 23 as
+  before and 23 -> 22, kmf9 26 and 27 as before and 28 -> 27 (no paired interval excludes 0);
+  after the change at step 10, 15 -> 14 more steps; the from-start differences -3.5 -> -4,
+  +1 -> +0.5 and +2 -> +1; 100 % in every cell as before. screws: one target of the Panda
+  changed from the start newly missed (29 -> 28 of 30; the paired interval includes 0), the
+  changed arms 91.7 -> 91.1 %; the failures' median orientation error 132 -> 141 degrees on
+  the intact iiwa14 and 162 -> 159 on the iiwa14 changed at step 10; every other screws
+  episode reaches or fails as before, in the same steps but for one (134 -> 137).
 seed: 0
 robots: [panda]  # each arm with its own link: the sweep below
 controllers:

@@ -23,12 +23,12 @@ notes: |
 
   **The excite move's taper.** kmf adds a 0.02 rad move along the least explored actuator
   direction to every control actuation, to keep its local model excited. kmf-untapered
-  keeps that move at full size to the end: with three points it reaches 44 % [35, 54]
-  (kmf9) and 18 % [12, 27] (panda) at sigma 0.003 and none at 0.001, since near the target
-  the move is larger than sigma (its end effectors: 98 and 85 % at 0.003, 12 and 1 % at
+  keeps that move at full size to the end: with three points it reaches 36 % [27, 46]
+  (kmf9) and 14 % [9, 22] (panda) at sigma 0.003 and none at 0.001, since near the target
+  the move is larger than sigma (its end effectors: 97 and 88 % at 0.003, 13 and 5 % at
   0.001). kmf shrinks it in proportion to the distance left within DQdist 0.15 of the
   target: then kmf reaches 100 % [96, 100] with three points at every sigma on both robots
-  (median 31 and 23 steps at 0.003).
+  (median 31 and 22 steps at 0.003).
 
   **The end effector alone, and the action damping.** kmf adds the size of the actuation
   its weights give to DQreg's objective (0.01 relative to the local model's gain over the
@@ -36,11 +36,11 @@ notes: |
   does with a Jacobian; kmf-undamped does not. With the end effector alone kmf makes no
   discovery moves: it explores along 6 orthogonal directions and again after a step it
   mispredicts (a median 9 exploration steps on kmf9, 10 on the Panda). At sigma 0.003 kmf's
-  end effector reaches 100 % [96, 100] on kmf9 (33.5 steps; 87 % [79, 92] undamped, in 34)
-  and 98 % [93, 99] on the Panda (32 steps; undamped the same 98 % [93, 99], in 35); at
-  0.001, 100 % and 94 % [88, 97] (82 and 91 % undamped). kmf-undamped's 13 failures on kmf9
-  at 0.003 end at the budget near the target (2 to 26 mm, a median 10.5), re-exploring more
-  (a median 18 exploration steps, against 10 in its successes);
+  end effector reaches 100 % [96, 100] on kmf9 (33 steps; 90 % [83, 94] undamped, in 36)
+  and 99 % [95, 100] on the Panda (31 steps; 95 % [89, 98] undamped, in 34.5); at 0.001,
+  100 % and 99 % [95, 100] (87 and 88 % undamped). kmf-undamped's 10 failures on kmf9 at
+  0.003 end at the budget near the target (3 to 27 mm, a median 9), re-exploring more (a
+  median 16 exploration steps, against 10 in its successes);
   `python benchmarks/near_target_steps.py` measures how much of the actuation commanded near
   the target lies in the null space of the end effector's true Jacobian, which kmf never
   sees.
@@ -58,34 +58,36 @@ notes: |
   without a 5 % gain, an actuator that a joint limit cut in the last step moves 0.8 rad away
   from that limit (1.6 and then 3.2 rad at later escapes, three at most), and kmf descends
   again from there; the posture damping then holds the arm near where the escape took it,
-  not near its start. With the end effector at 0.003, 27 of the 100 episodes escape (they
-  alone differ from kmf-no-escape's) and 25 of them reach the target, 20 without the
-  escape: 98 % [93, 99] against kmf-no-escape's 93 % [86, 97] (at 0.001, 94 against 90 %).
-  kmf-no-escape's 7 failures end at the budget 7 to 15 mm off (the traced one with
-  panda_joint6 at its lower limit); kmf's 2 end at the budget 222 and 216 mm and 160
-  degrees off: on both, traced (seed 19 here, seed 54 at 0.03), kmf escapes panda_joint6's
-  lower limit three times (and panda_joint4's upper once or twice) and ends with
-  panda_joint6 at its upper limit. Seed 54 kmf fails so at every sigma (99 % at 0.03 and
-  0.01), where kmf-no-escape reaches it. With the Panda's three points 7 episodes per sigma
-  escape, all reach the target either way, and no median moves. The goal of 95 % at sigma
-  0.003 is met with three points on both robots and with both end effectors (100 % [96, 100]
-  each but the Panda's end effector, 98 % [93, 99]).
+  not near its start. With the end effector at 0.003, 25 of the 100 episodes escape (they
+  alone differ from kmf-no-escape's) and 24 of them reach the target, 17 without the
+  escape: 99 % [95, 100] against kmf-no-escape's 92 % [85, 96] (at 0.001, 99 against 91 %).
+  kmf-no-escape's 8 failures end at the budget 7 to 29 mm off (the traced one with
+  panda_joint4 at its upper limit); kmf's one (seed 72, at 0.003 and at 0.001) ends at the
+  budget 165 mm and 113 degrees off: traced, kmf escapes panda_joint6's lower limit three
+  times and ends with panda_joint6 at its upper limit, on a target kmf-no-escape reaches. At
+  0.03 and 0.01 kmf reaches every target; kmf-no-escape misses one at 0.01 (seed 54, 29 mm
+  off at the budget, as at 0.003 and 0.001), which kmf reaches with the escape. With the
+  Panda's three points 6 to 8 episodes per sigma escape, all reach the target either way,
+  and no median moves. The goal of 95 % at sigma 0.003 is met with three points on both
+  robots and with both end effectors (100 % [96, 100] each but the Panda's end effector,
+  99 % [95, 100]).
 
-  Moved since the previous run (kmf's positions first until 0.3 m, was 0.2; the 80 cells of
-  kmf, its three variants and screws rerun): screws nothing (its rows came out the same).
-  Median steps where the paired interval excludes 0: with the Panda's three points kmf
-  20 -> 17 at sigma 0.03, 22 -> 19.5 at 0.01 and 28 -> 24.5 at 0.001, kmf-no-escape 20 -> 17
-  and 22 -> 19.5 at 0.03 and 0.01, kmf-undamped 22 -> 19, 24 -> 21 and 26 -> 22 at 0.03 to
-  0.003, kmf-untapered 20 -> 17 at 0.03; on the Panda's end effector at 0.03 kmf-untapered
-  23 -> 21 and kmf-no-escape 23 -> 20; on kmf9's end effector kmf-undamped 26 -> 23,
-  39.5 -> 34 and 44.5 -> 37 at 0.03, 0.003 and 0.001. No success rate's paired interval
-  excludes 0; of the quoted ones, on the Panda's end effector kmf 100 -> 99 % at 0.03 and
-  0.01 and 97 -> 94 % at 0.001, kmf-no-escape 94 -> 93 % at 0.003 and 92 -> 90 % at 0.001;
-  kmf-undamped 85 -> 87 % (kmf9) and 97 -> 98 % (Panda) at 0.003, 83 -> 82 and 93 -> 91 % at
-  0.001; kmf-untapered with kmf9's three points 34 -> 44 % at 0.003, its end effectors
-  99 -> 98 and 87 -> 85 % at 0.003 and kmf9's 8 -> 12 % at 0.001; kmf's medians at 0.003 with
-  three points 32 -> 31 (kmf9) and 25 -> 23 (Panda), with kmf9's end effector 34 -> 33.5;
-  kmf-undamped's on the Panda's end effector at 0.003 34 -> 35.
+  Moved since the previous run (kmf's servo step to 0.2, was 0.15; the 80 cells of kmf, its
+  three variants and screws rerun, the broyden and oracle cells kept): screws nothing, every
+  episode as before. No median steps' paired interval excludes 0; of the success rates only
+  kmf-untapered's on the Panda's end effector at 0.001 does, 1 -> 5 %. Of the quoted
+  numbers: on the Panda's end effector kmf 99 -> 100 % at 0.03 and 0.01 (seed 54 newly
+  reached), 98 -> 99 % at 0.003 (seeds 19 and 54 newly reached, seed 72 newly missed) and
+  94 -> 99 % at 0.001 (6 newly reached, seed 72 newly missed), the escaping episodes at
+  0.003 27 -> 25; kmf-no-escape 100 -> 99 % at 0.01, 93 -> 92 % at 0.003 (7 -> 8 failures,
+  7 to 15 -> 7 to 29 mm off) and 90 -> 91 % at 0.001; kmf-undamped 87 -> 90 % (kmf9) and
+  98 -> 95 % (Panda) at 0.003, 82 -> 87 and 91 -> 88 % at 0.001, its failures on kmf9 at
+  0.003 13 -> 10; kmf-untapered with three points 44 -> 36 % (kmf9) and 18 -> 14 % (Panda)
+  at 0.003, its end effectors 98 -> 97 and 85 -> 88 % at 0.003 and kmf9's 12 -> 13 % at
+  0.001; kmf's medians at 0.003 with the Panda's three points 23 -> 22, with the end
+  effectors 33.5 -> 33 (kmf9) and 32 -> 31 (Panda); kmf-undamped's at 0.003 34 -> 36 (kmf9)
+  and 35 -> 34.5 (Panda); the escaping episodes with the Panda's three points 7 -> 6 to 8
+  per sigma.
 
 seed: 0
 robots: [kmf9, panda]

@@ -19,32 +19,34 @@ notes: |
   model without moving, takes 5. Both goals are met: success at least 99 % (Wilson lower
   bound at least 98.7 %) and a median of at most 20 steps. No episode fails, so no failure
   traits to list. The paragraphs below measure kmf, the local models that screws falls back
-  on where its model mispredicts: 99.89 % in 24 steps.
+  on where its model mispredicts: 99.88 % in 23 steps.
 
   **Positions first.** Each of kmf9's segments (three joints) gives the link at its end the
   same rotation with the joint values (a + pi, -b, c + pi) as with (a, b, c), about 0.2 m
   away (`tests/test_robots.py`): a second solution for the rotation, where the distance
   has a local minimum near DQdist 0.1. A controller that follows the pose distance
   downhill from the start can be led there when the rotation to make is large: without the
-  positions-first phase (kmf-rotations-from-the-start) kmf fails 250 of the 10,000 targets
-  (97.50 % [97.18, 97.79], median 24 steps), every failure on the budget; 226 of them stall
+  positions-first phase (kmf-rotations-from-the-start) kmf fails 241 of the 10,000 targets
+  (97.59 % [97.27, 97.87], median 24 steps), every failure on the budget; 217 of them stall
   with the worst point 100 to 300 mm from its target's position but within 10 degrees of its
-  rotation (medians 180 mm, 2.0 degrees), as a segment in its other solution leaves it, and
-  the traced failure (`joints.csv.gz`) ends with its third segment there. 157 of the 361
-  targets whose worst point starts more than 165 degrees off fail, 2 of the 4,889 that
+  rotation (medians 180 mm, 1.9 degrees), as a segment in its other solution leaves it, and
+  the traced failure (`joints.csv.gz`) ends with its third segment there. 155 of the 361
+  targets whose worst point starts more than 165 degrees off fail, none of the 4,889 that
   start within 90 degrees. kmf fits the translations alone, toward intermediate targets that
   keep the current rotations, until every point has come within 0.3 m of its target's
-  position (the positions choose the solution), then the whole pose: 11 failures, 99.89 %
-  [99.80, 99.94], in a median 24 steps [quartiles 20, 28] (medians: 9 discovery, 3
-  exploration, 12 control). All 11 run out the budget with a segment in its other solution
-  (the third in 8, the second in 3: `python benchmarks/failure_kinds.py --controllers kmf`),
-  10 stalled at DQdist 0.075 to 0.098, 150 to 196 mm and 1.0 to 2.4 degrees off, one at
-  0.357, 228 mm and 40 degrees; the traced one ends with its third segment in its other
-  solution. 5 of them start more than 165 degrees off, 2 within 90 degrees. For kmf the goal
-  of 99 % (Wilson lower bound 98.7 %) is met; the median of 20 steps is not: kmf's local
-  model takes a median 12 control and 3 exploration steps, broyden 16 control steps, the
-  oracle 5 steps in all. Where kmf's steps go near the target and how well its model
-  predicts them there: `python benchmarks/model_miss.py`.
+  position (the positions choose the solution), then the whole pose: 12 failures, 99.88 %
+  [99.79, 99.93], in a median 23 steps [quartiles 19, 27] (medians: 9 discovery, 2
+  exploration, 11 control). All 12 run out the budget, 10 stalled at DQdist 0.075 to 0.098,
+  150 to 196 mm and 1.1 to 2.5 degrees off, one at 0.125 (173 mm, 10 degrees), one at 1.05
+  (221 mm, 126 degrees). 11 of the 12 end with a segment in its other solution (the third in
+  10, the second in 1), the twelfth with its second and third segments in neither solution
+  (`python benchmarks/failure_kinds.py --controllers kmf`); the traced one ends with its third
+  segment in its other solution. 8 of the 12 start more than 165 degrees
+  off, none within 90 degrees. For kmf the goal of 99 % (Wilson lower bound 98.7 %) is met;
+  the median of 20 steps is not: kmf's local model takes a median 11 control and 2
+  exploration steps, broyden 16 control steps, the oracle 5 steps in all. Where kmf's steps
+  go near the target and how well its model predicts them there: `python
+  benchmarks/model_miss.py`.
 
   The same phase in broyden (broyden-positions-first, which also ends it on a stall as kmf
   does) lifts it from 90.35 % [89.76, 90.91] (965 failures) to 92.68 % [92.15, 93.17] (732),
@@ -62,12 +64,17 @@ notes: |
   actuation's size to DQreg's objective (0.01 relative). This study runs kmf only with both;
   what each is worth: `reports/kmf-ablation`.
 
-  Moved since the previous run (kmf's positions first until 0.3 m, was 0.2; the screws and
-  kmf cells rerun, kmf-rotations-from-the-start's rows kept, its parameters unchanged):
-  screws nothing (its rows came out the same); kmf 99.93 -> 99.89 % (7 -> 11 failures: 5
-  targets newly missed, 1 newly reached; the paired interval of the difference includes 0),
-  median steps 25 -> 24 (paired interval [-1, -1]), quartiles 20, 29 -> 20, 28, phase
-  medians 2 -> 3 exploration and 13 -> 12 control steps.
+  Moved since the previous run (kmf's servo step to 0.2, was 0.15; the screws, kmf and
+  kmf-rotations-from-the-start cells rerun, the broyden and oracle cells kept): kmf 99.89 ->
+  99.88 % (11 -> 12 failures: 4 targets newly missed, 3 newly reached; the paired interval
+  of the difference includes 0), median steps 24 -> 23 (paired interval [-1, 0]), quartiles
+  20, 28 -> 19, 27, phase medians 3 -> 2 exploration and 12 -> 11 control steps, failures
+  starting within 90 degrees 2 -> 0 and beyond 165 degrees 5 -> 8;
+  kmf-rotations-from-the-start 97.50 -> 97.59 % (250 -> 241 failures: 14 targets newly
+  missed, 23 newly reached; the paired interval includes 0), 226 -> 217 of them stalled 100
+  to 300 mm off (median rotation 2.0 -> 1.9 degrees), failures starting beyond 165 degrees
+  157 -> 155 and within 90 degrees 2 -> 0, median steps 24 as before. screws nothing, every
+  episode as before.
 
 seed: 0
 robots: [kmf9]

@@ -10,26 +10,26 @@ notes: |
   **Without noise** screws, kmf and oracle reach all 100 targets (100 % [96.3, 100]) in a
   median 14, 23 and 5 steps, oracle-servo 99 % in 7, broyden 88 % [80.2, 93.0] in 25,
   kmf-paper 32 % [23.7, 41.7] (median 150; 118.5 for its successes). **1 mm** changes little
-  (screws 100 % in 17, kmf 98 % in 27, broyden 90 % in 29). **3 mm**: screws 93 % [86.3, 96.6]
-  in 35, kmf 93 % [86.3, 96.6] in 30, broyden 85 % in 39.5, kmf-paper 4 %. **10 mm**: screws
-  61 % [51.2, 70.0] in 72.5, kmf 59 % [49.2, 68.1] in 69, broyden 24 % [16.7, 33.2] (median
+  (screws 100 % in 17, kmf 97 % in 26, broyden 90 % in 29). **3 mm**: screws 95 % [88.8, 97.8]
+  in 35, kmf 90 % [82.6, 94.5] in 30, broyden 85 % in 39.5, kmf-paper 4 %. **10 mm**: screws
+  59 % [49.2, 68.1] in 70, kmf 52 % [42.3, 61.5] in 72.5, broyden 24 % [16.7, 33.2] (median
   150), kmf-paper 0 %, while oracle (99 %) and oracle-servo (97 %), which plan on the true
   model, barely move.
 
   **Where they fail** (results.csv's `end`): most of screws' and kmf's failures under noise
   are stops, observed poses within sigma whose true poses are just outside (a median true
-  DQdist of 0.033 at 10 mm; screws 26 of its 39 failures there, kmf 30 of 41); broyden's
+  DQdist of 0.033 at 10 mm; screws 26 of its 41 failures there, kmf 32 of 48); broyden's
   mostly run out of budget (53 of 76), kmf-paper's almost all. Under noise screws makes its
   moves anew (a median 18 discovery steps at 3 and 10 mm instead of 9): the noise makes its
   model mispredict.
 
-  Moved since the previous run (kmf's positions first until 0.3 m, was 0.2; the screws and
-  kmf cells rerun): kmf's median steps 25 -> 23 without noise, 26 -> 27 at 1 mm, 31 -> 30 at
-  3 mm and 76 -> 69 at 10 mm, its success 99 -> 98 % at 1 mm and 55 -> 59 % at 10 mm;
-  screws 92 -> 93 % at 3 mm and 64 -> 61 % at 10 mm, in 74 -> 72.5 steps there (it falls
-  back on kmf where its model mispredicts; its rows without noise and at 1 mm came out the
-  same); the stops among the failures at 10 mm, screws 24 of 36 -> 26 of 39, kmf 30 of 45
-  -> 30 of 41. No paired interval of a difference excludes 0.
+  Moved since the previous run (kmf's servo step to 0.2, was 0.15; the screws and kmf cells
+  rerun, the others kept): kmf's success 98 -> 97 % at 1 mm, 93 -> 90 % at 3 mm and 59 -> 52 %
+  at 10 mm, its median steps 27 -> 26 at 1 mm and 69 -> 72.5 at 10 mm (23 without noise and 30
+  at 3 mm as before); screws 93 -> 95 % at 3 mm and 61 -> 59 % at 10 mm, in 72.5 -> 70 steps
+  there (35 at 3 mm as before; it falls back on kmf where its model mispredicts; its rows
+  without noise and at 1 mm came out the same); the stops among the failures at 10 mm, screws
+  26 of 39 -> 26 of 41, kmf 30 of 41 -> 32 of 48. No paired interval of a difference excludes 0.
 
 seed: 0
 robots: [kmf9]
