@@ -90,7 +90,10 @@ notes: '**kmf reaches 99.5 to 100 % of the targets of every cell at sigma 0.01**
   broyden at `params: {step: 0.2}` (not committed) give 19 to 19.5 in those four cells,
   half a
 
-  step to a step below kmf''s, and the same success within four targets per cell.
+  step to a step below kmf''s, with the same success there within one target (84.5
+  % over all
+
+  24 cells, as at 0.15).
 
 
   kmf''s preset came to this by measurement on every world, one value at a time

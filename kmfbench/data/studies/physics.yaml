@@ -37,7 +37,8 @@ notes: |
   start, on the same targets, it takes a mean 0.4 steps more (60 targets more, 45 fewer, 95 the
   same). broyden's servo step is its preset's 0.15, not tuned here: this study's cells run with
   broyden at `params: {step: 0.2}` (not committed) give 19 to 19.5 in those four cells, half a
-  step to a step below kmf's, and the same success within four targets per cell.
+  step to a step below kmf's, with the same success there within one target (84.5 % over all
+  24 cells, as at 0.15).
 
   kmf's preset came to this by measurement on every world, one value at a time
   (`python benchmarks/kmf_candidates.py`): positions first until 0.3 m instead of 0.2
