@@ -12,7 +12,8 @@ from kmfbench import contract, report
 from kmfbench.report import compare as comparing
 from kmfbench.report import poses as posing
 from kmfbench.report.loading import load_run
-from kmfbench.report.tables import cell_table
+from kmfbench.report.statistics import episode_stats
+from kmfbench.report.tables import _format, cell_table
 from kmfbench.studies.schema import Study
 
 from .clirun import cli
@@ -371,9 +372,6 @@ def test_the_controller_table_separates_the_presets_values_from_the_studys():
 
 
 def test_a_median_of_steps_is_printed_as_it_is_not_rounded_to_a_whole_step():
-    from kmfbench.report.statistics import episode_stats
-    from kmfbench.report.tables import _format
-
     # four episodes of 10, 12, 13 and 150 steps (the last a failure): median 12.5, quartiles
     # 11.5 and 47.25, the successes' median 12
     g = pd.DataFrame({"success": [True, True, True, False], "steps": [10, 12, 13, 150],

@@ -51,9 +51,9 @@ PRESETS: dict[str, Preset] = {
     # the paper as printed: k = 4, one fit per point, averaged (eqs. 26 to 28); the values
     # the paper leaves open are the class defaults, chosen by measurement
     "kmf-paper": Preset("kmfbench.controllers.kmf:KMF", KMFParams, {}),
-    # the paper's method at its best: servo steps of DQdist 0.2, discovery moves where the local model needs every
-    # actuator's direction (m <= 6 n), else min(m, 6 n) orthogonal exploration steps; a local
-    # model of the latest min(m, 6 n) + 3 observations, one fit for all points (DQreg on the
+    # the paper's method at its best: servo steps of DQdist 0.2, discovery moves where the
+    # local model needs every actuator's direction (m <= 6 n), else min(m, 6 n) orthogonal
+    # exploration steps; a local model of the latest min(m, 6 n) + 3 observations, one fit for all points (DQreg on the
     # sum of squared DQdist by L-BFGS, with a proximal term), control from the first
     # observation on with a small excitation, positions first (0.3 m), an adaptive ridge,
     # the dampings of the actuation's size and of a redundant robot's offset from its start,
