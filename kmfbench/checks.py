@@ -92,9 +92,13 @@ def _differences(a: episode.Result, ra: int, b: episode.Result, rb: int) -> list
     return out
 
 
-def batch_invariance(make: Callable[[], Controller]) -> Outcome:
+def batch_invariance(make: Callable[[], Controller], kept: list[episode.Result] | None = None) -> Outcome:
+    """The mixed batch alone, reversed and one episode at a time; the batch's result is
+    appended to ``kept`` (the determinism check runs it once more)."""
     ep, far = mixed_batch()
     batch = episode.run(ep, make())
+    if kept is not None:
+        kept.append(batch)
     order = list(range(len(ep.seeds)))[::-1]
     rev = episode.run(rows(ep, order), make())
     problems = []
@@ -115,6 +119,11 @@ class _Recorder(Controller):
 
     def __init__(self, inner: Controller):
         self.inner, self.problems = inner, []
+        self.needs_model = inner.needs_model  # the runner hands the model to what the inner one needs
+
+    @property
+    def wants_structure(self) -> bool:
+        return self.inner.wants_structure
 
     def reset(self, obs, targets, ctx):
         self.m = ctx.n_actuators
@@ -158,9 +167,12 @@ def phases(results: list[episode.Result]) -> Outcome:
     return Outcome("phases", True, "every episode's phases add up to its steps")
 
 
-def determinism(make: Callable[[], Controller]) -> tuple[Outcome, list[episode.Result]]:
+def determinism(make: Callable[[], Controller],
+                first: episode.Result | None = None) -> tuple[Outcome, list[episode.Result]]:
+    """The mixed batch twice (``first``: its result from an earlier run) gives identical results."""
     ep, _ = mixed_batch()
-    a, b = episode.run(ep, make()), episode.run(ep, make())
+    a = first if first is not None else episode.run(ep, make())
+    b = episode.run(ep, make())
     same = all(torch.equal(getattr(a, f), getattr(b, f)) for f in ("steps", "success", "phase_steps", "trace_phase"))
     same = same and all(torch.allclose(getattr(a, f), getattr(b, f), rtol=0, atol=0, equal_nan=True)
                         for f in ("final_dist", "trace_dist", "trace_q"))
@@ -204,12 +216,13 @@ def check(name: str, overrides: dict[str, Any] | None = None, field: str | None 
         return cls(params.model_copy(deep=True))
 
     out: list[Outcome] = []
-    for run in (lambda: batch_invariance(make), lambda: joint_limits(make)):
+    kept: list[episode.Result] = []
+    for run in (lambda: batch_invariance(make, kept), lambda: joint_limits(make)):
         out.append(_guarded(run, out))
     det: list[episode.Result] = []
 
     def determinism_and_keep() -> Outcome:
-        outcome, results = determinism(make)
+        outcome, results = determinism(make, kept[0] if kept else None)
         det.extend(results)
         return outcome
 

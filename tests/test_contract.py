@@ -1,52 +1,60 @@
-"""The controller contract: an episode's result does not depend on the batch it runs in.
+"""The controller contract: every preset passes ``kmfbench check-controller``.
 
 Every preset (and any preset added later: the list is read from the registry) runs the
 same episodes in one batch, interleaved with episodes that finish early (at the start, and
 after a few steps), so that the masking of finished episodes is exercised; in the reversed
-batch; and alone, two of the far episodes and a near one (``kmfbench check-controller``
-runs each alone). The steps, the success, the phase of every step and the final distances
-must agree.
+batch; and each alone: the steps, the success, the phase of every step and the final
+distances must agree. It stays within the joint limits, is deterministic, its phases add up,
+and a model-free one acts sealed as in process (:mod:`kmfbench.checks`).
 """
-
-import dataclasses
 
 import pytest
 import torch
 
 from kmfbench import controllers, episode
-from kmfbench.checks import mixed_batch, rows
+from kmfbench.checks import limits_batch, mixed_batch
+from tests.clirun import cli
 
 F64 = torch.float64
 
 
-def alone(ep: episode.Episodes, b: int) -> episode.Episodes:
-    return rows(ep, [b])
-
-
-# the planners' and kmf-paper's runs take longest (the whole suite runs them; the fast loop
-# checks the other presets here and kmf on every world, tests/test_worlds.py)
+# the planners' and kmf-paper's checks take longest (the whole suite runs them; the fast
+# loop checks the other presets here and kmf on every world, tests/test_worlds.py)
 SLOW = {"screws", "kmf-paper"}
+
+
+def test_the_mixed_batch_exercises_the_masking():
+    ep, far = mixed_batch()
+    batch = episode.run(ep, controllers.make("broyden"))
+    assert int(batch.steps[0]) == 0 and int(batch.steps[2]) == 0  # done before the first step
+    assert int(batch.steps[[4, 6]].max()) < int(batch.steps[far].max())  # the near ones end first
 
 
 @pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n in SLOW else n
                                   for n in sorted(controllers.PRESETS)])
-def test_an_episode_gives_the_same_result_alone_and_in_any_batch(name):
-    ep, far = mixed_batch()
-    batch = episode.run(ep, controllers.make(name))
-    assert int(batch.steps[0]) == 0 and int(batch.steps[2]) == 0  # the masking is exercised
-    assert int(batch.steps[[4, 6]].max()) < int(batch.steps[far].max())  # the near ones end first
-    reversed_rows = list(range(len(ep.seeds)))[::-1]
-    rev = episode.run(dataclasses.replace(ep, q0=ep.q0[reversed_rows], targets=ep.targets[reversed_rows],
-                                          seeds=[ep.seeds[b] for b in reversed_rows]), controllers.make(name))
-    ones = {b: episode.run(alone(ep, b), controllers.make(name)) for b in (far[0], 4, far[-1])}
-    for b in range(len(ep.seeds)):
-        others = [(rev, len(ep.seeds) - 1 - b)] + ([(ones[b], 0)] if b in ones else [])
-        for other, row in others:
-            assert int(other.steps[row]) == int(batch.steps[b]), (name, b)
-            assert bool(other.success[row]) == bool(batch.success[b]), (name, b)
-            assert torch.equal(other.phase_steps[row], batch.phase_steps[b]), (name, b)
-            assert torch.equal(other.trace_phase[row], batch.trace_phase[b]), (name, b)
-            assert torch.allclose(other.final_dist[row], batch.final_dist[b], atol=1e-9, rtol=0), (name, b)
+def test_every_preset_passes_check_controller(name):
+    """``kmfbench check-controller NAME`` on every shipped preset, the model-based ones
+    included: batch invariance (every episode alone, in a batch with early finishers and
+    reversed), joint limits, determinism, phases and the seal."""
+    code, out, err = cli("check-controller", name)
+    assert code == 0, out + err
+    lines = out.splitlines()
+    for check in ("batch invariance", "joint limits", "determinism", "phases", "sealed"):
+        assert any(line.startswith(f"PASS  {check}:") for line in lines), out
+    assert f"{name}: 5 of 5 checks passed" in out
+
+
+def test_a_model_based_check_is_handed_the_model():
+    """The joint-limits check's recorder passes ``needs_model`` on: a controller that needs
+    the model gets one (it died on ``None.jacobian`` when it did not)."""
+    from kmfbench.checks import _Recorder
+
+    inner = controllers.make("oracle-servo")
+    rec = _Recorder(inner)
+    assert rec.needs_model is True and type(inner).needs_model is True
+    ep = limits_batch()
+    res = episode.run(ep, rec)
+    assert not rec.problems and bool((res.steps > 0).all())
 
 
 def test_the_least_spanned_direction_does_not_rest_on_an_arbitrary_basis():
