@@ -73,7 +73,8 @@ RESULT_COLUMNS_DOC: tuple[Column, ...] = (
                          "references), structure (which actuator moves which point: discovery given, as the "
                          "paper's simulator did) or none"),
     Column("end", "", "how the episode ended: reached, stopped (its observed poses within sigma, its true ones "
-                      "not), budget (every step spent) or diverged (its simulation failed)"),
+                      "not), budget (every step spent) or diverged (its simulation failed; the simulator's reason in "
+                      "parentheses where it gives one)"),
 )
 STEP_COLUMNS_DOC: tuple[Column, ...] = (
     Column("cell", "", "the cell's index"),

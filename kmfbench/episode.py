@@ -88,6 +88,7 @@ class Result:
     wall_s: float = 0.0
     handed: str = "none"  #: what the simulator handed the controller beyond the seal: none, structure, model
     diverged: Tensor | None = None  #: (B,) bool: the simulation failed (the episode ended, failed)
+    why_diverged: list[str | None] | None = None  #: (B,) the simulator's reason where it failed
     model_kind: str | None = None  #: the model the references were handed: true or nominal
 
     def cpu(self) -> Result:
@@ -173,7 +174,8 @@ def run(ep: Episodes, controller: Controller) -> Result:
                   trace_pos_mm=tr_pos, trace_rot_deg=tr_rot, trace_phase=tr_phase, trace_q=tr_q,
                   wall_s=time.perf_counter() - t_start,
                   handed="model" if ctx.model is not None else "structure" if ctx.structure is not None else "none",
-                  diverged=diverged, model_kind=world.model_kind if ctx.model is not None else None)
+                  diverged=diverged, why_diverged=world.why_diverged(),
+                  model_kind=world.model_kind if ctx.model is not None else None)
 
 
 class ControllerError(KmfbenchError):
@@ -214,9 +216,11 @@ def checked_act(controller: Controller, obs: Tensor, active: Tensor, m: int) -> 
 
 def end_reason(res: Result, b: int) -> str:
     """How episode b ended: reached (success), stopped (its observed poses were within sigma,
-    its true ones not), budget (every step spent) or diverged (its simulation failed)."""
+    its true ones not), budget (every step spent) or diverged (its simulation failed; with the
+    simulator's reason in parentheses where it gives one, e.g. MuJoCo's warning)."""
     if res.diverged is not None and bool(res.diverged[b]):
-        return "diverged"
+        why = res.why_diverged[b] if res.why_diverged is not None else None
+        return f"diverged ({why})" if why else "diverged"
     if bool(res.success[b]):
         return "reached"
     return "stopped" if int(res.steps[b]) < res.trace_dist.shape[1] - 1 else "budget"

@@ -1,6 +1,7 @@
 """The MuJoCo arm (kmfbench.worlds.mujoco_sim) against statics, friction and kinematics."""
 
 import math
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -186,6 +187,60 @@ def test_a_diverging_episode_is_flagged_and_frozen(tmp_path, monkeypatch):
     q2, diverged2 = sim.command(start + 0.2)
     assert diverged2[0] and sim.last_steps[0] == 0
     np.testing.assert_array_equal(q2[0], start[0])
+
+
+def test_a_diverging_episode_says_why_in_its_end_and_not_on_the_console(tmp_path, monkeypatch, capfd):
+    """MuJoCo's "Nan, Inf or huge value in QACC" goes into the episode's end reason, not to the
+    console (nor to MUJOCO_LOG.TXT); the episode ends, failed."""
+    import pandas as pd
+
+    from .clirun import cli
+
+    monkeypatch.chdir(tmp_path)
+    sim = _panda(gravity=0.0, kp=1e6, kv=0.0, armature=0.0, dt=0.01)
+    start = np.stack([HOME, HOME])
+    sim.reset(start)
+    _, diverged = sim.command(start + np.array([[0.1], [0.0]]))
+    assert diverged.tolist() == [True, False]
+    assert sim.why == ["MuJoCo: NaN, Inf or huge value in the accelerations (QACC)", None]
+    study = tmp_path / "s.yaml"
+    study.write_text(yaml.safe_dump({
+        "name": "blowup", "robots": ["panda"], "controllers": [{"name": "broyden"}], "budget": 5, "seeds": 1,
+        "world": {"name": "physics", "gravity": 0.0, "kp": 1e6, "kv": 0.0, "armature": 0.0, "dt": 0.01},
+        "tasks": [{"name": "reach", "targets": {"config": [0.3, -0.5, 0.2, -2.0, 0.2, 1.8, 0.9]}}]}))
+    capfd.readouterr()
+    code, _, err = cli("run", study, "--out", tmp_path / "out")
+    assert code == 0, err
+    row = pd.read_csv(tmp_path / "out" / "results.csv").iloc[0]
+    assert not row["success"] and row["end"] == "diverged (MuJoCo: NaN, Inf or huge value in the accelerations " \
+                                                  "(QACC))", row["end"]
+    console = capfd.readouterr()
+    assert "QACC" not in console.out + console.err + err
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
+
+
+@pytest.mark.parametrize("setting, value, limit", [
+    ("payload", 1e9, "less than or equal to 1000"), ("kp", 1e9, "less than or equal to 1000000"),
+    ("kp", 0.5, "greater than or equal to 1"), ("gravity", 1e4, "less than or equal to 100"),
+    ("rod_density", 1e6, "less than or equal to 1000"), ("min_link_mass", 1e5, "less than or equal to 1000"),
+])
+def test_a_physical_absurdity_is_refused_at_validation(tmp_path, setting, value, limit):
+    """A 1e9 kg payload (and other values far outside physics) is bad input: exit 2 at
+    validate with the setting's range, nothing run (the ranges: docs/worlds.md)."""
+    from .clirun import cli
+
+    study = tmp_path / "s.yaml"
+    study.write_text(yaml.safe_dump({
+        "name": "absurd", "robots": ["panda"], "controllers": [{"name": "broyden"}], "budget": 5,
+        "world": {"name": "physics", setting: value},
+        "tasks": [{"name": "reach", "targets": {"config": [0.3, -0.5, 0.2, -2.0, 0.2, 1.8, 0.9]}}]}))
+    for command in ("validate", "run"):
+        code, _, err = cli(command, study, *(("--out", tmp_path / "out") if command == "run" else ()))
+        assert code == 2 and len(err.strip().splitlines()) == 1, err
+        assert f"world.{setting}" in err and limit in err, err
+    assert not (tmp_path / "out").exists()
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "worlds.md").read_text()
+    assert "A value outside its range" in doc and f"`{setting}`" in doc
 
 
 def test_mimic_joints_follow_their_leaders(tmp_path):

@@ -505,7 +505,7 @@ def test_the_physics_world_refuses_continuum_robots_and_unknown_settings():
     with pytest.raises(KmfbenchError, match="unknown setting 'kpp' of world physics.*did you mean 'kp'") as info:
         worlds.build(panda_episodes(1, kpp=100.0))
     assert info.value.field == "kpp"
-    with pytest.raises(KmfbenchError, match="greater than 0") as info:
+    with pytest.raises(KmfbenchError, match="greater than or equal to 1") as info:
         worlds.build(panda_episodes(1, kp=0.0))
     assert info.value.field == "kp"
 
@@ -590,7 +590,7 @@ STUDY = textwrap.dedent("""\
     ("camera: sideways", "camera", "'world' or 'random'"),
     ("actuators: random", "actuators", "'listed' or 'shuffled'"),
     ("world: phyiscs", "world", "unknown world 'phyiscs' (known: kinematic, physics"),
-    ("world: {name: physics, kp: 0}", "world.kp", "greater than 0"),
+    ("world: {name: physics, kp: 0}", "world.kp", "greater than or equal to 1"),
     ("world: {name: physics, payload: -1}", "world.payload", "greater than or equal to 0"),
     ("world: {name: physics, gravity: .nan}", "world.gravity", "finite"),
     ("world: {name: physics, kpp: 100}", "world.kpp", "unknown setting 'kpp' of world physics"),

@@ -97,3 +97,7 @@ class World(ABC):
         import torch
 
         return torch.zeros(self.observe().shape[0], dtype=torch.bool)
+
+    def why_diverged(self) -> list[str | None] | None:
+        """Per episode, why its simulation failed (a line for the end reason), or None."""
+        return None

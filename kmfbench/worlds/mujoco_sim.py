@@ -79,6 +79,17 @@ PAYLOAD_BODY = "kmfbench_payload"
 # MuJoCo's own divergence checks (it resets the data and counts a warning)
 _BAD = np.array([int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
                                   mujoco.mjtWarning.mjWARN_BADQACC)])
+#: what each of those warnings says, for an episode's end reason
+_BAD_TEXT = {int(mujoco.mjtWarning.mjWARN_BADQPOS): "NaN, Inf or huge value in the positions (QPOS)",
+             int(mujoco.mjtWarning.mjWARN_BADQVEL): "NaN, Inf or huge value in the velocities (QVEL)",
+             int(mujoco.mjtWarning.mjWARN_BADQACC): "NaN, Inf or huge value in the accelerations (QACC)"}
+
+
+def _quiet_warnings() -> None:
+    """MuJoCo's warnings go to the episodes' end reasons (each episode's MjData counts them),
+    not to the console: a handler that drops the printed text, unless the user set one."""
+    if mujoco.get_mju_user_warning() is None:
+        mujoco.set_mju_user_warning(lambda text: None)
 
 
 class _Inertia(BaseModel):
@@ -93,7 +104,7 @@ class _Inertia(BaseModel):
 
 class _LinkInertial(BaseModel):
     model_config = STRICT
-    mass: float = Field(gt=0, description="kg")
+    mass: float = Field(gt=0, le=1e4, description="kg")
     com: tuple[float, float, float] = Field(description="centre of mass in the link frame, m")
     inertia: _Inertia = Field(description="kg m^2, about the centre of mass, axes of the link frame")
 
@@ -379,6 +390,7 @@ class ArmSim:
         self._data: list[mujoco.MjData] = []
         self.payload = np.zeros(0)
         self.diverged = np.zeros(0, bool)
+        self.why: list[str | None] = []  #: per episode, why its simulation diverged (None: it did not)
         self.settled = np.zeros(0, bool)
         self.last_steps = np.zeros(0, np.int64)
         self.total_steps = np.zeros(0, np.int64)
@@ -482,6 +494,7 @@ class ArmSim:
             d.ctrl[:] = q0[b]
             self._data.append(d)
         self.diverged = np.zeros(B, bool)
+        self.why = [None] * B
         self.settled = np.zeros(B, bool)
         self.last_steps = np.zeros(B, np.int64)
         self.total_steps = np.zeros(B, np.int64)
@@ -516,25 +529,28 @@ class ArmSim:
         self.last_steps[:] = 0
         models = {b: self._model_for(self.payload[b]) for b in todo}
 
-        def one(b: int) -> tuple[int, int, bool, bool]:
-            steps, settled, bad = self._settle(models[b], self._data[b], sp[b])
-            return b, steps, settled, bad
+        def one(b: int) -> tuple[int, int, bool, str | None]:
+            steps, settled, why = self._settle(models[b], self._data[b], sp[b])
+            return b, steps, settled, why
 
+        _quiet_warnings()
         results = list(self._pool.map(one, todo)) if self._pool is not None and len(todo) > 1 \
             else [one(b) for b in todo]
-        for b, steps, settled, bad in results:
+        for b, steps, settled, why in results:
             self.last_steps[b] = steps
             self.total_steps[b] += steps
             self.settled[b] = settled
-            self.diverged[b] = bad
+            self.diverged[b] = why is not None
+            self.why[b] = why
 
-    def _settle(self, m: mujoco.MjModel, d: mujoco.MjData, setpoint: np.ndarray) -> tuple[int, bool, bool]:
-        """Step one episode to rest: (substeps, came to rest, diverged). A diverged episode
-        is put back where it was before the command."""
+    def _settle(self, m: mujoco.MjModel, d: mujoco.MjData, setpoint: np.ndarray) -> tuple[int, bool, str | None]:
+        """Step one episode to rest: (substeps, came to rest, why it diverged or None). A
+        diverged episode is put back where it was before the command."""
         s = self.settings
         saved = (d.qpos.copy(), d.qvel.copy(), d.act.copy(), d.ctrl.copy(), d.qacc_warmstart.copy(), d.time)
         warnings, qvel, qpos = d.warning.number, d.qvel, d.qpos  # views, read at every check
         bad0 = int(warnings[_BAD].sum())
+        before = [int(warnings[w]) for w in _BAD]
         d.ctrl[:] = setpoint
         limit, every, steps = self.max_steps, s.check_every, 0
         max_speed, settle_speed = s.max_speed, s.settle_speed
@@ -553,11 +569,15 @@ class ArmSim:
             if speed < settle_speed or not speed <= max_speed:
                 if bad(speed):
                     break
-                return steps, True, False
+                return steps, True, None
         if bad(speed):
+            fired = [_BAD_TEXT[int(w)] for w, n0 in zip(_BAD, before) if int(warnings[w]) != n0]
+            why = "MuJoCo: " + "; ".join(fired) if fired else (
+                f"a joint faster than max_speed {max_speed:g} rad/s" if math.isfinite(speed)
+                else "non-finite joint speeds or positions")
             d.qpos[:], d.qvel[:], d.act[:], d.ctrl[:], d.qacc_warmstart[:], d.time = saved
-            return steps, False, True
-        return steps, False, False
+            return steps, False, why
+        return steps, False, None
 
     # ------------------------------------------------------------ measurement
 

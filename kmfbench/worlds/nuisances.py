@@ -149,3 +149,6 @@ class NuisancedWorld(World):
 
     def diverged(self) -> Tensor:
         return self.inner.diverged()
+
+    def why_diverged(self) -> list[str | None] | None:
+        return self.inner.why_diverged()

@@ -109,6 +109,9 @@ class PhysicsWorld(World):
     def diverged(self) -> Tensor:
         return self._diverged
 
+    def why_diverged(self) -> list[str | None]:
+        return list(self.sim.why)
+
     def model(self) -> RobotModel:
         return RobotModel(self, self.ep.model_robot or self.ep.robot)
 

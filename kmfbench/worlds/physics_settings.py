@@ -12,26 +12,29 @@ from kmfbench import inputs
 from kmfbench.worlds.base import Settings as _Base
 
 STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)  #: unknown keys, NaN and infinities are errors
+#: kg: the heaviest payload a setting may name (the heaviest industrial arms carry about a tonne)
+MAX_PAYLOAD = 1000.0
 
 
 class PhysicsSettings(BaseModel):
-    """The physics of a simulated arm; unknown keys, NaN and infinities are errors.
+    """The physics of a simulated arm; unknown keys, NaN and infinities are errors, and so is
+    a value far outside physics (each setting's range: docs/worlds.md).
 
     Angles in rad, lengths in m; for a prismatic joint read N/m for N m/rad and m/s for
     rad/s."""
 
     model_config = STRICT
 
-    gravity: float = Field(9.81, ge=0, description="m/s^2, along -z of the world (the root link's frame)")
-    kp: float = Field(2000.0, gt=0, description="servo stiffness, N m/rad")
-    kv: float | None = Field(None, ge=0, description="servo damping, N m s/rad (null: kp / 10)")
-    damping: float = Field(0.0, ge=0, description="joint viscous damping, N m s/rad")
-    frictionloss: float = Field(0.0, ge=0, description="joint dry friction, N m")
-    armature: float = Field(0.1, ge=0, description="rotor inertia reflected to each joint, kg m^2")
-    payload: float = Field(0.0, ge=0, description="point mass at the end link's origin, kg")
-    rod_density: float = Field(2.0, gt=0, description="rod default: linear density, kg/m")
-    rod_radius: float = Field(0.03, gt=0, description="rod default: radius of the solid cylinder, m")
-    min_link_mass: float = Field(0.05, gt=0, description="rod default: the least mass of a moving link, kg")
+    gravity: float = Field(9.81, ge=0, le=100, description="m/s^2, along -z of the world (the root link's frame)")
+    kp: float = Field(2000.0, ge=1, le=1e6, description="servo stiffness, N m/rad")
+    kv: float | None = Field(None, ge=0, le=1e5, description="servo damping, N m s/rad (null: kp / 10)")
+    damping: float = Field(0.0, ge=0, le=1e4, description="joint viscous damping, N m s/rad")
+    frictionloss: float = Field(0.0, ge=0, le=1e4, description="joint dry friction, N m")
+    armature: float = Field(0.1, ge=0, le=100, description="rotor inertia reflected to each joint, kg m^2")
+    payload: float = Field(0.0, ge=0, le=MAX_PAYLOAD, description="point mass at the end link's origin, kg")
+    rod_density: float = Field(2.0, gt=0, le=1e3, description="rod default: linear density, kg/m")
+    rod_radius: float = Field(0.03, gt=0, le=1, description="rod default: radius of the solid cylinder, m")
+    min_link_mass: float = Field(0.05, gt=0, le=1e3, description="rod default: the least mass of a moving link, kg")
     dt: float = Field(0.002, gt=0, le=0.05, description="MuJoCo timestep, s")
     settle_speed: float = Field(1e-3, gt=0, description="at rest when every joint speed is below this, rad/s")
     max_settle_time: float = Field(2.0, gt=0, description="simulated time a command may take at most, s")
@@ -58,7 +61,7 @@ def settings_from(data: PhysicsSettings | dict[str, Any] | None, source: str = "
 
 class Pickup(_Base):
     step: int = Field(ge=1, description="after this many steps of an episode")
-    payload: float = Field(gt=0, description="kg, put on the end link (on top of any payload)")
+    payload: float = Field(gt=0, le=MAX_PAYLOAD, description="kg, put on the end link (on top of any payload)")
 
 
 class Settings(PhysicsSettings):
