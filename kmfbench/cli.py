@@ -6,7 +6,9 @@ field; a traceback means a bug in kmfbench.
 
 from __future__ import annotations
 
+import importlib
 import json
+import re
 from pathlib import Path
 from typing import Annotated
 
@@ -16,16 +18,83 @@ from typer.core import TyperGroup
 from kmfbench import contract
 from kmfbench.errors import KmfbenchError
 
+# click's exceptions, as this typer raises them (typer >= 0.2x carries its own copy of click)
+_click_errors = importlib.import_module(typer.BadParameter.__module__)
+_UsageError = _click_errors.UsageError
+_NoArgsIsHelp = getattr(_click_errors, "NoArgsIsHelpError", ())  # help for a bare group: shown as it is
+
+
+def _param_field(param) -> str | None:
+    """An option as the user writes it (``--workers``), an argument as the usage line (``STUDY``)."""
+    if param is None:
+        return None
+    if getattr(param, "param_type_name", None) == "option":
+        opts = [*param.opts, *getattr(param, "secondary_opts", [])]
+        return next((o for o in opts if o.startswith("--")), opts[0] if opts else param.name)
+    return (param.name or "").upper() or None
+
+
+def _sentence(text: str) -> str:
+    """click's message as kmfbench writes one: one line, lower case, no full stop, a
+    suggestion in parentheses."""
+    text = " ".join(str(text).split())
+    text = re.sub(r"\.? ?Did you mean (.+?)\?$", r" (did you mean \1?)", text)
+    text = text.rstrip(".")
+    if len(text) > 1 and text[0].isupper() and not text[1].isupper():
+        text = text[0].lower() + text[1:]
+    return text
+
+
+def _usage_error(e) -> KmfbenchError:
+    """A usage error of click's (a bad option value, an unknown option, a missing argument)
+    as a :class:`KmfbenchError` naming the option."""
+    ctx = getattr(e, "ctx", None)
+    see = f" (see '{ctx.command_path} --help')" if ctx is not None else ""
+    param = getattr(e, "param", None)
+    hint = getattr(e, "param_hint", None)
+    field = (hint if isinstance(hint, str) else next(iter(hint), None)) if hint else _param_field(param)
+    if isinstance(e, _click_errors.MissingParameter):
+        what = getattr(param, "param_type_name", None) or e.param_type or "parameter"
+        return KmfbenchError(f"missing {what}" + (f": {_sentence(e.message)}" if e.message else "") + see,
+                             field=field)
+    if isinstance(e, _click_errors.BadParameter):
+        return KmfbenchError(_sentence(e.message), field=field)
+    if isinstance(e, _click_errors.NoSuchOption):
+        close = f" (did you mean '{e.possibilities[0]}'?)" if e.possibilities else ""
+        return KmfbenchError(f"no such option{close}{see}", field=e.option_name)
+    if isinstance(e, _click_errors.BadOptionUsage):
+        message = e.message.replace(f"Option {e.option_name!r} ", "").replace(f"option {e.option_name!r} ", "")
+        return KmfbenchError(_sentence(message) + see, field=e.option_name)
+    return KmfbenchError(_sentence(e.message) + see)
+
 
 class _Group(TyperGroup):
-    """Turns a :class:`KmfbenchError` anywhere below into one line and exit code 2."""
+    """Turns a :class:`KmfbenchError` anywhere below, and click's usage errors (a bad option
+    value, an unknown option or command, a missing argument), into one line ``error: ...``
+    on stderr and exit code 2."""
+
+    @staticmethod
+    def _fail(e: KmfbenchError):
+        typer.echo(f"error: {e}", err=True)
+        raise typer.Exit(2) from None
+
+    def make_context(self, *args, **kwargs):
+        try:
+            return super().make_context(*args, **kwargs)
+        except _NoArgsIsHelp:
+            raise
+        except _UsageError as e:
+            self._fail(_usage_error(e))
 
     def invoke(self, ctx):
         try:
             return super().invoke(ctx)
         except KmfbenchError as e:
-            typer.echo(f"error: {e}", err=True)
-            raise typer.Exit(2) from None
+            self._fail(e)
+        except _NoArgsIsHelp:
+            raise
+        except _UsageError as e:
+            self._fail(_usage_error(e))
 
 
 app = typer.Typer(cls=_Group, no_args_is_help=True, add_completion=False,
@@ -49,10 +118,14 @@ def _parse_joints(text: str) -> list[float]:
 @app.command("validate")
 def validate(study: Annotated[Path, typer.Argument(help="study file (YAML)")]) -> None:
     """Check a study file (and every robot, link, controller and parameter it names) without running it."""
-    from kmfbench.studies.plan import plan
+    from kmfbench.studies.plan import plan, resolved_points
 
     p = plan(study)
     typer.echo(f"{study}: ok: {len(p.cells)} cells, {p.n_episodes} episodes")
+    typer.echo("control points (task, robot: links):")
+    for r in resolved_points(p):
+        where = f"  ({'; '.join(r['where'])})" if "where" in r else ""
+        typer.echo(f"  {r['task']}, {r['robot']}: {', '.join(r['links'])}{where}")
 
 
 @app.command("run")
@@ -209,10 +282,10 @@ def robots_list() -> None:
 def _unit_text(robot, j: int) -> str:
     """Joint ``j``'s unit; for a continuum robot's tendon, what a unit is as a pull."""
     unit = robot.units[j]
-    if getattr(robot, "continuum", False):
-        r = float(robot.unit_scale[j])
-        lo, hi = float(robot.lower[j]) * r, float(robot.upper[j]) * r
-        return f"{unit} (pull = u * {r:g} m, the tendon radius: [{lo:+.4f}, {hi:+.4f}] m)"
+    if robot.continuum:
+        r = robot.radii[j]
+        lo, hi = robot.limits[j]
+        return f"{unit} (pull = u * {r:g} m, the tendon radius: [{lo * r:+.4f}, {hi * r:+.4f}] m)"
     return unit
 
 
@@ -222,8 +295,8 @@ def robots_show(name: Annotated[str, typer.Argument(help="registry name, URDF or
     mimic joints, links (a continuum robot's segments) and the default end effector."""
     from kmfbench.robots import registry
 
-    robot = registry.load(name)
-    continuum = getattr(robot, "continuum", False)
+    robot = registry.structure(name)  # the file alone: no kinematics, no torch
+    continuum = robot.continuum
     kind = "actuators" if continuum else "joints"
     typer.echo(f"robot: {robot.name}\n{'file' if continuum else 'urdf'}: {robot.path}")
     if continuum:
@@ -236,7 +309,7 @@ def robots_show(name: Annotated[str, typer.Argument(help="registry name, URDF or
     typer.echo(f"{kind} ({robot.n_joints}, in the order --joints expects):")
     width = max(len(n) for n in [*robot.joint_names, *robot.mimics])
     for j, jn in enumerate(robot.joint_names):
-        lo, hi = float(robot.lower[j]), float(robot.upper[j])
+        lo, hi = robot.limits[j]
         typer.echo(f"  {jn:{width}s}  [{lo:+.4f}, {hi:+.4f}] {_unit_text(robot, j)}")
     if robot.mimics:
         typer.echo(f"mimic joints ({len(robot.mimics)}, not actuated: value = multiplier * leader + offset):")
@@ -280,9 +353,9 @@ def robots_add(
     from kmfbench.robots import registry
 
     dest = registry.add(urdf, name=name, force=force)
-    robot = registry.load_file(dest, registry.registry_name(dest))
+    robot = registry.load_structure(dest, registry.registry_name(dest))
     typer.echo(f"added {robot.name}: {dest}")
-    if getattr(robot, "continuum", False):
+    if robot.continuum:
         typer.echo(f"segments: {robot.n_segments}; links {robot.describe_links()}")
         typer.echo(f"actuators ({robot.n_joints}, the order --joints expects, in {robot.unit}): "
                    f"{', '.join(robot.joint_names)}")

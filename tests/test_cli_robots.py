@@ -10,6 +10,7 @@ from typer.testing import CliRunner
 
 from kmfbench.cli import app
 
+from .clirun import loaded_after
 from .reference import dh_reference
 from .test_robots import ROBOTS
 
@@ -279,3 +280,54 @@ def test_bad_physics_options_of_fk_exit_2(args, field, words):
     code, _, err = run("robots", "fk", *args)
     line = err.strip()
     assert code == 2 and "\n" not in line and line.startswith(f"error: {field}: ") and words in line
+
+
+# ------------------------------------------------------------------- light commands
+
+
+def test_list_show_and_add_import_no_torch(tmp_path):
+    """`robots list` and `robots show` read the files alone (no torch, pytorch-kinematics or
+    yourdfpy, so they start in a fraction of a second); `robots add` checks a file without
+    building its kinematics."""
+    from .test_urdf_mimic import ROLL_CHAINED, _arm
+
+    arm = tmp_path / "arm.urdf"
+    arm.write_text(_arm(ROLL_CHAINED))
+    reg = tmp_path / "reg"
+    run = ("from typer.testing import CliRunner\nfrom kmfbench.cli import app\n"
+           "def run(*args):\n    res = CliRunner().invoke(app, [str(a) for a in args], "
+           f"env={{'KMFBENCH_ROBOTS': {str(reg)!r}}})\n    assert res.exit_code == 0, res.output\n")
+    show = (run + "from kmfbench.robots import registry\nrun('robots', 'list')\n"
+            f"for name in [*registry.robot_files(), {str(arm)!r}]:\n    run('robots', 'show', name)\n")
+    heavy = ("torch", "pytorch_kinematics", "yourdfpy", "trimesh")
+    assert loaded_after(show, heavy) == []
+    add = (run + f"run('robots', 'add', {str(ROBOTS / 'tdcr3.tdcr.yaml')!r}, '--name', 'c')\n"
+           f"run('robots', 'add', {str(arm)!r}, '--name', 'a')\n")
+    assert loaded_after(add, ("torch", "pytorch_kinematics")) == []
+    assert sorted(p.name for p in reg.iterdir()) == ["a.urdf", "c.tdcr.yaml"]
+
+
+def test_show_prints_the_limits_and_units_that_the_kinematics_use(tmp_path):
+    """What `robots show` reads from the file alone (its structure) is what the loaded robot
+    computes with, for every registered robot and a URDF with revolute joints with and
+    without limits, a continuous joint with limits, a prismatic joint and mimic joints."""
+    from kmfbench.robots import registry
+
+    from .test_urdf_mimic import _joint, _urdf
+
+    arm = tmp_path / "arm.urdf"
+    arm.write_text(_urdf(["a", "b", "c", "d", "e", "f"], [
+        _joint("j1", "a", "b"), _joint("j2", "b", "c", limit=False), _joint("j3", "c", "d", kind="continuous"),
+        _joint("j4", "d", "e", kind="prismatic"),
+        _joint("j5", "e", "f", mimic='<mimic joint="j1" multiplier="-0.5" offset="0.1"/>')]))
+    for name in [*registry.robot_files(), str(arm)]:
+        s, robot = registry.structure(name), registry.load(name)
+        assert s.joint_names == robot.joint_names and s.units == robot.units, name
+        assert s.limits == list(zip(robot.lower.tolist(), robot.upper.tolist())), name
+        if s.continuum:
+            assert s.radii == robot.unit_scale.tolist() and s.unit == robot.unit, name
+    s = registry.structure(str(arm))
+    assert s.joint_names == ["j1", "j2", "j3", "j4"] and s.units == ["rad", "rad", "rad", "m"]
+    assert s.limits == [(-2.0, 2.0), (-math.inf, math.inf), (-math.inf, math.inf), (-2.0, 2.0)]
+    code, out, _ = run("robots", "show", arm)
+    assert code == 0 and "  j2  [-inf, +inf] rad" in out and "  j5  = -0.5 * j1 +0.1" in out

@@ -96,3 +96,38 @@ def test_a_shown_command_parses(page, command):
     path = _command_path(command)
     res = runner.invoke(app, [*path, "--help"])
     assert res.exit_code == 0, f"{page}: `{command}`: kmfbench {' '.join(path)} --help: {res.output}"
+
+
+@pytest.mark.parametrize("robot_name, points", [("panda", ["link_4", "tool"]), ("tdcr3", ["seg_1", "seg_3"])])
+def test_the_models_jacobian_rows_are_as_documented(robot_name, points):
+    """docs/controllers.md: ``ctx.model.jacobian()`` is (B, n, 6, m), rows (v, omega) of each
+    point's frame origin in the base frame, so that ``J @ dq`` is ``dq.twist(before, after)``
+    for a small ``dq``, the row order of ``stacked_error``."""
+    import torch
+
+    from kmfbench import dq as dqm
+    from kmfbench import episode
+    from kmfbench.controllers.dls import stacked_error
+    from kmfbench.robots import registry
+    from kmfbench.worlds.kinematic import KinematicWorld
+
+    assert "**position first**" in (ROOT / "docs" / "controllers.md").read_text()
+    robot = registry.load(robot_name)
+    g = torch.Generator().manual_seed(0)
+    q0 = robot.clamp(0.4 * torch.rand(2, robot.n_joints, generator=g, dtype=torch.float64) - 0.2)
+    ep = episode.Episodes(robot=robot, points=points, q0=q0, targets=robot.fk(q0, points), seeds=[0, 1], budget=5,
+                          limits=False)
+    world = KinematicWorld(ep)
+    model = world.model()
+    J = model.jacobian()
+    assert tuple(J.shape) == (2, len(points), 6, robot.n_joints)
+    step = 1e-6 * (torch.rand(2, robot.n_joints, generator=g, dtype=torch.float64) - 0.5)
+    before = model.poses()
+    world.actuate(step, torch.ones(2, dtype=torch.bool))
+    after = model.poses()
+    moved = dqm.twist(before, after)  # (B, n, 6)
+    predicted = torch.einsum("bnrm,bm->bnr", J, step)
+    assert torch.allclose(predicted, moved, atol=1e-11, rtol=0)
+    # and stacked_error's rows are the same, point by point: toward a target a small twist away
+    e = stacked_error(before, after, step=10.0)
+    assert torch.allclose(e, moved.flatten(1), atol=1e-12, rtol=0)

@@ -144,10 +144,10 @@ def test_the_paper_column_stands_only_beside_the_controllers_it_describes(tmp_pa
     (header, rows), = tables(beside)
     assert header == ["source", "task", "paper", "kmf-paper-fused", "kmf"]
     # kmf-paper-fused, task near: seeds 0..3 take 10..13 steps (median 11.5), 3 of 4 succeed
-    assert rows[0] == ["1", "near", "21 steps", "11.5 (75 %)", "16.5 (75 %)"]
-    # success 3 of 4: Wilson 30 [..] is computed from the same counts
-    lo, hi = report.wilson(3, 4)
-    assert rows[1][:3] == ["2", "near", "82 %"] and rows[1][3] == f"75 [{100 * lo:.0f}, {100 * hi:.0f}]"
+    assert rows[0] == ["1", "near", "21 steps", "11.5 (75 %, 3/4)", "16.5 (75 %, 3/4)"]
+    # success 3 of 4: the Wilson interval of the same counts, 0.3006 to 0.9544
+    assert [round(x, 4) for x in report.wilson(3, 4)] == [0.3006, 0.9544]
+    assert rows[1][:3] == ["2", "near", "82 %"] and rows[1][3] == "75 %, 3/4 [30, 95]"
     assert [r[1] for r in rows] == ["near", "near", "far"]
     assert "broyden" not in beside and "oracle" not in beside
     assert "82 %" not in section(text, "Cells") and "paper" not in tables(section(text, "Cells"))[0][0]
@@ -280,3 +280,92 @@ def test_the_report_says_which_traces_each_cell_kept_from_the_files():
     assert traces_text(Run(None, results, steps, None, study, {}, None)).endswith(
         "every episode's steps for every cell (`steps.csv`).")
     assert traces_text(Run(None, results, None, None, study, {}, None)) == "No per-step traces (`traces: auto`)."
+
+
+# ------------------------------------------------------------- success rates as text
+
+
+@pytest.mark.parametrize("k, n, text", [
+    (200, 200, "100 %"),
+    (1, 1, "100 %"),
+    (199, 200, "99.5 %, 199/200"),
+    (1999, 2000, "99.95 %, 1999/2000"),
+    (176, 200, "88 %, 176/200"),
+    (0, 50, "0 %, 0/50"),
+    (1, 1000, "0.1 %, 1/1000"),
+    (1, 3, "33 %, 1/3"),
+    (9995, 10000, "99.95 %, 9995/10000"),
+    (1, 20001, "0.005 %, 1/20001"),
+])
+def test_a_success_rate_reads_100_only_when_every_episode_succeeded(k, n, text):
+    from kmfbench.report.statistics import success_text
+
+    assert success_text(k, n) == text
+
+
+@pytest.mark.parametrize("x, text", [
+    (1.0, "100"), (1 - 1e-12, "100"), (0.0, "0"), (1e-12, "0"), (0.88, "88"),
+    (0.9991, "99.9"), (0.99951, "99.95"), (0.9996, "99.96"), (0.00018, "0.02"), (0.0049, "0.5"),
+    (float("nan"), "-"),
+])
+def test_an_interval_end_reads_100_only_at_1_and_0_only_at_0(x, text):
+    from kmfbench.report.statistics import percent
+
+    assert percent(x) == text
+
+
+def nearly_all_run(d, outcomes, reference=()):
+    """A run folder of one task per controller: ``outcomes`` maps each (preset, label) to its
+    (successes, episodes); the first seeds succeed."""
+    rows = []
+    for c, ((_, label), (k, n)) in enumerate(outcomes.items()):
+        for seed in range(n):
+            rows.append({"study": "nearly", "cell": c, "robot": "kmf9", "controller": label, "arrangement": "",
+                         "control_points": "link_9", "dof": 9, "task": "t", "seed": seed, "success": seed < k,
+                         "steps": 10 + seed % 7 if seed < k else 40, "final_dist": 0.01, "pos_err_mm": 5.0,
+                         "rot_err_deg": 1.0, "explore_steps": 2})
+    pd.DataFrame(rows).to_csv(d / "results.csv", index=False)
+    study = {"name": "nearly", "budget": 40, "sigma": 0.03, "robots": ["kmf9"],
+             "controllers": [{"name": n, "label": lab, "params": {}} for n, lab in outcomes],
+             "tasks": [{"name": "t", "targets": {"config": [0.1] * 9}}], "reference": list(reference)}
+    (d / "study.yaml").write_text(yaml.safe_dump(study))
+    return d
+
+
+def test_a_report_shows_one_failure_in_200_and_never_reads_100_for_it(tmp_path):
+    """kmf 200 of 200, broyden 199 of 200 (Wilson 0.9722 to 0.9991): every table that prints
+    broyden's success rate gives its count, and none of them reads 100 for it."""
+    outcomes = {("kmf", "kmf"): (200, 200), ("broyden", "broyden"): (199, 200)}
+    ref = [{"source": "S", "metric": "success_rate", "controllers": ["kmf", "broyden"], "values": [{"value": 0.9}]},
+           {"source": "T", "metric": "steps", "controllers": ["kmf", "broyden"], "values": [{"value": 12}]}]
+    text = report.write_report(nearly_all_run(tmp_path, outcomes, ref)).read_text()
+    assert [round(x, 4) for x in report.wilson(199, 200)] == [0.9722, 0.9991]
+
+    (header, rows), = tables(section(text, "Cells"))
+    got = {r[header.index("controller")]: r[header.index("success [95% CI]")] for r in rows}
+    assert got == {"kmf": "100 % [98, 100]", "broyden": "99.5 %, 199/200 [97, 99.9]"}
+
+    (header, rows), = tables(section(text, "Against kmf"))
+    assert [r[header.index("success")] for r in rows] == ["99.5 %, 199/200"]
+
+    (header, rows), = tables(section(text, "Beside the published numbers"))
+    beside = {r[header.index("source")]: r[header.index("broyden")] for r in rows}
+    assert beside == {"1": "99.5 %, 199/200 [97, 99.9]", "2": "13 (99.5 %, 199/200)"}
+    assert rows[0][header.index("kmf")] == "100 % [98, 100]"
+
+    for title in ("Cells", "Against kmf", "Beside the published numbers"):
+        for _, rows in tables(section(text, title)):
+            for r in rows:
+                if "broyden" in r:
+                    assert not any(c == "100" or c.startswith("100 ") or "100]" in c or "(100" in c
+                                   for c in r), (title, r)
+
+
+def test_the_table_around_a_change_gives_the_count_where_not_all_succeeded():
+    from kmfbench.report.loading import Run
+    from kmfbench.report.tables import change_text
+
+    res = pd.DataFrame({"controller": ["a"] * 200, "task": ["t"] * 200, "steps": [5] * 199 + [40],
+                        "success": [True] * 199 + [False]})
+    header, rows = tables(change_text(Run(None, res, None, None, None, {}), {"t": 10}))[0]
+    assert dict(zip(header, rows[0]))["success [95% CI]"] == "99.5 %, 199/200 [97, 99.9]"

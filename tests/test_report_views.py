@@ -12,7 +12,7 @@ from kmfbench import contract, report
 from kmfbench.report import compare as comparing
 from kmfbench.report import poses as posing
 from kmfbench.report.loading import load_run
-from kmfbench.report.statistics import episode_stats
+from kmfbench.report.statistics import episode_stats, success_text
 from kmfbench.report.tables import _format, cell_table
 from kmfbench.studies.schema import Study
 
@@ -288,7 +288,7 @@ def test_index_has_one_line_per_study_folder(pair, tmp_path):
         assert r["finished"] == meta["end"] and meta["git_commit"][:10] in r["commit"]
         assert f'src="{d.name}/{contract.FIGURE_DISTANCE}"' in r["main figure"]
         res = load_run(d).results
-        assert r["headline"].startswith(f"model-free: kmf: {100 * res['success'].mean():.0f} % [")
+        assert r["headline"].startswith(f"model-free: kmf: {success_text(res['success'].sum(), len(res))} [")
         assert "reference" not in r["headline"]  # no controller of these was handed the model
     before = text
     (reports / contract.INDEX).unlink()
@@ -335,7 +335,7 @@ def test_the_index_headline_puts_the_best_reference_beside_the_best_model_free_c
         R[c] = 0.0
     text = headline(SimpleNamespace(results=R))
     assert text.startswith("model-free: broyden (best of 2): 100 % [34, 100] of 2 episodes, median 10 steps; ")
-    assert text.endswith("reference: oracle: 50 % [9, 91] of 2 episodes, median 77 steps")
+    assert text.endswith("reference: oracle: 50 %, 1/2 [9, 91] of 2 episodes, median 77 steps")
 
 
 
@@ -381,3 +381,44 @@ def test_a_median_of_steps_is_printed_as_it_is_not_rounded_to_a_whole_step():
     row = _format(pd.DataFrame([{"controller": "kmf", "episodes": 4, **stats}]), ["controller"]).iloc[0]
     assert row["steps median [IQR]"] == "12.5 [11.5, 47.25]"
     assert row["steps, successes"] == "12"
+
+
+def one_cell_run(d, successes, episodes=200):
+    """A run folder of one cell, kmf on kmf9: its first ``successes`` seeds succeed."""
+    d.mkdir(parents=True)
+    seed = np.arange(episodes)
+    pd.DataFrame({"study": "one", "cell": 0, "robot": "kmf9", "controller": "kmf", "arrangement": "",
+                  "control_points": "link_9", "dof": 9, "task": "t", "seed": seed, "success": seed < successes,
+                  "steps": np.where(seed < successes, 10 + seed % 5, 40), "final_dist": 0.01, "pos_err_mm": 5.0,
+                  "rot_err_deg": 1.0, "explore_steps": 2}).to_csv(d / contract.RESULTS, index=False)
+    study = {"name": "one", "description": "One cell.", "budget": 40, "sigma": 0.03, "robots": ["kmf9"],
+             "controllers": [{"name": "kmf"}], "tasks": [{"name": "t", "targets": {"config": [0.1] * 9}}]}
+    (d / contract.STUDY).write_text(yaml.safe_dump(study))
+    return d
+
+
+def test_compare_gives_the_count_of_a_rate_short_of_all(tmp_path):
+    """A: 200 of 200; B: 199 of 200 (the last target failed): B's rate reads 99.5 with its
+    count, A's 100 %."""
+    a, b = one_cell_run(tmp_path / "a", 200), one_cell_run(tmp_path / "b", 199)
+    code, out, err = cli("compare", a, b)
+    assert code == 0, err
+    row, = table_rows(out)
+    assert (row["success A"], row["success B"]) == ("100 %", "99.5 %, 199/200")
+    assert row["reached by A / B alone"] == "1 / 0"
+    code, out, err = cli("compare", b, a)
+    row, = table_rows(out)
+    assert (row["success A"], row["success B"]) == ("99.5 %, 199/200", "100 %")
+
+
+def test_the_index_headline_gives_the_count_of_a_rate_short_of_all(tmp_path):
+    reports = tmp_path / "reports"
+    one_cell_run(reports / "all", 200)
+    one_cell_run(reports / "nearly", 199)
+    one_cell_run(reports / "none", 0, episodes=50)
+    code, _, err = cli("index", reports)
+    assert code == 0, err
+    rows = {r["study"]: r["headline"] for r in table_rows((reports / contract.INDEX).read_text())}
+    assert rows == {"all": "model-free: kmf: 100 % [98, 100] of 200 episodes, median 12 steps",
+                    "nearly": "model-free: kmf: 99.5 %, 199/200 [97, 99.9] of 200 episodes, median 12 steps",
+                    "none": "model-free: kmf: 0 %, 0/50 [0, 7] of 50 episodes, median 40 steps"}

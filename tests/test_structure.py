@@ -92,6 +92,8 @@ def test_a_presets_parameters_and_check_are_its_classs(name):
     assert params is cls.Params and preset_values is values and check is None
     # planning skips a preset's check: its class must keep the default, which finds nothing
     assert cls.check.__func__ is Controller.check.__func__
+    # and reads whether it needs the model from the preset, without importing the class
+    assert controllers.needs_model(name) is cls.needs_model is controllers.PRESETS[name].needs_model
 
 
 @pytest.mark.parametrize("name", sorted(worlds.BUILTIN))

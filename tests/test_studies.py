@@ -160,6 +160,23 @@ def test_validate(tmp_path):
     study.write_text(TINY)
     code, out, _ = cli("validate", study)
     assert code == 0 and "8 cells" in out and "20 episodes" in out
+    # the control points, the end effector and chain fractions resolved, per task and robot
+    assert "  reach, planar2: link_2\n" in out and "  random, planar2: link_1, link_2\n" in out
+    fractions = edit(TINY, "control_points: [link_1, link_2]", "chain_fractions: [0.5, 1.0]")
+    study.write_text(fractions)
+    assert "  random, planar2: link_1, link_2\n" in cli("validate", study)[1]
+
+
+def test_the_control_points_are_named_in_study_yaml_and_the_report(tiny_run):
+    _, out = tiny_run
+    resolved = yaml.safe_load((out / "study.yaml").read_text())["resolved_control_points"]
+    assert resolved == [{"task": "reach", "robot": "planar2", "links": ["link_2"]},
+                        {"task": "random", "robot": "planar2", "links": ["link_1", "link_2"]}]
+    report = (out / "report.md").read_text()
+    section = report.split("## Control points")[1].split("## ")[0]
+    assert "| planar2 | reach  | link_2         |" in section and "| planar2 | random | link_1, link_2 |" in section
+    # the record does not bind: the study is resolved anew when it is planned again
+    assert planning.plan(out / "study.yaml").n_episodes == 20
 
 
 def test_a_robot_whose_kinematics_fail_stops_the_run_before_it_writes(tmp_path, monkeypatch):
@@ -232,6 +249,9 @@ BAD = [
      "controllers[0].params.fit", "ridge_min 0.1 is above ridge 0.01"),
     ("bad sweep path", lambda t: edit(t, "path: controllers[*].params.model.k", "path: controllers[7].params.model.k"),
      "sweep.k.path", "no element [7]"),
+    ("a model-based controller sealed", lambda t: edit(t, "- {name: kmf-paper}\n", "- {name: kmf-paper}\n"
+                                                       "  - {name: oracle-servo, sealed: true}\n"),
+     "controllers[1].sealed", "controller 'oracle-servo' needs the model (needs_model): it cannot run sealed"),
 ]
 
 

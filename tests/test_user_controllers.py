@@ -70,6 +70,38 @@ def test_the_readme_example_runs_in_a_study_by_module_and_class(user_folder, tmp
     assert "fd_example:FiniteDifference" in (out / "report.md").read_text()
 
 
+def test_the_regenerate_line_names_what_the_run_needed(user_folder, tmp_path, monkeypatch):
+    """A robot from KMFBENCH_ROBOTS and a controller's module from PYTHONPATH: provenance
+    records both and the report's "Regenerate the run" line sets them."""
+    import json
+    import shutil
+
+    reg = tmp_path / "reg"
+    reg.mkdir()
+    shutil.copy(Path(__file__).resolve().parents[1] / "robots" / "planar2.urdf", reg / "myarm.urdf")
+    monkeypatch.setenv("KMFBENCH_ROBOTS", str(reg))
+    monkeypatch.setenv("PYTHONPATH", str(user_folder))
+    # a module of its own (another test's fd_example may be imported from another folder)
+    (user_folder / "fd_regen.py").write_text((user_folder / "fd_example.py").read_text())
+    path = tmp_path / "study.yaml"
+    path.write_text(yaml.safe_dump({
+        "name": "mine", "seed": 0, "robots": ["myarm"], "controllers": [{"name": "fd_regen:FiniteDifference"}],
+        "tasks": [{"name": "reach", "targets": {"config": [0.3, -0.2]}}], "seeds": 1, "budget": 20}))
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["run", str(path), "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    env = json.loads((out / "meta.json").read_text())["environment"]
+    assert env == {"KMFBENCH_ROBOTS": str(reg.resolve()), "PYTHONPATH": str(user_folder.resolve())}
+    line = next(ln for ln in (out / "report.md").read_text().splitlines() if ln.startswith("Regenerate the run"))
+    assert f"`KMFBENCH_ROBOTS={reg.resolve()} PYTHONPATH={user_folder.resolve()} kmfbench run " in line, line
+    # without them, nothing is added
+    monkeypatch.delenv("PYTHONPATH")
+    res = runner.invoke(app, ["run", str(study(tmp_path, name="oracle-servo")), "--out", str(tmp_path / "plain")])
+    assert res.exit_code == 0, res.output
+    assert json.loads((tmp_path / "plain" / "meta.json").read_text())["environment"] == {}
+    assert "Regenerate the run: `kmfbench run " in (tmp_path / "plain" / "report.md").read_text()
+
+
 def test_a_cell_carries_the_validated_parameters_and_pickles(user_folder, tmp_path):
     p = plan(study(tmp_path, params={"probe": 0.01}))
     cell = pickle.loads(pickle.dumps(p.cells[0]))

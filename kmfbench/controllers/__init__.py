@@ -44,6 +44,7 @@ class Preset(NamedTuple):
     target: str
     params: type[Params]
     values: dict[str, Any]
+    needs_model: bool = False  #: as its class declares it (known without importing the class)
 
 
 #: name -> preset; docs/controllers.md says what each is and why
@@ -65,8 +66,8 @@ PRESETS: dict[str, Preset] = {
     "screws": Preset("kmfbench.controllers.screws:Screws", _p.ScrewsParams, {}),
     # the model-based references: inverse kinematics, then joint-space steps (the floor of
     # the step counts); the classic damped-least-squares servo with the true Jacobian
-    "oracle": Preset("kmfbench.controllers.planner:Planner", _p.PlannerParams, {}),
-    "oracle-servo": Preset("kmfbench.controllers.oracle:Oracle", _p.OracleParams, {}),
+    "oracle": Preset("kmfbench.controllers.planner:Planner", _p.PlannerParams, {}, needs_model=True),
+    "oracle-servo": Preset("kmfbench.controllers.oracle:Oracle", _p.OracleParams, {}, needs_model=True),
     "broyden": Preset("kmfbench.controllers.broyden:Broyden", _p.BroydenParams, {}),
 }
 
@@ -168,6 +169,14 @@ def spec(name: str, field: str | None = None) -> tuple[type[Params], dict[str, A
         return preset.params, preset.values, None
     cls, values = lookup(name, field)
     return cls.Params, values, cls.check
+
+
+def needs_model(name: str, field: str | None = None) -> bool:
+    """Whether the controller ``name`` declares ``needs_model`` (a preset's class is not imported)."""
+    name = _canonical(name)
+    if name in PRESETS:
+        return PRESETS[name].needs_model
+    return bool(lookup(name, field)[0].needs_model)
 
 
 def params_for(name: str, overrides: dict[str, Any] | None = None, field: str | None = None) -> Params:

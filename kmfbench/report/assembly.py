@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shlex
 from pathlib import Path
 
 import pandas as pd
@@ -71,6 +72,21 @@ def traces_text(run: Run) -> str:
     return f"Per-step traces {said}: " + "; ".join(parts) + "."
 
 
+def points_table(run: Run) -> pd.DataFrame | None:
+    """One row per robot, task (and arrangement) and the links its episodes controlled, from
+    results.csv."""
+    res = run.results
+    if "control_points" not in res:
+        return None
+    keys = [c for c in ("robot", "task", "arrangement") if c in res and res[c].fillna("").astype(str).ne("").any()]
+    table = res[[*keys, "control_points"]].astype(str).drop_duplicates().reset_index(drop=True)
+    table["links"] = table.pop("control_points").str.split().str.join(", ")
+    order = {r: i for i, r in enumerate(dict.fromkeys(table["robot"]))} if "robot" in table else {}
+    if order:  # each robot's rows together, robots as they first appear
+        table = table.sort_values("robot", key=lambda col: col.map(order), kind="stable").reset_index(drop=True)
+    return table
+
+
 def write_report(d: str | Path) -> Path:
     """Write ``report.md`` and its figures into ``d`` from the files there."""
     run = load_run(d)
@@ -82,7 +98,8 @@ def write_report(d: str | Path) -> Path:
     matches = reference_matches(cells, st)
     meta = run.meta
     study_file = portable_name(meta.get("study_file", f"studies/{st.name}.yaml"))
-    rerun = f"kmfbench run {study_file} --out {run.dir}"
+    env = "".join(f"{k}={shlex.quote(v)} " for k, v in sorted((meta.get("environment") or {}).items()))
+    rerun = f"{env}kmfbench run {study_file} --out {run.dir}"
     lines = [f"# {st.name}", ""]
     if st.description:
         lines += [st.description.strip(), ""]
@@ -134,6 +151,10 @@ def write_report(d: str | Path) -> Path:
     if starts is not None:
         lines += ["## Where the episodes start", "", "DQdist from each target at the start, over the episodes "
                   "(the same targets for every controller):", "", md(starts), ""]
+    points = points_table(run)
+    if points is not None:
+        lines += ["## Control points", "", "The links each task controls on each robot (`chain_fractions` and "
+                  "the end effector resolved; `control_points` in results.csv):", "", md(points), ""]
     lines += ["## Controllers", "", "Each controller's preset, the preset's values where they differ from the "
               "controller's defaults, and the study's own where they differ from the preset (dotted paths into the "
               f"nested parameters; every value as it ran: `{contract.STUDY}`, `{contract.META}`).", "",

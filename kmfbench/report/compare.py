@@ -22,7 +22,7 @@ import pandas as pd
 from kmfbench import contract
 from kmfbench.errors import KmfbenchError
 from kmfbench.report.loading import IDENTITY, Run, load_run
-from kmfbench.report.statistics import newcombe
+from kmfbench.report.statistics import newcombe, success_text
 from kmfbench.report.tables import md
 
 BOOTSTRAP = 2000  #: resamples of the bootstrap of the median steps
@@ -133,8 +133,7 @@ def compare_table(a: Run, b: Run) -> tuple[pd.DataFrame, list[tuple], list[tuple
         pb = gb.drop_duplicates("seed").set_index("seed")
         common = [s for s in pa.index if s in pb.index]
         row = {c: v for c, v in zip(keys, key) if c in show}
-        row.update({"n A / B": f"{na} / {nb}", "success A %": f"{100 * ka / na:.0f}",
-                    "success B %": f"{100 * kb / nb:.0f}"})
+        row.update({"n A / B": f"{na} / {nb}", "success A": success_text(ka, na), "success B": success_text(kb, nb)})
         sa, sb = ga["steps"].to_numpy(float), gb["steps"].to_numpy(float)
         if common:
             xa, xb = pa.loc[common, "success"].to_numpy(bool), pb.loc[common, "success"].to_numpy(bool)

@@ -11,7 +11,7 @@ import pandas as pd
 from kmfbench import contract
 from kmfbench.errors import KmfbenchError
 from kmfbench.report.loading import Run, load_run
-from kmfbench.report.statistics import episode_stats
+from kmfbench.report.statistics import episode_stats, percent, success_text
 from kmfbench.report.tables import md
 
 #: the main figure of a report, the first of these that the folder has
@@ -34,8 +34,9 @@ def _best(results: pd.DataFrame) -> str | None:
     t = pd.DataFrame(rows).sort_values(["success", "steps_median"], ascending=[False, True], kind="stable")
     best = t.iloc[0]
     of = f" (best of {len(t)})" if len(t) > 1 else ""
-    return (f"{best['controller']}{of}: {100 * best['success']:.0f} % [{100 * best['success_lo']:.0f}, "
-            f"{100 * best['success_hi']:.0f}] of {int(best['episodes'])} episodes, median "
+    n = int(best["episodes"])
+    return (f"{best['controller']}{of}: {success_text(round(best['success'] * n), n)} "
+            f"[{percent(best['success_lo'])}, {percent(best['success_hi'])}] of {n} episodes, median "
             f"{best['steps_median']:g} steps")
 
 

@@ -1,4 +1,5 @@
-"""The report's statistics: binomial intervals and the summary of a group of episodes.
+"""The report's statistics: binomial intervals, the summary of a group of episodes, and
+success rates as text (:func:`success_text`, :func:`percent`).
 
 Tested against the worked examples of Newcombe (1998) in ``tests/test_report_stats.py``.
 """
@@ -11,6 +12,42 @@ import numpy as np
 import pandas as pd
 
 Z95 = 1.959963984540054  #: the 97.5 % quantile of the standard normal
+ENDS = 1e-9  #: a proportion this close to 0 or 1 is 0 or 1 (an interval's end of no or every success)
+
+
+def _fewest(v: float) -> str:
+    """``v``, strictly between 0 and 100, with the fewest decimals that read neither 0 nor 100."""
+    for d in range(0, 17):
+        s = f"{v:.{d}f}"
+        if 0 < float(s) < 100:
+            return s
+    return repr(v)
+
+
+def percent(x: float) -> str:
+    """A proportion ``x`` in percent, without the sign: whole where that reads true, with as
+    many decimals as it takes otherwise, so that it reads 100 only at 1 and 0 only at 0
+    (within :data:`ENDS`): 0.9991 -> ``99.9``, 0.0002 -> ``0.02``, 0.88 -> ``88``."""
+    if x is None or math.isnan(x):
+        return "-"
+    if x >= 1 - ENDS:
+        return "100"
+    if x <= ENDS:
+        return "0"
+    return _fewest(100 * x)
+
+
+def success_text(k: int, n: int) -> str:
+    """A success rate of ``k`` successes in ``n`` episodes: ``100 %`` where every episode
+    succeeded; otherwise the percentage with the fewest decimals that read neither 100 nor
+    0 (unless none succeeded) and the count: 199/200 -> ``99.5 %, 199/200``, 1999/2000 ->
+    ``99.95 %, 1999/2000``, 176/200 -> ``88 %, 176/200``, 0/50 -> ``0 %, 0/50``."""
+    k, n = int(k), int(n)
+    if n <= 0:
+        return "-"
+    if k == n:
+        return "100 %"
+    return f"{'0' if k == 0 else _fewest(100 * k / n)} %, {k}/{n}"
 
 
 def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:

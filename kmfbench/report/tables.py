@@ -9,7 +9,7 @@ import pandas as pd
 
 from kmfbench.report.loading import IDENTITY, Run
 from kmfbench.report.references import attach_reference, reference_matches
-from kmfbench.report.statistics import episode_stats, newcombe, wilson
+from kmfbench.report.statistics import episode_stats, newcombe, percent, success_text, wilson
 from kmfbench.studies.schema import Study
 
 
@@ -43,7 +43,7 @@ def against_first(cells: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
             b["episodes"]
         lo, hi = newcombe(k1, n1, k2, n2)
         rows.append({**{c: str(r[c]) for c in ["controller", *group]},
-                     "success": f"{_pct(r['success'])} %",
+                     "success": success_text(k1, n1),
                      f"change vs {first}, points [95% CI]": f"{100 * (r['success'] - b['success']):+.0f} "
                                                             f"[{100 * lo:+.0f}, {100 * hi:+.0f}]",
                      "steps median": _num(r["steps_median"]),
@@ -65,13 +65,23 @@ def ranking(cells: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
 
 
 def _paper_value(value: float, metric: str) -> str:
-    return f"{value:.0f} steps" if metric == "steps" else f"{100 * value:.0f} %"
+    return f"{value:.0f} steps" if metric == "steps" else f"{percent(value)} %"
+
+
+def _success(rate: float, n: int) -> str:
+    """:func:`success_text` of a stored rate over ``n`` episodes (``k`` = round(rate n))."""
+    return "-" if math.isnan(rate) else success_text(round(rate * n), n)
+
+
+def _with_interval(rate: float, n: int, lo: float, hi: float) -> str:
+    """The success rate with its count (where not all) and its interval: ``99.5 %, 199/200 [97, 99.9]``."""
+    return f"{_success(rate, n)} [{percent(lo)}, {percent(hi)}]"
 
 
 def _ours(row: pd.Series, metric: str) -> str:
     if metric == "steps":
-        return f"{_num(row['steps_median'])} ({_pct(row['success'])} %)"
-    return f"{_pct(row['success'])} [{_pct(row['success_lo'])}, {_pct(row['success_hi'])}]"
+        return f"{_num(row['steps_median'])} ({_success(row['success'], row['episodes'])})"
+    return _with_interval(row["success"], row["episodes"], row["success_lo"], row["success_hi"])
 
 
 def beside_reference(run: Run, cells: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
@@ -105,7 +115,7 @@ def change_text(run: Run, changes: dict[str, int]) -> str:
         n, k = len(g), int(g["success"].sum())
         lo, hi = wilson(k, n)
         row = {"controller": ctrl, "task": task, "change at step": "-" if at is None else str(at),
-               "success % [95% CI]": f"{_pct(k / n)} [{_pct(lo)}, {_pct(hi)}]",
+               "success [95% CI]": _with_interval(k / n, n, lo, hi),
                "steps median": _num(float(g["steps"].median()))}
         if at is not None:
             after = g[g["steps"] >= at]
@@ -117,10 +127,6 @@ def change_text(run: Run, changes: dict[str, int]) -> str:
             row["done before the change"] = row["reached after it"] = row["steps after it, successes"] = "-"
         rows.append(row)
     return md(pd.DataFrame(rows))
-
-
-def _pct(x: float) -> str:
-    return "-" if math.isnan(x) else f"{100 * x:.0f}"
 
 
 def _num(x: float, nd: int | None = None) -> str:
@@ -136,8 +142,8 @@ def _format(table: pd.DataFrame, ident: list[str]) -> pd.DataFrame:
     for c in ident:
         out[c] = table[c].astype(str)
     out["n"] = table["episodes"]
-    out["success % [95% CI]"] = [f"{_pct(s)} [{_pct(lo)}, {_pct(hi)}]"
-                                 for s, lo, hi in zip(table["success"], table["success_lo"], table["success_hi"])]
+    out["success [95% CI]"] = [_with_interval(s, n, lo, hi) for s, n, lo, hi in
+                               zip(table["success"], table["episodes"], table["success_lo"], table["success_hi"])]
     out["steps median [IQR]"] = [f"{_num(m)} [{_num(a)}, {_num(b)}]"
                                  for m, a, b in zip(table["steps_median"], table["steps_q1"], table["steps_q3"])]
     out["steps, successes"] = [_num(x) for x in table["steps_median_success"]]

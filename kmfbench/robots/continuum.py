@@ -56,13 +56,19 @@ import torch
 
 from kmfbench import dq
 from kmfbench.errors import KmfbenchError
-from kmfbench.robots.structure import SUFFIX, ContinuumFile, ContinuumStructure, Segment, is_continuum_file, load_file
+from kmfbench.robots.structure import (
+    SUFFIX,
+    UNIT,
+    ContinuumFile,
+    ContinuumStructure,
+    Segment,
+    is_continuum_file,
+    load_file,
+)
 
 __all__ = ["SUFFIX", "UNIT", "ContinuumFile", "ContinuumRobot", "Segment", "is_continuum_file", "load_file"]
 
 Tensor = torch.Tensor
-
-UNIT = "rad of bend"
 
 
 # ------------------------------------------------------------ smooth functions of theta^2
@@ -144,10 +150,7 @@ class ContinuumRobot(ContinuumStructure):
         self.dtype = dtype
         segs = self.spec.segments
         S = len(segs)
-        self.unit = UNIT
-        self.units: list[str] = [UNIT] * self.n_joints
-        radius = np.array([seg.tendon_radius for seg in segs for _ in range(seg.tendons)])
-        limit = np.array([seg.max_pull / seg.tendon_radius for seg in segs for _ in range(seg.tendons)])
+        radius = np.array(self.radii)
         # pulls (m) = C @ kappa: tendon (j, i) at radius r_j is shortened by every segment k <= j
         C = np.zeros((self.n_joints, 2 * S))
         row = 0
@@ -163,8 +166,8 @@ class ContinuumRobot(ContinuumStructure):
         self._P = torch.tensor(P, dtype=dtype)  # (2S, M)
         self.lengths = torch.tensor([seg.length for seg in segs], dtype=dtype)
         self.unit_scale = torch.tensor(radius, dtype=dtype)
-        self.lower = torch.tensor(-limit, dtype=dtype)
-        self.upper = torch.tensor(limit, dtype=dtype)
+        self.lower = torch.tensor([lo for lo, _ in self.limits], dtype=dtype)
+        self.upper = torch.tensor([hi for _, hi in self.limits], dtype=dtype)
         # which actuators change which segment's bend, then which point they move
         bends = (np.abs(P) > 0).reshape(S, 2, self.n_joints).any(axis=1)  # (S, M)
         self._moving = np.vstack([np.zeros((1, self.n_joints), bool), np.cumsum(bends, axis=0) > 0])

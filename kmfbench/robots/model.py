@@ -70,14 +70,6 @@ def _build_chain(robot: yourdfpy.Robot, source: str, dtype: torch.dtype) -> pk.C
     return pk.Chain(frame(roots[0], None), dtype=dtype)
 
 
-def _limits(j: yourdfpy.Joint) -> tuple[float, float]:
-    lim = j.limit
-    if j.type in ("revolute", "prismatic") and lim is not None and lim.lower is not None \
-            and lim.upper is not None:
-        return float(lim.lower), float(lim.upper)
-    return -float("inf"), float("inf")
-
-
 class Robot(UrdfStructure):
     """A serial (or tree) robot loaded from a URDF: its structure (:class:`UrdfStructure`)
     and its kinematics.
@@ -104,10 +96,8 @@ class Robot(UrdfStructure):
         self.description = description
         source = str(self.path)
         self.chain = _build_chain(self.description, source, dtype)
-        movable = {j.name: j for j in self.description.joints if j.type != "fixed"}
-        bounds = [_limits(movable[n]) for n in self.joint_names]
-        self.lower = torch.tensor([b[0] for b in bounds], dtype=dtype)
-        self.upper = torch.tensor([b[1] for b in bounds], dtype=dtype)
+        self.lower = torch.tensor([lo for lo, _ in self.limits], dtype=dtype)
+        self.upper = torch.tensor([hi for _, hi in self.limits], dtype=dtype)
         # the chain's DoFs (every movable joint, in pytorch-kinematics order) as an affine map
         # of the independent joints: q_full = q @ A.T + b
         self._full_names: list[str] = list(self.chain.get_joint_parameter_names())

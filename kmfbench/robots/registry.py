@@ -28,6 +28,7 @@ import platformdirs
 
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean
+from kmfbench.robots import urdf as urdf_io
 from kmfbench.robots.structure import SUFFIX as CONTINUUM_SUFFIX
 from kmfbench.robots.structure import ContinuumStructure, Structure, UrdfStructure, is_continuum_file
 
@@ -112,6 +113,27 @@ def load_file(path: str | Path, name: str | None = None) -> Robot | ContinuumRob
     return Robot(path, name=name)
 
 
+def load_structure(path: str | Path, name: str | None = None) -> Structure:
+    """A robot's structure from its file, uncached, without torch
+    (:mod:`kmfbench.robots.structure`)."""
+    if is_continuum_file(path):
+        return ContinuumStructure(path, name=name)
+    return UrdfStructure(path, name=name)
+
+
+def check_file(path: str | Path, name: str | None = None) -> Structure:
+    """Every check that :func:`load_file` makes of a robot file, without building its
+    kinematics (no torch): a continuum file validates; a URDF passes
+    :func:`kmfbench.robots.urdf.check`, its links form a tree with a movable joint, and
+    yourdfpy parses it (as :class:`~kmfbench.robots.model.Robot` does). Returns its structure."""
+    if is_continuum_file(path):
+        return ContinuumStructure(path, name=name)
+    root, notes = urdf_io.check(path)
+    found = UrdfStructure(path, name=name, root=root, notes=notes)
+    urdf_io.parse(root, path)
+    return found
+
+
 @functools.lru_cache(maxsize=32)
 def _load_cached(path: str, mtime_ns: int, name: str) -> Robot | ContinuumRobot:
     return load_file(path, name=name)
@@ -125,9 +147,7 @@ def load(name_or_path: str, field: str | None = None) -> Robot | ContinuumRobot:
 
 @functools.lru_cache(maxsize=64)
 def _structure_cached(path: str, mtime_ns: int, name: str) -> Structure:
-    if is_continuum_file(path):
-        return ContinuumStructure(path, name=name)
-    return UrdfStructure(path, name=name)
+    return load_structure(path, name=name)
 
 
 def structure(name_or_path: str, field: str | None = None) -> Structure:
@@ -163,8 +183,8 @@ def provenance(name_or_path: str) -> dict:
 
 
 def add(urdf: str | Path, name: str | None = None, force: bool = False) -> Path:
-    """Validate a robot file, then copy it into the registry: a URDF (it loads and has a
-    movable joint) or a continuum robot file ``*.tdcr.yaml`` (it validates).
+    """Validate a robot file (:func:`check_file`), then copy it into the registry: a URDF or a
+    continuum robot file ``*.tdcr.yaml``.
 
     A name that any registry folder already has (a shipped robot included) needs
     ``force``: the new file then replaces or shadows it. Replacing removes a file of the
@@ -173,7 +193,7 @@ def add(urdf: str | Path, name: str | None = None, force: bool = False) -> Path:
     urdf = Path(urdf)
     continuum = is_continuum_file(urdf)
     # raises on a malformed file (or a URDF without movable joints)
-    load_file(urdf)
+    check_file(urdf)
     name = name or registry_name(urdf)
     if not name.replace("_", "").replace("-", "").isalnum():
         raise KmfbenchError(f"robot name '{name}' must be letters, digits, '_' or '-'", field="--name")

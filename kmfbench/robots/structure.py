@@ -49,12 +49,15 @@ class EndEffector:
 
 class Structure:
     """The names of a robot: ``name``, ``path``, ``joint_names`` (its m actuators),
+    ``limits`` (each actuator's ``(lower, upper)``, ``-inf``/``inf`` where none), ``units``,
     ``link_names`` (its control points), ``mimics``, ``notes`` and ``end_effector``."""
 
     continuum = False
     name: str
     path: Path
     joint_names: list[str]
+    limits: list[tuple[float, float]]
+    units: list[str]
     link_names: list[str]
     mimics: dict[str, tuple[str, float, float]]
     notes: list[str]
@@ -106,6 +109,17 @@ class _Joint:
     child: str
     mimic: tuple[str, float, float] | None  #: (leader, multiplier, offset)
     length: float  #: the length of its origin's translation (m; nan: unreadable)
+    limits: tuple[float, float]  #: (lower, upper); -inf/inf where not both given or not limited
+
+
+def _bounds(el) -> tuple[float, float]:
+    """A joint's ``(lower, upper)``: its ``<limit>``'s where a revolute or prismatic joint gives
+    both, else ``(-inf, inf)``."""
+    lim = el.find("limit")
+    if el.get("type") in ("revolute", "prismatic") and lim is not None \
+            and lim.get("lower") is not None and lim.get("upper") is not None:
+        return float(lim.get("lower")), float(lim.get("upper"))
+    return -math.inf, math.inf
 
 
 def _origin_length(el) -> float:
@@ -128,7 +142,7 @@ def _joints(root) -> list[_Joint]:
             mult, off = m.get("multiplier"), m.get("offset")
             mimic = (m.get("joint"), 1.0 if mult is None else float(mult), 0.0 if off is None else float(off))
         out.append(_Joint(el.get("name"), el.get("type"), el.find("parent").get("link"),
-                          el.find("child").get("link"), mimic, _origin_length(el)))
+                          el.find("child").get("link"), mimic, _origin_length(el), _bounds(el)))
     return out
 
 
@@ -186,18 +200,20 @@ class UrdfStructure(Structure):
         self._kids, self._parent_of = kids, parent_of
         self.mimics = resolve_mimics(joints, source)
         movable = [j for j in joints if j.type != "fixed"]
-        self.joint_names = [j.name for j in movable if j.name not in self.mimics]
+        independent = [j for j in movable if j.name not in self.mimics]
+        self.joint_names = [j.name for j in independent]
         if not self.joint_names:
             raise KmfbenchError("has no movable joint (revolute, continuous or prismatic)", source=source)
+        self.limits = [j.limits for j in independent]
         #: each joint's unit: rad (revolute, continuous) or m (prismatic)
-        self.units = ["m" if j.type == "prismatic" else "rad" for j in movable if j.name not in self.mimics]
+        self.units = ["m" if j.type == "prismatic" else "rad" for j in independent]
         self._joint_types = {j.name: j.type for j in joints}
         self.end_effector = self._default_end()
 
     def adopt(self, other: UrdfStructure) -> None:
         """Take ``other``'s structure (a copy with the same joints and links)."""
         for key in ("path", "notes", "name", "root_link", "link_names", "_kids", "_parent_of", "mimics",
-                    "joint_names", "units", "_joint_types", "end_effector"):
+                    "joint_names", "limits", "units", "_joint_types", "end_effector"):
             setattr(self, key, getattr(other, key))
 
     def _default_end(self) -> EndEffector:
@@ -306,6 +322,7 @@ class UrdfStructure(Structure):
 # -------------------------------------------------------------------- continuum
 
 SUFFIX = ".tdcr.yaml"  #: a continuum robot file's name ends so
+UNIT = "rad of bend"  #: a tendon's unit (:mod:`kmfbench.robots.continuum`)
 _STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
@@ -340,7 +357,9 @@ def load_file(path: str | Path) -> ContinuumFile:
 
 
 class ContinuumStructure(Structure):
-    """The structure of a continuum robot file (``spec``: the file as validated)."""
+    """The structure of a continuum robot file (``spec``: the file as validated). ``unit``:
+    every tendon's (``"rad of bend"``); ``radii``: each tendon's radius in m (``pull = u *
+    radius``); ``limits``: ``+-max_pull / tendon_radius``."""
 
     continuum = True
 
@@ -353,6 +372,11 @@ class ContinuumStructure(Structure):
         self.mimics = {}
         segs = self.spec.segments
         self.joint_names = [f"t{j}_{i}" for j, seg in enumerate(segs, start=1) for i in range(1, seg.tendons + 1)]
+        self.unit = UNIT
+        self.units = [UNIT] * len(self.joint_names)
+        self.radii = [seg.tendon_radius for seg in segs for _ in range(seg.tendons)]
+        self.limits = [(-seg.max_pull / seg.tendon_radius, seg.max_pull / seg.tendon_radius)
+                       for seg in segs for _ in range(seg.tendons)]
         self.link_names = ["base", *(f"seg_{k}" for k in range(1, len(segs) + 1))]
         self.end_effector = EndEffector(self.link_names[-1], f"the end of the last of {len(segs)} segments")
 

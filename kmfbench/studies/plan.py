@@ -47,6 +47,7 @@ class Cell:
     task: Task
     sweep: dict[str, str] = field(default_factory=dict)  #: column -> label of the value
     requested_device: str = "cpu"  #: the torch device as the study (or ``--device``) gives it
+    points: list[str] = field(default_factory=list)  #: the task's control points on the robot, as planned
     traces: str = field(init=False)  #: the study's traces, ``auto`` resolved for this cell
 
     def __post_init__(self) -> None:
@@ -337,7 +338,8 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Structure],
                     raise KmfbenchError(f"{problem[1]} (in {task.name})", source=source,
                                         field=f"controllers[{ci}].params.{problem[0]}")
                 cells.append(Cell(index=start + len(cells), spec=variant, robot=robot_name, controller=spec,
-                                  params=params, task=task, sweep=labels, requested_device=device))
+                                  params=params, task=task, sweep=labels, requested_device=device,
+                                  points=control_points(task, robot)))
     return cells
 
 
@@ -360,6 +362,9 @@ def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checke
     if key not in checked:
         try:
             _, _, check = controllers.spec(spec.name, field=f"controllers[{i}].name")
+            if spec.sealed and controllers.needs_model(spec.name, field=f"controllers[{i}].name"):
+                raise KmfbenchError(f"controller '{spec.name}' needs the model (needs_model): it cannot run "
+                                    "sealed; drop 'sealed: true'", field=f"controllers[{i}].sealed")
             checked[key] = check, controllers.params_for(spec.name, spec.params, field=f"controllers[{i}].params")
         except KmfbenchError as e:
             raise e.at(source=source) from None
@@ -375,6 +380,23 @@ def check_kinematics(plan: Plan) -> None:
         except KmfbenchError as e:
             field = f"robots[{plan.study.robots.index(name)}]" if name in plan.study.robots else "robots"
             raise e.at(source=plan.source, field=field) from None
+
+
+def resolved_points(plan: Plan) -> list[dict]:
+    """The links each task controls on each robot, once per distinct set: ``{task, robot,
+    links}``, with ``where`` (the sweep values that give them) where a sweep varies them."""
+    groups: dict[tuple[str, str], dict[tuple[str, ...], list[str]]] = {}
+    for c in plan.cells:
+        where = ", ".join(f"{k} = {v}" for k, v in c.sweep.items())
+        links = groups.setdefault((c.task.name, c.robot), {}).setdefault(tuple(c.points), [])
+        if where and where not in links:
+            links.append(where)
+    out = []
+    for (task, robot), sets in groups.items():
+        for links, where in sets.items():
+            out.append({"task": task, "robot": robot, "links": list(links), **({"where": where} if len(sets) > 1
+                                                                                else {})})
+    return out
 
 
 def cell_points(cell: Cell) -> list[str]:

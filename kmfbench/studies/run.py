@@ -46,7 +46,7 @@ from kmfbench.inputs import portable_name
 from kmfbench.robots import registry
 from kmfbench.studies.cells import CellOutput, histogram_quantiles
 from kmfbench.studies.executors import CellFailure, run_local, run_processes, run_ray
-from kmfbench.studies.plan import Plan, cell_points
+from kmfbench.studies.plan import Plan, cell_points, resolved_points
 
 SHARDS_DIR = ".shards"  #: per-shard distance histograms (traces: summary), merged at the end
 
@@ -351,6 +351,34 @@ def world_record(plan: Plan) -> list[dict]:
     return out
 
 
+def run_environment(plan: Plan, robots: dict) -> dict[str, str]:
+    """The environment variables the run needed to find its inputs: ``KMFBENCH_ROBOTS`` (the
+    folders its robots came from, where they came from there) and ``PYTHONPATH`` (the entries
+    that its controllers' and worlds' modules were imported from)."""
+    import importlib.util
+
+    out = {}
+    robot_dirs = [r["folder"] for r in robots.values() if r.get("origin") == "KMFBENCH_ROBOTS"]
+    if robot_dirs:
+        out["KMFBENCH_ROBOTS"] = os.pathsep.join(dict.fromkeys(robot_dirs))
+    entries = [Path(p).resolve() for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+    names = [spec.name for spec in plan.study.controllers] + [c.world for c in plan.cells]
+    used = []
+    for name in dict.fromkeys(names):
+        module = name.partition(":")[0] if ":" in name else None
+        if module is None:
+            continue
+        try:
+            found = importlib.util.find_spec(module)
+        except (ImportError, ValueError):
+            continue
+        origin = Path(found.origin).resolve() if found is not None and found.origin else None
+        used += [str(e) for e in entries if origin is not None and e in origin.parents]
+    if used:
+        out["PYTHONPATH"] = os.pathsep.join(dict.fromkeys(used))
+    return out
+
+
 def provenance(plan: Plan, executor: str, argv: list[str]) -> dict:
     versions = {}
     for pkg in ("kmfbench", "torch", "pytorch-kinematics", "yourdfpy", "pandas", "numpy", "pydantic",
@@ -375,7 +403,8 @@ def provenance(plan: Plan, executor: str, argv: list[str]) -> dict:
         "git_dirty": bool(dirty) if dirty is not None else None,
         "machine": {"host": socket.gethostname(), "platform": platform.platform(),
                     "processor": platform.machine(), "cpus": os.cpu_count(), **numerics()},
-        "robots": robot_files(plan),
+        "robots": (robots := robot_files(plan)),
+        "environment": run_environment(plan, robots),
         "controllers": controller_record(plan),
         "cell_params": cell_params(plan),
         "worlds": world_record(plan),
@@ -392,6 +421,7 @@ def resolved_yaml(plan: Plan) -> str:
     data = plan.study.model_dump(mode="json", exclude_none=True)
     for spec, params in zip(data["controllers"], plan.params):
         spec["params"] = params.model_dump(mode="json")
+    data["resolved_control_points"] = resolved_points(plan)
     return yaml.safe_dump(data, sort_keys=False)
 
 

@@ -273,6 +273,15 @@ class Reference(Strict):
         return False
 
 
+class ResolvedPoints(Strict):
+    """The links a task controls on a robot, as the study resolved them (a record)."""
+
+    task: str
+    robot: str
+    links: list[str]
+    where: list[str] | None = Field(None, description="the sweep values with these links, where they vary")
+
+
 class Study(Strict):
     """A study file."""
 
@@ -309,6 +318,10 @@ class Study(Strict):
     shard_size: int = Field(SHARD_SIZE, ge=1, description="episodes run as one batch at most: a cell's episodes "
                                                     "run in shards of this size (the results do not depend "
                                                     "on it), and each shard is one task on Ray")
+    resolved_control_points: list[ResolvedPoints] | None = Field(
+        None, description="written by `kmfbench run` into a run's study.yaml: the links each task controls on "
+                          "each robot (chain_fractions and the end effector resolved); a record, resolved "
+                          "anew whenever the study is planned")
 
     def sigma_axis(self) -> str | None:
         """The name of the sweep axis that sets the success radius (its path ``sigma``), or None:

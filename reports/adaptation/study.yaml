@@ -300,3 +300,40 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: nominal
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: link5-x2-at-4
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: joint4-offset-at-4
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: both-from-start
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: both-at-4
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: both-at-15
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9

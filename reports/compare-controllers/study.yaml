@@ -381,3 +381,87 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: random-targets
+  robot: kmf9
+  links:
+  - link_9
+  where:
+  - arrangement = ee
+- task: random-targets
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+  where:
+  - arrangement = 3-points
+- task: random-targets
+  robot: planar2
+  links:
+  - link_2
+  where:
+  - arrangement = ee
+- task: random-targets
+  robot: planar2
+  links:
+  - link_1
+  - link_2
+  where:
+  - arrangement = 3-points
+- task: random-targets
+  robot: snake20
+  links:
+  - link_20
+  where:
+  - arrangement = ee
+- task: random-targets
+  robot: snake20
+  links:
+  - link_7
+  - link_13
+  - link_20
+  where:
+  - arrangement = 3-points
+- task: random-targets
+  robot: panda
+  links:
+  - tool
+  where:
+  - arrangement = ee
+- task: random-targets
+  robot: panda
+  links:
+  - link_2
+  - link_5
+  - tool
+  where:
+  - arrangement = 3-points
+- task: random-targets
+  robot: ur5
+  links:
+  - link_6
+  where:
+  - arrangement = ee
+- task: random-targets
+  robot: ur5
+  links:
+  - link_2
+  - link_4
+  - link_6
+  where:
+  - arrangement = 3-points
+- task: random-targets
+  robot: iiwa14
+  links:
+  - link_7
+  where:
+  - arrangement = ee
+- task: random-targets
+  robot: iiwa14
+  links:
+  - link_2
+  - link_5
+  - link_7
+  where:
+  - arrangement = 3-points

@@ -285,3 +285,45 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: random-targets
+  robot: tdcr2
+  links:
+  - seg_2
+  where:
+  - arrangement = end effector, sigma = 0.03
+  - arrangement = end effector, sigma = 0.01
+- task: random-targets
+  robot: tdcr2
+  links:
+  - seg_1
+  - seg_2
+  where:
+  - arrangement = two points, sigma = 0.03
+  - arrangement = two points, sigma = 0.01
+  - arrangement = every segment, sigma = 0.03
+  - arrangement = every segment, sigma = 0.01
+- task: random-targets
+  robot: tdcr3
+  links:
+  - seg_3
+  where:
+  - arrangement = end effector, sigma = 0.03
+  - arrangement = end effector, sigma = 0.01
+- task: random-targets
+  robot: tdcr3
+  links:
+  - seg_2
+  - seg_3
+  where:
+  - arrangement = two points, sigma = 0.03
+  - arrangement = two points, sigma = 0.01
+- task: random-targets
+  robot: tdcr3
+  links:
+  - seg_1
+  - seg_2
+  - seg_3
+  where:
+  - arrangement = every segment, sigma = 0.03
+  - arrangement = every segment, sigma = 0.01

@@ -447,3 +447,32 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: random-targets
+  robot: snake20
+  links:
+  - link_20
+  where:
+  - arrangement = ee
+- task: random-targets
+  robot: snake20
+  links:
+  - link_7
+  - link_13
+  - link_20
+  where:
+  - arrangement = 3-points
+- task: random-targets
+  robot: snake50
+  links:
+  - link_50
+  where:
+  - arrangement = ee
+- task: random-targets
+  robot: snake50
+  links:
+  - link_17
+  - link_34
+  - link_50
+  where:
+  - arrangement = 3-points

@@ -2033,3 +2033,20 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: random-3-points
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: paper-target-9-dof
+  robot: kmf9
+  links:
+  - link_9
+- task: arch-3-points
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9

@@ -279,3 +279,16 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: random-targets
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: random-targets
+  robot: tdcr3
+  links:
+  - seg_1
+  - seg_2
+  - seg_3

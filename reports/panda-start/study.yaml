@@ -262,3 +262,24 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: random-targets
+  robot: panda
+  links:
+  - tool
+  where:
+  - start = home, sigma = 0.03, arrangement = ee
+  - start = home, sigma = 0.003, arrangement = ee
+  - start = franka-ready, sigma = 0.03, arrangement = ee
+  - start = franka-ready, sigma = 0.003, arrangement = ee
+- task: random-targets
+  robot: panda
+  links:
+  - link_2
+  - link_5
+  - tool
+  where:
+  - start = home, sigma = 0.03, arrangement = 3-points
+  - start = home, sigma = 0.003, arrangement = 3-points
+  - start = franka-ready, sigma = 0.03, arrangement = 3-points
+  - start = franka-ready, sigma = 0.003, arrangement = 3-points

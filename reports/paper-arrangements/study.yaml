@@ -337,3 +337,67 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: task1
+  robot: kmf9
+  links:
+  - link_9
+  where:
+  - arrangement = 1
+- task: task1
+  robot: kmf9
+  links:
+  - link_5
+  - link_9
+  where:
+  - arrangement = 2
+- task: task1
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+  where:
+  - arrangement = 3
+- task: task2
+  robot: kmf9
+  links:
+  - link_9
+  where:
+  - arrangement = 1
+- task: task2
+  robot: kmf9
+  links:
+  - link_5
+  - link_9
+  where:
+  - arrangement = 2
+- task: task2
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+  where:
+  - arrangement = 3
+- task: task3
+  robot: kmf9
+  links:
+  - link_9
+  where:
+  - arrangement = 1
+- task: task3
+  robot: kmf9
+  links:
+  - link_5
+  - link_9
+  where:
+  - arrangement = 2
+- task: task3
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+  where:
+  - arrangement = 3

@@ -305,3 +305,8 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: paper-target
+  robot: kmf9
+  links:
+  - link_9

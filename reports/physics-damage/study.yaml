@@ -338,3 +338,58 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: intact
+  robot: panda
+  links:
+  - link_2
+  - link_5
+  - tool
+- task: lengthened-at-10
+  robot: panda
+  links:
+  - link_2
+  - link_5
+  - tool
+- task: lengthened-from-start
+  robot: panda
+  links:
+  - link_2
+  - link_5
+  - tool
+- task: intact
+  robot: iiwa14
+  links:
+  - link_2
+  - link_5
+  - link_7
+- task: lengthened-at-10
+  robot: iiwa14
+  links:
+  - link_2
+  - link_5
+  - link_7
+- task: lengthened-from-start
+  robot: iiwa14
+  links:
+  - link_2
+  - link_5
+  - link_7
+- task: intact
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: lengthened-at-10
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+- task: lengthened-from-start
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9

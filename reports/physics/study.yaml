@@ -417,3 +417,88 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: random-targets
+  robot: panda
+  links:
+  - tool
+  where:
+  - sigma = 0.03, arrangement = end effector, payload = 0 kg
+  - sigma = 0.03, arrangement = end effector, payload = 1 kg
+  - sigma = 0.03, arrangement = end effector, payload = 3 kg
+  - sigma = 0.03, arrangement = end effector, payload = 3 kg picked up at step 10
+  - sigma = 0.01, arrangement = end effector, payload = 0 kg
+  - sigma = 0.01, arrangement = end effector, payload = 1 kg
+  - sigma = 0.01, arrangement = end effector, payload = 3 kg
+  - sigma = 0.01, arrangement = end effector, payload = 3 kg picked up at step 10
+- task: random-targets
+  robot: panda
+  links:
+  - link_2
+  - link_5
+  - tool
+  where:
+  - sigma = 0.03, arrangement = three points, payload = 0 kg
+  - sigma = 0.03, arrangement = three points, payload = 1 kg
+  - sigma = 0.03, arrangement = three points, payload = 3 kg
+  - sigma = 0.03, arrangement = three points, payload = 3 kg picked up at step 10
+  - sigma = 0.01, arrangement = three points, payload = 0 kg
+  - sigma = 0.01, arrangement = three points, payload = 1 kg
+  - sigma = 0.01, arrangement = three points, payload = 3 kg
+  - sigma = 0.01, arrangement = three points, payload = 3 kg picked up at step 10
+- task: random-targets
+  robot: iiwa14
+  links:
+  - link_7
+  where:
+  - sigma = 0.03, arrangement = end effector, payload = 0 kg
+  - sigma = 0.03, arrangement = end effector, payload = 1 kg
+  - sigma = 0.03, arrangement = end effector, payload = 3 kg
+  - sigma = 0.03, arrangement = end effector, payload = 3 kg picked up at step 10
+  - sigma = 0.01, arrangement = end effector, payload = 0 kg
+  - sigma = 0.01, arrangement = end effector, payload = 1 kg
+  - sigma = 0.01, arrangement = end effector, payload = 3 kg
+  - sigma = 0.01, arrangement = end effector, payload = 3 kg picked up at step 10
+- task: random-targets
+  robot: iiwa14
+  links:
+  - link_2
+  - link_5
+  - link_7
+  where:
+  - sigma = 0.03, arrangement = three points, payload = 0 kg
+  - sigma = 0.03, arrangement = three points, payload = 1 kg
+  - sigma = 0.03, arrangement = three points, payload = 3 kg
+  - sigma = 0.03, arrangement = three points, payload = 3 kg picked up at step 10
+  - sigma = 0.01, arrangement = three points, payload = 0 kg
+  - sigma = 0.01, arrangement = three points, payload = 1 kg
+  - sigma = 0.01, arrangement = three points, payload = 3 kg
+  - sigma = 0.01, arrangement = three points, payload = 3 kg picked up at step 10
+- task: random-targets
+  robot: kmf9
+  links:
+  - link_9
+  where:
+  - sigma = 0.03, arrangement = end effector, payload = 0 kg
+  - sigma = 0.03, arrangement = end effector, payload = 1 kg
+  - sigma = 0.03, arrangement = end effector, payload = 3 kg
+  - sigma = 0.03, arrangement = end effector, payload = 3 kg picked up at step 10
+  - sigma = 0.01, arrangement = end effector, payload = 0 kg
+  - sigma = 0.01, arrangement = end effector, payload = 1 kg
+  - sigma = 0.01, arrangement = end effector, payload = 3 kg
+  - sigma = 0.01, arrangement = end effector, payload = 3 kg picked up at step 10
+- task: random-targets
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+  where:
+  - sigma = 0.03, arrangement = three points, payload = 0 kg
+  - sigma = 0.03, arrangement = three points, payload = 1 kg
+  - sigma = 0.03, arrangement = three points, payload = 3 kg
+  - sigma = 0.03, arrangement = three points, payload = 3 kg picked up at step 10
+  - sigma = 0.01, arrangement = three points, payload = 0 kg
+  - sigma = 0.01, arrangement = three points, payload = 1 kg
+  - sigma = 0.01, arrangement = three points, payload = 3 kg
+  - sigma = 0.01, arrangement = three points, payload = 3 kg picked up at step 10

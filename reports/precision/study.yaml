@@ -480,3 +480,44 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 2500
+resolved_control_points:
+- task: random-targets
+  robot: kmf9
+  links:
+  - link_9
+  where:
+  - sigma = 0.03, arrangement = ee
+  - sigma = 0.01, arrangement = ee
+  - sigma = 0.003, arrangement = ee
+  - sigma = 0.001, arrangement = ee
+- task: random-targets
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
+  where:
+  - sigma = 0.03, arrangement = 3-points
+  - sigma = 0.01, arrangement = 3-points
+  - sigma = 0.003, arrangement = 3-points
+  - sigma = 0.001, arrangement = 3-points
+- task: random-targets
+  robot: panda
+  links:
+  - tool
+  where:
+  - sigma = 0.03, arrangement = ee
+  - sigma = 0.01, arrangement = ee
+  - sigma = 0.003, arrangement = ee
+  - sigma = 0.001, arrangement = ee
+- task: random-targets
+  robot: panda
+  links:
+  - link_2
+  - link_5
+  - tool
+  where:
+  - sigma = 0.03, arrangement = 3-points
+  - sigma = 0.01, arrangement = 3-points
+  - sigma = 0.003, arrangement = 3-points
+  - sigma = 0.001, arrangement = 3-points

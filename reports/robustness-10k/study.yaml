@@ -351,3 +351,10 @@ device: auto
 dtype: float64
 traces: summary
 shard_size: 1000
+resolved_control_points:
+- task: random-targets
+  robot: kmf9
+  links:
+  - link_3
+  - link_6
+  - link_9
