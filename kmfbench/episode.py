@@ -53,6 +53,9 @@ class Episodes:
     limits: bool = True  #: clamp to the robot's joint limits
     change: Change | None = None
     model_robot: Robot | None = None  #: a model-based controller's model (default: robot)
+    model_kind: str = "nominal"  #: what the references are handed: the nominal model, or the plant's (true)
+    #: the nominal model's error sizes (:class:`kmfbench.robots.nominal.ModelErrors`; none: exact)
+    model_errors: dict[str, float] | None = None
     world: str = "kinematic"  #: the world's name (:mod:`kmfbench.worlds`)
     world_settings: dict = dataclasses.field(default_factory=dict)  #: its settings
     gain_error: float = 0.0  #: the nuisances (:mod:`kmfbench.worlds.nuisances`)

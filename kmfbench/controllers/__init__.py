@@ -69,6 +69,9 @@ PRESETS: dict[str, Preset] = {
     "oracle": Preset("kmfbench.controllers.planner:Planner", _p.PlannerParams, {}, needs_model=True),
     "oracle-servo": Preset("kmfbench.controllers.oracle:Oracle", _p.OracleParams, {}, needs_model=True),
     "broyden": Preset("kmfbench.controllers.broyden:Broyden", _p.BroydenParams, {}),
+    # the hybrid reference: broyden started from the model's Jacobian (no probes), corrected
+    # online from the observed motion
+    "oracle-broyden": Preset("kmfbench.controllers.broyden:ModelBroyden", _p.BroydenParams, {}, needs_model=True),
 }
 
 #: former names -> their preset (they work, with a warning, for one release)

@@ -68,3 +68,31 @@ class Broyden(Controller):
             resid = dy[rows] - (self.J[rows] @ s.unsqueeze(-1)).squeeze(-1)
             upd = p.alpha * resid.unsqueeze(-1) * s.unsqueeze(1) / ss.clamp(min=1e-16).unsqueeze(-1)
             self.J[rows] = self.J[rows] + upd * ok.view(-1, 1, 1)
+
+
+class ModelBroyden(Broyden):
+    """``oracle-broyden``: the hybrid reference, as practitioners run one: the nominal model's
+    Jacobian at the current joints plus a correction learned online, ``J = J_model(q) + E``,
+    with ``E`` (0 at the start, no probes) corrected by the same rank-one Broyden updates from
+    the observed motion, and the same damped least-squares steps (a model-based Jacobian servo
+    with online Jacobian correction, or model-less control started from a model). It is handed
+    the model (``needs_model``)."""
+
+    needs_model = True
+
+    def reset(self, obs: Tensor, targets: Tensor, ctx: Context) -> None:
+        if ctx.model is None:
+            raise ValueError("oracle-broyden needs the model")
+        super().reset(obs, targets, ctx)
+        self.model = ctx.model
+        self.E = torch.zeros_like(self.J)
+        self.probe = Probing(obs.shape[0], self.m, self.params.probe, obs.dtype, done=True)
+
+    def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
+        self.J = self.model.jacobian().flatten(1, 2).to(obs.dtype) + self.E  # (B, 6n, m)
+        return super().act(obs, active)
+
+    def observe(self, obs: Tensor, applied: Tensor, active: Tensor) -> None:
+        before = self.J.clone()
+        super().observe(obs, applied, active)
+        self.E = self.E + (self.J - before)  # the Broyden update of the correction

@@ -69,6 +69,9 @@ class PlannerParams(Params):
     max_action: float = Field(0.2, gt=0, description="largest increment of one joint per step (rad or m)")
     step: float = Field(0.15, gt=0, description="DQdist to the intermediate target of the servo fallback")
     damping: float = Field(0.2, ge=0, description="damping of the servo fallback (as oracle-servo)")
+    latch: bool = Field(False, description="once arrived at its solution and not within sigma, servo from then "
+                                           "on (false: back to the solution between servo steps, as the committed "
+                                           "reports ran)")
 
 
 class ScrewsParams(Servo):

@@ -134,12 +134,16 @@ class Planner(Controller):
             goal[rows] = torch.where(take.unsqueeze(-1), q_best, goal[rows])
             err[rows] = torch.where(take, d_best, err[rows])
         self.goal, self.ik_error = goal, err
+        self.servoing = torch.zeros(obs.shape[0], dtype=torch.bool, device=obs.device)
 
     def act(self, obs: Tensor, active: Tensor) -> tuple[Tensor, Tensor]:
         p: PlannerParams = self.params
         move = self.goal - self.model.joints()
         cmd = move * action_scale(move, p.max_action).unsqueeze(-1)  # the straight line, bounded
         arrived = move.abs().amax(-1) < ARRIVED
+        if p.latch:  # once arrived, servo from there on
+            self.servoing |= arrived & active
+            arrived = self.servoing
         if (arrived & active).any():  # at the solution and not within sigma: servo
             rows = torch.nonzero(arrived & active).squeeze(-1)
             J = self.model.jacobian()[rows].flatten(1, 2)

@@ -11,6 +11,7 @@ import pandas as pd
 from kmfbench import contract
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import portable_name
+from kmfbench.report import crossover
 from kmfbench.report.figures import (
     figure_distance,
     figure_failures,
@@ -123,6 +124,7 @@ def write_report(d: str | Path) -> Path:
                   md(_format(summary, [c for c in ("robot", "controller") if c in summary])), ""]
     else:
         lines += ["Each controller ran one cell: its row under [Cells](#cells) is its summary.", ""]
+    lines += crossover.section(run)
     if refs:
         lines += ["## Beside the published numbers", ""]
         if matches:

@@ -27,6 +27,7 @@ from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import BUNDLED_STUDIES
 from kmfbench.robots import registry
 from kmfbench.robots.structure import Structure
+from kmfbench.studies import schema
 from kmfbench.studies.schema import DEVICE_PATTERN, ControllerSpec, Study, Task
 
 if TYPE_CHECKING:
@@ -66,6 +67,7 @@ class Cell:
     limits = property(lambda self: self.spec.limits)
     world = property(lambda self: self.spec.world.name, doc="the world's name")
     world_settings = property(lambda self: self.spec.world.settings, doc="and its settings")
+    model = property(lambda self: self.spec.model, doc="what the model-based references are handed")
     gain_error = property(lambda self: self.spec.actuation.gain_error, doc="the nuisances")
     actuation_noise = property(lambda self: self.spec.actuation.noise)
     backlash = property(lambda self: self.spec.actuation.backlash)
@@ -321,10 +323,22 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Structure],
         raise e.at(source=source) from None
     resolved = [_check_controller(spec, ci, source, checked) if controllers else (None, None)
                 for ci, spec in enumerate(variant.controllers)]
+    model = variant.model
+    if model.kind == "true" and variant.world.name == "physics":
+        raise KmfbenchError("the physics world has no true kinematic model to hand over (its arm sags under "
+                            "gravity on soft servos): its references get the nominal one", source=source,
+                            field="model.kind")
     for ri, robot_name in enumerate(variant.robots):
         if robot_name not in robots:
             robots[robot_name] = _robot(robot_name, source, f"robots[{ri}]")
         robot = robots[robot_name]
+        theirs = schema.CONTINUUM_ERRORS if robot.continuum else schema.RIGID_ERRORS
+        wrong = [k for k, v in model.errors().items() if v and k not in (*theirs, *schema.BASE_ERRORS)]
+        if wrong:
+            kind = "a continuum robot" if robot.continuum else "a rigid chain"
+            raise KmfbenchError(f"{robot.name} is {kind}: its model has no {wrong[0]} (its errors: "
+                                f"{', '.join((*theirs, *schema.BASE_ERRORS))})", source=source,
+                                field=f"model.{wrong[0]}")
         for ci, spec in enumerate(variant.controllers):
             check, params = resolved[ci]
             for ti, task in enumerate(variant.tasks):
@@ -384,18 +398,24 @@ def check_kinematics(plan: Plan) -> None:
 
 def resolved_points(plan: Plan) -> list[dict]:
     """The links each task controls on each robot, once per distinct set: ``{task, robot,
-    links}``, with ``where`` (the sweep values that give them) where a sweep varies them."""
-    groups: dict[tuple[str, str], dict[tuple[str, ...], list[str]]] = {}
+    links}``, with ``where`` (the values of the sweep axes that give them) where a sweep
+    varies them (only the axes that change the links are named)."""
+    groups: dict[tuple[str, str], list[Cell]] = {}
     for c in plan.cells:
-        where = ", ".join(f"{k} = {v}" for k, v in c.sweep.items())
-        links = groups.setdefault((c.task.name, c.robot), {}).setdefault(tuple(c.points), [])
-        if where and where not in links:
-            links.append(where)
+        groups.setdefault((c.task.name, c.robot), []).append(c)
     out = []
-    for (task, robot), sets in groups.items():
-        for links, where in sets.items():
-            out.append({"task": task, "robot": robot, "links": list(links), **({"where": where} if len(sets) > 1
-                                                                                else {})})
+    for (task, robot), cells in groups.items():
+        sets = list(dict.fromkeys(tuple(c.points) for c in cells))
+        if len(sets) == 1:
+            out.append({"task": task, "robot": robot, "links": list(sets[0])})
+            continue
+        axes = [k for k in cells[0].sweep
+                if any(len({tuple(c.points) for c in cells if c.sweep[k] == v}) < len(sets)
+                       for v in {c.sweep[k] for c in cells})]
+        for links in sets:
+            where = list(dict.fromkeys(", ".join(f"{k} = {c.sweep[k]}" for k in axes)
+                                       for c in cells if tuple(c.points) == links))
+            out.append({"task": task, "robot": robot, "links": list(links), "where": where})
     return out
 
 

@@ -193,6 +193,61 @@ class WorldSpec(BaseModel):
         return dict(self.model_extra or {})
 
 
+#: the kinds of error of a nominal model (kmfbench.robots.nominal): of rigid chains, of
+#: continuum robots, of either
+RIGID_ERRORS = ("link_length", "joint_offset", "axis")
+CONTINUUM_ERRORS = ("segment_length", "tendon_radius", "tendon_offset")
+BASE_ERRORS = ("base_mm", "base_deg")
+
+
+class ModelSpec(Strict):
+    """What the model-based references (and any controller that declares ``needs_model``) are
+    handed: ``true``, the plant's own kinematics, or the ``nominal`` model, the plant's robot
+    with calibration errors of the sizes below drawn per episode from its sealed streams
+    (:mod:`kmfbench.robots.nominal`; every size 0: the plant's kinematics). A rigid chain takes
+    the rigid and base errors, a continuum robot the continuum and base errors."""
+
+    kind: Literal["nominal", "true"] = "nominal"
+    link_length: float = Field(0.0, ge=0, le=0.5, description="relative standard deviation of every joint "
+                                                                  "origin's translation")
+    joint_offset: float = Field(0.0, ge=0, le=3.14159, description="rad, standard deviation of each revolute "
+                                                                       "joint's zero")
+    axis: float = Field(0.0, ge=0, le=1.5708, description="rad, standard deviation of each movable joint "
+                                                              "axis' tilt (per perpendicular direction)")
+    base_mm: float = Field(0.0, ge=0, le=1000.0, description="mm: the base's position in the camera frame that "
+                                                                 "the model is told, off along a random direction")
+    base_deg: float = Field(0.0, ge=0, le=180.0, description="degrees: the base's orientation told, turned about "
+                                                                 "a random axis")
+    segment_length: float = Field(0.0, ge=0, le=0.5, description="continuum: relative standard deviation of each "
+                                                                     "segment's length")
+    tendon_radius: float = Field(0.0, ge=0, le=0.5, description="continuum: relative standard deviation of each "
+                                                                    "segment's tendon radius")
+    tendon_offset: float = Field(0.0, ge=0, le=3.14159, description="continuum: rad, standard deviation of the "
+                                                                        "angle of each segment's tendons")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _short_forms(cls, v):
+        if v is True or v == "true":
+            return {"kind": "true"}
+        if v == "nominal":
+            return {}
+        return v
+
+    @model_validator(mode="after")
+    def _true_has_no_error(self) -> ModelSpec:
+        if self.kind == "true" and self.any_error():
+            raise ValueError("the true model has no error: give kind nominal with error sizes, or none")
+        return self
+
+    def errors(self) -> dict[str, float]:
+        """The error sizes by name."""
+        return {k: getattr(self, k) for k in (*RIGID_ERRORS, *BASE_ERRORS, *CONTINUUM_ERRORS)}
+
+    def any_error(self) -> bool:
+        return any(v != 0 for v in self.errors().values())
+
+
 class SweepAxis(Strict):
     """A grid axis: the field ``path`` (as in error messages: ``tasks[0].enabled.last``;
     ``[*]`` for every element) takes each of ``values`` (a list, or a mapping label -> value).
@@ -299,6 +354,8 @@ class Study(Strict):
     world: WorldSpec = Field(default_factory=WorldSpec, description="kinematic, physics, package.module:Class, "
                                                                     "or {name: ..., settings}")
     actuation: Actuation = Field(default_factory=Actuation)
+    model: ModelSpec = Field(default_factory=ModelSpec, description="what the model-based references are "
+                                                                      "handed: true, or nominal with error sizes")
     camera: Literal["world", "random"] = Field("world", description="random: poses and targets in a camera frame "
                                                                     "drawn per episode")
     actuators: Literal["listed", "shuffled"] = Field("listed", description="shuffled: the actuators in an order "

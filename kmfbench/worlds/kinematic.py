@@ -8,8 +8,10 @@ where they started. The poses are computed for the active episodes only (an ende
 its last), so that the tail of a batch costs what its active episodes cost: a robot's
 forward kinematics of rows alone equal those rows of a batch, bit for bit
 (``tests/test_robots.py``). The robot may change during an episode (``Episodes.change``). Its
-model, for the references, is the robot itself (or ``Episodes.model_robot``): differentiable,
-Jacobians from the robot (pytorch-kinematics, or autograd for continuum robots).
+model, for the references, is the robot itself (or ``Episodes.model_robot``), or with a
+study's nominal model errors that robot as calibrated wrong per episode
+(:mod:`kmfbench.robots.nominal`): differentiable, Jacobians from the robot
+(pytorch-kinematics, or autograd for continuum robots).
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from typing import TYPE_CHECKING
 
 import torch
 
+from kmfbench.robots import nominal
 from kmfbench.worlds.base import Settings, World
 
 if TYPE_CHECKING:
@@ -74,6 +77,7 @@ class KinematicWorld(World):
         self.ep = ep
         self.robot = ep.robot
         self.points = ep.points
+        self.model_kind = "true" if ep.model_kind == "true" else "nominal"
         self.enabled = torch.tensor(ep.enabled, dtype=torch.long)
         self.q = ep.robot.check_joints(ep.q0).clone()
         if ep.limits:
@@ -123,7 +127,7 @@ class KinematicWorld(World):
         return applied
 
     def model(self) -> RobotModel:
-        return RobotModel(self, self.ep.model_robot or self.ep.robot)
+        return RobotModel(self, nominal.handed(self.ep))
 
     def structure(self) -> Tensor:
         robot = self.ep.robot

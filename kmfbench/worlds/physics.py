@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from kmfbench.errors import KmfbenchError
+from kmfbench.robots import nominal
 from kmfbench.worlds.base import World
 from kmfbench.worlds.kinematic import RobotModel
 from kmfbench.worlds.mujoco_sim import ArmSim
@@ -113,7 +114,7 @@ class PhysicsWorld(World):
         return list(self.sim.why)
 
     def model(self) -> RobotModel:
-        return RobotModel(self, self.ep.model_robot or self.ep.robot)
+        return RobotModel(self, nominal.handed(self.ep))
 
     def structure(self) -> Tensor:
         return torch.tensor([[self.robot.joints_moving(p)[j] for j in self.ep.enabled] for p in self.points])

@@ -229,6 +229,7 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+    latch: false
   episodes: 200
   sealed: false
 - name: oracle-servo
@@ -259,6 +260,16 @@ actuation:
   gain_error: 0.0
   noise: 0.0
   backlash: 0.0
+model:
+  kind: nominal
+  link_length: 0.0
+  joint_offset: 0.0
+  axis: 0.0
+  base_mm: 0.0
+  base_deg: 0.0
+  segment_length: 0.0
+  tendon_radius: 0.0
+  tendon_offset: 0.0
 camera: world
 actuators: listed
 limits: auto
@@ -291,33 +302,28 @@ resolved_control_points:
   links:
   - seg_2
   where:
-  - arrangement = end effector, sigma = 0.03
-  - arrangement = end effector, sigma = 0.01
+  - arrangement = end effector
 - task: random-targets
   robot: tdcr2
   links:
   - seg_1
   - seg_2
   where:
-  - arrangement = two points, sigma = 0.03
-  - arrangement = two points, sigma = 0.01
-  - arrangement = every segment, sigma = 0.03
-  - arrangement = every segment, sigma = 0.01
+  - arrangement = two points
+  - arrangement = every segment
 - task: random-targets
   robot: tdcr3
   links:
   - seg_3
   where:
-  - arrangement = end effector, sigma = 0.03
-  - arrangement = end effector, sigma = 0.01
+  - arrangement = end effector
 - task: random-targets
   robot: tdcr3
   links:
   - seg_2
   - seg_3
   where:
-  - arrangement = two points, sigma = 0.03
-  - arrangement = two points, sigma = 0.01
+  - arrangement = two points
 - task: random-targets
   robot: tdcr3
   links:
@@ -325,5 +331,4 @@ resolved_control_points:
   - seg_2
   - seg_3
   where:
-  - arrangement = every segment, sigma = 0.03
-  - arrangement = every segment, sigma = 0.01
+  - arrangement = every segment

@@ -206,6 +206,7 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+    latch: false
   sealed: false
 tasks:
 - name: random-targets
@@ -227,6 +228,16 @@ actuation:
   gain_error: 0.0
   noise: 0.0
   backlash: 0.0
+model:
+  kind: nominal
+  link_length: 0.0
+  joint_offset: 0.0
+  axis: 0.0
+  base_mm: 0.0
+  base_deg: 0.0
+  segment_length: 0.0
+  tendon_radius: 0.0
+  tendon_offset: 0.0
 camera: world
 actuators: listed
 limits: auto
@@ -268,10 +279,7 @@ resolved_control_points:
   links:
   - tool
   where:
-  - start = home, sigma = 0.03, arrangement = ee
-  - start = home, sigma = 0.003, arrangement = ee
-  - start = franka-ready, sigma = 0.03, arrangement = ee
-  - start = franka-ready, sigma = 0.003, arrangement = ee
+  - arrangement = ee
 - task: random-targets
   robot: panda
   links:
@@ -279,7 +287,4 @@ resolved_control_points:
   - link_5
   - tool
   where:
-  - start = home, sigma = 0.03, arrangement = 3-points
-  - start = home, sigma = 0.003, arrangement = 3-points
-  - start = franka-ready, sigma = 0.03, arrangement = 3-points
-  - start = franka-ready, sigma = 0.003, arrangement = 3-points
+  - arrangement = 3-points

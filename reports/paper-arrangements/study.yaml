@@ -207,6 +207,7 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+    latch: false
   sealed: false
 - name: oracle-servo
   params:
@@ -267,6 +268,16 @@ actuation:
   gain_error: 0.0
   noise: 0.0
   backlash: 0.0
+model:
+  kind: nominal
+  link_length: 0.0
+  joint_offset: 0.0
+  axis: 0.0
+  base_mm: 0.0
+  base_deg: 0.0
+  segment_length: 0.0
+  tendon_radius: 0.0
+  tendon_offset: 0.0
 camera: world
 actuators: listed
 limits: auto

@@ -354,6 +354,7 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+    latch: false
   sealed: false
 - name: oracle-servo
   params:
@@ -383,6 +384,16 @@ actuation:
   gain_error: 0.0
   noise: 0.0
   backlash: 0.0
+model:
+  kind: nominal
+  link_length: 0.0
+  joint_offset: 0.0
+  axis: 0.0
+  base_mm: 0.0
+  base_deg: 0.0
+  segment_length: 0.0
+  tendon_radius: 0.0
+  tendon_offset: 0.0
 camera: world
 actuators: listed
 limits: auto
@@ -423,14 +434,7 @@ resolved_control_points:
   links:
   - tool
   where:
-  - sigma = 0.03, arrangement = end effector, payload = 0 kg
-  - sigma = 0.03, arrangement = end effector, payload = 1 kg
-  - sigma = 0.03, arrangement = end effector, payload = 3 kg
-  - sigma = 0.03, arrangement = end effector, payload = 3 kg picked up at step 10
-  - sigma = 0.01, arrangement = end effector, payload = 0 kg
-  - sigma = 0.01, arrangement = end effector, payload = 1 kg
-  - sigma = 0.01, arrangement = end effector, payload = 3 kg
-  - sigma = 0.01, arrangement = end effector, payload = 3 kg picked up at step 10
+  - arrangement = end effector
 - task: random-targets
   robot: panda
   links:
@@ -438,27 +442,13 @@ resolved_control_points:
   - link_5
   - tool
   where:
-  - sigma = 0.03, arrangement = three points, payload = 0 kg
-  - sigma = 0.03, arrangement = three points, payload = 1 kg
-  - sigma = 0.03, arrangement = three points, payload = 3 kg
-  - sigma = 0.03, arrangement = three points, payload = 3 kg picked up at step 10
-  - sigma = 0.01, arrangement = three points, payload = 0 kg
-  - sigma = 0.01, arrangement = three points, payload = 1 kg
-  - sigma = 0.01, arrangement = three points, payload = 3 kg
-  - sigma = 0.01, arrangement = three points, payload = 3 kg picked up at step 10
+  - arrangement = three points
 - task: random-targets
   robot: iiwa14
   links:
   - link_7
   where:
-  - sigma = 0.03, arrangement = end effector, payload = 0 kg
-  - sigma = 0.03, arrangement = end effector, payload = 1 kg
-  - sigma = 0.03, arrangement = end effector, payload = 3 kg
-  - sigma = 0.03, arrangement = end effector, payload = 3 kg picked up at step 10
-  - sigma = 0.01, arrangement = end effector, payload = 0 kg
-  - sigma = 0.01, arrangement = end effector, payload = 1 kg
-  - sigma = 0.01, arrangement = end effector, payload = 3 kg
-  - sigma = 0.01, arrangement = end effector, payload = 3 kg picked up at step 10
+  - arrangement = end effector
 - task: random-targets
   robot: iiwa14
   links:
@@ -466,27 +456,13 @@ resolved_control_points:
   - link_5
   - link_7
   where:
-  - sigma = 0.03, arrangement = three points, payload = 0 kg
-  - sigma = 0.03, arrangement = three points, payload = 1 kg
-  - sigma = 0.03, arrangement = three points, payload = 3 kg
-  - sigma = 0.03, arrangement = three points, payload = 3 kg picked up at step 10
-  - sigma = 0.01, arrangement = three points, payload = 0 kg
-  - sigma = 0.01, arrangement = three points, payload = 1 kg
-  - sigma = 0.01, arrangement = three points, payload = 3 kg
-  - sigma = 0.01, arrangement = three points, payload = 3 kg picked up at step 10
+  - arrangement = three points
 - task: random-targets
   robot: kmf9
   links:
   - link_9
   where:
-  - sigma = 0.03, arrangement = end effector, payload = 0 kg
-  - sigma = 0.03, arrangement = end effector, payload = 1 kg
-  - sigma = 0.03, arrangement = end effector, payload = 3 kg
-  - sigma = 0.03, arrangement = end effector, payload = 3 kg picked up at step 10
-  - sigma = 0.01, arrangement = end effector, payload = 0 kg
-  - sigma = 0.01, arrangement = end effector, payload = 1 kg
-  - sigma = 0.01, arrangement = end effector, payload = 3 kg
-  - sigma = 0.01, arrangement = end effector, payload = 3 kg picked up at step 10
+  - arrangement = end effector
 - task: random-targets
   robot: kmf9
   links:
@@ -494,11 +470,4 @@ resolved_control_points:
   - link_6
   - link_9
   where:
-  - sigma = 0.03, arrangement = three points, payload = 0 kg
-  - sigma = 0.03, arrangement = three points, payload = 1 kg
-  - sigma = 0.03, arrangement = three points, payload = 3 kg
-  - sigma = 0.03, arrangement = three points, payload = 3 kg picked up at step 10
-  - sigma = 0.01, arrangement = three points, payload = 0 kg
-  - sigma = 0.01, arrangement = three points, payload = 1 kg
-  - sigma = 0.01, arrangement = three points, payload = 3 kg
-  - sigma = 0.01, arrangement = three points, payload = 3 kg picked up at step 10
+  - arrangement = three points

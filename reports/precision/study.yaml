@@ -434,6 +434,7 @@ controllers:
     max_action: 0.2
     step: 0.15
     damping: 0.2
+    latch: false
   sealed: false
 tasks:
 - name: random-targets
@@ -455,6 +456,16 @@ actuation:
   gain_error: 0.0
   noise: 0.0
   backlash: 0.0
+model:
+  kind: nominal
+  link_length: 0.0
+  joint_offset: 0.0
+  axis: 0.0
+  base_mm: 0.0
+  base_deg: 0.0
+  segment_length: 0.0
+  tendon_radius: 0.0
+  tendon_offset: 0.0
 camera: world
 actuators: listed
 limits: auto
@@ -486,10 +497,7 @@ resolved_control_points:
   links:
   - link_9
   where:
-  - sigma = 0.03, arrangement = ee
-  - sigma = 0.01, arrangement = ee
-  - sigma = 0.003, arrangement = ee
-  - sigma = 0.001, arrangement = ee
+  - arrangement = ee
 - task: random-targets
   robot: kmf9
   links:
@@ -497,19 +505,13 @@ resolved_control_points:
   - link_6
   - link_9
   where:
-  - sigma = 0.03, arrangement = 3-points
-  - sigma = 0.01, arrangement = 3-points
-  - sigma = 0.003, arrangement = 3-points
-  - sigma = 0.001, arrangement = 3-points
+  - arrangement = 3-points
 - task: random-targets
   robot: panda
   links:
   - tool
   where:
-  - sigma = 0.03, arrangement = ee
-  - sigma = 0.01, arrangement = ee
-  - sigma = 0.003, arrangement = ee
-  - sigma = 0.001, arrangement = ee
+  - arrangement = ee
 - task: random-targets
   robot: panda
   links:
@@ -517,7 +519,4 @@ resolved_control_points:
   - link_5
   - tool
   where:
-  - sigma = 0.03, arrangement = 3-points
-  - sigma = 0.01, arrangement = 3-points
-  - sigma = 0.003, arrangement = 3-points
-  - sigma = 0.001, arrangement = 3-points
+  - arrangement = 3-points
