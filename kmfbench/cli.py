@@ -104,11 +104,11 @@ robots_app = typer.Typer(cls=_Group, no_args_is_help=True, help="The robot regis
 app.add_typer(robots_app, name="robots")
 
 
-def _parse_joints(text: str) -> list[float]:
+def _parse_joints(text: str, field: str = "--joints") -> list[float]:
     try:
         values = [float(v) for v in text.replace(" ", "").split(",") if v != ""]
     except ValueError:
-        raise KmfbenchError(f"expected comma-separated numbers, got '{text}'", field="--joints") from None
+        raise KmfbenchError(f"expected comma-separated numbers, got '{text}'", field=field) from None
     return values
 
 
@@ -370,7 +370,7 @@ def robots_add(
                else f"end effector: ambiguous, candidates {', '.join(e.candidates)}: name the control points")
 
 
-def _settled(robot, q, payload: float | None, gravity: float | None):
+def _settled(robot, q, payload: float | None, gravity: float | list[float] | None):
     """The physics world's rest: the servos commanded from home (the clamped zero
     configuration, settled) to the setpoints ``q`` (1, M), clamped at the limits; returns the
     setpoints, the joints where the arm came to rest and whether it did."""
@@ -425,7 +425,8 @@ def robots_fk(
                                             "the poses where the arm comes to rest)")] = "kinematic",
     payload: Annotated[float | None, typer.Option(help="with --world physics: kg at the end link "
                                                        "(default 0)")] = None,
-    gravity: Annotated[float | None, typer.Option(help="with --world physics: m/s^2 (default 9.81)")] = None,
+    gravity: Annotated[str | None, typer.Option(help="with --world physics: m/s^2 along -z (default 9.81), or "
+                                                     "the vector X,Y,Z in the robot's base frame")] = None,
 ) -> None:
     """Print, as JSON, each link's position (m), quaternion (w, x, y, z) and ZYX Euler angles
     (rad), with the joints' units (a continuum robot's tendon pulls in m); with --world physics
@@ -456,9 +457,13 @@ def robots_fk(
         robot.link_index(ln, field=f"--link[{i}]")
     data = {"robot": robot.name, "world": world}
     if world == "physics":
-        setpoints, rest, settled = _settled(robot, q, payload, gravity)
+        g = None if gravity is None else _parse_joints(gravity, field="--gravity")
+        if g is not None and len(g) not in (1, 3):
+            raise KmfbenchError(f"expected one number or three (X,Y,Z), got {len(g)}", field="--gravity")
+        g = None if g is None else (g[0] if len(g) == 1 else g)
+        setpoints, rest, settled = _settled(robot, q, payload, g)
         data |= {"setpoints": setpoints[0].tolist(), "joints": rest[0].tolist(), "settled": settled,
-                 "payload_kg": payload or 0.0, "gravity": 9.81 if gravity is None else gravity}
+                 "payload_kg": payload or 0.0, "gravity": 9.81 if g is None else g}
         q = rest
     else:
         data["joints"] = q[0].tolist()

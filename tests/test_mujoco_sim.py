@@ -221,7 +221,7 @@ def test_a_diverging_episode_says_why_in_its_end_and_not_on_the_console(tmp_path
 
 @pytest.mark.parametrize("setting, value, limit", [
     ("payload", 1e9, "less than or equal to 1000"), ("kp", 1e9, "less than or equal to 1000000"),
-    ("kp", 0.5, "greater than or equal to 1"), ("gravity", 1e4, "less than or equal to 100"),
+    ("kp", 0.5, "greater than or equal to 1"), ("gravity", 1e4, "at most 100 m/s^2"),
     ("rod_density", 1e6, "less than or equal to 1000"), ("min_link_mass", 1e5, "less than or equal to 1000"),
 ])
 def test_a_physical_absurdity_is_refused_at_validation(tmp_path, setting, value, limit):
@@ -241,6 +241,30 @@ def test_a_physical_absurdity_is_refused_at_validation(tmp_path, setting, value,
     assert not (tmp_path / "out").exists()
     doc = (Path(__file__).resolve().parents[1] / "docs" / "worlds.md").read_text()
     assert "A value outside its range" in doc and f"`{setting}`" in doc
+
+
+def test_gravity_as_a_vector_in_the_base_frame():
+    """``gravity: [0, 0, -9.81]`` is the default 9.81 along -z, bit for bit; another direction
+    sags the arm another way; ``robots fk --gravity X,Y,Z`` says the same."""
+    import json
+
+    from .clirun import cli
+
+    rest = {}
+    for g in (9.81, (0.0, 0.0, -9.81), (0.0, -9.81, 0.0)):
+        sim = _panda(gravity=g)
+        sim.reset(np.stack([HOME]))
+        rest[g], _ = sim.command(np.stack([HOME]))
+    assert np.array_equal(rest[9.81], rest[(0.0, 0.0, -9.81)])
+    assert np.abs(rest[(0.0, -9.81, 0.0)] - rest[9.81]).max() > 1e-3
+    joints = ",".join(map(str, HOME))
+    outs = [json.loads(cli("robots", "fk", "panda", "--joints", joints, "--world", "physics", "--gravity", g)[1])
+            for g in ("9.81", "0,0,-9.81")]
+    assert outs[0]["joints"] == outs[1]["joints"] and outs[1]["gravity"] == [0.0, 0.0, -9.81]
+    code, _, err = cli("robots", "fk", "panda", "--joints", joints, "--world", "physics", "--gravity", "1,2")
+    assert code == 2 and "--gravity" in err and "three" in err
+    with pytest.raises(pydantic.ValidationError, match="at most 100"):
+        PhysicsSettings(gravity=(0.0, 0.0, -200.0))
 
 
 def test_mimic_joints_follow_their_leaders(tmp_path):

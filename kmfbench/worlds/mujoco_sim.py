@@ -261,7 +261,7 @@ class _Spec:
         top = ET.Element("mujoco", model=robot.name)
         ET.SubElement(top, "compiler", angle="radian", autolimits="true")
         opt = ET.SubElement(top, "option", timestep=_num(s.dt), integrator="implicitfast",
-                            gravity=_vec((0.0, 0.0, -s.gravity)))
+                            gravity=_vec(s.gravity_vector))
         ET.SubElement(opt, "flag", contact="disable")
         world = ET.SubElement(top, "worldbody")
         index = {n: i for i, n in enumerate(robot.joint_names)}

@@ -6,7 +6,7 @@ from __future__ import annotations
 from typing import Any
 
 import pydantic
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from kmfbench import inputs
 from kmfbench.worlds.base import Settings as _Base
@@ -25,7 +25,34 @@ class PhysicsSettings(BaseModel):
 
     model_config = STRICT
 
-    gravity: float = Field(9.81, ge=0, le=100, description="m/s^2, along -z of the world (the root link's frame)")
+    gravity: float | tuple[float, float, float] = Field(
+        9.81, description="m/s^2: a number along -z of the world (the root link's frame), or the vector [x, y, z] "
+                          "in that frame; at most 100 m/s^2")
+
+    @field_validator("gravity", mode="before")
+    @classmethod
+    def _gravity(cls, v):
+        import math
+
+        number = isinstance(v, (int, float)) and not isinstance(v, bool)
+        vector = isinstance(v, (list, tuple)) and len(v) == 3 and all(
+            isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)
+        if not (number or vector):
+            raise ValueError("gravity is a number (m/s^2 along -z) or a vector [x, y, z]")
+        if not all(math.isfinite(x) for x in ([v] if number else v)):
+            raise ValueError("gravity must be finite numbers")
+        size = abs(v) if number else sum(x * x for x in v) ** 0.5
+        if number and v < 0:
+            raise ValueError("gravity must be >= 0 m/s^2 along -z (give a vector [x, y, z] for another direction)")
+        if size > 100:
+            raise ValueError(f"gravity of {size:g} m/s^2 is far outside physics (at most 100 m/s^2)")
+        return v
+
+    @property
+    def gravity_vector(self) -> tuple[float, float, float]:
+        """Gravity (m/s^2) as a vector in the root link's frame."""
+        g = self.gravity
+        return (0.0, 0.0, -float(g)) if isinstance(g, (int, float)) else tuple(float(x) for x in g)
     kp: float = Field(2000.0, ge=1, le=1e6, description="servo stiffness, N m/rad")
     kv: float | None = Field(None, ge=0, le=1e5, description="servo damping, N m s/rad (null: kp / 10)")
     damping: float = Field(0.0, ge=0, le=1e4, description="joint viscous damping, N m s/rad")
