@@ -27,7 +27,8 @@ def test_kmf_paper_keeps_the_papers_structure():
 
 
 def test_the_presets_have_their_true_names_and_the_old_name_warns():
-    assert set(controllers.PRESETS) == {"kmf", "kmf-paper", "screws", "broyden", "oracle", "oracle-servo"}
+    assert set(controllers.PRESETS) == {"kmf", "kmf-paper", "screws", "broyden", "oracle", "oracle-servo",
+                                        "oracle-broyden"}
     with pytest.warns(FutureWarning, match="'kmf-local' is now called 'kmf'"):
         old = controllers.make("kmf-local")
     assert old.params == controllers.make("kmf").params and isinstance(old, KMF)

@@ -123,7 +123,7 @@ def tables(run: Run) -> tuple[pd.DataFrame, pd.DataFrame] | None:
                     level, ref_rate, s_lo, s_hi, n = found_level
                     exact = level == base.get(kind, 0.0)
                     text = (f"{_level(level)} ({100 * s_lo:+.0f} to {100 * s_hi:+.0f} points)" if not exact else
-                            f"0: with the exact model ({100 * s_lo:+.0f} to {100 * s_hi:+.0f} points)")
+                            f"{_level(level)}, none swept ({100 * s_lo:+.0f} to {100 * s_hi:+.0f} points)")
                 else:
                     level, ref_rate, _, _, _ = last
                     text = f"none up to {_level(level)} ({percent(ref_rate)} % there)"

@@ -50,8 +50,8 @@ notes: '**The answer, for these rigid chains at sigma 0.01.** kmf reaches 99.5 t
   by 60 to 90 degrees, and above the hybrid''s mostly only where the hybrid already
   misses targets
 
-  with the exact model (the table''s "0": 92 to 100 % at sigma 0.01, its servo step
-  and damping
+  with the exact model (the table''s "0, none swept": 92 to 100 % at sigma 0.01, its
+  servo step and damping
 
   broyden''s, untuned). For a robot calibrated to a few mm and a degree, the closed-loop
 

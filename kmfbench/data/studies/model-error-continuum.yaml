@@ -9,6 +9,31 @@ description: >
   0.01, budget 150, from straight. The plant is the constant-curvature closed form of the file.
   Model-free: kmf and broyden; references: oracle, oracle-latched, oracle-servo and
   oracle-broyden, as in `model-error`.
+notes: |
+  **The answer on tdcr3 at sigma 0.01.** kmf reaches every target of every cell (a median 20
+  steps with the end effector, 14 with every segment's end); broyden all with every segment's
+  end but 34 % with the end effector alone (a redundant task: `reports/continuum`). The
+  closed-loop references forgive a wrong constant-curvature model almost as far as the rigid
+  chains' did: oracle-servo keeps 93.5 to 100 % with segment lengths or tendon radii off by 40 %
+  (relative standard deviation) and tendons turned by 0.3 rad, 99.5 to 100 % with the base turned
+  by 30 degrees, but 44 to 51 % with the tendons turned by 1 rad and 0 to 15.5 % from 90 degrees
+  of base error. The hybrid (oracle-broyden) keeps 97 to 100 % in every cell, 180 degrees
+  included. kmf's success is above oracle-servo's (a paired interval that excludes 0) from tendon
+  radii off by 40 % (by 1 to 10 points), segment lengths off by 40 % (the end effector only, by 1
+  to 4 points), tendons turned by 0.3 rad (end effector) or 1 rad (every segment), or the base
+  turned by 90 degrees; above the hybrid's only with the end effector, at 40 % tendon radii and
+  at 180 degrees, by 1 to 6 points. The references take 5 to 10 steps where
+  they succeed, kmf 14 to 20.
+
+  **Where they fail**: the plain oracle, which returns to its inverse-kinematics solution between
+  servo steps, from the least error (tendons turned by 0.1 rad: 79.5 to 90 %; a 30-degree base
+  error: 0 %); the Jacobian servos at 90 degrees and beyond (their failures spend the budget).
+
+  **Not measured here**: a loaded plant (the backbone sagging under gravity and a payload); the
+  plant is the constant-curvature closed form of the robot's file, its model that closed form with
+  other dimensions.
+
+  Regenerate: `kmfbench run model-error-continuum` (31,200 episodes, about 9 minutes on 2 cores).
 seed: 0
 robots: [tdcr3]
 controllers:

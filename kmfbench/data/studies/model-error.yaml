@@ -26,7 +26,7 @@ notes: |
   success is above oracle-servo's (a paired interval that excludes 0) from joint zeros off by
   0.05 to 0.4 rad (standard deviation; by 1 to 5 points at the least of these) or a base turned
   by 60 to 90 degrees, and above the hybrid's mostly only where the hybrid already misses targets
-  with the exact model (the table's "0": 92 to 100 % at sigma 0.01, its servo step and damping
+  with the exact model (the table's "0, none swept": 92 to 100 % at sigma 0.01, its servo step and damping
   broyden's, untuned). For a robot calibrated to a few mm and a degree, the closed-loop
   references are the better choice here: as reliable within a few targets in 200, three to five
   times fewer steps.
