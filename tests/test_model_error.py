@@ -202,3 +202,54 @@ def test_bad_model_settings_are_refused_naming_the_field(tmp_path, change, field
         assert code == 2 and len(err.strip().splitlines()) == 1, err
         assert f": {field}" in err and words in err, err
     assert not (tmp_path / "out").exists()
+
+
+def test_the_crossover_is_the_least_level_with_a_paired_interval_above_0(tmp_path):
+    """On made-up results: the reference reaches all 40 targets up to base_deg 30, 36 at 60 and 10
+    at 90, kmf 38 at every level; the crossover is 90 (at 60 kmf's 38 against 36 on the same
+    targets is no evidence), the interval is a paired bootstrap's over the 40 targets (as
+    compare's, called here on the same arrays), and a reference that never falls is "none up to"."""
+    import json
+
+    from kmfbench.report import crossover
+    from kmfbench.report.compare import paired_bootstrap
+    from kmfbench.report.loading import load_run
+
+    levels = {"none": 0, "base_deg 30": 30, "base_deg 60": 60, "base_deg 90": 90}
+    reaches = {"kmf": {lv: 38 for lv in levels}, "oracle-servo": {"none": 40, "base_deg 30": 40, "base_deg 60": 36,
+                                                                   "base_deg 90": 10},
+               "oracle-broyden": {lv: 40 for lv in levels}}
+    rows, cell = [], 0
+    for ctrl, by_level in reaches.items():
+        for label, k in by_level.items():
+            for seed in range(40):
+                ok = seed < k if ctrl != "kmf" else seed >= 2
+                rows.append({"study": "x", "cell": cell, "robot": "panda", "controller": ctrl, "arrangement": "",
+                             "control_points": "tool", "dof": 7, "task": "reach", "seed": seed, "success": ok,
+                             "steps": 10 if ok else 150, "final_dist": 0.0, "pos_err_mm": 0.0, "rot_err_deg": 0.0,
+                             "explore_steps": 0, "error": label})
+            cell += 1
+    pd.DataFrame(rows).to_csv(tmp_path / "results.csv", index=False)
+    study = {"name": "x", "robots": ["panda"], "budget": 150, "sigma": 0.01,
+             "controllers": [{"name": "kmf"}, {"name": "oracle-servo"}, {"name": "oracle-broyden"}],
+             "tasks": [{"name": "reach", "targets": {"random": {"count": 40}}}],
+             "sweep": {"error": {"values": {lab: ({"model.base_deg": v} if v else {}) for lab, v in levels.items()}}}}
+    (tmp_path / "study.yaml").write_text(yaml.safe_dump(study))
+    (tmp_path / "meta.json").write_text(json.dumps({"controllers": [
+        {"label": "kmf", "name": "kmf"}, {"label": "oracle-servo", "name": "oracle-servo"},
+        {"label": "oracle-broyden", "name": "oracle-broyden"}]}))
+    _, cross = crossover.tables(load_run(tmp_path))
+    servo = cross[cross["reference"] == "oracle-servo"].iloc[0]
+    r = pd.DataFrame(rows)
+
+    def at(ctrl, label, col):
+        return r[(r["controller"] == ctrl) & (r["error"] == label)][col].to_numpy(float)
+
+    (lo, hi), _ = paired_bootstrap(at("oracle-servo", "base_deg 90", "success"), at("kmf", "base_deg 90", "success"),
+                                   at("oracle-servo", "base_deg 90", "steps"), at("kmf", "base_deg 90", "steps"))
+    assert servo["level"] == 90 and servo["crossover"] == f"90 ({100 * lo:+.0f} to {100 * hi:+.0f} points)"
+    (lo60, _), _ = paired_bootstrap(at("oracle-servo", "base_deg 60", "success"), at("kmf", "base_deg 60", "success"),
+                                    at("oracle-servo", "base_deg 60", "steps"), at("kmf", "base_deg 60", "steps"))
+    assert lo60 <= 0  # 38 against 36 of 40: not above it with an interval that excludes 0
+    hybrid = cross[cross["reference"] == "oracle-broyden"].iloc[0]
+    assert hybrid["crossover"] == "none up to 90 (100 % there)"
