@@ -189,6 +189,7 @@ def test_model_free_rows_are_the_same_at_every_level_and_the_references_are_not(
     ({"model": {"tendon_radius": 0.1}}, "model.tendon_radius", "panda is a rigid chain: its model has no "
                                                                 "tendon_radius"),
     ({"model": {"link_lenght": 0.1}}, "model", "did you mean 'link_length'"),
+    ({"model": {"flipped": -1}}, "model.flipped", "greater than or equal to 0"),
     ({"model": {"link_length": 0.1}, "robots": ["tdcr3"]}, "model.link_length", "continuum robot"),
     ({"model": True, "world": "physics"}, "model.kind", "no true kinematic model"),
 ])
@@ -253,3 +254,33 @@ def test_the_crossover_is_the_least_level_with_a_paired_interval_above_0(tmp_pat
     assert lo60 <= 0  # 38 against 36 of 40: not above it with an interval that excludes 0
     hybrid = cross[cross["reference"] == "oracle-broyden"].iloc[0]
     assert hybrid["crossover"] == "none up to 90 (100 % there)"
+
+
+def test_a_model_wired_otherwise_flips_and_swaps_the_actuators_it_says():
+    """``flipped``/``swapped``: the model's FK at S q for a signed permutation S of the enabled
+    joints drawn per episode, its Jacobian J(S q) S (finite differences), the same alone and in a
+    batch; the disabled joints are left as they are."""
+    from kmfbench.robots.nominal import Rewired
+
+    robot = registry.load("panda")
+    q, tool = _q(robot, 3), [robot.end_link]
+    enabled = [1, 2, 3, 4, 5]
+    w = Rewired(robot, [4, 5, 6], enabled, flipped=2, swapped=1)
+    for S in w.S:
+        assert torch.equal(S.abs().sum(0), torch.ones(7, dtype=F64))  # a signed permutation
+        assert int((S.diagonal() == -1).sum()) + int((S.diagonal() == 0).sum()) >= 2
+        assert S[0, 0] == 1 and S[6, 6] == 1  # the disabled joints untouched
+        assert int((S.diagonal() == 0).sum()) == 2  # one pair exchanged
+    assert torch.allclose(w.fk(q, tool), robot.fk((w.S @ q.unsqueeze(-1)).squeeze(-1), tool), atol=1e-12)
+    J, h, cols = w.jacobian(q, tool), 1e-6, []
+    for k in range(7):
+        d = torch.zeros_like(q)
+        d[:, k] = h
+        cols.append(dq.twist(w.fk(q - d, tool), w.fk(q + d, tool)) / (2 * h))
+    assert torch.allclose(J, torch.stack(cols, -1), atol=1e-8, rtol=0)
+    alone = Rewired(robot, [5], enabled, flipped=2, swapped=1)
+    assert torch.equal(alone.S[0], w.S[1]) and torch.equal(alone.jacobian(q[1:2], tool), J[1:2])
+    ep = episode.Episodes(robot=robot, points=tool, q0=q, targets=robot.fk(q, tool), seeds=[4, 5, 6],
+                          enabled=enabled, model_errors={"flipped": 1, "base_deg": 10.0})
+    model = handed(ep)
+    assert isinstance(model, Rewired) and isinstance(model.inner, NominalRobot)

@@ -20,7 +20,10 @@ controller is handed):
   ``1 + tendon_radius * z``) and ``tendon_offset`` (each segment's tendons turned about the
   backbone by ``tendon_offset * z`` rad): the constant-curvature model of a robot built
   otherwise than its file says. The actuators' unit (the pull that bends the file's segment
-  by 1 rad) is the plant's; the model maps it to bends by its own tendon geometry.
+  by 1 rad) is the plant's; the model maps it to bends by its own tendon geometry;
+- of either, the actuators' wiring (:class:`Rewired`): ``flipped`` actuators whose direction the
+  model has reversed and ``swapped`` pairs of actuators that it has exchanged, drawn among the
+  enabled ones (at most all of them, and half of them in pairs).
 
 The draws are standard normals (and unit directions) scaled by the level, the same at
 every level: a sweep of one error's level moves each episode's model along one ray, so that
@@ -59,9 +62,15 @@ class ModelErrors:
     segment_length: float = 0.0
     tendon_radius: float = 0.0
     tendon_offset: float = 0.0
+    flipped: int = 0
+    swapped: int = 0
 
     def any(self) -> bool:
         return any(getattr(self, f.name) != 0 for f in fields(self))
+
+    def geometry(self) -> bool:
+        """Whether the model's kinematics is wrong (not only its actuators' wiring)."""
+        return any(getattr(self, f.name) != 0 for f in fields(self) if f.name not in ("flipped", "swapped"))
 
 
 def _mm(a: Tensor, b: Tensor) -> Tensor:
@@ -332,6 +341,50 @@ class NominalContinuum:
         return torch.cat((v, w), dim=-2)
 
 
+class Rewired:
+    """A robot model (``inner``) that has the actuators wired otherwise than the plant: for
+    each episode a signed permutation ``S`` (B, M, M) of the joint vector, the model's FK at
+    ``S q`` and its Jacobian ``J(S q) S``; every other attribute is the inner model's."""
+
+    def __init__(self, inner, seeds: list[int], enabled: list[int], flipped: int, swapped: int):
+        self.inner, self.B = inner, len(seeds)
+        M, dtype = inner.n_joints, inner.dtype
+        m = len(enabled)
+        S = torch.eye(M, dtype=dtype).expand(self.B, M, M).clone()
+        for b, seed in enumerate(seeds):
+            order = [enabled[i] for i in torch.randperm(m, generator=seeding.generator(seed, "model-error", "swapped"))]
+            for p in range(min(swapped, m // 2)):
+                i, j = order[2 * p], order[2 * p + 1]
+                S[b, [i, j]] = S[b, [j, i]]
+            signs = [enabled[i] for i in torch.randperm(m, generator=seeding.generator(seed, "model-error", "flipped"))]
+            for j in signs[:min(flipped, m)]:
+                S[b, j] = -S[b, j]
+        self.S = S.to(inner.lower.device)
+
+    def __getattr__(self, name: str):
+        return getattr(self.inner, name)
+
+    def _S(self, n: int) -> Tensor:
+        if n % self.B:
+            raise ValueError(f"{n} joint vectors for a model of {self.B} episodes")
+        return self.S if n == self.B else self.S.repeat_interleave(n // self.B, dim=0)
+
+    def _wired(self, q: Tensor) -> Tensor:
+        S = self._S(q.shape[0])
+        return (S * q.to(S.dtype).unsqueeze(-2)).sum(-1)  # S q, row by row
+
+    def fk_matrices(self, q: Tensor, links: list[str]) -> Tensor:
+        return self.inner.fk_matrices(self._wired(q), links)
+
+    def fk(self, q: Tensor, links: list[str]) -> Tensor:
+        return self.inner.fk(self._wired(q), links)
+
+    def jacobian(self, q: Tensor, links: list[str]) -> Tensor:
+        J = self.inner.jacobian(self._wired(q), links)  # (N, n, 6, M)
+        S = self._S(q.shape[0])
+        return (J.unsqueeze(-1) * S.view(S.shape[0], 1, 1, *S.shape[1:])).sum(-2)
+
+
 def handed(ep):
     """The robot model the references of the episodes ``ep`` are handed: the plant's robot
     (``model_kind: true``, or a nominal model without error), else its :class:`NominalRobot`."""
@@ -339,6 +392,10 @@ def handed(ep):
     errors = ModelErrors(**(ep.model_errors or {}))
     if ep.model_kind == "true" or not errors.any():
         return robot
-    if getattr(robot, "continuum", False):
-        return NominalContinuum(robot, list(ep.seeds), errors)
-    return NominalRobot(robot, list(ep.seeds), errors)
+    model = robot
+    if errors.geometry():
+        kind = NominalContinuum if getattr(robot, "continuum", False) else NominalRobot
+        model = kind(robot, list(ep.seeds), errors)
+    if errors.flipped or errors.swapped:
+        model = Rewired(model, list(ep.seeds), list(ep.enabled), errors.flipped, errors.swapped)
+    return model

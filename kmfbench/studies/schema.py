@@ -197,7 +197,7 @@ class WorldSpec(BaseModel):
 #: continuum robots, of either
 RIGID_ERRORS = ("link_length", "joint_offset", "axis")
 CONTINUUM_ERRORS = ("segment_length", "tendon_radius", "tendon_offset")
-BASE_ERRORS = ("base_mm", "base_deg")
+BASE_ERRORS = ("base_mm", "base_deg", "flipped", "swapped")  #: and the actuators' wiring: of either
 
 
 class ModelSpec(Strict):
@@ -224,6 +224,10 @@ class ModelSpec(Strict):
                                                                     "segment's tendon radius")
     tendon_offset: float = Field(0.0, ge=0, le=3.14159, description="continuum: rad, standard deviation of the "
                                                                         "angle of each segment's tendons")
+    flipped: int = Field(0, ge=0, le=1000, description="actuators whose direction the model has reversed "
+                                                        "(drawn among the enabled ones; at most all of them)")
+    swapped: int = Field(0, ge=0, le=1000, description="pairs of actuators the model has exchanged (at most half "
+                                                        "of the enabled ones)")
 
     @model_validator(mode="before")
     @classmethod

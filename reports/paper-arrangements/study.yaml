@@ -278,6 +278,8 @@ model:
   segment_length: 0.0
   tendon_radius: 0.0
   tendon_offset: 0.0
+  flipped: 0
+  swapped: 0
 camera: world
 actuators: listed
 limits: auto
