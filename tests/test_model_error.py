@@ -228,7 +228,7 @@ def test_the_crossover_is_the_least_level_with_a_paired_interval_above_0(tmp_pat
                 rows.append({"study": "x", "cell": cell, "robot": "panda", "controller": ctrl, "arrangement": "",
                              "control_points": "tool", "dof": 7, "task": "reach", "seed": seed, "success": ok,
                              "steps": 10 if ok else 150, "final_dist": 0.0, "pos_err_mm": 0.0, "rot_err_deg": 0.0,
-                             "explore_steps": 0, "error": label})
+                             "explore_steps": 0, "handed": "none" if ctrl == "kmf" else "model", "error": label})
             cell += 1
     pd.DataFrame(rows).to_csv(tmp_path / "results.csv", index=False)
     study = {"name": "x", "robots": ["panda"], "budget": 150, "sigma": 0.01,
@@ -236,9 +236,7 @@ def test_the_crossover_is_the_least_level_with_a_paired_interval_above_0(tmp_pat
              "tasks": [{"name": "reach", "targets": {"random": {"count": 40}}}],
              "sweep": {"error": {"values": {lab: ({"model.base_deg": v} if v else {}) for lab, v in levels.items()}}}}
     (tmp_path / "study.yaml").write_text(yaml.safe_dump(study))
-    (tmp_path / "meta.json").write_text(json.dumps({"controllers": [
-        {"label": "kmf", "name": "kmf"}, {"label": "oracle-servo", "name": "oracle-servo"},
-        {"label": "oracle-broyden", "name": "oracle-broyden"}]}))
+    (tmp_path / "meta.json").write_text(json.dumps({}))
     _, cross = crossover.tables(load_run(tmp_path))
     servo = cross[cross["reference"] == "oracle-servo"].iloc[0]
     r = pd.DataFrame(rows)

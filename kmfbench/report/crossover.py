@@ -62,9 +62,11 @@ def error_axis(run: Run) -> tuple[str, dict[str, tuple[str, float]]] | None:
 
 
 def _references(run: Run) -> list[str]:
-    return [c["label"] for c in run.meta.get("controllers", [])
-            if c.get("name") in ("oracle", "oracle-servo", "oracle-broyden")
-            or (c.get("class") or "").endswith(("Planner", "Oracle", "ModelBroyden"))]
+    """The controllers that were handed the model (results.csv's ``handed``), in study order."""
+    res = run.results
+    if "handed" not in res:
+        return []
+    return [str(c) for c in dict.fromkeys(res.loc[res["handed"] == "model", "controller"])]
 
 
 def tables(run: Run) -> tuple[pd.DataFrame, pd.DataFrame] | None:

@@ -420,8 +420,8 @@ def resolved_points(plan: Plan) -> list[dict]:
 
 
 def cell_points(cell: Cell) -> list[str]:
-    """The control points of a cell's task on its robot."""
-    return control_points(cell.task, registry.structure(cell.robot))
+    """The control points of a cell's task on its robot (as planned)."""
+    return cell.points or control_points(cell.task, registry.structure(cell.robot))
 
 
 def control_points(task: Task, robot: Structure) -> list[str]:
