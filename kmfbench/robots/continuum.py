@@ -126,6 +126,16 @@ def segment_transforms(kappa: Tensor, lengths: Tensor) -> Tensor:
     return torch.stack([torch.stack(r, dim=-1) for r in rows], dim=-2)
 
 
+def geometric_jacobian(dT: Tensor, T: Tensor) -> Tensor:
+    """Rows ``(v, omega)`` (B, n, 6, M) from the derivatives ``dT`` (B, n, 4, 4, M) of the
+    transforms ``T`` (B, n, 4, 4): the origin's velocity and the axial vector of ``dR R^T``."""
+    v = dT[..., :3, 3, :]
+    W = torch.einsum("bnijm,bnkj->bnikm", dT[..., :3, :3, :], T[..., :3, :3])  # dR R^T
+    w = 0.5 * torch.stack((W[..., 2, 1, :] - W[..., 1, 2, :], W[..., 0, 2, :] - W[..., 2, 0, :],
+                           W[..., 1, 0, :] - W[..., 0, 1, :]), dim=-2)
+    return torch.cat((v, w), dim=-2)
+
+
 # --------------------------------------------------------------------------- the robot
 
 
@@ -285,8 +295,4 @@ class ContinuumRobot(ContinuumStructure):
             return T, T
 
         dT, T = torch.func.vmap(torch.func.jacfwd(f, has_aux=True))(q)  # (B, n, 4, 4, M), (B, n, 4, 4)
-        v = dT[..., :3, 3, :]
-        W = torch.einsum("bnijm,bnkj->bnikm", dT[..., :3, :3, :], T[..., :3, :3])  # dR R^T
-        w = 0.5 * torch.stack((W[..., 2, 1, :] - W[..., 1, 2, :], W[..., 0, 2, :] - W[..., 2, 0, :],
-                               W[..., 1, 0, :] - W[..., 0, 1, :]), dim=-2)
-        return torch.cat((v, w), dim=-2).reshape(*lead, len(idx), 6, self.n_joints)
+        return geometric_jacobian(dT, T).reshape(*lead, len(idx), 6, self.n_joints)

@@ -46,6 +46,7 @@ import numpy as np
 import torch
 
 from kmfbench import dq, seeding
+from kmfbench.robots.continuum import geometric_jacobian, segment_transforms
 
 Tensor = torch.Tensor
 
@@ -71,6 +72,13 @@ class ModelErrors:
     def geometry(self) -> bool:
         """Whether the model's kinematics is wrong (not only its actuators' wiring)."""
         return any(getattr(self, f.name) != 0 for f in fields(self) if f.name not in ("flipped", "swapped"))
+
+
+def _per_row(t: Tensor, n: int, B: int) -> Tensor:
+    """Per-episode parameters ``t`` (B, ...) for ``n`` joint vectors, k per episode in order."""
+    if n % B:
+        raise ValueError(f"{n} joint vectors for a model of {B} episodes")
+    return t if n == B else t.repeat_interleave(n // B, dim=0)
 
 
 def _mm(a: Tensor, b: Tensor) -> Tensor:
@@ -169,20 +177,12 @@ class NominalRobot:
 
     # ------------------------------------------------------------------- FK
 
-    def _rows(self, t: Tensor, n: int) -> Tensor:
-        """Per-episode parameters ``t`` (B, ...) for ``n`` rows (k rows per episode)."""
-        if n == self.B:
-            return t
-        if n % self.B:
-            raise ValueError(f"{n} joint vectors for a model of {self.B} episodes")
-        return t.repeat_interleave(n // self.B, dim=0)
-
     def _frames(self, q: Tensor) -> tuple[list[Tensor], list[Tensor]]:
         """Each link's world transform (N, 4, 4) and its joint's world axis (N, 3) at joints
         ``q`` (N, m)."""
         q_full = self.robot._full(q)
         N = q_full.shape[0]
-        O, a, off, base = (self._rows(t, N) for t in (self.O, self.a, self.offset, self.base))
+        O, a, off, base = (_per_row(t, N, self.B) for t in (self.O, self.a, self.offset, self.base))
         T: list[Tensor] = [base]
         axes: list[Tensor] = [torch.zeros(N, 3, dtype=q_full.dtype, device=q_full.device)]
         for i in range(1, len(self.order)):
@@ -296,8 +296,6 @@ class NominalContinuum:
 
     def _transforms(self, q: Tensor, P: Tensor, lengths: Tensor, base: Tensor) -> Tensor:
         """One row: (M,) actuators -> (S + 1, 4, 4) the base and every segment's end."""
-        from kmfbench.robots.continuum import segment_transforms
-
         kappa = (P * q.unsqueeze(0)).sum(-1).view(-1, 2)
         seg = segment_transforms(kappa, lengths)
         T, out = base, [base]
@@ -307,10 +305,7 @@ class NominalContinuum:
         return torch.stack(out)
 
     def _params(self, n: int) -> tuple[Tensor, Tensor, Tensor]:
-        k = n // self.B
-        if n % self.B:
-            raise ValueError(f"{n} actuator vectors for a model of {self.B} episodes")
-        return tuple(t.repeat_interleave(k, dim=0) if k > 1 else t for t in (self.P, self.lengths, self.base))
+        return tuple(_per_row(t, n, self.B) for t in (self.P, self.lengths, self.base))
 
     def fk_matrices(self, q: Tensor, links: list[str]) -> Tensor:
         q = q.to(self.robot.dtype)
@@ -334,11 +329,7 @@ class NominalContinuum:
             return T, T
 
         dT, T = torch.func.vmap(torch.func.jacfwd(f, has_aux=True))(q, P, L, base)
-        v = dT[..., :3, 3, :]
-        W = torch.einsum("bnijm,bnkj->bnikm", dT[..., :3, :3, :], T[..., :3, :3])  # dR R^T
-        w = 0.5 * torch.stack((W[..., 2, 1, :] - W[..., 1, 2, :], W[..., 0, 2, :] - W[..., 2, 0, :],
-                               W[..., 1, 0, :] - W[..., 0, 1, :]), dim=-2)
-        return torch.cat((v, w), dim=-2)
+        return geometric_jacobian(dT, T)
 
 
 class Rewired:
@@ -365,9 +356,7 @@ class Rewired:
         return getattr(self.inner, name)
 
     def _S(self, n: int) -> Tensor:
-        if n % self.B:
-            raise ValueError(f"{n} joint vectors for a model of {self.B} episodes")
-        return self.S if n == self.B else self.S.repeat_interleave(n // self.B, dim=0)
+        return _per_row(self.S, n, self.B)
 
     def _wired(self, q: Tensor) -> Tensor:
         S = self._S(q.shape[0])
