@@ -372,36 +372,50 @@ def robots_add(
 
 def _settled(robot, q, payload: float | None, gravity: float | list[float] | None):
     """The physics world's rest: the servos commanded from home (the clamped zero
-    configuration, settled) to the setpoints ``q`` (1, M), clamped at the limits; returns the
-    setpoints, the joints where the arm came to rest and whether it did."""
+    configuration, settled) to the setpoints ``q`` (1, M), clamped at the limits (a continuum
+    robot's tendons set and its rod settled); returns the setpoints, the joints where the arm
+    came to rest, whether it did, and the settled transforms of a continuum robot's points
+    (``None`` for an arm: its joints' FK)."""
     import torch
 
     from kmfbench import worlds
-    from kmfbench.worlds.mujoco_sim import ArmSim
+    from kmfbench.worlds import physics_settings
 
-    if getattr(robot, "continuum", False):
-        raise KmfbenchError("the physics world takes URDF robots (not continuum robots)", field="--world")
     given = {"payload": payload, "gravity": gravity}
     settings = {k: v for k, v in given.items() if v is not None}
     try:
-        worlds.settings_for("physics", settings)
+        parsed = worlds.settings_for("physics", settings)
     except KmfbenchError as e:
         raise KmfbenchError(e.message, field=f"--{e.field}" if e.field in given else "--world") from None
+    problem = physics_settings.check(robot, None)
+    if problem is not None:
+        raise KmfbenchError(problem[1], field="--world")
     setpoints = robot.clamp(q)
-    sim = ArmSim(robot, settings=settings)
+    if getattr(robot, "continuum", False):
+        from kmfbench.worlds.rod_sim import RodSim
+
+        sim = RodSim(robot, parsed)
+    else:
+        from kmfbench.worlds.mujoco_sim import ArmSim
+
+        sim = ArmSim(robot, settings=settings)
     sim.reset(robot.clamp(robot.zero_config()).unsqueeze(0).cpu().numpy())
     rest, diverged = sim.command(setpoints.cpu().numpy())
     if diverged.any():
-        raise KmfbenchError("the simulation diverged", source=str(robot.path), field="--world")
-    return setpoints, torch.as_tensor(rest, dtype=q.dtype), bool(sim.settled[0])
+        raise KmfbenchError(f"the simulation diverged ({sim.why[0]})", source=str(robot.path), field="--world")
+    T = sim.fk_matrices(robot.link_names) if getattr(robot, "continuum", False) else None
+    return setpoints, torch.as_tensor(rest, dtype=q.dtype), bool(sim.settled[0]), T
 
 
-def _poses(robot, q, links: list[str]) -> dict:
+def _poses(robot, q, links: list[str], settled=None) -> dict:
     import torch
 
     from kmfbench import dq
 
-    T = robot.fk_matrices(q, links)[0]
+    if settled is None:
+        T = robot.fk_matrices(q, links)[0]
+    else:
+        T = settled[0, [robot.link_index(ln) for ln in links]]
     if not torch.isfinite(T).all():
         raise KmfbenchError("the pose is not finite", source=str(robot.path))
     out = {}
@@ -422,7 +436,8 @@ def robots_fk(
                     typer.Option(help="link to report (repeatable; default: the end effector)")] = None,
     world: Annotated[str, typer.Option(help="kinematic (the joints' FK) or physics (MuJoCo: the servos "
                                             "commanded from home to the joints as setpoints, under gravity; "
-                                            "the poses where the arm comes to rest)")] = "kinematic",
+                                            "the poses where the arm comes to rest; a continuum robot's "
+                                            "backbone as an elastic rod that sags)")] = "kinematic",
     payload: Annotated[float | None, typer.Option(help="with --world physics: kg at the end link "
                                                        "(default 0)")] = None,
     gravity: Annotated[str | None, typer.Option(help="with --world physics: m/s^2 along -z (default 9.81), or "
@@ -430,7 +445,7 @@ def robots_fk(
 ) -> None:
     """Print, as JSON, each link's position (m), quaternion (w, x, y, z) and ZYX Euler angles
     (rad), with the joints' units (a continuum robot's tendon pulls in m); with --world physics
-    at the joints where the arm settles."""
+    at the joints where the arm settles (a continuum robot: where its rod settles)."""
     import torch
 
     from kmfbench.robots import registry
@@ -461,7 +476,7 @@ def robots_fk(
         if g is not None and len(g) not in (1, 3):
             raise KmfbenchError(f"expected one number or three (X,Y,Z), got {len(g)}", field="--gravity")
         g = None if g is None else (g[0] if len(g) == 1 else g)
-        setpoints, rest, settled = _settled(robot, q, payload, g)
+        setpoints, rest, settled, shape = _settled(robot, q, payload, g)
         data |= {"setpoints": setpoints[0].tolist(), "joints": rest[0].tolist(), "settled": settled,
                  "payload_kg": payload or 0.0, "gravity": 9.81 if g is None else g}
         q = rest
@@ -470,7 +485,7 @@ def robots_fk(
     data |= {"joint_names": robot.joint_names, "units": robot.units}
     if getattr(robot, "continuum", False):
         data["pulls_m"] = robot.pulls(q)[0].tolist()
-    data["links"] = _poses(robot, q, links)
+    data["links"] = _poses(robot, q, links, shape if world == "physics" else None)
     typer.echo(json.dumps(data, indent=2, allow_nan=False))
 
 

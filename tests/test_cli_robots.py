@@ -269,7 +269,8 @@ def test_fk_in_the_physics_world_sags_the_panda_below_its_kinematic_pose():
 
 
 @pytest.mark.parametrize("args, field, words", [
-    (("tdcr3", "--joints", "0,0,0,0,0,0,0,0,0", "--world", "physics"), "--world", "URDF robots"),
+    (("tdcr3", "--joints", "0,0,0,0,0,0,0,0,0", "--world", "physics", "--gravity", "0,9"), "--gravity",
+     "one number or three"),
     (("panda", "--joints", "0,0,0,0,0,0,0", "--world", "phyiscs"), "--world", "did you mean 'physics'"),
     (("panda", "--joints", "0,0,0,0,0,0,0", "--payload", "1"), "--payload", "only with --world physics"),
     (("panda", "--joints", "0,0,0,0,0,0,0", "--world", "physics", "--payload", "-1"), "--payload",

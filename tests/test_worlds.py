@@ -14,6 +14,7 @@ from kmfbench import controllers, dq, episode, seeding, worlds
 from kmfbench.checks import TOLERANCE, rows
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import registry
+from kmfbench.robots.continuum import ContinuumRobot
 from kmfbench.worlds.mujoco_sim import ArmSim
 
 from .clirun import cli
@@ -498,9 +499,11 @@ def test_the_physics_world_gives_an_episode_the_same_result_alone_and_in_a_batch
         torch.testing.assert_close(alone.trace_q[0], batch.trace_q[i], rtol=0, atol=0, equal_nan=True)
 
 
-def test_the_physics_world_refuses_continuum_robots_and_unknown_settings():
-    with pytest.raises(KmfbenchError, match="URDF robots") as info:
-        worlds.build(dataclasses.replace(tdcr3_episodes(1, seed=0), world="physics"))
+def test_the_physics_world_refuses_continuum_robots_without_a_backbone_and_unknown_settings():
+    ep = tdcr3_episodes(1, seed=0)
+    bare = ContinuumRobot(ep.robot.path, spec=ep.robot.spec.model_copy(update={"backbone": None}))
+    with pytest.raises(KmfbenchError, match="no backbone") as info:
+        worlds.build(dataclasses.replace(ep, robot=bare, world="physics"))
     assert info.value.field == "world"
     with pytest.raises(KmfbenchError, match="unknown setting 'kpp' of world physics.*did you mean 'kp'") as info:
         worlds.build(panda_episodes(1, kpp=100.0))

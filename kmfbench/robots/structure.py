@@ -29,7 +29,7 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from kmfbench import inputs
 from kmfbench.errors import KmfbenchError
@@ -337,6 +337,42 @@ class Segment(BaseModel):
     max_pull: float = Field(gt=0, strict=True)
 
 
+class Backbone(BaseModel):
+    """The backbone as an elastic rod (the physics world's loaded plant,
+    :mod:`kmfbench.robots.rod`): its bending stiffness ``bending_stiffness`` (E I, N m^2), or
+    ``youngs_modulus`` (Pa) and ``backbone_radius`` (m) of a solid round rod (E pi r^4 / 4);
+    ``torsional_stiffness`` (G J, N m^2; default E I / 1.3, a round rod of Poisson's ratio
+    0.3); ``linear_density`` (kg/m: the rod, its spacer disks and tendons)."""
+
+    model_config = _STRICT
+    bending_stiffness: float | None = Field(None, gt=0, le=1e6, strict=True)
+    youngs_modulus: float | None = Field(None, gt=0, le=1e13, strict=True)
+    backbone_radius: float | None = Field(None, gt=0, le=1, strict=True)
+    torsional_stiffness: float | None = Field(None, gt=0, le=1e6, strict=True)
+    linear_density: float = Field(gt=0, le=1e4, strict=True)
+
+    @model_validator(mode="after")
+    def _one_stiffness(self):
+        material = (self.youngs_modulus, self.backbone_radius)
+        if self.bending_stiffness is not None and any(x is not None for x in material):
+            raise ValueError("give bending_stiffness or youngs_modulus and backbone_radius, not both")
+        if self.bending_stiffness is None and any(x is None for x in material):
+            raise ValueError("the backbone needs bending_stiffness, or youngs_modulus and backbone_radius")
+        return self
+
+    @property
+    def EI(self) -> float:
+        """Bending stiffness, N m^2."""
+        if self.bending_stiffness is not None:
+            return self.bending_stiffness
+        return self.youngs_modulus * math.pi * self.backbone_radius ** 4 / 4.0
+
+    @property
+    def GJ(self) -> float:
+        """Torsional stiffness, N m^2."""
+        return self.torsional_stiffness if self.torsional_stiffness is not None else self.EI / 1.3
+
+
 class ContinuumFile(BaseModel):
     """A ``NAME.tdcr.yaml`` file."""
 
@@ -344,6 +380,7 @@ class ContinuumFile(BaseModel):
     name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
     source: str | None = None
     segments: list[Segment] = Field(min_length=1)
+    backbone: Backbone | None = None
 
 
 def is_continuum_file(path: str | Path) -> bool:

@@ -37,6 +37,16 @@ def enabled_joints(task: Task, robot: Robot) -> list[int]:
 URDF_RANGE, CONTINUUM_RANGE = (-1.0, 1.0), (-0.7, 0.7)
 
 
+def _reachable(cell: Cell, plant, q: Tensor, points: list[str]) -> Tensor:
+    """The poses of ``points`` that the plant reaches at the actuator values ``q``: its
+    forward kinematics, or where a continuum robot's loaded rod settles in the physics world."""
+    if cell.world == "physics" and getattr(plant, "continuum", False):
+        from kmfbench.worlds.physics import settled_poses
+
+        return settled_poses(plant, q, points, cell.world_settings)
+    return plant.fk(q, points)
+
+
 def target_range(robot, enabled: list[int], low: float | None, high: float | None) -> tuple[Tensor, Tensor]:
     """The (m,) bounds random targets are drawn in (see :class:`~kmfbench.studies.schema.RandomTargets`)."""
     lo_l, hi_l = robot.lower[enabled], robot.upper[enabled]
@@ -75,11 +85,12 @@ def episodes(cell: Cell, lo: int = 0, hi: int | None = None) -> tuple[Episodes, 
                        device="cpu")[lo:hi].to(robot.lower.device)  # all drawn, then cut
         q_t = start.expand(B, -1).clone()
         q_t[:, enabled] = low + (high - low) * u
-        targets = plant_after.fk(q_t, points)
+        targets = _reachable(cell, plant_after, q_t, points)
     else:
         ep_seeds = [seeding.derive(cell.seed, task.name, s) for s in ids]
         if t.config is not None:
-            targets = plant_after.fk(torch.tensor([t.config], dtype=robot.dtype), points).expand(B, -1, -1)
+            targets = _reachable(cell, plant_after, torch.tensor([t.config], dtype=robot.dtype),
+                                 points).expand(B, -1, -1)
         else:
             poses = []
             for link in points:

@@ -1,4 +1,5 @@
-"""The ``physics`` world: a URDF arm in MuJoCo under gravity, on soft position servos.
+"""The ``physics`` world: a URDF arm in MuJoCo under gravity, on soft position servos; a
+continuum robot as an elastic rod that sags (:mod:`kmfbench.worlds.rod_sim`).
 
 A command moves the servos' setpoints by its increments (clamped at the joint limits:
 what the controller is told); the arm then settles (:class:`~kmfbench.worlds.mujoco_sim.ArmSim`:
@@ -11,9 +12,13 @@ the arm in MuJoCo after that many steps: it settles at once, at the same setpoin
 new geometry, and the camera sees the changed arm. An episode whose simulation diverges
 ends, failed (``end: diverged`` in results.csv).
 
-The references are handed the robot's kinematic model (no gravity, no payload, no servo):
-a model-based user's nominal model (``model_kind: nominal``), at the joints the encoders
-read.
+A continuum robot's tendons are its commands (stiff, no servo); its backbone settles under
+its weight and payload (``gravity``, ``payload``, ``pickup``; the MuJoCo settings do not
+apply to it) and the camera sees the settled ends of its segments.
+
+The references are handed the robot's kinematic model (no gravity, no payload, no servo;
+a continuum robot's constant-curvature closed form): a model-based user's nominal model
+(``model_kind: nominal``), at the joints the encoders (or the tendons) read.
 """
 
 from __future__ import annotations
@@ -29,6 +34,7 @@ from kmfbench.worlds.base import World
 from kmfbench.worlds.kinematic import RobotModel
 from kmfbench.worlds.mujoco_sim import ArmSim
 from kmfbench.worlds.physics_settings import PhysicsSettings, Pickup, Settings, check
+from kmfbench.worlds.rod_sim import RodSim
 
 __all__ = ["PhysicsWorld", "Pickup", "Settings"]
 
@@ -56,11 +62,20 @@ class PhysicsWorld(World):
         self.setpoints = ep.robot.clamp(q0) if ep.limits else q0
         base = settings.model_dump(exclude={"pickup"})
         self.plant = ep.change.robot if ep.change is not None and ep.change.step == 0 else ep.robot  # the arm now
-        self.sim = ArmSim(self.plant, joint_names=ep.robot.joint_names, settings=PhysicsSettings(**base))
+        if getattr(self.plant, "continuum", False):
+            self.sim = RodSim(self.plant, PhysicsSettings(**base))
+        else:
+            self.sim = ArmSim(self.plant, joint_names=ep.robot.joint_names, settings=PhysicsSettings(**base))
         self.q = self._tensor(self.sim.reset(self.setpoints.detach().cpu().numpy()))
         self._diverged = torch.zeros(len(ep.seeds), dtype=torch.bool)
         self.t = 0
-        self.true = self.plant.fk(self.q, self.points)
+        self.true = self._seen()
+
+    def _seen(self) -> Tensor:
+        """The poses of the control points where the robot came to rest."""
+        if isinstance(self.sim, RodSim):
+            return self.sim.fk(self.points).to(device=self.device)
+        return self.plant.fk(self.q, self.points)
 
     def _tensor(self, a: np.ndarray) -> Tensor:
         return torch.as_tensor(a, dtype=self.dtype, device=self.device)
@@ -104,7 +119,7 @@ class PhysicsWorld(World):
         pick = self.settings.pickup
         if pick is not None and self.t == pick.step:  # effective from the next command on
             self.sim.set_payload(np.full(len(self.ep.seeds), self.settings.payload + pick.payload))
-        self.true = self.plant.fk(self.q, self.points)
+        self.true = self._seen()
         return told
 
     def diverged(self) -> Tensor:
@@ -118,3 +133,15 @@ class PhysicsWorld(World):
 
     def structure(self) -> Tensor:
         return torch.tensor([[self.robot.joints_moving(p)[j] for j in self.ep.enabled] for p in self.points])
+
+
+def settled_poses(robot, q: Tensor, points: list[str], settings: dict) -> Tensor:
+    """Where a continuum robot's rod settles at the tendons ``q`` (B, M) under the physics
+    world's ``settings`` (its initial payload): the poses of ``points`` (B, n, 8), the targets
+    that its plant reaches."""
+    base = Settings(**settings).model_dump(exclude={"pickup"})
+    sim = RodSim(robot, PhysicsSettings(**base))
+    sim.reset(q.detach().cpu().numpy())
+    if sim.diverged.any():
+        raise KmfbenchError(f"a target's rod did not settle ({sim.why[int(sim.diverged.argmax())]})", field="world")
+    return sim.fk(points).to(device=q.device, dtype=q.dtype)

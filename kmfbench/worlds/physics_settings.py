@@ -67,6 +67,8 @@ class PhysicsSettings(BaseModel):
     max_settle_time: float = Field(2.0, gt=0, description="simulated time a command may take at most, s")
     check_every: int = Field(10, ge=1, description="substeps between two checks of the speeds")
     max_speed: float = Field(1e3, gt=0, description="a joint faster than this counts as diverged, rad/s")
+    rod_elements: int = Field(10, ge=1, le=100, description="continuum robots: pieces of constant curvature "
+                                                            "per segment of the elastic backbone")
     urdf_dynamics: bool = Field(False, description="use a joint's URDF <dynamics damping friction> "
                                                    "instead of damping and frictionloss where it has them")
 
@@ -98,6 +100,7 @@ class Settings(PhysicsSettings):
 def check(robot, task) -> tuple[str, str] | None:
     """A reason the physics world cannot run ``task`` on ``robot`` (:meth:`World.check`; ``task``: a
     study's task, or the episodes)."""
-    if getattr(robot, "continuum", False):
-        return "robot", "the physics world takes URDF robots (not continuum robots)"
+    if getattr(robot, "continuum", False) and robot.spec.backbone is None:
+        return "robot", (f"{robot.name}'s file {robot.path} has no backbone: (bending_stiffness, or youngs_modulus "
+                         "and backbone_radius, and linear_density), which the physics world's elastic rod needs")
     return None
