@@ -56,6 +56,9 @@ class Episodes:
     model_kind: str = "nominal"  #: what the references are handed: the nominal model, or the plant's (true)
     #: the nominal model's error sizes (:class:`kmfbench.robots.nominal.ModelErrors`; none: exact)
     model_errors: dict[str, float] | None = None
+    #: the references' servos compensate gravity with the nominal masses (the physics world;
+    #: :func:`kmfbench.worlds.build` keeps it for the references' worlds only)
+    model_gravity: bool = False
     world: str = "kinematic"  #: the world's name (:mod:`kmfbench.worlds`)
     world_settings: dict = dataclasses.field(default_factory=dict)  #: its settings
     gain_error: float = 0.0  #: the nuisances (:mod:`kmfbench.worlds.nuisances`)

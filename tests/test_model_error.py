@@ -192,6 +192,10 @@ def test_model_free_rows_are_the_same_at_every_level_and_the_references_are_not(
     ({"model": {"flipped": -1}}, "model.flipped", "greater than or equal to 0"),
     ({"model": {"link_length": 0.1}, "robots": ["tdcr3"]}, "model.link_length", "continuum robot"),
     ({"model": True, "world": "physics"}, "model.kind", "no true kinematic model"),
+    ({"model": {"gravity": True}}, "model.gravity", "kinematic world has no gravity"),
+    ({"model": {"mass": 0.1}, "world": "physics"}, "model.mass", "give gravity: true"),
+    ({"model": {"mass": 1.5, "gravity": True}, "world": "physics"}, "model.mass", "less than or equal to 1"),
+    ({"model": {"gravity": True}, "world": "physics", "robots": ["tdcr3"]}, "model.gravity", "continuum robot"),
 ])
 def test_bad_model_settings_are_refused_naming_the_field(tmp_path, change, field, words):
     study = tmp_path / "s.yaml"
@@ -282,3 +286,52 @@ def test_a_model_wired_otherwise_flips_and_swaps_the_actuators_it_says():
                           enabled=enabled, model_errors={"flipped": 1, "base_deg": 10.0})
     model = handed(ep)
     assert isinstance(model, Rewired) and isinstance(model.inner, NominalRobot)
+
+
+def test_gravity_compensation_with_the_true_masses_holds_the_arm_at_its_setpoints():
+    from kmfbench.worlds.mujoco_sim import ArmSim
+
+    robot = registry.load("panda")
+    q0 = np.array([[0.0, 0.3, 0.0, -1.8, 0.0, 1.8, 0.5]])
+    sag = np.abs(ArmSim(robot, settings={"kp": 200}).reset(q0) - q0).max()
+    sim = ArmSim(robot, settings={"kp": 200})
+    n = len(sim.compensated_bodies)
+    assert n == 7  # link_1 .. link_7 (the hand folded into link_7; the payload not known)
+    sim.compensate(np.ones((1, n)))
+    held = np.abs(sim.reset(q0) - q0).max()
+    heavy = ArmSim(robot, settings={"kp": 200})
+    heavy.compensate(np.full((1, n), 1.2))
+    over = heavy.reset(q0) - q0
+    assert sag > 0.1 and held < 1e-9  # rad: the servo at kp 200 sags; compensated, the arm holds
+    assert 0.01 < np.abs(over).max() < sag  # 20 % heavier masses: it overcompensates, by less
+
+
+def test_with_gravity_true_the_references_are_compensated_and_the_model_free_rows_are_not_moved(tmp_path):
+    from kmfbench.worlds.physics import PhysicsWorld
+
+    data = {**STUDY, "world": {"name": "physics", "kp": 200}, "budget": 40,
+            "controllers": [{"name": "broyden"}, {"name": "oracle-servo"}],
+            "tasks": [{"name": "reach", "targets": {"random": {"count": 2}}}],
+            "sweep": {"error": {"values": {"none": {}, "compensated": {"model.gravity": True},
+                                           "mass 0.3": {"model.gravity": True, "model.mass": 0.3}}}}}
+    study = tmp_path / "s.yaml"
+    study.write_text(yaml.safe_dump(data))
+    code, _, err = cli("run", study, "--out", tmp_path / "out")
+    assert code == 0, err
+    r = pd.read_csv(tmp_path / "out" / "results.csv")
+    cols = ["seed", "success", "steps", "final_dist", "end"]
+
+    def rows(ctrl, level):
+        return r[(r["controller"] == ctrl) & (r["error"] == level)][cols].reset_index(drop=True)
+
+    for level in ("compensated", "mass 0.3"):
+        pd.testing.assert_frame_equal(rows("broyden", "none"), rows("broyden", level))
+    assert not rows("oracle-servo", "none")["final_dist"].equals(rows("oracle-servo", "compensated")["final_dist"])
+    # the mass errors: one ray per episode, the same directions at every level
+    ep = episode.Episodes(robot=registry.load("panda"), points=["panda_link8"], q0=torch.zeros(2, 7),
+                          targets=torch.zeros(2, 1, 8), seeds=[3, 4], model_errors={"mass": 0.1})
+    f1 = PhysicsWorld.mass_factors(ep, 7)
+    ep.model_errors = {"mass": 0.2}
+    f2 = PhysicsWorld.mass_factors(ep, 7)
+    assert np.allclose(f2 - 1.0, 2.0 * (f1 - 1.0)) and not np.allclose(f1, 1.0)
+    assert not np.allclose(f1[0], f1[1])

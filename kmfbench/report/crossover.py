@@ -22,9 +22,9 @@ from kmfbench.report.loading import Run
 from kmfbench.report.statistics import percent, success_text, wilson
 
 FREE = "kmf"  #: the model-free controller the references are measured against (else the study's first)
-#: the physics world's gap that its references do not model, swept as an error: the setting, its
+#: the physics world's gaps that its references do not model, swept as errors: the setting, its
 #: value without the gap, and whether the gap grows as the value falls (softer servos)
-WORLD_GAPS = {"world.kp": (2000.0, True), "world.payload": (0.0, False)}
+WORLD_GAPS = {"world.kp": (2000.0, True), "world.payload": (0.0, False), "world.frictionloss": (0.0, False)}
 
 
 def _kind(path: str) -> str:

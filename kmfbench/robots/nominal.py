@@ -65,13 +65,15 @@ class ModelErrors:
     tendon_offset: float = 0.0
     flipped: int = 0
     swapped: int = 0
+    mass: float = 0.0  #: of the masses a compensation of gravity uses (the physics world's, not the kinematics')
 
     def any(self) -> bool:
-        return any(getattr(self, f.name) != 0 for f in fields(self))
+        """Whether the kinematic model is wrong (its geometry or its wiring)."""
+        return any(getattr(self, f.name) != 0 for f in fields(self) if f.name != "mass")
 
     def geometry(self) -> bool:
         """Whether the model's kinematics is wrong (not only its actuators' wiring)."""
-        return any(getattr(self, f.name) != 0 for f in fields(self) if f.name not in ("flipped", "swapped"))
+        return any(getattr(self, f.name) != 0 for f in fields(self) if f.name not in ("flipped", "swapped", "mass"))
 
 
 def _per_row(t: Tensor, n: int, B: int) -> Tensor:

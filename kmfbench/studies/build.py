@@ -105,5 +105,6 @@ def episodes(cell: Cell, lo: int = 0, hi: int | None = None) -> tuple[Episodes, 
                   noise_mm=cell.noise_mm, noise_deg=cell.noise_deg, limits=limits, change=change,
                   world=cell.world, world_settings=cell.world_settings, gain_error=cell.gain_error,
                   actuation_noise=cell.actuation_noise, backlash=cell.backlash, camera=cell.camera,
-                  actuators=cell.actuators, model_kind=cell.model.kind, model_errors=cell.model.errors())
+                  actuators=cell.actuators, model_kind=cell.model.kind, model_errors=cell.model.errors(),
+                  model_gravity=cell.model.gravity)
     return ep, ids

@@ -328,11 +328,20 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Structure],
         raise KmfbenchError("the physics world has no true kinematic model to hand over (its arm sags under "
                             "gravity on soft servos): its references get the nominal one", source=source,
                             field="model.kind")
+    if model.gravity and variant.world.name != "physics":
+        raise KmfbenchError(f"the {variant.world.name} world has no gravity for the references to compensate "
+                            "(world: physics)", source=source, field="model.gravity")
+    if model.mass and not model.gravity:
+        raise KmfbenchError("a mass error is an error of the masses the references compensate gravity with: "
+                            "give gravity: true", source=source, field="model.mass")
     for ri, robot_name in enumerate(variant.robots):
         if robot_name not in robots:
             robots[robot_name] = _robot(robot_name, source, f"robots[{ri}]")
         robot = robots[robot_name]
-        theirs = schema.CONTINUUM_ERRORS if robot.continuum else schema.RIGID_ERRORS
+        if robot.continuum and model.gravity:
+            raise KmfbenchError(f"{robot.name} is a continuum robot: its tendons have no servos to compensate "
+                                "gravity with", source=source, field="model.gravity")
+        theirs = schema.CONTINUUM_ERRORS if robot.continuum else (*schema.RIGID_ERRORS, *schema.MASS_ERRORS)
         wrong = [k for k, v in model.errors().items() if v and k not in (*theirs, *schema.BASE_ERRORS)]
         if wrong:
             kind = "a continuum robot" if robot.continuum else "a rigid chain"

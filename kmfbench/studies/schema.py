@@ -198,6 +198,7 @@ class WorldSpec(BaseModel):
 RIGID_ERRORS = ("link_length", "joint_offset", "axis")
 CONTINUUM_ERRORS = ("segment_length", "tendon_radius", "tendon_offset")
 BASE_ERRORS = ("base_mm", "base_deg", "flipped", "swapped")  #: and the actuators' wiring: of either
+MASS_ERRORS = ("mass",)  #: a rigid chain's, in the physics world with gravity: true
 
 
 class ModelSpec(Strict):
@@ -228,6 +229,10 @@ class ModelSpec(Strict):
                                                         "(drawn among the enabled ones; at most all of them)")
     swapped: int = Field(0, ge=0, le=1000, description="pairs of actuators the model has exchanged (at most half "
                                                         "of the enabled ones)")
+    gravity: bool = Field(False, description="physics world: the references' servos compensate gravity with the "
+                                             "arm's nominal masses (not its payload)")
+    mass: float = Field(0.0, ge=0, le=1.0, description="with gravity: relative standard deviation of each moving "
+                                                       "body's nominal mass")
 
     @model_validator(mode="before")
     @classmethod
@@ -246,7 +251,7 @@ class ModelSpec(Strict):
 
     def errors(self) -> dict[str, float]:
         """The error sizes by name."""
-        return {k: getattr(self, k) for k in (*RIGID_ERRORS, *BASE_ERRORS, *CONTINUUM_ERRORS)}
+        return {k: getattr(self, k) for k in (*RIGID_ERRORS, *BASE_ERRORS, *CONTINUUM_ERRORS, *MASS_ERRORS)}
 
     def any_error(self) -> bool:
         return any(v != 0 for v in self.errors().values())

@@ -106,11 +106,15 @@ def settings_for(name: str, settings: dict[str, Any], field: str | None = None) 
 def build(ep: Episodes, calibrated: bool = False) -> World:
     """The world of the episodes ``ep``, with their nuisances (``calibrated``: the camera's
     frame and the actuators' order known, as the model-based references have them)."""
+    import dataclasses
+
     import torch
 
     from kmfbench.worlds.nuisances import NuisancedWorld, Nuisances
 
     cls = lookup(ep.world)
+    if ep.model_gravity and not calibrated:  # only the references' servos compensate gravity
+        ep = dataclasses.replace(ep, model_gravity=False)
     world = cls(ep, settings_for(ep.world, ep.world_settings))
     nz = Nuisances(gain_error=ep.gain_error, actuation_noise=ep.actuation_noise, backlash=ep.backlash,
                    noise_mm=ep.noise_mm, noise_deg=ep.noise_deg, camera=ep.camera, actuators=ep.actuators)

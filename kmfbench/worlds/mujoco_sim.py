@@ -394,6 +394,39 @@ class ArmSim:
         self.settled = np.zeros(0, bool)
         self.last_steps = np.zeros(0, np.int64)
         self.total_steps = np.zeros(0, np.int64)
+        self._comp: np.ndarray | None = None
+
+    def compensate(self, factors) -> None:
+        """Gravity compensation from now on (``None``: none): each episode's servos add, while
+        they settle a command, the torques that hold the arm against gravity at its setpoints
+        with each moving body's mass times ``factors`` (B, len(:attr:`compensated_bodies`))
+        (1: the true masses; the payload is not known to it)."""
+        self._comp = None if factors is None else np.asarray(factors, dtype=float)
+
+    @property
+    def compensated_bodies(self) -> list[str]:
+        """The moving bodies with mass (not the payload), in the model's order."""
+        if self._comp_names is None:
+            m = self._model_for(0.0)
+            self._comp_names = [m.body(i).name for i in range(1, m.nbody)
+                                if m.body_mass[i] > 0 and m.body(i).name != PAYLOAD_BODY]
+        return self._comp_names
+
+    def gravity_torques(self, setpoint: np.ndarray, factors: np.ndarray) -> np.ndarray:
+        """(nv,) the joint torques that hold the arm at ``setpoint`` (M,) against gravity with
+        the bodies' masses scaled by ``factors``: ``-sum_b factor_b m_b J_b^T g`` (``J_b`` the
+        Jacobian of body b's centre of mass)."""
+        m = self._model_for(0.0)
+        d = mujoco.MjData(m)
+        self._full_qpos(d, setpoint)
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        tau, jacp = np.zeros(m.nv), np.zeros((3, m.nv))
+        for k, name in enumerate(self.compensated_bodies):
+            bid = m.body(name).id
+            mujoco.mj_jacBodyCom(m, d, jacp, None, bid)
+            tau -= factors[k] * m.body_mass[bid] * (jacp.T @ m.opt.gravity)
+        return tau
 
     # ------------------------------------------------------------ models
 
@@ -406,6 +439,7 @@ class ArmSim:
         self.min_mass_links: list[str] = list(spec.min_mass_links)
         self.body_masses: dict[str, float] = {n: float(v[0]) for n, v in spec.inertials.items()}
         self._models: OrderedDict[float, mujoco.MjModel] = OrderedDict()
+        self._comp_names: list[str] | None = None
 
     def set_robot(self, robot: Robot) -> None:
         """The arm's geometry from now on: ``robot``, a copy of this one with other joint
@@ -529,7 +563,13 @@ class ArmSim:
         self.last_steps[:] = 0
         models = {b: self._model_for(self.payload[b]) for b in todo}
 
+        if self._comp is not None and self._comp.shape != (self.batch, len(self.compensated_bodies)):
+            raise KmfbenchError(f"expected compensation factors of shape {(self.batch, len(self.compensated_bodies))}, "
+                                f"got {self._comp.shape}", field="factors")
+
         def one(b: int) -> tuple[int, int, bool, str | None]:
+            if self._comp is not None:
+                self._data[b].qfrc_applied[:] = self.gravity_torques(sp[b], self._comp[b])
             steps, settled, why = self._settle(models[b], self._data[b], sp[b])
             return b, steps, settled, why
 

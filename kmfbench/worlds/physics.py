@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import torch
 
+from kmfbench import seeding
 from kmfbench.errors import KmfbenchError
 from kmfbench.robots import nominal
 from kmfbench.worlds.base import World
@@ -66,10 +67,22 @@ class PhysicsWorld(World):
             self.sim = RodSim(self.plant, PhysicsSettings(**base))
         else:
             self.sim = ArmSim(self.plant, joint_names=ep.robot.joint_names, settings=PhysicsSettings(**base))
+            if ep.model_gravity:
+                self.sim.compensate(self.mass_factors(ep, len(self.sim.compensated_bodies)))
         self.q = self._tensor(self.sim.reset(self.setpoints.detach().cpu().numpy()))
         self._diverged = torch.zeros(len(ep.seeds), dtype=torch.bool)
         self.t = 0
         self.true = self._seen()
+
+    @staticmethod
+    def mass_factors(ep: Episodes, n_bodies: int) -> np.ndarray:
+        """(B, n_bodies) the nominal masses of a compensation of gravity over the true ones:
+        ``max(0, 1 + mass * z)``, ``z`` standard normals from each episode's sealed stream (the
+        same at every level of ``mass``)."""
+        size = float((ep.model_errors or {}).get("mass", 0.0))
+        z = np.stack([torch.randn(n_bodies, generator=seeding.generator(s, "model-error", "mass"),
+                                  dtype=torch.float64).numpy() for s in ep.seeds])
+        return np.maximum(0.0, 1.0 + size * z)
 
     def _seen(self) -> Tensor:
         """The poses of the control points where the robot came to rest."""

@@ -384,6 +384,8 @@ model:
   tendon_offset: 0.0
   flipped: 0
   swapped: 0
+  gravity: false
+  mass: 0.0
 camera: world
 actuators: listed
 limits: auto
