@@ -192,6 +192,30 @@ def run(
         raise typer.Exit(1)
 
 
+@app.command("tune")
+def tune(
+    study: Annotated[Path, typer.Argument(help="study file (YAML) with a split")],
+    trials: Annotated[int, typer.Option(min=1, help="trials per controller (the same for every one)")] = 40,
+    seed: Annotated[int, typer.Option(help="the TPE sampler's seed")] = 0,
+    out: Annotated[Path | None, typer.Option(help="output folder (default: reports/<study name>-tuned)")] = None,
+    storage: Annotated[str | None, typer.Option(help="Optuna storage URL (default: SQLite tune.db in the output "
+                                                     "folder); a tune stopped resumes from it")] = None,
+) -> None:
+    """Tune every model-free controller of a study with the same budget on its tuning split
+    (Optuna TPE, seeded); writes tuned.yaml (docs/tuning.md)."""
+    from kmfbench.studies import plan as planning
+    from kmfbench.studies.tuning import tune as run_tune
+
+    name = planning.load(planning.study_path(study))[0].name
+    out = out or Path("reports") / f"{name}-tuned"
+    data = run_tune(study, out, trials=trials, seed=seed, storage=storage,
+                    echo=lambda line: typer.echo(line, err=True))
+    for label, entry in data["controllers"].items():
+        typer.echo(f"{label}: objective {entry['objective']:.2f} after {entry['trials']} trials "
+                   f"(at the preset's values {entry['objective_at_preset']})")
+    typer.echo(f"{'interrupted: ' if data['interrupted'] else ''}wrote {out / 'tuned.yaml'}")
+
+
 @app.command("report")
 def report_cmd(out: Annotated[Path, typer.Argument(help="output folder of `kmfbench run`")]) -> None:
     """Rebuild report.md and its figures from the files of a run."""

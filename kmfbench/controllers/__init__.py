@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import pydantic
 
 from kmfbench.controllers import params as _p
-from kmfbench.controllers.kmf_params import KMF_PRESET, KMFParams
+from kmfbench.controllers.kmf_params import KMF_PRESET, PAPER_SPACE, KMFParams
 from kmfbench.controllers.params import Params
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean, field_path, first_error
@@ -45,13 +45,15 @@ class Preset(NamedTuple):
     params: type[Params]
     values: dict[str, Any]
     needs_model: bool = False  #: as its class declares it (known without importing the class)
+    #: what ``kmfbench tune`` searches (None: its ``Params.search_space``): dotted path -> (low, high, log)
+    space: dict[str, tuple[float, float, bool]] | None = None
 
 
 #: name -> preset; docs/controllers.md says what each is and why
 PRESETS: dict[str, Preset] = {
     # the paper as printed: k = 4, one fit per point, averaged (eqs. 26 to 28); the values
     # the paper leaves open are the class defaults, chosen by measurement
-    "kmf-paper": Preset("kmfbench.controllers.kmf:KMF", KMFParams, {}),
+    "kmf-paper": Preset("kmfbench.controllers.kmf:KMF", KMFParams, {}, space=PAPER_SPACE),
     # the paper's method at its best: servo steps of DQdist 0.2, discovery moves where the
     # local model needs every actuator's direction (m <= 6 n), else min(m, 6 n) orthogonal
     # exploration steps; a local model of the latest min(m, 6 n) + 3 observations, one fit for all points (DQreg on the
@@ -172,6 +174,17 @@ def spec(name: str, field: str | None = None) -> tuple[type[Params], dict[str, A
         return preset.params, preset.values, None
     cls, values = lookup(name, field)
     return cls.Params, values, cls.check
+
+
+def search_space(name: str, field: str | None = None) -> dict[str, tuple[float, float, bool]]:
+    """What ``kmfbench tune`` searches for the controller ``name``: dotted parameter path ->
+    (low, high, log scale); the preset's own, else its ``Params.search_space`` (empty: nothing
+    to tune)."""
+    name = _canonical(name)
+    if name in PRESETS and PRESETS[name].space is not None:
+        return dict(PRESETS[name].space)
+    params, _, _ = spec(name, field)
+    return dict(getattr(params, "search_space", {}) or {})
 
 
 def needs_model(name: str, field: str | None = None) -> bool:

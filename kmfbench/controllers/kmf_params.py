@@ -13,7 +13,7 @@ targets than the studies use); those of ``kmf`` by ``reports/kmf-ablation``.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import Field, field_validator, model_validator
 
@@ -193,6 +193,10 @@ class Escape(Params):
 class KMFParams(Servo):
     """Parameters of the KMF controller (the servo's ``step`` as the paper's, 0.1)."""
 
+    search_space: ClassVar[dict[str, tuple[float, float, bool]]] = {
+        "step": (0.05, 0.4, True), "explore.delta": (0.01, 0.2, True), "fit.proximal": (0.3, 30.0, True),
+        "damping.action": (1e-3, 0.1, True), "damping.posture": (2e-3, 0.2, True)}
+
     discovery: Literal["move", "given", "none", "auto"] = Field(
         "move", description="actuator discovery (eq. 17): move each actuator once; given: S from the simulator "
                             "(the results record it); none: no moves, every actuator taken to move every point; "
@@ -224,3 +228,7 @@ KMF_PRESET: dict[str, Any] = {
     "damping": {"action": 0.01, "scale": "rank", "posture": 0.02, "posture_taper": 0.15},
     "escape": {"distance": 0.8},
 }
+
+#: what ``kmfbench tune`` searches for ``kmf-paper``: the paper's method keeps its structure
+#: (no damping, no proximal term); its servo step and its moves' size are what it leaves open
+PAPER_SPACE: dict[str, tuple[float, float, bool]] = {"step": (0.05, 0.4, True), "explore.delta": (0.01, 0.2, True)}

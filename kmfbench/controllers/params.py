@@ -6,7 +6,7 @@ Each controller's module says what its parameters do; kmf's are in
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -21,10 +21,17 @@ POSITION_PATIENCE = Field(4, ge=1, description="positions first also ends after 
                                                "first (a stalled phase; null: only within reach)")
 
 
+#: a search space: dotted parameter path -> (low, high, log scale)
+Space = dict[str, tuple[float, float, bool]]
+
+
 class Params(BaseModel):
-    """Base of every controller's parameters: unknown keys are errors."""
+    """Base of every controller's parameters: unknown keys are errors. ``search_space``: what
+    ``kmfbench tune`` searches (none by default: a controller that declares nothing is tuned
+    over nothing)."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    search_space: ClassVar[Space] = {}
 
 
 class Servo(Params):
@@ -51,6 +58,8 @@ class LeastSquaresServo(Servo):
 
 
 class BroydenParams(LeastSquaresServo):
+    search_space: ClassVar[Space] = {"step": (0.05, 0.4, True), "damping": (0.01, 1.0, True),
+                                     "probe": (0.005, 0.1, True), "alpha": (0.2, 1.0, False)}
     probe: float = Field(0.02, gt=0, description="size of the initial move of each actuator (its units)")
     damping: float = Field(0.1, ge=0, description="damping of the least squares (m or rad); 0.1 reached more "
                                                   "random targets on kmf9 than 0.01")
@@ -75,6 +84,8 @@ class PlannerParams(Params):
 
 
 class ScrewsParams(Servo):
+    search_space: ClassVar[Space] = {"step": (0.05, 0.4, True), "delta": (0.01, 0.2, True),
+                                     "max_action": (0.05, 0.5, True)}
     delta: float = Field(0.05, gt=0, description="the move of each actuator (its units), as kmf's discovery")
     plan: bool = Field(True, description="inverse kinematics on the model and the straight line to its solution; "
                                          "false: damped least squares on the model's Jacobian at every step")

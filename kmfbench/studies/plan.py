@@ -212,6 +212,27 @@ def load(path: str | Path) -> tuple[Study, dict]:
     return inputs.parse(Study, raw, str(path)), raw
 
 
+def split_raw(study: Study, raw: dict, part: str, source: str) -> dict:
+    """The study file's data on one part of its split: its robots, seed and random-target
+    counts; the split checked (another seed for the test split, a robot it holds out)."""
+    split = study.split
+    if split.test.seed == split.tune.seed:
+        raise KmfbenchError(f"the test split's seed is the tuning split's ({split.test.seed}): the same targets "
+                            "and streams; give it another", source=source, field="split.test.seed")
+    if not set(split.test.robots) - set(split.tune.robots):
+        raise KmfbenchError("the test split holds out no robot: name at least one that the tuning split does not "
+                            "have", source=source, field="split.test.robots")
+    chosen = getattr(split, part)
+    data = copy.deepcopy(raw)
+    data["robots"], data["seed"] = list(chosen.robots), chosen.seed
+    if chosen.count is not None:
+        for task in data.get("tasks", []):
+            random = (task.get("targets") or {}).get("random") if isinstance(task, dict) else None
+            if isinstance(random, dict):
+                random["count"] = chosen.count
+    return data
+
+
 def resolve_device(spec: str, field: str = "device", source: str | None = None) -> str:
     """A study's ``device`` as a torch device on this machine: ``auto`` is CUDA where it is
     available, else the CPU; a CUDA device that is not there is an error."""
@@ -264,15 +285,19 @@ def _at_sweep(e: KmfbenchError, axes: list, combo: tuple, source: str, where: st
     return KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=e.field)
 
 
-def plan(path: str | Path, device: str | None = None, controllers: bool = True) -> Plan:
+def plan(path: str | Path, device: str | None = None, controllers: bool = True, part: str = "test") -> Plan:
     """Validate a study file (or a bundled study by name) and expand it into cells (raises
     :class:`KmfbenchError`). ``device`` replaces the study's device (``--device``).
     ``controllers=False`` leaves the controllers unresolved (their cells' class and
     parameters ``None``): enough to rebuild the episodes of a run whose controller or
-    parameters are not at hand here (the report's pose figure)."""
+    parameters are not at hand here (the report's pose figure). A study with a ``split`` is
+    planned on its ``part``: ``test`` (what ``kmfbench run`` runs) or ``tune``."""
     path = study_path(path)
     source = str(path)
     study, raw = load(path)
+    if study.split is not None:
+        raw = split_raw(study, raw, part, source)
+        study = inputs.parse(Study, raw, source)
     if device is not None:
         resolve_device(device, field="--device")
         raw = {**raw, "device": device}
@@ -388,10 +413,34 @@ def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checke
             if spec.sealed and controllers.needs_model(spec.name, field=f"controllers[{i}].name"):
                 raise KmfbenchError(f"controller '{spec.name}' needs the model (needs_model): it cannot run "
                                     "sealed; drop 'sealed: true'", field=f"controllers[{i}].sealed")
-            checked[key] = check, controllers.params_for(spec.name, spec.params, field=f"controllers[{i}].params")
+            overrides = spec.params
+            if spec.tuned is not None:
+                overrides = controllers.merged(tuned_params(spec, source, f"controllers[{i}].tuned"), spec.params)
+            checked[key] = check, controllers.params_for(spec.name, overrides, field=f"controllers[{i}].params")
         except KmfbenchError as e:
             raise e.at(source=source) from None
     return checked[key]
+
+
+def tuned_params(spec: ControllerSpec, source: str, field: str) -> dict[str, Any]:
+    """The parameters that a ``tuned.yaml`` (``spec.tuned``, relative to the study file) found
+    for the controller (by its label, else its name)."""
+    path = Path(spec.tuned)
+    if not path.is_absolute():
+        path = Path(source).parent / path
+    if not path.is_file():
+        raise KmfbenchError(f"no such file: {path}", source=source, field=field)
+    data = inputs.load_yaml(path)
+    found = (data.get("controllers") or {}) if isinstance(data, dict) else {}
+    for key in (spec.display, spec.name):
+        entry = found.get(key)
+        if isinstance(entry, dict) and isinstance(entry.get("params"), dict):
+            if entry.get("preset", spec.name) != spec.name:
+                raise KmfbenchError(f"{path} tuned '{key}' as the controller '{entry.get('preset')}', not "
+                                    f"'{spec.name}'", source=source, field=field)
+            return entry["params"]
+    raise KmfbenchError(f"{path} has no tuned parameters of '{spec.display}' (it has: "
+                        f"{', '.join(found) or 'none'})", source=source, field=field)
 
 
 def check_kinematics(plan: Plan) -> None:

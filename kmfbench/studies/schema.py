@@ -157,6 +157,9 @@ class ControllerSpec(Strict):
                                                          "slow controller in a large study; the report says so")
     sealed: bool = Field(False, description="run in a child process that cannot import the robot, world or "
                                             "kinematics modules (kmfbench.sealed; slower, for audits)")
+    tuned: str | None = Field(None, description="a tuned.yaml of `kmfbench tune` (relative to the study file): "
+                                                "the parameters it found for this controller (by label, else "
+                                                "name), under the study's own params")
 
     @property
     def display(self) -> str:
@@ -346,6 +349,23 @@ class ResolvedPoints(Strict):
     where: list[str] | None = Field(None, description="the sweep values with these links, where they vary")
 
 
+class SplitPart(Strict):
+    """The robots, seed and random targets of one split of a study."""
+
+    robots: list[str] = Field(min_length=1)
+    seed: int = Field(description="the study's seed for this split: its targets and every episode's streams")
+    count: int | None = Field(None, ge=1, description="random targets per task (default: the tasks' own count)")
+
+
+class Split(Strict):
+    """A tuning split and a test split: ``kmfbench tune`` tunes on ``tune``, ``kmfbench run``
+    runs ``test``; the test split has another seed and at least one robot the tuning split
+    does not have."""
+
+    tune: SplitPart
+    test: SplitPart
+
+
 class Study(Strict):
     """A study file."""
 
@@ -372,6 +392,8 @@ class Study(Strict):
     limits: Literal["auto", "on", "off"] = Field(
         "auto", description="clamp to joint limits: auto = where the robot has them")
     sweep: dict[str, SweepAxis] = Field(default_factory=dict)
+    split: Split | None = Field(None, description="a tuning and a test split (robots, seed, target count): "
+                                                  "run runs the test split, tune tunes on the other")
     reference: list[Reference] = Field(default_factory=list)
     device: str = Field("auto", pattern=DEVICE_PATTERN,
                         description="torch device: auto (CUDA where available, else the CPU), cpu, cuda, cuda:N")

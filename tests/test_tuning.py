@@ -1,0 +1,101 @@
+"""kmfbench tune: equal budgets on a tuning split, seeded, resumable; splits checked; tuned.yaml used."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+import yaml
+
+from kmfbench.studies import plan as planning
+
+from .clirun import cli
+
+STUDY = {
+    "name": "tiny-fair", "robots": ["kmf9"], "budget": 40, "sigma": 0.03,
+    "controllers": [{"name": "kmf"}, {"name": "broyden"}, {"name": "oracle-servo"}],
+    "tasks": [{"name": "reach", "targets": {"random": {"count": 10}}}],
+    "split": {"tune": {"robots": ["kmf9"], "seed": 1, "count": 3},
+              "test": {"robots": ["kmf9", "ur5"], "seed": 2, "count": 2}},
+}
+
+
+def write(tmp_path, **change):
+    data = {**STUDY, **change}
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_tune_is_seeded_equal_for_every_controller_and_its_parameters_are_what_a_study_runs(tmp_path):
+    study = write(tmp_path)
+    runs = []
+    for out in ("a", "b"):
+        code, stdout, err = cli("tune", study, "--trials", 3, "--out", tmp_path / out)
+        assert code == 0, err
+        runs.append(yaml.safe_load((tmp_path / out / "tuned.yaml").read_text()))
+    a, b = runs
+    assert a["controllers"] == b["controllers"]  # the same seed, the same trials and best parameters
+    assert set(a["controllers"]) == {"kmf", "broyden"}  # the reference, which has the model, is not tuned
+    for entry in a["controllers"].values():
+        assert entry["trials"] == 3 and entry["episodes_per_trial"] == 3  # the same budget for each
+        assert entry["objective"] <= entry["objective_at_preset"]  # trial 0 is the preset's own values
+    assert a["split"] == {"robots": ["kmf9"], "seed": 1, "count": 3}
+    # a study names the tuned parameters; its own params stay on top
+    tuned = dict(STUDY, controllers=[{"name": "kmf", "tuned": "a/tuned.yaml", "params": {"max_action": 0.1}},
+                                     {"name": "broyden", "tuned": "a/tuned.yaml"}])
+    path = tmp_path / "t.yaml"
+    path.write_text(yaml.safe_dump(tuned))
+    p = planning.plan(path)
+    kmf, broyden = p.params
+    assert kmf.step == a["controllers"]["kmf"]["params"]["step"] and kmf.max_action == 0.1
+    assert broyden.damping == a["controllers"]["broyden"]["params"]["damping"]
+    # a tune stopped resumes from its storage: asking for more trials adds only the missing ones
+    code, _, err = cli("tune", study, "--trials", 4, "--out", tmp_path / "a")
+    assert code == 0, err
+    more = yaml.safe_load((tmp_path / "a" / "tuned.yaml").read_text())
+    assert all(e["trials"] == 4 for e in more["controllers"].values())
+    assert err.count("trial 4/4") == 2 and "trial 1/4" not in err
+
+
+def test_run_runs_the_test_split_on_its_own_robots_and_seed(tmp_path):
+    study = write(tmp_path)
+    code, _, err = cli("run", study, "--out", tmp_path / "out")
+    assert code == 0, err
+    r = pd.read_csv(tmp_path / "out" / "results.csv")
+    assert set(r["robot"]) == {"kmf9", "ur5"} and len(r) == 2 * 3 * 2
+    tune = planning.plan(study, part="tune")
+    assert {c.robot for c in tune.cells} == {"kmf9"} and tune.study.seed == 1
+    assert {c.n_episodes for c in tune.cells} == {3}
+
+
+@pytest.mark.parametrize("change, field, words", [
+    ({"split": {"tune": {"robots": ["kmf9"], "seed": 1}, "test": {"robots": ["kmf9", "ur5"], "seed": 1}}},
+     "split.test.seed", "the tuning split's"),
+    ({"split": {"tune": {"robots": ["kmf9", "ur5"], "seed": 1}, "test": {"robots": ["ur5"], "seed": 2}}},
+     "split.test.robots", "holds out no robot"),
+    ({"split": {"tune": {"robots": ["kmf9"], "seed": 1}, "test": {"robots": ["ur5"], "sed": 2}}},
+     "split.test", "sed"),
+    ({"controllers": [{"name": "kmf", "tuned": "nowhere.yaml"}]}, "controllers[0].tuned", "no such file"),
+])
+def test_bad_splits_and_tuned_files_are_refused_naming_the_field(tmp_path, change, field, words):
+    study = write(tmp_path, **change)
+    for args in (("validate", study), ("tune", study, "--out", tmp_path / "out")):
+        code, _, err = cli(*args)
+        assert code == 2 and len(err.strip().splitlines()) == 1, err
+        assert f": {field}" in err and words in err, err
+    assert not (tmp_path / "out" / "tuned.yaml").exists()
+
+
+def test_tune_refuses_no_split_no_trials_and_unequal_episodes(tmp_path):
+    bare = {k: v for k, v in STUDY.items() if k != "split"}
+    path = tmp_path / "bare.yaml"
+    path.write_text(yaml.safe_dump(bare))
+    code, _, err = cli("tune", path, "--out", tmp_path / "o1")
+    assert code == 2 and ": split: " in err and "no split" in err
+    code, _, err = cli("tune", write(tmp_path), "--trials", 0, "--out", tmp_path / "o2")
+    assert code == 2 and "--trials" in err
+    fewer = write(tmp_path, controllers=[{"name": "kmf", "episodes": 1}, {"name": "broyden"}])
+    code, _, err = cli("tune", fewer, "--out", tmp_path / "o3")
+    assert code == 2 and "controllers[0].episodes" in err and "same budget" in err
+    for o in ("o1", "o2", "o3"):
+        assert not (tmp_path / o / "tuned.yaml").exists()
