@@ -59,10 +59,10 @@ notes: '**The answer on soft servos at sigma 0.01.** kmf reaches 97.5 to 100 % o
   targets.
 
 
-  **Not measured here**: a reference that compensates gravity with the nominal masses
+  **Measured elsewhere**: references that compensate gravity with the nominal masses
   (`model:
 
-  {gravity: true}`); friction swept.
+  {gravity: true}`), with mass errors and friction swept: `reports/model-error-gravity`.
 
 
   Regenerate: `kmfbench run model-error-physics` (28,800 episodes, about 25 minutes

@@ -29,8 +29,8 @@ notes: |
   the target, 27 and 17 % of them farther than they started. The hybrid's correction learns the
   sagging arm's response; its 18 failures at kp 100 stall a median 0.05 from far targets.
 
-  **Not measured here**: a reference that compensates gravity with the nominal masses (`model:
-  {gravity: true}`); friction swept.
+  **Measured elsewhere**: references that compensate gravity with the nominal masses (`model:
+  {gravity: true}`), with mass errors and friction swept: `reports/model-error-gravity`.
 
   Regenerate: `kmfbench run model-error-physics` (28,800 episodes, about 25 minutes on 2 cores).
 seed: 0
