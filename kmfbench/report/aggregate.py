@@ -1,0 +1,189 @@
+"""The aggregate statistics of a report, by rliable (Agarwal et al., "Deep reinforcement learning
+at the edge of the statistical precipice", NeurIPS 2021): per controller the interquartile mean
+(IQM) of the steps to success with a stratified bootstrap 95 % interval over the cells, the
+probability that one controller needs fewer steps than another with its interval, and the
+performance profile (the share of episodes solved within k steps, for every k).
+
+A *task* in rliable's sense is a cell of the study without its controller (its robot,
+arrangement, task and sweep values); its *runs* are the episodes (their seeds). Every
+controller's scores are a (runs x tasks) matrix on the tasks that every controller ran, each
+task cut to the episodes every controller has there (the first seeds: the same targets), so
+that the comparison is on shared targets. The score of an episode is its steps to success,
+a failure counted as the budget. The bootstrap resamples runs within each task, seeded (the
+same report every time).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from kmfbench.report.loading import Run
+
+REPS = 2000  #: bootstrap replications
+SEED = 0
+
+
+def stratified_bootstrap(arrays: tuple[np.ndarray, ...], func, reps: int = REPS, seed: int = SEED,
+                         size: float = 0.95, batched: bool = False, chunk: int = 100
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """The percentile interval of ``func(*arrays)`` under the stratified bootstrap of rliable's
+    ``StratifiedBootstrap``: the runs (rows) resampled with replacement within each task
+    (column), the same draw for every array (paired); seeded by ``seed``. ``batched``: ``func``
+    takes (chunk, runs, tasks) arrays and returns one statistic per replication."""
+    n, T = arrays[0].shape
+    rng = np.random.default_rng(seed)
+    cols = np.arange(T)
+    out = []
+    for start in range(0, reps, chunk):
+        idx = rng.integers(0, n, size=(min(chunk, reps - start), n, T))
+        drawn = [a[idx, cols] for a in arrays]
+        if batched:
+            out.append(np.asarray(func(*drawn)).reshape(len(idx), -1))
+        else:
+            out.append(np.stack([np.atleast_1d(func(*(d[r] for d in drawn))) for r in range(len(idx))]))
+    stats = np.concatenate(out)
+    alpha = 100 * (1 - size) / 2
+    return np.percentile(stats, alpha, axis=0), np.percentile(stats, 100 - alpha, axis=0)
+
+
+def iqm(x: np.ndarray) -> np.ndarray:
+    """rliable's ``aggregate_iqm`` (the 25 % trimmed mean of every score) of each (runs, tasks)
+    matrix of a batch (B, runs, tasks)."""
+    import scipy.stats
+
+    return scipy.stats.trim_mean(x.reshape(len(x), -1), proportiontocut=0.25, axis=1)
+
+
+def probability_of_improvement(x: np.ndarray, y: np.ndarray) -> float:
+    """rliable's ``metrics.probability_of_improvement`` (the Mann-Whitney U statistic of each task
+    over ``n * m``, averaged over the tasks: ties count half), computed for every task at once
+    by sorting (``tests/test_aggregate.py`` holds it equal to rliable's)."""
+    n, T = x.shape
+    m = y.shape[0]
+    span = float(max(np.abs(x).max(), np.abs(y).max())) * 4 + 4
+    off = np.arange(T) * span
+    ys = np.sort(y + off, axis=0).T.ravel()  # task by task, each task's values shifted apart
+    xs = (x + off).ravel()
+    base = np.tile(np.arange(T) * m, n)
+    less = np.searchsorted(ys, xs, "left") - base
+    equal = np.searchsorted(ys, xs, "right") - base - less
+    return float(((less + 0.5 * equal).reshape(n, T).sum(axis=0) / (n * m)).mean())
+
+
+def scores(run: Run) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], list[str]]:
+    """Per controller the (runs x tasks) matrices of the steps to success (failures at the
+    budget) and of the steps left when solved (``budget - steps``; -1 for a failure), and the
+    tasks' names."""
+    res = run.results
+    keys = [c for c in run.identity if c != "controller"]
+    budget = float(run.study.budget)
+    ok = res["success"].astype(bool)
+    res = res.assign(score=np.where(ok, res["steps"].astype(float), budget),
+                     left=np.where(ok, budget - res["steps"].astype(float), -1.0),
+                     ctrl=res["controller"].astype(str),
+                     task=res[keys].astype(str).agg(" | ".join, axis=1) if keys else "all")
+    ctrls = list(dict.fromkeys(res["ctrl"]))
+    shared: dict[str, list] = {}
+    for t, sub in res.groupby("task", sort=False):
+        per = [set(sub.loc[sub["ctrl"] == c, "seed"]) for c in ctrls]
+        if all(per):
+            shared[str(t)] = sorted(set.intersection(*per))
+    tasks = list(shared)
+    n = min((len(v) for v in shared.values()), default=0)
+    steps, left = {}, {}
+    for c in ctrls:
+        mine = res[res["ctrl"] == c].set_index(["task", "seed"])
+        idx = [(t, shared[t][i]) for i in range(n) for t in tasks]
+        steps[c] = mine.loc[idx, "score"].to_numpy(float).reshape(n, len(tasks))
+        left[c] = mine.loc[idx, "left"].to_numpy(float).reshape(n, len(tasks))
+    return steps, left, tasks
+
+
+def tables(run: Run) -> tuple[pd.DataFrame, pd.DataFrame, dict, int, int] | None:
+    """(IQM table, probability-of-improvement table, profiles, runs, tasks), or None where the
+    run has one controller or fewer than two shared targets a task."""
+    sc, left, tasks = scores(run)
+    if len(sc) < 2 or not tasks or next(iter(sc.values())).shape[0] < 2:
+        return None
+    from rliable import metrics  # its metrics need numpy and scipy only
+
+    rows = []
+    for c in sc:
+        lo, hi = stratified_bootstrap((sc[c],), iqm, batched=True)
+        rows.append({"controller": c, "IQM steps": f"{metrics.aggregate_iqm(sc[c]):.1f}",
+                     "[95% CI]": f"[{lo[0]:.1f}, {hi[0]:.1f}]", "median steps": f"{np.median(sc[c]):g}",
+                     "episodes": sc[c].size})
+    first = next(iter(sc))
+    prows = []
+    for c in sc:
+        if c == first:
+            continue
+        x, y = -sc[first], -sc[c]
+        lo, hi = stratified_bootstrap((x, y), probability_of_improvement)
+        prows.append({"controller": first, "over": c,
+                      "P(fewer steps)": f"{metrics.probability_of_improvement(x, y):.2f}",
+                      "[95% CI]": f"[{lo[0]:.2f}, {hi[0]:.2f}]"})
+    budget = run.study.budget
+    ks = np.arange(budget + 1)
+
+    def profile(x):  # (B, runs, tasks) -> (B, budget + 1): solved within k steps (steps left >= budget - k)
+        B = len(x)
+        solve = np.where(x >= 0, budget - x, budget + 1).astype(np.int64).reshape(B, -1)
+        counts = np.bincount((solve + (budget + 2) * np.arange(B)[:, None]).ravel(), minlength=B * (budget + 2))
+        return np.cumsum(counts.reshape(B, budget + 2)[:, :budget + 1], axis=1) / solve.shape[1]
+
+    prof = {c: profile(left[c][None])[0] for c in sc}
+    prof_ci = {c: stratified_bootstrap((left[c],), profile, batched=True) for c in sc}
+    n_runs = next(iter(sc.values())).shape[0]
+    return pd.DataFrame(rows), pd.DataFrame(prows), {"k": ks, "profile": prof, "ci": prof_ci}, n_runs, len(tasks)
+
+
+def section(run: Run, path: Path) -> list[str]:
+    """The report's lines (and the figure at ``path``)."""
+    found = tables(run)
+    if found is None:
+        return []
+    iqm, poi, profiles, n_runs, n_tasks = found
+    figure(profiles, path)
+    from kmfbench.report.tables import md
+
+    first = poi["controller"].iloc[0]
+    return [
+        "## Aggregate statistics", "",
+        f"By rliable (Agarwal et al., NeurIPS 2021), over the {n_tasks} {'cell' if n_tasks == 1 else 'cells'} that "
+        f"every controller ran (a cell without its controller), {n_runs} shared targets each (the first seeds where "
+        "a controller ran fewer): "
+        "the steps to success, a failure counted as the budget. **IQM**: the interquartile mean of those "
+        f"steps with a stratified bootstrap 95 % interval ({REPS} replications, runs resampled within each cell).",
+        "", md(iqm), "",
+        f"**Probability of improvement**: the chance that {first} needs fewer steps than the other controller "
+        "on a target of a cell drawn at random (ties count half; Mann-Whitney per cell, averaged over the "
+        f"cells), with its stratified bootstrap 95 % interval; above 0.5: {first} "
+        "is faster or succeeds more.", "", md(poi), "",
+        f"![performance profiles]({path.name})", "",
+        "Performance profiles: the share of the shared targets solved within k steps, per controller, with a "
+        f"bootstrap 95 % band. From `results.csv`. Regenerate: `kmfbench report {run.dir}`.", ""]
+
+
+def figure(profiles: dict, path: Path) -> None:
+    """The performance profiles, one line per controller with its 95 % band."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.0), layout="constrained")
+    for c, y in profiles["profile"].items():
+        lo, hi = profiles["ci"][c]
+        line, = ax.plot(profiles["k"], y, label=c)
+        ax.fill_between(profiles["k"], lo, hi, color=line.get_color(), alpha=0.2, linewidth=0)
+    ax.set_xlabel("steps k")
+    ax.set_ylabel("share of episodes solved within k steps")
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small", loc="lower right")
+    fig.savefig(path, dpi=100, metadata={"Software": None})
+    plt.close(fig)
