@@ -99,3 +99,16 @@ def test_tune_refuses_no_split_no_trials_and_unequal_episodes(tmp_path):
     assert code == 2 and "controllers[0].episodes" in err and "same budget" in err
     for o in ("o1", "o2", "o3"):
         assert not (tmp_path / o / "tuned.yaml").exists()
+
+
+def test_tune_leaves_the_rows_that_run_a_tune_alone(tmp_path):
+    """A controller that names a tuned.yaml (the rows that run a tune's result) is not tuned, and
+    its file is not read on the tuning split (it may not exist before the tune that writes it)."""
+    study = write(tmp_path, controllers=[{"name": "kmf", "label": "kmf-tuned", "tuned": "later/tuned.yaml"},
+                                         {"name": "broyden"}])
+    code, _, err = cli("tune", study, "--trials", 1, "--out", tmp_path / "later")
+    assert code == 0, err
+    data = yaml.safe_load((tmp_path / "later" / "tuned.yaml").read_text())
+    assert list(data["controllers"]) == ["broyden"]
+    code, _, err = cli("validate", study)  # now the file exists: kmf-tuned has no entry of its own
+    assert code == 2 and "controllers[0].tuned" in err and "no tuned parameters of 'kmf-tuned'" in err

@@ -327,26 +327,27 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True, 
                 raise _at_sweep(e, axes, combo, source, where) from None
         try:
             cells += _cells(variant, labels, robots, checked, source, start=len(cells), device=study.device,
-                            controllers=controllers)
+                            controllers=controllers, use_tuned=part != "tune")
         except KmfbenchError as e:
             if not axes:
                 raise
             raise _at_sweep(e, axes, combo, source, where) from None
-    params = [_check_controller(spec, ci, source, checked)[1] for ci, spec in enumerate(study.controllers)] \
+    params = [_check_controller(spec, ci, source, checked, part != "tune")[1]
+              for ci, spec in enumerate(study.controllers)] \
         if controllers else []
     return Plan(study=study, source=source, cells=cells, params=params)
 
 
 def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Structure],
            checked: Checked, source: str,
-           start: int, device: str, controllers: bool = True) -> list[Cell]:
+           start: int, device: str, controllers: bool = True, use_tuned: bool = True) -> list[Cell]:
     cells = []
     try:
         worlds.settings_for(variant.world.name, variant.world.settings, field="world")
         _, world_check = worlds.spec(variant.world.name, field="world")
     except KmfbenchError as e:
         raise e.at(source=source) from None
-    resolved = [_check_controller(spec, ci, source, checked) if controllers else (None, None)
+    resolved = [_check_controller(spec, ci, source, checked, use_tuned) if controllers else (None, None)
                 for ci, spec in enumerate(variant.controllers)]
     model = variant.model
     if model.kind == "true" and variant.world.name == "physics":
@@ -401,12 +402,12 @@ def _robot(name: str, source: str, field: str) -> Structure:
 Checked = dict[tuple[int, str], tuple["controllers.Check | None", Params]]  #: (index, spec) -> check, params
 
 
-def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checked
+def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checked, use_tuned: bool = True
                       ) -> tuple[controllers.Check | None, Params]:
     """The controller's ``check`` (None for a preset) and its validated parameters, looked up
     once per controller and parameters (``checked``: a sweep's variants share them); errors
     name the study's field (``controllers[i].name`` for a name that resolves to no controller)."""
-    key = (i, spec.model_dump_json())
+    key = (i, spec.model_dump_json(), use_tuned)
     if key not in checked:
         try:
             _, _, check = controllers.spec(spec.name, field=f"controllers[{i}].name")
@@ -414,7 +415,7 @@ def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checke
                 raise KmfbenchError(f"controller '{spec.name}' needs the model (needs_model): it cannot run "
                                     "sealed; drop 'sealed: true'", field=f"controllers[{i}].sealed")
             overrides = spec.params
-            if spec.tuned is not None:
+            if spec.tuned is not None and use_tuned:
                 overrides = controllers.merged(tuned_params(spec, source, f"controllers[{i}].tuned"), spec.params)
             checked[key] = check, controllers.params_for(spec.name, overrides, field=f"controllers[{i}].params")
         except KmfbenchError as e:

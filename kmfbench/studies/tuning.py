@@ -9,7 +9,8 @@ controller gets ``trials`` trials on the same episodes (a controller that runs f
 episodes, ``episodes:``, is refused); the first trial of each is its preset's own values, so
 that the best is never worse than the preset on the tuning split. Its search space is the
 controller's (:func:`kmfbench.controllers.search_space`); one with none is evaluated once at
-its own values and says so. The model-based references are not tuned (they have the model).
+its own values and says so. The model-based references are not tuned (they have the model),
+nor a controller that names a ``tuned:`` file already (the rows that run the result).
 
 The trials are kept in an Optuna storage (``--storage``; default SQLite in the output folder),
 so that a tune stopped (Ctrl-C) keeps the trials done and resumes where it stopped.
@@ -82,7 +83,8 @@ def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str 
                             "to tune on targets and robots that the test does not use", source=p.source,
                             field="split")
     planning.check_kinematics(p)
-    free = [(ci, spec) for ci, spec in enumerate(p.study.controllers) if not controllers.needs_model(spec.name)]
+    free = [(ci, spec) for ci, spec in enumerate(p.study.controllers)
+            if not controllers.needs_model(spec.name) and spec.tuned is None]
     if not free:
         raise KmfbenchError("no model-free controller to tune (the references have the model)", source=p.source,
                             field="controllers")
