@@ -79,11 +79,12 @@ def test_run_runs_the_test_split_on_its_own_robots_and_seed(tmp_path):
 ])
 def test_bad_splits_and_tuned_files_are_refused_naming_the_field(tmp_path, change, field, words):
     study = write(tmp_path, **change)
-    for args in (("validate", study), ("tune", study, "--out", tmp_path / "out")):
+    second = "tune" if "split" in change else "run"  # tune does not read a tuned file: run does
+    for args in (("validate", study), (second, study, "--out", tmp_path / "out")):
         code, _, err = cli(*args)
         assert code == 2 and len(err.strip().splitlines()) == 1, err
         assert f": {field}" in err and words in err, err
-    assert not (tmp_path / "out" / "tuned.yaml").exists()
+    assert not (tmp_path / "out").exists()
 
 
 def test_tune_refuses_no_split_no_trials_and_unequal_episodes(tmp_path):
@@ -112,3 +113,18 @@ def test_tune_leaves_the_rows_that_run_a_tune_alone(tmp_path):
     assert list(data["controllers"]) == ["broyden"]
     code, _, err = cli("validate", study)  # now the file exists: kmf-tuned has no entry of its own
     assert code == 2 and "controllers[0].tuned" in err and "no tuned parameters of 'kmf-tuned'" in err
+
+
+def test_the_fair_study_runs_the_tuned_parameters_it_ships():
+    from importlib import resources
+
+    shipped = yaml.safe_load((resources.files("kmfbench") / "data" / "tuned" / "fair.yaml").read_text())
+    p = planning.plan("fair")
+    labels = [c.display for c in p.study.controllers]
+    for name in ("kmf", "broyden", "screws", "kmf-paper"):
+        tuned, preset = p.params[labels.index(f"{name}-tuned")], p.params[labels.index(name)]
+        entry = shipped["controllers"][name]
+        assert entry["trials"] == shipped["trials_per_controller"] == 40
+        assert entry["episodes_per_trial"] == 120  # the same budget for each
+        assert tuned.step == entry["params"]["step"] != preset.step
+    assert shipped["split"] == p.study.split.tune.model_dump()

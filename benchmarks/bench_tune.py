@@ -1,0 +1,51 @@
+"""The cost of a tune: ``--trials`` trials of one controller on a study's tuning split, timed.
+
+Runs ``kmfbench tune`` (in this process) on a copy of the study that keeps only the named
+controller, into a fresh folder, and prints the wall time, the trials, the episodes per trial
+and the best objective. The goal: a 40-trial tune of one controller on a kinematic split of
+about 100 episodes under 5 minutes on 2 cores.
+
+    python benchmarks/bench_tune.py [--study fair] [--controller kmf] [--trials 40] [--json OUT]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+from kmfbench.studies import plan as planning
+from kmfbench.studies.tuning import tune
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--study", default="fair")
+    ap.add_argument("--controller", default="kmf")
+    ap.add_argument("--trials", type=int, default=40)
+    ap.add_argument("--json", type=Path)
+    a = ap.parse_args()
+    path = planning.study_path(a.study)
+    data = yaml.safe_load(path.read_text())
+    data["controllers"] = [c for c in data["controllers"] if c["name"] == a.controller and "tuned" not in c][:1]
+    with tempfile.TemporaryDirectory() as tmp:
+        study = Path(tmp) / path.name
+        study.write_text(yaml.safe_dump(data))
+        t = time.perf_counter()
+        out = tune(study, Path(tmp) / "out", trials=a.trials, echo=lambda _: None)
+        wall = time.perf_counter() - t
+    entry = out["controllers"][a.controller]
+    result = {"study": a.study, "controller": a.controller, "trials": entry["trials"],
+              "episodes_per_trial": entry["episodes_per_trial"], "wall_s": round(wall, 1),
+              "objective": entry["objective"], "objective_at_preset": entry["objective_at_preset"]}
+    print(json.dumps(result, indent=2))
+    if a.json:
+        a.json.write_text(json.dumps(result, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()
