@@ -22,6 +22,9 @@ def test_the_iqm_and_the_probability_of_improvement_are_rliables():
     assert aggregate.probability_of_improvement(x, y) == pytest.approx(metrics.probability_of_improvement(x, y),
                                                                          abs=1e-12)
     assert aggregate.probability_of_improvement(x, x) == pytest.approx(0.5)
+    xb, yb = rng.integers(3, 40, size=(2, 4, 25, 6)).astype(float)  # a batch of 4 pairs of matrices
+    assert aggregate.probability_of_improvement(xb, yb) == pytest.approx(
+        [metrics.probability_of_improvement(a, b) for a, b in zip(xb, yb)], abs=1e-12)
 
 
 def test_the_stratified_bootstrap_resamples_within_each_task_and_matches_scipy_on_one():

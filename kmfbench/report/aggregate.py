@@ -57,20 +57,25 @@ def iqm(x: np.ndarray) -> np.ndarray:
     return scipy.stats.trim_mean(x.reshape(len(x), -1), proportiontocut=0.25, axis=1)
 
 
-def probability_of_improvement(x: np.ndarray, y: np.ndarray) -> float:
+def probability_of_improvement(x: np.ndarray, y: np.ndarray) -> np.ndarray | float:
     """rliable's ``metrics.probability_of_improvement`` (the Mann-Whitney U statistic of each task
     over ``n * m``, averaged over the tasks: ties count half), computed for every task at once
-    by sorting (``tests/test_aggregate.py`` holds it equal to rliable's)."""
-    n, T = x.shape
-    m = y.shape[0]
+    by sorting (``tests/test_aggregate.py`` holds it equal to rliable's); of (runs, tasks)
+    matrices a number, of (B, runs, tasks) batches one per matrix."""
+    one = x.ndim == 2
+    if one:
+        x, y = x[None], y[None]
+    B, n, T = x.shape
+    m = y.shape[1]
     span = float(max(np.abs(x).max(), np.abs(y).max())) * 4 + 4
-    off = np.arange(T) * span
-    ys = np.sort(y + off, axis=0).T.ravel()  # task by task, each task's values shifted apart
-    xs = (x + off).ravel()
-    base = np.tile(np.arange(T) * m, n)
+    off = (np.arange(B)[:, None] * T + np.arange(T)[None, :]) * span  # (B, T): each (matrix, task) apart
+    ys = np.sort(y + off[:, None, :], axis=1).transpose(0, 2, 1).ravel()
+    xs = (x + off[:, None, :]).ravel()
+    base = np.broadcast_to((np.arange(B)[:, None] * T + np.arange(T)[None, :])[:, None, :] * m, x.shape).ravel()
     less = np.searchsorted(ys, xs, "left") - base
     equal = np.searchsorted(ys, xs, "right") - base - less
-    return float(((less + 0.5 * equal).reshape(n, T).sum(axis=0) / (n * m)).mean())
+    p = ((less + 0.5 * equal).reshape(B, n, T).sum(axis=1) / (n * m)).mean(axis=1)
+    return float(p[0]) if one else p
 
 
 def scores(run: Run) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], list[str]]:
@@ -122,7 +127,7 @@ def tables(run: Run) -> tuple[pd.DataFrame, pd.DataFrame, dict, int, int] | None
         if c == first:
             continue
         x, y = -sc[first], -sc[c]
-        lo, hi = stratified_bootstrap((x, y), probability_of_improvement)
+        lo, hi = stratified_bootstrap((x, y), probability_of_improvement, batched=True)
         prows.append({"controller": first, "over": c,
                       "P(fewer steps)": f"{metrics.probability_of_improvement(x, y):.2f}",
                       "[95% CI]": f"[{lo[0]:.2f}, {hi[0]:.2f}]"})
