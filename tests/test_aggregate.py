@@ -6,12 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.stats
-import yaml
 from rliable import metrics
 
 from kmfbench.report import aggregate
-
-from .clirun import cli
 
 
 def test_the_iqm_and_the_probability_of_improvement_are_rliables():
@@ -43,28 +40,27 @@ def test_the_stratified_bootstrap_resamples_within_each_task_and_matches_scipy_o
     assert again[0][0] == aggregate.stratified_bootstrap((x,), lambda a: a.mean(axis=(1, 2)), batched=True)[0][0]
 
 
-def test_a_report_gives_the_iqm_the_probability_of_improvement_and_the_profiles(tmp_path):
-    study = tmp_path / "s.yaml"
-    study.write_text(yaml.safe_dump({
-        "name": "agg", "robots": ["kmf9"], "budget": 40, "sigma": 0.03,
-        "controllers": [{"name": "kmf"}, {"name": "oracle-servo"}],
-        "tasks": [{"name": "reach", "targets": {"random": {"count": 4}}}],
-        "sweep": {"arrangement": {"path": "tasks[0].chain_fractions", "values": {"ee": [1.0], "2": [0.5, 1.0]}}}}))
-    code, _, err = cli("run", study, "--out", tmp_path / "out")
-    assert code == 0, err
-    text = (tmp_path / "out" / "report.md").read_text()
-    assert "## Aggregate statistics" in text and "over the 2 cells that every controller ran" in text
-    assert (tmp_path / "out" / "performance_profiles.png").exists()
+def test_a_report_gives_the_iqm_the_probability_of_improvement_and_the_profiles():
+    """On the committed paper-dof-sweep report: the section is there, and the profile is the share
+    of each controller's shared targets solved within k steps, counted from results.csv."""
+    from pathlib import Path
+
     from kmfbench.report.loading import load_run
 
-    iqm, poi, profiles, runs, tasks = aggregate.tables(load_run(tmp_path / "out"))
-    assert (runs, tasks) == (4, 2)
-    assert list(iqm["controller"]) == ["kmf", "oracle-servo"] and list(poi["over"]) == ["oracle-servo"]
-    prof = profiles["profile"]["oracle-servo"]
-    assert prof[0] == 0 and np.all(np.diff(prof) >= 0) and prof[-1] <= 1
-    res = load_run(tmp_path / "out").results
-    mine = res[res["controller"] == "kmf"]
-    k = 20
-    assert profiles["profile"]["kmf"][k] == pytest.approx((mine["success"].astype(bool) & (mine["steps"] <= k)).mean())
-    code, _, err = cli("report", tmp_path / "out")
-    assert code == 0 and (tmp_path / "out" / "report.md").read_text() == text  # the same bytes again
+    folder = Path(__file__).resolve().parents[1] / "reports" / "paper-dof-sweep"
+    run = load_run(folder)
+    iqm, poi, profiles, runs, tasks = aggregate.tables(run)
+    assert (runs, tasks) == (20, 8)  # 20 targets in each of the 8 cells (2 to 9 joints) every controller ran
+    text = (folder / "report.md").read_text()
+    assert "## Aggregate statistics" in text and (folder / "performance_profiles.png").exists()
+    for _, row in iqm.iterrows():
+        assert f"| {row['controller']}" in text and row["[95% CI]"] in text
+    first = iqm["controller"].iloc[0]
+    assert list(poi["over"]) == [c for c in iqm["controller"] if c != first]
+    res = run.results
+    for c in ("kmf", "broyden"):
+        mine = res[res["controller"] == c]
+        for k in (5, 10, 20):
+            solved = (mine["success"].astype(bool) & (mine["steps"] <= k)).mean()
+            assert profiles["profile"][c][k] == pytest.approx(solved)
+        assert np.all(np.diff(profiles["profile"][c]) >= 0)

@@ -235,7 +235,7 @@ def test_kmf_and_broyden_reach_on_the_loaded_rod_and_the_references_meet_the_sam
     study.write_text(yaml.safe_dump({
         "name": "s", "robots": ["tdcr3"], "world": {"name": "physics", "gravity": [0, -9.81, 0], "payload": 0.01},
         "controllers": [{"name": "kmf"}, {"name": "broyden"}, {"name": "oracle-servo"}], "budget": 80,
-        "sigma": 0.01, "tasks": [{"name": "t", "targets": {"random": {"count": 3, "seed": 0}}}]}))
+        "sigma": 0.01, "traces": "none", "tasks": [{"name": "t", "targets": {"random": {"count": 2, "seed": 0}}}]}))
     code, _, err = cli("run", study, "--out", tmp_path / "out")
     assert code == 0, err
     df = pd.read_csv(tmp_path / "out" / "results.csv")

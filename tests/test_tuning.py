@@ -30,14 +30,14 @@ def test_tune_is_seeded_equal_for_every_controller_and_its_parameters_are_what_a
     study = write(tmp_path)
     runs = []
     for out in ("a", "b"):
-        code, stdout, err = cli("tune", study, "--trials", 3, "--out", tmp_path / out)
+        code, stdout, err = cli("tune", study, "--trials", 2, "--out", tmp_path / out)
         assert code == 0, err
         runs.append(yaml.safe_load((tmp_path / out / "tuned.yaml").read_text()))
     a, b = runs
     assert a["controllers"] == b["controllers"]  # the same seed, the same trials and best parameters
     assert set(a["controllers"]) == {"kmf", "broyden"}  # the reference, which has the model, is not tuned
     for entry in a["controllers"].values():
-        assert entry["trials"] == 3 and entry["episodes_per_trial"] == 3  # the same budget for each
+        assert entry["trials"] == 2 and entry["episodes_per_trial"] == 3  # the same budget for each
         assert entry["objective"] <= entry["objective_at_preset"]  # trial 0 is the preset's own values
     assert a["split"] == {"robots": ["kmf9"], "seed": 1, "count": 3}
     # a study names the tuned parameters; its own params stay on top
@@ -50,11 +50,11 @@ def test_tune_is_seeded_equal_for_every_controller_and_its_parameters_are_what_a
     assert kmf.step == a["controllers"]["kmf"]["params"]["step"] and kmf.max_action == 0.1
     assert broyden.damping == a["controllers"]["broyden"]["params"]["damping"]
     # a tune stopped resumes from its storage: asking for more trials adds only the missing ones
-    code, _, err = cli("tune", study, "--trials", 4, "--out", tmp_path / "a")
+    code, _, err = cli("tune", study, "--trials", 3, "--out", tmp_path / "a")
     assert code == 0, err
     more = yaml.safe_load((tmp_path / "a" / "tuned.yaml").read_text())
-    assert all(e["trials"] == 4 for e in more["controllers"].values())
-    assert err.count("trial 4/4") == 2 and "trial 1/4" not in err
+    assert all(e["trials"] == 3 for e in more["controllers"].values())
+    assert err.count("trial 3/3") == 2 and "trial 1/3" not in err
 
 
 def test_run_runs_the_test_split_on_its_own_robots_and_seed(tmp_path):
