@@ -64,3 +64,33 @@ def test_a_report_gives_the_iqm_the_probability_of_improvement_and_the_profiles(
             solved = (mine["success"].astype(bool) & (mine["steps"] <= k)).mean()
             assert profiles["profile"][c][k] == pytest.approx(solved)
         assert np.all(np.diff(profiles["profile"][c]) >= 0)
+
+
+def test_compare_gives_the_aggregate_of_the_shared_cells(tmp_path):
+    """A run against itself: the same IQM and a probability of 0.5; against a copy whose successes
+    take one step fewer: B faster, a probability above 0.5 with an interval above 0.5."""
+    import shutil
+    from pathlib import Path
+
+    import pandas as pd
+
+    from kmfbench.report.compare import compare
+
+    src = Path(__file__).resolve().parents[1] / "reports" / "paper-dof-sweep"
+    runs = {}
+    for name in ("a", "b"):
+        d = tmp_path / name
+        d.mkdir()
+        for f in ("results.csv", "study.yaml", "meta.json"):
+            shutil.copy(src / f, d / f)
+        runs[name] = d
+    same = compare(runs["a"], runs["b"])
+    assert "## Aggregate" in same and "over the 56 shared cells, 20 shared targets each" in same
+    assert "0.50 [0.50, 0.50]" in same
+    r = pd.read_csv(runs["b"] / "results.csv")
+    r.loc[r["success"].astype(bool) & (r["steps"] > 1), "steps"] -= 1
+    r.to_csv(runs["b"] / "results.csv", index=False)
+    faster = compare(runs["a"], runs["b"])
+    line = next(x for x in faster.splitlines() if x.startswith("Probability that B needs fewer steps"))
+    p, lo = float(line.split(": ")[1].split()[0]), float(line.split("[")[1].split(",")[0])
+    assert p > 0.5 and lo > 0.5

@@ -176,7 +176,14 @@ def test_a_figure_that_would_be_too_large_is_drawn_smaller(tmp_path):
 
 
 def table_rows(text):
-    lines = [ln for ln in text.splitlines() if ln.startswith("|")]
+    """The rows of the first table in ``text``."""
+    lines, seen = [], False
+    for ln in text.splitlines():
+        if ln.startswith("|"):
+            lines.append(ln)
+            seen = True
+        elif seen:
+            break
     header = [c.strip() for c in lines[0].strip("|").split("|")]
     return [dict(zip(header, (c.strip() for c in ln.strip("|").split("|")))) for ln in lines[2:]]
 

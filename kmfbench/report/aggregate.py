@@ -146,6 +146,50 @@ def tables(run: Run) -> tuple[pd.DataFrame, pd.DataFrame, dict, int, int] | None
     return pd.DataFrame(rows), pd.DataFrame(prows), {"k": ks, "profile": prof, "ci": prof_ci}, n_runs, len(tasks)
 
 
+def between_runs(ca: dict, cb: dict, budget_a: int, budget_b: int) -> list[str]:
+    """``kmfbench compare``'s aggregate lines: the cells both runs have (their dicts of cell key ->
+    rows), each cut to the targets both ran (the first seeds), A's and B's IQM of the steps to
+    success (a failure at its run's budget) with its interval, and the probability that B needs
+    fewer steps than A with its interval; none where fewer than two targets are shared a cell."""
+    shared = {}
+    for key, ra in ca.items():
+        rb = cb.get(key)
+        if rb is not None:
+            seeds = sorted(set(ra["seed"]) & set(rb["seed"]))
+            if seeds:
+                shared[key] = (ra.set_index("seed"), rb.set_index("seed"), seeds)
+    n = min((len(v[2]) for v in shared.values()), default=0)
+    if n < 2:
+        return []
+
+    def matrix(i: int, budget: int) -> np.ndarray:
+        cols = []
+        for rows in shared.values():
+            r = rows[i].loc[rows[2][:n]]
+            cols.append(np.where(r["success"].astype(bool), r["steps"].astype(float), float(budget)))
+        return np.stack(cols, axis=1)
+
+    from rliable import metrics
+
+    from kmfbench.report.tables import md
+
+    A, B = matrix(0, budget_a), matrix(1, budget_b)
+    rows = []
+    for name, m in (("A", A), ("B", B)):
+        lo, hi = stratified_bootstrap((m,), iqm, batched=True)
+        rows.append({"run": name, "IQM steps": f"{metrics.aggregate_iqm(m):.1f}",
+                     "[95% CI]": f"[{lo[0]:.1f}, {hi[0]:.1f}]", "episodes": m.size})
+    lo, hi = stratified_bootstrap((-B, -A), probability_of_improvement, batched=True)
+    p = metrics.probability_of_improvement(-B, -A)
+    return ["## Aggregate", "",
+            f"By rliable's metrics over the {len(shared)} shared cells, {n} shared targets each (the first seeds): "
+            "the interquartile mean of the steps to success (a failure counted as its run's budget) with a stratified "
+            f"bootstrap 95 % interval ({REPS} replications, paired: the same draw for A and B).", "",
+            md(pd.DataFrame(rows)), "",
+            "Probability that B needs fewer steps than A on a target of a shared cell drawn at random (ties count "
+            f"half): {p:.2f} [{lo[0]:.2f}, {hi[0]:.2f}]; above 0.5, B is faster or succeeds more.", ""]
+
+
 def section(run: Run, path: Path) -> list[str]:
     """The report's lines (and the figure at ``path``)."""
     found = tables(run)

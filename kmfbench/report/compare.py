@@ -218,5 +218,10 @@ def compare(dir_a: str | Path, dir_b: str | Path) -> str:
              md(table), "",
              f"{len(table)} cells: " + ", ".join(f"{counts.get(v, 0)} {v}" for v in
                                                  ("better", "worse", "no evidence of a change")) + ".",
-             "", f"Regenerate: `kmfbench compare {a.dir} {b.dir}`.", ""]
+             ""]
+    from kmfbench.report.aggregate import between_runs
+
+    _, ca, cb = match(a, b)
+    lines += between_runs(ca, cb, a.study.budget, b.study.budget)
+    lines += [f"Regenerate: `kmfbench compare {a.dir} {b.dir}`.", ""]
     return "\n".join(lines)
