@@ -27,17 +27,17 @@ def test_the_iqm_and_the_probability_of_improvement_are_rliables():
 def test_the_stratified_bootstrap_resamples_within_each_task_and_matches_scipy_on_one():
     # one task: the percentile interval of the mean, as scipy's bootstrap gives it
     x = np.random.default_rng(1).normal(10.0, 2.0, size=(60, 1))
-    lo, hi = aggregate.stratified_bootstrap((x,), lambda a: a.mean(axis=(1, 2)), batched=True)
+    lo, hi = aggregate.stratified_bootstrap((x,), lambda a: a.mean(axis=(1, 2)))
     ref = scipy.stats.bootstrap((x[:, 0],), np.mean, method="percentile", n_resamples=20000,
                                 random_state=np.random.default_rng(2)).confidence_interval
     assert lo[0] == pytest.approx(ref.low, abs=0.08) and hi[0] == pytest.approx(ref.high, abs=0.08)
     # tasks constant within themselves: resampled within each, the mean never moves
     const = np.tile(np.array([[1.0, 5.0, 20.0]]), (30, 1))
-    lo, hi = aggregate.stratified_bootstrap((const,), lambda a: a.mean(axis=(1, 2)), batched=True)
+    lo, hi = aggregate.stratified_bootstrap((const,), lambda a: a.mean(axis=(1, 2)))
     assert lo[0] == hi[0] == pytest.approx(26.0 / 3)
     # the same seed, the same interval
-    again = aggregate.stratified_bootstrap((x,), lambda a: a.mean(axis=(1, 2)), batched=True)
-    assert again[0][0] == aggregate.stratified_bootstrap((x,), lambda a: a.mean(axis=(1, 2)), batched=True)[0][0]
+    again = aggregate.stratified_bootstrap((x,), lambda a: a.mean(axis=(1, 2)))
+    assert again[0][0] == aggregate.stratified_bootstrap((x,), lambda a: a.mean(axis=(1, 2)))[0][0]
 
 
 def test_a_report_gives_the_iqm_the_probability_of_improvement_and_the_profiles():

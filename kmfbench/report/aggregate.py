@@ -27,23 +27,18 @@ SEED = 0
 
 
 def stratified_bootstrap(arrays: tuple[np.ndarray, ...], func, reps: int = REPS, seed: int = SEED,
-                         size: float = 0.95, batched: bool = False, chunk: int = 100
-                         ) -> tuple[np.ndarray, np.ndarray]:
+                         size: float = 0.95, chunk: int = 100) -> tuple[np.ndarray, np.ndarray]:
     """The percentile interval of ``func(*arrays)`` under the stratified bootstrap of rliable's
     ``StratifiedBootstrap``: the runs (rows) resampled with replacement within each task
-    (column), the same draw for every array (paired); seeded by ``seed``. ``batched``: ``func``
-    takes (chunk, runs, tasks) arrays and returns one statistic per replication."""
+    (column), the same draw for every array (paired); seeded by ``seed``. ``func`` takes
+    (chunk, runs, tasks) arrays and returns one statistic (or row of them) per replication."""
     n, T = arrays[0].shape
     rng = np.random.default_rng(seed)
     cols = np.arange(T)
     out = []
     for start in range(0, reps, chunk):
         idx = rng.integers(0, n, size=(min(chunk, reps - start), n, T))
-        drawn = [a[idx, cols] for a in arrays]
-        if batched:
-            out.append(np.asarray(func(*drawn)).reshape(len(idx), -1))
-        else:
-            out.append(np.stack([np.atleast_1d(func(*(d[r] for d in drawn))) for r in range(len(idx))]))
+        out.append(np.asarray(func(*(a[idx, cols] for a in arrays))).reshape(len(idx), -1))
     stats = np.concatenate(out)
     alpha = 100 * (1 - size) / 2
     return np.percentile(stats, alpha, axis=0), np.percentile(stats, 100 - alpha, axis=0)
@@ -80,14 +75,14 @@ def probability_of_improvement(x: np.ndarray, y: np.ndarray) -> np.ndarray | flo
 
 def scores(run: Run) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], list[str]]:
     """Per controller the (runs x tasks) matrices of the steps to success (failures at the
-    budget) and of the steps left when solved (``budget - steps``; -1 for a failure), and the
-    tasks' names."""
+    budget) and of the steps to solve (a failure: ``budget + 1``, never solved within the
+    budget), and the tasks' names."""
     res = run.results
     keys = [c for c in run.identity if c != "controller"]
     budget = float(run.study.budget)
     ok = res["success"].astype(bool)
     res = res.assign(score=np.where(ok, res["steps"].astype(float), budget),
-                     left=np.where(ok, budget - res["steps"].astype(float), -1.0),
+                     solve=np.where(ok, res["steps"].astype(float), budget + 1.0),
                      ctrl=res["controller"].astype(str),
                      task=res[keys].astype(str).agg(" | ".join, axis=1) if keys else "all")
     ctrls = list(dict.fromkeys(res["ctrl"]))
@@ -98,26 +93,26 @@ def scores(run: Run) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], list
             shared[str(t)] = sorted(set.intersection(*per))
     tasks = list(shared)
     n = min((len(v) for v in shared.values()), default=0)
-    steps, left = {}, {}
+    steps, solve = {}, {}
     for c in ctrls:
         mine = res[res["ctrl"] == c].set_index(["task", "seed"])
         idx = [(t, shared[t][i]) for i in range(n) for t in tasks]
         steps[c] = mine.loc[idx, "score"].to_numpy(float).reshape(n, len(tasks))
-        left[c] = mine.loc[idx, "left"].to_numpy(float).reshape(n, len(tasks))
-    return steps, left, tasks
+        solve[c] = mine.loc[idx, "solve"].to_numpy(float).reshape(n, len(tasks))
+    return steps, solve, tasks
 
 
 def tables(run: Run) -> tuple[pd.DataFrame, pd.DataFrame, dict, int, int] | None:
     """(IQM table, probability-of-improvement table, profiles, runs, tasks), or None where the
     run has one controller or fewer than two shared targets a task."""
-    sc, left, tasks = scores(run)
+    sc, solve, tasks = scores(run)
     if len(sc) < 2 or not tasks or next(iter(sc.values())).shape[0] < 2:
         return None
     from rliable import metrics  # its metrics need numpy and scipy only
 
     rows = []
     for c in sc:
-        lo, hi = stratified_bootstrap((sc[c],), iqm, batched=True)
+        lo, hi = stratified_bootstrap((sc[c],), iqm)
         rows.append({"controller": c, "IQM steps": f"{metrics.aggregate_iqm(sc[c]):.1f}",
                      "[95% CI]": f"[{lo[0]:.1f}, {hi[0]:.1f}]", "median steps": f"{np.median(sc[c]):g}",
                      "episodes": sc[c].size})
@@ -127,21 +122,21 @@ def tables(run: Run) -> tuple[pd.DataFrame, pd.DataFrame, dict, int, int] | None
         if c == first:
             continue
         x, y = -sc[first], -sc[c]
-        lo, hi = stratified_bootstrap((x, y), probability_of_improvement, batched=True)
+        lo, hi = stratified_bootstrap((x, y), probability_of_improvement)
         prows.append({"controller": first, "over": c,
                       "P(fewer steps)": f"{metrics.probability_of_improvement(x, y):.2f}",
                       "[95% CI]": f"[{lo[0]:.2f}, {hi[0]:.2f}]"})
     budget = run.study.budget
     ks = np.arange(budget + 1)
 
-    def profile(x):  # (B, runs, tasks) -> (B, budget + 1): solved within k steps (steps left >= budget - k)
+    def profile(x):  # (B, runs, tasks) steps to solve -> (B, budget + 1): the share solved within k steps
         B = len(x)
-        solve = np.where(x >= 0, budget - x, budget + 1).astype(np.int64).reshape(B, -1)
-        counts = np.bincount((solve + (budget + 2) * np.arange(B)[:, None]).ravel(), minlength=B * (budget + 2))
-        return np.cumsum(counts.reshape(B, budget + 2)[:, :budget + 1], axis=1) / solve.shape[1]
+        flat = x.astype(np.int64).reshape(B, -1)
+        counts = np.bincount((flat + (budget + 2) * np.arange(B)[:, None]).ravel(), minlength=B * (budget + 2))
+        return np.cumsum(counts.reshape(B, budget + 2)[:, :budget + 1], axis=1) / flat.shape[1]
 
-    prof = {c: profile(left[c][None])[0] for c in sc}
-    prof_ci = {c: stratified_bootstrap((left[c],), profile, batched=True) for c in sc}
+    prof = {c: profile(solve[c][None])[0] for c in sc}
+    prof_ci = {c: stratified_bootstrap((solve[c],), profile) for c in sc}
     n_runs = next(iter(sc.values())).shape[0]
     return pd.DataFrame(rows), pd.DataFrame(prows), {"k": ks, "profile": prof, "ci": prof_ci}, n_runs, len(tasks)
 
@@ -176,10 +171,10 @@ def between_runs(ca: dict, cb: dict, budget_a: int, budget_b: int) -> list[str]:
     A, B = matrix(0, budget_a), matrix(1, budget_b)
     rows = []
     for name, m in (("A", A), ("B", B)):
-        lo, hi = stratified_bootstrap((m,), iqm, batched=True)
+        lo, hi = stratified_bootstrap((m,), iqm)
         rows.append({"run": name, "IQM steps": f"{metrics.aggregate_iqm(m):.1f}",
                      "[95% CI]": f"[{lo[0]:.1f}, {hi[0]:.1f}]", "episodes": m.size})
-    lo, hi = stratified_bootstrap((-B, -A), probability_of_improvement, batched=True)
+    lo, hi = stratified_bootstrap((-B, -A), probability_of_improvement)
     p = metrics.probability_of_improvement(-B, -A)
     return ["## Aggregate", "",
             f"By rliable's metrics over the {len(shared)} shared cells, {n} shared targets each (the first seeds): "

@@ -22,7 +22,6 @@ commit. A study names it: ``controllers: [{name: kmf, tuned: tuned.yaml}]``.
 from __future__ import annotations
 
 import dataclasses
-import subprocess
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -32,6 +31,7 @@ import yaml
 from kmfbench import controllers
 from kmfbench.errors import KmfbenchError
 from kmfbench.studies import plan as planning
+from kmfbench.studies.run import _git
 
 OBJECTIVE = ("the mean over the tuning split's episodes of the steps to success, a failure counted as twice "
              "the budget")
@@ -58,14 +58,6 @@ def _at(params: dict[str, Any], path: str) -> Any:
     for k in path.split("."):
         params = params[k]
     return params
-
-
-def _commit() -> str | None:
-    try:
-        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
-                              cwd=Path(__file__).parent).stdout.strip() or None
-    except (OSError, subprocess.CalledProcessError):
-        return None
 
 
 def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str | None = None,
@@ -158,7 +150,7 @@ def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str 
         "sampler": {"name": "TPESampler", "seed": seed},
         "trials_per_controller": trials,
         "storage": storage,
-        "commit": _commit(),
+        "commit": _git("rev-parse", "HEAD"),
         "interrupted": interrupted,
         "controllers": found,
     }
