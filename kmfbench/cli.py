@@ -200,6 +200,11 @@ def tune(
     out: Annotated[Path | None, typer.Option(help="output folder (default: reports/<study name>-tuned)")] = None,
     storage: Annotated[str | None, typer.Option(help="Optuna storage URL (default: SQLite tune.db in the output "
                                                      "folder); a tune stopped resumes from it")] = None,
+    per: Annotated[str | None, typer.Option(help="a sweep axis: tune each controller apart for each of its values "
+                                                 "(per world, say)")] = None,
+    controller: Annotated[list[str] | None, typer.Option(help="tune only this controller (by label; repeat the "
+                                                              "option; another process may tune the others on "
+                                                              "the same storage)")] = None,
 ) -> None:
     """Tune every model-free controller of a study with the same budget on its tuning split
     (Optuna TPE, seeded); writes tuned.yaml (docs/tuning.md)."""
@@ -208,11 +213,13 @@ def tune(
 
     name = planning.load(planning.study_path(study))[0].name
     out = out or Path("reports") / f"{name}-tuned"
-    data = run_tune(study, out, trials=trials, seed=seed, storage=storage,
+    data = run_tune(study, out, trials=trials, seed=seed, storage=storage, per=per, only=controller,
                     echo=lambda line: typer.echo(line, err=True))
     for label, entry in data["controllers"].items():
-        typer.echo(f"{label}: objective {entry['objective']:.2f} after {entry['trials']} trials "
-                   f"(at the preset's values {entry['objective_at_preset']})")
+        for value, e in (entry.get("values") or {None: entry}).items():
+            at = "" if value is None else f" at {per} = {value}"
+            typer.echo(f"{label}{at}: objective {e['objective']:.2f} after {e['trials']} trials "
+                       f"(at the preset's values {e['objective_at_preset']})")
     typer.echo(f"{'interrupted: ' if data['interrupted'] else ''}wrote {out / 'tuned.yaml'}")
 
 

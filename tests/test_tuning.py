@@ -128,3 +128,38 @@ def test_the_fair_study_runs_the_tuned_parameters_it_ships():
         assert entry["episodes_per_trial"] == 120  # the same budget for each
         assert tuned.step == entry["params"]["step"] != preset.step
     assert shipped["split"] == p.study.split.tune.model_dump()
+
+
+def test_tune_per_sweep_axis_gives_each_value_its_own_parameters_and_a_study_runs_them(tmp_path):
+    study = write(tmp_path, sweep={"world": {"values": {"plain": {}, "noisy": {"noise.mm": 1.0}}}},
+                  controllers=[{"name": "kmf"}, {"name": "broyden"}])
+    code, _, err = cli("tune", study, "--trials", 2, "--per", "world", "--controller", "kmf",
+                       "--out", tmp_path / "per")
+    assert code == 0, err
+    data = yaml.safe_load((tmp_path / "per" / "tuned.yaml").read_text())
+    assert data["per"] == "world" and list(data["controllers"]) == ["kmf"]  # only the one asked for
+    entry = data["controllers"]["kmf"]
+    assert entry["per"] == "world" and set(entry["values"]) == {"plain", "noisy"}
+    for v in entry["values"].values():
+        assert v["trials"] == 2 and v["episodes_per_trial"] == 3  # each value's own cells, the same budget
+    assert "kmf (world = noisy): trial 2/2" in err
+    # the row that runs it takes, in each cell, the parameters of its cell's value
+    ran = dict(STUDY, sweep={"world": {"values": {"plain": {}, "noisy": {"noise.mm": 1.0}}}},
+               controllers=[{"name": "kmf", "label": "kmf-per-world", "tuned": "per/tuned.yaml"}])
+    path = tmp_path / "ran.yaml"
+    path.write_text(yaml.safe_dump(ran))
+    entry["values"]["noisy"]["params"]["step"] = 0.123  # (the same seed: each value meets the same candidates)
+    (tmp_path / "per" / "tuned.yaml").write_text(yaml.safe_dump(data))
+    p = planning.plan(path)
+    for c in p.cells:
+        assert c.params.step == entry["values"][c.sweep["world"]]["params"]["step"]
+    assert {c.params.step for c in p.cells if c.sweep["world"] == "noisy"} == {0.123}
+    # a study without the axis cannot run it; an unknown axis or controller is refused
+    bare = tmp_path / "bare.yaml"
+    bare.write_text(yaml.safe_dump(dict(ran, sweep={})))
+    code, _, err = cli("validate", bare)
+    assert code == 2 and "controllers[0].tuned" in err and "tuned per world" in err
+    for args, field in ((("--per", "wrold"), "--per"), (("--controller", "kmf-x"), "--controller")):
+        code, _, err = cli("tune", study, "--trials", 1, *args, "--out", tmp_path / "bad")
+        assert code == 2 and f": {field}: " in err, err
+        assert not (tmp_path / "bad" / "tuned.yaml").exists()

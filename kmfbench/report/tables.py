@@ -187,9 +187,10 @@ def controller_table(study: Study, meta: dict) -> pd.DataFrame:
             rows.append({"controller": label, "preset": name, "the preset's values": "-",
                          "the study's values": _changed(params, {})})
             continue
+        own = _changed(c["params"], c["preset"]) if c.get("per") is None else \
+            f"tuned per {c['per']} ({spec.tuned}: each value's own)"
         rows.append({"controller": label, "preset": name,
-                     "the preset's values": _changed(c["preset"], c["defaults"]),
-                     "the study's values": _changed(c["params"], c["preset"])})
+                     "the preset's values": _changed(c["preset"], c["defaults"]), "the study's values": own})
     return pd.DataFrame(rows)
 
 

@@ -347,7 +347,7 @@ def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Structure],
         _, world_check = worlds.spec(variant.world.name, field="world")
     except KmfbenchError as e:
         raise e.at(source=source) from None
-    resolved = [_check_controller(spec, ci, source, checked, use_tuned) if controllers else (None, None)
+    resolved = [_check_controller(spec, ci, source, checked, use_tuned, labels) if controllers else (None, None)
                 for ci, spec in enumerate(variant.controllers)]
     model = variant.model
     if model.kind == "true" and variant.world.name == "physics":
@@ -402,12 +402,23 @@ def _robot(name: str, source: str, field: str) -> Structure:
 Checked = dict[tuple[int, str], tuple["controllers.Check | None", Params]]  #: (index, spec) -> check, params
 
 
-def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checked, use_tuned: bool = True
-                      ) -> tuple[controllers.Check | None, Params]:
+def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checked, use_tuned: bool = True,
+                      labels: dict[str, str] | None = None) -> tuple[controllers.Check | None, Params]:
     """The controller's ``check`` (None for a preset) and its validated parameters, looked up
     once per controller and parameters (``checked``: a sweep's variants share them); errors
-    name the study's field (``controllers[i].name`` for a name that resolves to no controller)."""
-    key = (i, spec.model_dump_json(), use_tuned)
+    name the study's field (``controllers[i].name`` for a name that resolves to no controller).
+    A controller tuned per sweep axis (``kmfbench tune --per``) takes the parameters of its
+    cell's value of that axis (``labels``); without labels (the study's own row), its preset's."""
+    field = f"controllers[{i}].tuned"
+    entry = tuned_entry(spec, source, field) if spec.tuned is not None and use_tuned else None
+    value = None
+    if entry is not None and entry.get("per") is not None and labels is not None:
+        axis = entry["per"]
+        if axis not in labels:
+            raise KmfbenchError(f"{spec.tuned} was tuned per {axis}, a sweep axis this study does not have",
+                                source=source, field=field)
+        value = labels[axis]
+    key = (i, spec.model_dump_json(), use_tuned, value)
     if key not in checked:
         try:
             _, _, check = controllers.spec(spec.name, field=f"controllers[{i}].name")
@@ -415,31 +426,47 @@ def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checke
                 raise KmfbenchError(f"controller '{spec.name}' needs the model (needs_model): it cannot run "
                                     "sealed; drop 'sealed: true'", field=f"controllers[{i}].sealed")
             overrides = spec.params
-            if spec.tuned is not None and use_tuned:
-                overrides = controllers.merged(tuned_params(spec, source, f"controllers[{i}].tuned"), spec.params)
+            if entry is not None and (entry.get("per") is None or value is not None):
+                found = entry if value is None else (entry.get("values") or {}).get(value)
+                if not isinstance(found, dict) or not isinstance(found.get("params"), dict):
+                    raise KmfbenchError(f"{spec.tuned} has no tuned parameters of '{spec.display}' at "
+                                        f"{entry['per']} = {value}", field=field)
+                overrides = controllers.merged(found["params"], spec.params)
             checked[key] = check, controllers.params_for(spec.name, overrides, field=f"controllers[{i}].params")
         except KmfbenchError as e:
             raise e.at(source=source) from None
     return checked[key]
 
 
-def tuned_params(spec: ControllerSpec, source: str, field: str) -> dict[str, Any]:
-    """The parameters that a ``tuned.yaml`` (``spec.tuned``, relative to the study file) found
-    for the controller (by its label, else its name)."""
-    path = Path(spec.tuned)
-    if not path.is_absolute():
-        path = Path(source).parent / path
+TUNED = "tuned"  #: the package's data folder of shipped tuned files (``tuned: fair``)
+
+
+def tuned_path(tuned: str, source: str) -> Path:
+    """A ``tuned:`` file: a shipped one by name (``fair``: ``kmfbench/data/tuned/fair.yaml``),
+    else a path relative to the study file."""
+    if "/" not in tuned and not tuned.endswith((".yaml", ".yml")):
+        from importlib import resources
+
+        return Path(str(resources.files("kmfbench") / "data" / TUNED / f"{tuned}.yaml"))
+    path = Path(tuned)
+    return path if path.is_absolute() else Path(source).parent / path
+
+
+def tuned_entry(spec: ControllerSpec, source: str, field: str) -> dict[str, Any]:
+    """The entry of a ``tuned.yaml`` (``spec.tuned``) for the controller (by its label, else
+    its name): ``params``, or ``per`` (a sweep axis) and ``values`` (its params per value)."""
+    path = tuned_path(spec.tuned, source)
     if not path.is_file():
         raise KmfbenchError(f"no such file: {path}", source=source, field=field)
     data = inputs.load_yaml(path)
     found = (data.get("controllers") or {}) if isinstance(data, dict) else {}
     for key in (spec.display, spec.name):
         entry = found.get(key)
-        if isinstance(entry, dict) and isinstance(entry.get("params"), dict):
+        if isinstance(entry, dict) and (isinstance(entry.get("params"), dict) or isinstance(entry.get("values"), dict)):
             if entry.get("preset", spec.name) != spec.name:
                 raise KmfbenchError(f"{path} tuned '{key}' as the controller '{entry.get('preset')}', not "
                                     f"'{spec.name}'", source=source, field=field)
-            return entry["params"]
+            return entry
     raise KmfbenchError(f"{path} has no tuned parameters of '{spec.display}' (it has: "
                         f"{', '.join(found) or 'none'})", source=source, field=field)
 

@@ -46,7 +46,7 @@ from kmfbench.inputs import portable_name
 from kmfbench.robots import registry
 from kmfbench.studies.cells import CellOutput, histogram_quantiles
 from kmfbench.studies.executors import CellFailure, run_local, run_processes, run_ray
-from kmfbench.studies.plan import Plan, cell_points, resolved_points
+from kmfbench.studies.plan import Plan, cell_points, resolved_points, tuned_entry
 
 SHARDS_DIR = ".shards"  #: per-shard distance histograms (traces: summary), merged at the end
 
@@ -320,7 +320,10 @@ def controller_record(plan: Plan) -> list[dict]:
         with warnings.catch_warnings():  # an alias has warned when the study was planned
             warnings.simplefilter("ignore", FutureWarning)
             preset = controllers.params_for(spec.name)
-        out.append({"label": spec.display, "name": spec.name,
+        per = None
+        if spec.tuned is not None:
+            per = tuned_entry(spec, plan.source, "tuned").get("per")
+        out.append({"label": spec.display, "name": spec.name, **({"per": per} if per else {}),
                     "class": f"{cls.__module__}.{cls.__qualname__}" if cls is not None else None,
                     "sealed": spec.sealed, "params": params.model_dump(mode="json"),
                     "preset": preset.model_dump(mode="json"), "defaults": type(params)().model_dump(mode="json")})

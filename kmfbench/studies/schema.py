@@ -157,7 +157,8 @@ class ControllerSpec(Strict):
                                                          "slow controller in a large study; the report says so")
     sealed: bool = Field(False, description="run in a child process that cannot import the robot, world or "
                                             "kinematics modules (kmfbench.sealed; slower, for audits)")
-    tuned: str | None = Field(None, description="a tuned.yaml of `kmfbench tune` (relative to the study file): "
+    tuned: str | None = Field(None, description="a tuned.yaml of `kmfbench tune` (relative to the study file, or "
+                                                "a shipped one by name: fair): "
                                                 "the parameters it found for this controller (by label, else "
                                                 "name), under the study's own params")
 

@@ -61,8 +61,12 @@ def _at(params: dict[str, Any], path: str) -> Any:
 
 
 def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str | None = None,
-         echo: Callable[[str], None] = print) -> dict[str, Any]:
-    """Tune the study's model-free controllers; writes ``out/tuned.yaml`` and returns its data."""
+         echo: Callable[[str], None] = print, per: str | None = None,
+         only: list[str] | None = None) -> dict[str, Any]:
+    """Tune the study's model-free controllers; writes ``out/tuned.yaml`` and returns its data.
+    ``per``: a sweep axis; each controller is tuned apart for each of its values (on that value's
+    cells of the tuning split, the same trials for each). ``only``: the labels of the controllers
+    to tune (the others left for another process on the same storage)."""
     import optuna
 
     from kmfbench.studies.cells import run_shard
@@ -74,9 +78,19 @@ def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str 
         raise KmfbenchError("the study has no split: give it split: {tune: {robots, seed, count}, test: {...}} "
                             "to tune on targets and robots that the test does not use", source=p.source,
                             field="split")
+    if per is not None and per not in p.study.sweep:
+        raise KmfbenchError(f"no sweep axis '{per}' (the study's: {', '.join(p.study.sweep) or 'none'})",
+                            source=p.source, field="--per")
     planning.check_kinematics(p)
     free = [(ci, spec) for ci, spec in enumerate(p.study.controllers)
             if not controllers.needs_model(spec.name) and spec.tuned is None]
+    if only:
+        unknown = [o for o in only if o not in {spec.display for _, spec in free}]
+        if unknown:
+            raise KmfbenchError(f"no model-free controller '{unknown[0]}' to tune (the study's: "
+                                f"{', '.join(spec.display for _, spec in free)})", source=p.source,
+                                field="--controller")
+        free = [(ci, spec) for ci, spec in free if spec.display in only]
     if not free:
         raise KmfbenchError("no model-free controller to tune (the references have the model)", source=p.source,
                             field="controllers")
@@ -88,58 +102,33 @@ def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str 
     storage = storage or f"sqlite:///{(out / 'tune.db').resolve()}"
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     budget = p.study.budget
+    values = [None] if per is None else [label for label, _ in p.study.sweep[per].labelled()]
     found: dict[str, Any] = {}
     interrupted = False
     for ci, spec in free:
-        cells = [c for c in p.cells if c.label == spec.display]
-        episodes = sum(c.n_episodes for c in cells)
         space = controllers.search_space(spec.name)
         own = p.params[ci].model_dump()
-
-        def evaluate(values: dict[str, Any], spec=spec, cells=cells) -> float:
-            over = controllers.merged(spec.params, nested(values))
-            params = controllers.params_for(spec.name, over)
-            rows = []
-            for cell in cells:
-                c = dataclasses.replace(cell, params=params, controller=spec.model_copy(update={"params": over}))
-                rows += run_shard(planning.Shard(c, 0, 0, c.n_episodes)).results
-            return score(rows, budget)
-
-        name = f"{p.study.name}:{spec.display}"
-        opt = optuna.create_study(study_name=name, storage=storage, load_if_exists=True, direction="minimize",
-                                  sampler=optuna.samplers.TPESampler(seed=seed))
-        done = [t for t in opt.trials if t.state == optuna.trial.TrialState.COMPLETE]
-        if not done:
-            opt.enqueue_trial({k: float(_at(own, k)) for k in space}, skip_if_exists=True)
-
-        def objective(trial, space=space, evaluate=evaluate) -> float:
-            return evaluate({k: trial.suggest_float(k, lo, hi, log=log) for k, (lo, hi, log) in space.items()})
-
-        def progress(study_, trial, label=spec.display) -> None:
-            n = len([t for t in study_.trials if t.state == optuna.trial.TrialState.COMPLETE])
-            echo(f"{label}: trial {n}/{trials}: {trial.value:.2f} (best {study_.best_value:.2f})")
-
-        todo = (trials if space else 1) - len(done)
-        try:
-            if todo > 0:
-                opt.optimize(objective, n_trials=todo, callbacks=[progress], catch=())
-        except KeyboardInterrupt:
-            interrupted = True
-        complete = [t for t in opt.trials if t.state == optuna.trial.TrialState.COMPLETE]
-        if not complete:
-            break
-        best = min(complete, key=lambda t: (t.value, t.number))
-        first = min(complete, key=lambda t: t.number)
-        found[spec.display] = {
-            "preset": spec.name,
-            "params": controllers.merged(spec.params, nested(dict(best.params))),
-            "objective": round(float(best.value), 6),
-            "objective_at_preset": round(float(first.value), 6) if first.number == 0 else None,
-            "trials": len(complete),
-            "episodes_per_trial": episodes,
-            "space": {k: {"low": lo, "high": hi, "log": log} for k, (lo, hi, log) in space.items()} or None,
-            "note": None if space else "no search space declared: evaluated at its own values, tuned over nothing",
-        }
+        per_value: dict[str, Any] = {}
+        for value in values:
+            cells = [c for c in p.cells if c.label == spec.display and (value is None or c.sweep[per] == value)]
+            name = f"{p.study.name}:{spec.display}" + ("" if value is None else f":{per}={value}")
+            label = spec.display if value is None else f"{spec.display} ({per} = {value})"
+            entry, interrupted = _optimize(optuna, name, storage, seed, trials, space, own, spec, cells, budget,
+                                           label, echo, run_shard)
+            if entry is not None:
+                per_value[value] = entry
+            if interrupted or entry is None:
+                break
+        if per_value:
+            common = {"preset": spec.name}
+            if per is None:
+                entry = {**common, **per_value[None]}
+            else:
+                entry = {**common, "per": per, "values": per_value}
+            entry["space"] = {k: {"low": lo, "high": hi, "log": log} for k, (lo, hi, log) in space.items()} or None
+            entry["note"] = None if space else ("no search space declared: evaluated at its own values, tuned "
+                                                "over nothing")
+            found[spec.display] = entry
         if interrupted:
             break
     data = {
@@ -149,6 +138,7 @@ def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str 
         "budget": budget,
         "sampler": {"name": "TPESampler", "seed": seed},
         "trials_per_controller": trials,
+        "per": per,
         "storage": storage,
         "commit": _git("rev-parse", "HEAD"),
         "interrupted": interrupted,
@@ -159,3 +149,52 @@ def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str 
     tmp.write_text(text)
     tmp.replace(out / "tuned.yaml")
     return data
+
+
+def _optimize(optuna, name, storage, seed, trials, space, own, spec, cells, budget, label, echo, run_shard):
+    """One controller's trials on ``cells``: its best entry (None where no trial completed) and
+    whether a Ctrl-C stopped them (the trials done kept)."""
+    episodes = sum(c.n_episodes for c in cells)
+
+    def evaluate(values: dict[str, Any]) -> float:
+        over = controllers.merged(spec.params, nested(values))
+        params = controllers.params_for(spec.name, over)
+        rows = []
+        for cell in cells:
+            c = dataclasses.replace(cell, params=params, controller=spec.model_copy(update={"params": over}))
+            rows += run_shard(planning.Shard(c, 0, 0, c.n_episodes)).results
+        return score(rows, budget)
+
+    opt = optuna.create_study(study_name=name, storage=storage, load_if_exists=True, direction="minimize",
+                              sampler=optuna.samplers.TPESampler(seed=seed))
+    done = [t for t in opt.trials if t.state == optuna.trial.TrialState.COMPLETE]
+    if not done:
+        opt.enqueue_trial({k: float(_at(own, k)) for k in space}, skip_if_exists=True)
+
+    def objective(trial) -> float:
+        return evaluate({k: trial.suggest_float(k, lo, hi, log=log) for k, (lo, hi, log) in space.items()})
+
+    def progress(study_, trial) -> None:
+        n = len([t for t in study_.trials if t.state == optuna.trial.TrialState.COMPLETE])
+        echo(f"{label}: trial {n}/{trials}: {trial.value:.2f} (best {study_.best_value:.2f})")
+
+    todo = (trials if space else 1) - len(done)
+    interrupted = False
+    try:
+        if todo > 0:
+            opt.optimize(objective, n_trials=todo, callbacks=[progress], catch=())
+    except KeyboardInterrupt:
+        interrupted = True
+    complete = [t for t in opt.trials if t.state == optuna.trial.TrialState.COMPLETE]
+    if not complete:
+        return None, interrupted
+    best = min(complete, key=lambda t: (t.value, t.number))
+    first = min(complete, key=lambda t: t.number)
+    entry = {
+        "params": controllers.merged(spec.params, nested(dict(best.params))),
+        "objective": round(float(best.value), 6),
+        "objective_at_preset": round(float(first.value), 6) if first.number == 0 else None,
+        "trials": len(complete),
+        "episodes_per_trial": episodes,
+    }
+    return entry, interrupted
