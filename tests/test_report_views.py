@@ -348,8 +348,8 @@ def test_the_index_headline_puts_the_best_reference_beside_the_best_model_free_c
 
 def test_the_report_package_imports_neither_the_planner_nor_the_registries():
     """A report is a function of its folder: the report package imports no study planner, no
-    controller registry, no robot or world module, only the study schema that reads its
-    study.yaml (checked in a fresh interpreter; the pose figure alone plans the study's
+    controller registry, no robot or world module, only the study schema (and its world part) that
+    reads its study.yaml (checked in a fresh interpreter; the pose figure alone plans the study's
     episodes again, when it is drawn, to rebuild the start and the targets)."""
     import subprocess
     import sys
@@ -357,7 +357,7 @@ def test_the_report_package_imports_neither_the_planner_nor_the_registries():
     code = ("import sys, kmfbench.report, kmfbench.report.assembly, kmfbench.report.index, kmfbench.report.compare\n"
             "bad = [m for m in sys.modules if m.startswith(('kmfbench.studies.', 'kmfbench.controllers', "
             "'kmfbench.robots', 'kmfbench.worlds', 'pytorch_kinematics', 'mujoco')) "
-            "and m != 'kmfbench.studies.schema']\n"
+            "and m not in ('kmfbench.studies.schema', 'kmfbench.studies.world_schema')]\n"
             "print(','.join(bad))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == "", out

@@ -11,7 +11,7 @@ from kmfbench.report.loading import found
 from kmfbench.studies import plan as planning
 from kmfbench.studies.cells import run_shard
 from kmfbench.studies.plan import Shard
-from kmfbench.studies.run import resolved_yaml
+from kmfbench.studies.provenance import resolved_yaml
 
 from .clirun import loaded_after
 

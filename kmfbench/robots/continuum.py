@@ -56,7 +56,7 @@ import torch
 
 from kmfbench import dq
 from kmfbench.errors import KmfbenchError
-from kmfbench.robots.structure import (
+from kmfbench.robots.continuum_file import (
     SUFFIX,
     UNIT,
     ContinuumFile,

@@ -29,8 +29,9 @@ import platformdirs
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import did_you_mean
 from kmfbench.robots import urdf as urdf_io
-from kmfbench.robots.structure import SUFFIX as CONTINUUM_SUFFIX
-from kmfbench.robots.structure import ContinuumStructure, Structure, UrdfStructure, is_continuum_file
+from kmfbench.robots.continuum_file import SUFFIX as CONTINUUM_SUFFIX
+from kmfbench.robots.continuum_file import ContinuumStructure, is_continuum_file
+from kmfbench.robots.structure import Structure, UrdfStructure
 
 if TYPE_CHECKING:
     from kmfbench.robots.continuum import ContinuumRobot

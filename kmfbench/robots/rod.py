@@ -4,7 +4,7 @@ The constant-curvature closed form (:mod:`kmfbench.robots.continuum`) is what th
 are handed; this is the plant the camera sees under ``world: physics``. The backbone is a
 Kirchhoff rod (inextensible, unshearable), clamped at the base along +z, of bending
 stiffness ``E I`` and torsional stiffness ``G J`` and linear density ``rho`` from the robot
-file's ``backbone:`` (:class:`~kmfbench.robots.structure.Backbone`). The tendons set its
+file's ``backbone:`` (:class:`~kmfbench.robots.continuum_file.Backbone`). The tendons set its
 *rest* curvature as in the closed form: segment k of bend vector ``(kx, ky)`` (the closed
 form's ``theta (cos phi, sin phi)``) and length ``L_k`` has the rest curvature
 ``u0 = (-ky, kx, 0) / L_k`` in the body frame (the rotation rate about the body's x, y

@@ -10,11 +10,11 @@ import torch
 from torch import Tensor
 
 from kmfbench import dq, seeding
-from kmfbench.episode import Change, Episodes
 from kmfbench.robots import registry
 from kmfbench.robots.model import Robot
 from kmfbench.studies.plan import Cell, control_points
 from kmfbench.studies.schema import Task
+from kmfbench.worlds.episodes import Change, Episodes
 
 
 def enabled_joints(task: Task, robot: Robot) -> list[int]:

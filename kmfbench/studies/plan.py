@@ -19,7 +19,7 @@ import itertools
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from kmfbench import contract, controllers, inputs, worlds
 from kmfbench.controllers.params import Params
@@ -28,7 +28,10 @@ from kmfbench.inputs import BUNDLED_STUDIES
 from kmfbench.robots import registry
 from kmfbench.robots.structure import Structure
 from kmfbench.studies import schema
+from kmfbench.studies.fields import _at_sweep, set_path  # noqa: F401 (set_path: the planner's, re-exported)
 from kmfbench.studies.schema import DEVICE_PATTERN, ControllerSpec, Study, Task
+from kmfbench.studies.splits import split_raw, tuned_entry  # noqa: F401 (re-exported)
+from kmfbench.studies.tasks import check_task, control_points
 
 if TYPE_CHECKING:
     from kmfbench.controllers.base import Controller
@@ -139,58 +142,6 @@ class Plan:
         return sum(c.n_episodes for c in self.cells)
 
 
-# ------------------------------------------------------------------ field paths
-
-_PART = re.compile(r"([^.\[\]]+)|\[(\*|\d+)\]")
-
-
-def _parts(path: str) -> list[str | int]:
-    parts: list[str | int] = []
-    pos = 0
-    for m in _PART.finditer(path):
-        if m.start() != pos and path[pos:m.start()] != ".":
-            raise ValueError(f"malformed path '{path}'")
-        pos = m.end()
-        if m.group(1) is not None:
-            parts.append(m.group(1))
-        else:
-            parts.append("*" if m.group(2) == "*" else int(m.group(2)))
-    if pos != len(path) or not parts:
-        raise ValueError(f"malformed path '{path}'")
-    return parts
-
-
-def set_path(data: Any, path: str, value: Any) -> None:
-    """Set ``value`` at a field path in raw study data (``[*]`` = every element)."""
-
-    def go(node: Any, parts: list, where: str) -> None:
-        head, rest = parts[0], parts[1:]
-        if head == "*":
-            if not isinstance(node, list):
-                raise ValueError(f"'{where}' is not a list")
-            keys = list(range(len(node)))
-        elif isinstance(head, int):
-            if not isinstance(node, list) or head >= len(node):
-                raise ValueError(f"'{where}' has no element [{head}]")
-            keys = [head]
-        else:
-            if not isinstance(node, dict):
-                raise ValueError(f"'{where}' is not a mapping")
-            keys = [head]
-        for k in keys:
-            if not rest:
-                node[k] = copy.deepcopy(value)
-                continue
-            if isinstance(node, dict) and (k not in node or node[k] is None):
-                if isinstance(rest[0], int) or rest[0] == "*":  # an element of a list the study lacks
-                    name = f"{where}.{k}" if where else k
-                    raise ValueError(f"no list '{name}' to index" + inputs.did_you_mean(k, node))
-                node[k] = {}
-            go(node[k], rest, f"{where}[{k}]" if isinstance(k, int) else (f"{where}.{k}" if where else k))
-
-    go(data, _parts(path), "")
-
-
 # ------------------------------------------------------------------------ plan
 
 
@@ -210,27 +161,6 @@ def load(path: str | Path) -> tuple[Study, dict]:
     path = study_path(path)
     raw = inputs.load_yaml(path)
     return inputs.parse(Study, raw, str(path)), raw
-
-
-def split_raw(study: Study, raw: dict, part: str, source: str) -> dict:
-    """The study file's data on one part of its split: its robots, seed and random-target
-    counts; the split checked (another seed for the test split, a robot it holds out)."""
-    split = study.split
-    if split.test.seed == split.tune.seed:
-        raise KmfbenchError(f"the test split's seed is the tuning split's ({split.test.seed}): the same targets "
-                            "and streams; give it another", source=source, field="split.test.seed")
-    if not set(split.test.robots) - set(split.tune.robots):
-        raise KmfbenchError("the test split holds out no robot: name at least one that the tuning split does not "
-                            "have", source=source, field="split.test.robots")
-    chosen = getattr(split, part)
-    data = copy.deepcopy(raw)
-    data["robots"], data["seed"] = list(chosen.robots), chosen.seed
-    if chosen.count is not None:
-        for task in data.get("tasks", []):
-            random = (task.get("targets") or {}).get("random") if isinstance(task, dict) else None
-            if isinstance(random, dict):
-                random["count"] = chosen.count
-    return data
 
 
 def resolve_device(spec: str, field: str = "device", source: str | None = None) -> str:
@@ -257,32 +187,6 @@ def _resolved(spec: str, field: str, source: str | None) -> str:
         raise KmfbenchError(f"device '{spec}': this machine has {torch.cuda.device_count()} CUDA devices",
                             source=source, field=field)
     return spec
-
-
-def _prefix(a: list, b: list) -> bool:
-    """Whether the field path parts ``a`` lead to ``b`` (``*`` matches any index)."""
-    return len(a) <= len(b) and all(x == y or "*" in (x, y) for x, y in zip(a, b))
-
-
-def _at_sweep(e: KmfbenchError, axes: list, combo: tuple, source: str, where: str) -> KmfbenchError:
-    """An error of a study with a sweep's values set, at the field that is wrong: an unknown
-    key that a sweep's path names (beneath the error's field) is that path's error (``sweep.NAME.path``);
-    a bad value at or below a sweep's path is the values' (``sweep.NAME.values``); else the
-    study's field."""
-    try:
-        field = _parts(e.field) if e.field else []
-    except ValueError:  # a field that is no study path (``--device``): the error as it is
-        return KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=e.field)
-    for (name, axis), (_, value) in zip(axes, combo):
-        for path, _v in axis.settings(value):
-            parts = _parts(path)
-            rest = ".".join(str(x) for x in parts[len(field):])
-            said = e.message.split(" (did you mean")[0]
-            if "unknown" in said and _prefix(field, parts) and len(field) < len(parts) and f"'{rest}'" in said:
-                return KmfbenchError(f"{path}: {e.message}", source=source, field=f"sweep.{name}.path")
-            if _prefix(parts, field):
-                return KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=f"sweep.{name}.values")
-    return KmfbenchError(f"{e.message} (with sweep {where})", source=source, field=e.field)
 
 
 def plan(path: str | Path, device: str | None = None, controllers: bool = True, part: str = "test") -> Plan:
@@ -438,39 +342,6 @@ def _check_controller(spec: ControllerSpec, i: int, source: str, checked: Checke
     return checked[key]
 
 
-TUNED = "tuned"  #: the package's data folder of shipped tuned files (``tuned: fair``)
-
-
-def tuned_path(tuned: str, source: str) -> Path:
-    """A ``tuned:`` file: a shipped one by name (``fair``: ``kmfbench/data/tuned/fair.yaml``),
-    else a path relative to the study file."""
-    if "/" not in tuned and not tuned.endswith((".yaml", ".yml")):
-        from importlib import resources
-
-        return Path(str(resources.files("kmfbench") / "data" / TUNED / f"{tuned}.yaml"))
-    path = Path(tuned)
-    return path if path.is_absolute() else Path(source).parent / path
-
-
-def tuned_entry(spec: ControllerSpec, source: str, field: str) -> dict[str, Any]:
-    """The entry of a ``tuned.yaml`` (``spec.tuned``) for the controller (by its label, else
-    its name): ``params``, or ``per`` (a sweep axis) and ``values`` (its params per value)."""
-    path = tuned_path(spec.tuned, source)
-    if not path.is_file():
-        raise KmfbenchError(f"no such file: {path}", source=source, field=field)
-    data = inputs.load_yaml(path)
-    found = (data.get("controllers") or {}) if isinstance(data, dict) else {}
-    for key in (spec.display, spec.name):
-        entry = found.get(key)
-        if isinstance(entry, dict) and (isinstance(entry.get("params"), dict) or isinstance(entry.get("values"), dict)):
-            if entry.get("preset", spec.name) != spec.name:
-                raise KmfbenchError(f"{path} tuned '{key}' as the controller '{entry.get('preset')}', not "
-                                    f"'{spec.name}'", source=source, field=field)
-            return entry
-    raise KmfbenchError(f"{path} has no tuned parameters of '{spec.display}' (it has: "
-                        f"{', '.join(found) or 'none'})", source=source, field=field)
-
-
 def check_kinematics(plan: Plan) -> None:
     """Build every robot's kinematics (torch, pytorch-kinematics): what a file's structure
     passes and its kinematics refuse is an error here, before a run writes anything."""
@@ -510,54 +381,3 @@ def cell_points(cell: Cell) -> list[str]:
     return cell.points or control_points(cell.task, registry.structure(cell.robot))
 
 
-def control_points(task: Task, robot: Structure) -> list[str]:
-    """The task's control points on this robot (default: the end effector)."""
-    if task.chain_fractions is not None:
-        points = [robot.chain_point(f) for f in task.chain_fractions]
-        return list(dict.fromkeys(points))  # two fractions may name the same link
-    return task.control_points or [robot.end_link]
-
-
-def check_task(task: Task, robot: Structure, field: str, source: str) -> None:
-    def err(msg: str, sub: str) -> KmfbenchError:
-        return KmfbenchError(msg, source=source, field=f"{field}.{sub}")
-
-    try:
-        points = control_points(task, robot)
-    except KmfbenchError as e:
-        raise err(e.message, "control_points") from None
-    for j, link in enumerate(points):
-        try:
-            robot.link_index(link)
-        except KmfbenchError as e:
-            raise err(e.message, f"control_points[{j}]") from None
-    M = robot.n_joints
-    if task.start is not None and len(task.start) != M:
-        raise err(f"{robot.name} has {M} joints, got {len(task.start)} values", "start")
-    if task.enabled is not None:
-        e = task.enabled
-        if e.joints is not None:
-            for j, name in enumerate(e.joints):
-                if name not in robot.joint_names:
-                    raise err(f"unknown joint '{name}' ({robot.name} has {', '.join(robot.joint_names)})"
-                              + inputs.did_you_mean(name, robot.joint_names), f"enabled.joints[{j}]")
-        for key in ("last", "first"):
-            v = getattr(e, key)
-            if v is not None and v > M:
-                raise err(f"{robot.name} has {M} joints, cannot enable {v}", f"enabled.{key}")
-    t = task.targets
-    if t.config is not None and len(t.config) != M:
-        raise err(f"{robot.name} has {M} joints, got {len(t.config)} values", "targets.config")
-    if t.poses is not None:
-        for link in t.poses:
-            if link not in points:
-                raise err(f"'{link}' is not a control point of this task ({', '.join(points)})",
-                          f"targets.poses.{link}")
-        for link in points:
-            if link not in t.poses:
-                raise err(f"no pose for control point '{link}'", "targets.poses")
-    if task.change is not None:
-        try:
-            robot.check_change(task.change.scale, task.change.offset)
-        except KmfbenchError as e:
-            raise err(e.message, "change") from None

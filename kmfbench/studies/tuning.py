@@ -31,7 +31,7 @@ import yaml
 from kmfbench import controllers
 from kmfbench.errors import KmfbenchError
 from kmfbench.studies import plan as planning
-from kmfbench.studies.run import _git
+from kmfbench.studies.provenance import _git
 
 OBJECTIVE = ("the mean over the tuning split's episodes of the steps to success, a failure counted as twice "
              "the budget")

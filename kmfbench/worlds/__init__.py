@@ -27,7 +27,7 @@ from kmfbench.worlds import physics_settings
 from kmfbench.worlds.base import Settings, World
 
 if TYPE_CHECKING:
-    from kmfbench.episode import Episodes
+    from kmfbench.worlds.episodes import Episodes
 
 ENTRY_POINTS = "kmfbench.worlds"  #: the entry-point group of users' worlds
 BUILTIN = {"kinematic": "kmfbench.worlds.kinematic:KinematicWorld", "physics": "kmfbench.worlds.physics:PhysicsWorld"}

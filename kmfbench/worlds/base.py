@@ -25,7 +25,7 @@ if TYPE_CHECKING:
     from torch import Tensor
 
     from kmfbench.controllers.base import Model
-    from kmfbench.episode import Episodes
+    from kmfbench.worlds.episodes import Episodes
 
 
 class Settings(BaseModel):

@@ -24,7 +24,7 @@ from kmfbench.robots import nominal
 from kmfbench.worlds.base import Settings, World
 
 if TYPE_CHECKING:
-    from kmfbench.episode import Episodes
+    from kmfbench.worlds.episodes import Episodes
 
 Tensor = torch.Tensor
 

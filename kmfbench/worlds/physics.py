@@ -40,7 +40,7 @@ from kmfbench.worlds.rod_sim import RodSim
 __all__ = ["PhysicsWorld", "Pickup", "Settings"]
 
 if TYPE_CHECKING:
-    from kmfbench.episode import Episodes
+    from kmfbench.worlds.episodes import Episodes
 
 Tensor = torch.Tensor
 

@@ -1,0 +1,5 @@
+"""``python -m kmfbench.cli``."""
+
+from kmfbench.cli import main
+
+main()
