@@ -71,7 +71,7 @@ def main() -> None:
     B = len(ep.seeds)
 
     def make():
-        return controllers.make(args.controller, {"combine": args.combine})
+        return controllers.make(args.controller, {"model": {"combine": args.combine}})
 
     t0 = time.perf_counter()
     batched = episode.run(ep, make())

@@ -1,6 +1,6 @@
 """FK accuracy and batched FK speed.
 
-    python benchmarks/bench_fk.py
+    python benchmarks/bench_fk.py [--samples 1000]
 
 Accuracy: kmf9, panda and ur5 FK (float64) of every DH frame against a plain float64
 numpy product of the DH matrices, at 1000 random joint vectors; beside it the error of
@@ -11,6 +11,7 @@ B = 1, 100, 10000, median of repeated runs. The last line is one JSON object.
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import statistics
@@ -61,12 +62,15 @@ def fk_time(batch: int, repeats: int) -> float:
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--samples", type=int, default=1000, help="random joint vectors of the accuracy check")
+    a = ap.parse_args()
     result = {"torch_threads": torch.get_num_threads()}
     for name in ("kmf9", "panda", "ur5"):
-        ours, theirs = fk_errors(name)
+        ours, theirs = fk_errors(name, a.samples)
         result[f"{name}_fk_err_float64"] = ours
         result[f"{name}_fk_err_pk_parser"] = theirs
-        print(f"{name}: max |T - T_dh| over 1000 configurations: kmfbench {ours:.1e}, "
+        print(f"{name}: max |T - T_dh| over {a.samples} configurations: kmfbench {ours:.1e}, "
               f"pytorch-kinematics' own parser {theirs:.1e}")
     for batch, repeats in ((1, 200), (100, 100), (10000, 10)):
         t = fk_time(batch, repeats)

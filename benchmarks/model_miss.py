@@ -1,6 +1,6 @@
 """How well kmf's local model predicts its control steps, far from the target and near it.
 
-    python benchmarks/model_miss.py [--study robustness-10k] [--label kmf-local] [--episodes 300]
+    python benchmarks/model_miss.py [--study robustness-10k] [--label kmf] [--episodes 300]
     python benchmarks/model_miss.py --study hyper-redundancy --cell 21 --episodes 100
 
 Runs the first ``--episodes`` episodes of the study's cell ``--cell`` (by default its first
@@ -62,7 +62,7 @@ def steps_per_band(r: episode.Result) -> list[float]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--study", default="robustness-10k")
-    ap.add_argument("--label", default="kmf-local",
+    ap.add_argument("--label", default="kmf",
                     help="the cell's controller label (a kmf controller on its local models)")
     ap.add_argument("--cell", type=int, help="the cell's index (default: the first of --label)")
     ap.add_argument("--episodes", type=int, default=300)
@@ -72,7 +72,7 @@ def main() -> None:
     cell = cells[args.cell] if args.cell is not None else next(c for c in cells if c.label == args.label)
     ep, _ = episodes(cell, 0, args.episodes)
     kmf = cell.make_controller()
-    if kmf.params.neighbours != "recent":
+    if kmf.params.model.neighbours != "recent":
         raise SystemExit("model_miss.py reads the latest k observations: a kmf with neighbours: recent")
     kmf.needs_model = True  # for the true Jacobian's prediction only: kmf itself never reads it
     rows_out: list[torch.Tensor] = []
@@ -110,7 +110,7 @@ def main() -> None:
 
     kmf.reset, kmf.act, kmf.observe = reset_, act_, observe_
     r = episode.run(ep, kmf)
-    servo = episode.run(ep, make("oracle-servo", {"position_first": kmf.params.position_first}))
+    servo = episode.run(ep, make("oracle-servo", {"position_first": kmf.params.positions.first}))
     rec = torch.cat(rows_out)
     q = torch.tensor([0.25, 0.5, 0.75], dtype=torch.float64)
     print(f"{args.study}, cell {cell.index}: {cell.label} on {cell.robot} with {len(ep.points)} points "

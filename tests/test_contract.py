@@ -87,7 +87,7 @@ def test_the_least_spanned_direction_does_not_rest_on_an_arbitrary_basis():
     assert torch.allclose(d.abs(), torch.eye(m, dtype=F64)[3].expand(B, m), atol=1e-9)
 
 
-# The README's list of the output files' columns, written out here as the README gives it
+# docs/studies.md's list of the output files' columns, written out here as it gives them
 README_RESULT_COLUMNS = """study, cell, robot, controller, arrangement,
   control_points, dof, task, seed, success, steps, final_dist, pos_err_mm, rot_err_deg,
   explore_steps, discovery_steps, control_steps, ee_pos_err_mm, ee_rot_err_deg,
@@ -102,18 +102,18 @@ def _columns(text: str) -> list[str]:
     return [c.strip() for c in " ".join(text.split()).split(",")]
 
 
-def test_the_output_columns_are_the_readmes():
+def test_the_output_columns_are_the_docs():
     from pathlib import Path
 
     from kmfbench import contract
 
-    readme = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
+    docs = " ".join((Path(__file__).resolve().parents[1] / "docs" / "studies.md").read_text().split())
     for literal, columns in ((README_RESULT_COLUMNS, contract.RESULT_COLUMNS),
                              (README_STEP_COLUMNS, contract.STEP_COLUMNS),
                              (README_JOINT_COLUMNS, contract.JOINT_COLUMNS),
                              (README_SUMMARY_COLUMNS, contract.SUMMARY_COLUMNS)):
         assert _columns(literal) == columns
-        assert " ".join(literal.split()) in readme  # the README still says so
+        assert " ".join(literal.split()) in docs  # the docs still say so
     units = {c.name: c.unit for c in contract.RESULT_COLUMNS_DOC}
     assert units["pos_err_mm"] == "mm" and units["rot_err_deg"] == "deg" and units["final_dist"] == "DQdist"
 

@@ -324,7 +324,8 @@ def test_the_success_radius_lines_follow_a_sigma_sweep():
     _sigma_lines(b, run(sigma=0.05), pd.DataFrame({"cell": [0, 1]}))
     assert sorted(line.get_ydata()[0] for line in a.get_lines()) == [0.003, 0.03]
     assert [line.get_ydata()[0] for line in b.get_lines()] == [0.05]
-    assert [line.get_label() for line in a.get_lines()][0] == "sigma = 0.003, 0.03"
+    assert [line.get_label() for line in a.get_lines()][0] == "success radius (sigma)"  # one legend for all panels
+    assert sorted(t.get_text() for t in a.texts) == ["0.003", "0.03"]  # each line says its value
     plt.close(fig)
 
 

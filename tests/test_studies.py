@@ -303,8 +303,10 @@ TIME_FIELDS = {"start", "end", "run_s", "cell_wall_s"}
 @pytest.mark.slow  # two runs with their figures; the rows alone: test_the_same_study_twice_gives_the_same_results
 def test_a_rerun_into_a_git_tracked_folder_changes_nothing_but_the_times(tmp_path):
     """The bundled paper-dof-sweep, cut to two seeds, two sweep values and two controllers
-    (summary traces as the bundled one), run twice into a folder under git: the second run
-    writes the same file set and the same bytes, but meta.json's times."""
+    (summary traces as the bundled one), run twice into a folder under git, the second time in
+    other batches (a pool of two worker processes instead of this one): the second run writes
+    the same file set and the same bytes (results, traces, report, figures), but meta.json's
+    times, command and executor."""
     import subprocess
 
     raw = yaml.safe_load((STUDIES / "paper-dof-sweep.yaml").read_text())
@@ -326,12 +328,13 @@ def test_a_rerun_into_a_git_tracked_folder_changes_nothing_but_the_times(tmp_pat
     git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "first run")
     first = json.loads((out / "meta.json").read_text())
     assert (out / "steps_summary.csv.gz").exists() and not (out / "steps_summary.csv").exists()
-    code, _, err = cli("run", study, "--out", out, "--executor", "local")
+    code, _, err = cli("run", study, "--out", out, "--executor", "processes", "--workers", 2)
     assert code == 0, err
     shutil.rmtree(out / ".previous")  # the first run's files, moved aside (kept out of a commit by .gitignore)
     changed = git("status", "--porcelain", "--untracked-files=all").splitlines()
     assert changed == [" M reports/paper-dof-sweep/meta.json"], changed
     second = json.loads((out / "meta.json").read_text())
-    assert {k: v for k, v in first.items() if k not in TIME_FIELDS} == \
-        {k: v for k, v in second.items() if k not in TIME_FIELDS}
+    how = TIME_FIELDS | {"command", "executor", "hosts"}
+    assert {k: v for k, v in first.items() if k not in how} == {k: v for k, v in second.items() if k not in how}
+    assert (first["executor"], second["executor"]) == ("local", "processes")
     assert set(second["cell_wall_s"]) == {str(i) for i in range(second["cells"])}

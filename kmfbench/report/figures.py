@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import textwrap
 from pathlib import Path
 
 import matplotlib
@@ -104,11 +105,22 @@ def _panels(run: Run, cells: pd.DataFrame):
 
 
 def _finish(fig, axes_titles, path: Path) -> None:
+    """Titles wrapped to their panel's width; one legend for the figure, outside the panels,
+    where every panel draws the same lines (else a legend per panel)."""
+    labels = [tuple(ax.get_legend_handles_labels()[1]) for ax, _, _ in axes_titles]
+    shared = len(set(labels)) == 1 and labels[0]
     for ax, title, _ in axes_titles:
-        ax.set_title(title)
-        many = len(ax.get_lines()) > 9
-        ax.legend(fontsize=5 if many else 7, ncol=2 if many else 1)
+        cols = ax.get_subplotspec().get_gridspec().ncols
+        size = 10 if cols <= 3 else 8
+        chars = int(0.85 * fig.get_figwidth() / cols * 72 / (0.6 * size))  # about what a panel holds
+        ax.set_title(textwrap.fill(title, max(chars, 20)), fontsize=size)
         ax.grid(alpha=0.3)
+        if not shared:
+            many = len(ax.get_lines()) > 9
+            ax.legend(fontsize=5 if many else 7, ncol=2 if many else 1)
+    if shared:
+        handles, names = axes_titles[0][0].get_legend_handles_labels()
+        fig.legend(handles, names, loc="outside right upper", fontsize=8)
     save(fig, path)
 
 
@@ -117,8 +129,8 @@ def _sigma_lines(ax, run: Run, frame: pd.DataFrame) -> None:
     each value of its sigma sweep."""
     values = sorted(set(run.sigma(frame)))
     for i, v in enumerate(values):
-        ax.axhline(v, color="k", ls=":", lw=1,
-                   label=(f"sigma = {', '.join(f'{x:g}' for x in values)}" if i == 0 else None))
+        ax.axhline(v, color="k", ls=":", lw=1, label="success radius (sigma)" if i == 0 else None)
+        ax.annotate(f"{v:g}", xy=(1, v), xycoords=("axes fraction", "data"), ha="right", va="bottom", fontsize=6)
 
 
 def figure_distance(run: Run, cells: pd.DataFrame, path: Path, budget: int) -> None:
