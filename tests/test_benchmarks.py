@@ -19,6 +19,7 @@ TINY: dict[str, list[str]] = {
     "bench_dtype.py": ["--episodes", "3", "--controllers", "kmf"],
     "bench_episodes.py": ["--episodes", "2"],
     "bench_fk.py": ["--samples", "20"],
+    "bench_gym.py": ["--sizes", "1", "4", "--seconds", "0.5"],
     "bench_lbfgs.py": ["--problems", "8", "--iters", "5", "--repeat", "1"],
     "bench_model_error.py": ["--study", "paper-dof-sweep", "--cells", "1"],
     "bench_perturbation.py": ["--episodes", "2"],

@@ -23,6 +23,7 @@ LAYERS = [
     {"sealed"},  # a controller in a child process
     {"checks"},  # kmfbench check-controller
     {"studies"},  # plans, runs, tunes
+    {"gym"},  # gymnasium environments of a study's episodes
     {"report"},  # reports from a run's files
     {"cli", "kmfbench"},  # the command line and the package's facade
 ]
