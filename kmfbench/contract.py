@@ -34,7 +34,7 @@ MAX_FIGURE_BYTES = 300_000  #: no PNG larger
 EPISODE_FILES = (RESULTS, STEPS, JOINTS, POSES)
 #: the traces: gzipped when a run ends (``NAME.gz``), as every report keeps them
 TRACE_FILES = (STEPS, JOINTS, STEPS_SUMMARY, POSES)
-RESULTS_GZIP_ROWS = 20_000  #: results.csv is gzipped too where it holds more rows than this
+RESULTS_GZIP_ROWS = 5_000  #: results.csv is gzipped too where it holds more rows than this
 
 
 @dataclass(frozen=True)

@@ -219,7 +219,10 @@ def figure(profiles: dict, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.0), layout="constrained")
+    n = len(profiles["profile"])
+    cols = 1 if n <= 12 else 2  # the legend beside the axes, never over the lines
+    fig, ax = plt.subplots(figsize=(6.4 + 2.2 * cols, max(4.0, 0.19 * n / cols + 0.8)), layout="constrained")
+    ax.set_prop_cycle(color=plt.get_cmap("tab10" if n <= 10 else "tab20").colors)
     for c, y in profiles["profile"].items():
         lo, hi = profiles["ci"][c]
         line, = ax.plot(profiles["k"], y, label=c)
@@ -228,6 +231,6 @@ def figure(profiles: dict, path: Path) -> None:
     ax.set_ylabel("share of episodes solved within k steps")
     ax.set_ylim(0, 1.02)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize="small", loc="lower right")
+    fig.legend(fontsize="small", loc="outside right upper", ncol=cols)
     fig.savefig(path, dpi=100, metadata={"Software": None})
     plt.close(fig)

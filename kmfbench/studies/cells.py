@@ -53,7 +53,8 @@ class CellOutput:
 
 
 def _g(x) -> float:
-    """A trace value to 6 significant digits (the traces are for figures)."""
+    """A value of the written files to 6 significant digits (the steps to a success and its
+    errors in mm and degrees need no more; a run writes the same bytes on any machine)."""
     return float(f"{float(x):.6g}")
 
 
@@ -155,6 +156,7 @@ def _run_shard(shard: Shard) -> CellOutput:
             "task": cell.task.name}
     rows = []
     for b, row in enumerate(episode.result_rows(res)):
+        row = {k: _g(v) if isinstance(v, float) else v for k, v in row.items()}
         rows.append({**base, "seed": ids[b], **row, **extra})
     traced = {"full": range(B), "none": range(0),
               "summary": range(max(0, min(TRACED_EPISODES, shard.hi) - shard.lo))}[cell.traces]
