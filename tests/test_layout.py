@@ -24,6 +24,7 @@ LAYERS = [
     {"checks"},  # kmfbench check-controller
     {"studies"},  # plans, runs, tunes
     {"gym"},  # gymnasium environments of a study's episodes
+    {"rl"},  # reinforcement-learning baselines: Stable-Baselines3 policies trained on them
     {"report"},  # reports from a run's files
     {"cli", "kmfbench"},  # the command line and the package's facade
 ]

@@ -131,6 +131,31 @@ def tune(
     typer.echo(f"{'interrupted: ' if data['interrupted'] else ''}wrote {out / 'tuned.yaml'}")
 
 
+@app.command("train")
+def train(
+    study: Annotated[Path, typer.Argument(help="study file (YAML): trained on its tuning split, else its own robots")],
+    algo: Annotated[str, typer.Option(help="ppo or sac (Stable-Baselines3)")] = "ppo",
+    steps: Annotated[int, typer.Option(help="environment interactions per policy (at least 1)")] = 100_000,
+    seed: Annotated[int, typer.Option(help="the algorithm's seed (its network and sampling)")] = 0,
+    envs: Annotated[int, typer.Option(help="sub-environments stepped together (at least 1)")] = 16,
+    out: Annotated[Path | None, typer.Option(help="output folder (default: reports/<study name>-trained)")] = None,
+) -> None:
+    """Train a Stable-Baselines3 policy per robot, task and world of a study on the episodes of its
+    tuning split; writes the policies and trained.yaml, which a study's {name: sb3, trained: ...}
+    runs (docs/rl.md)."""
+    from kmfbench.rl.train import check_options
+    from kmfbench.rl.train import train as run_train
+    from kmfbench.studies import plan as planning
+
+    check_options(algo, steps, envs)
+    name = planning.load(planning.study_path(study))[0].name
+    out = out or Path("reports") / f"{name}-trained"
+    data = run_train(study, out, algo=algo, steps=steps, seed=seed, envs=envs,
+                     echo=lambda line: typer.echo(line, err=True))
+    typer.echo(f"{len(data['policies'])} {algo} policies, {data['interactions']} interactions in "
+               f"{data['wall_s']:.1f} s; wrote {out / 'trained.yaml'}")
+
+
 @app.command("report")
 def report_cmd(out: Annotated[Path, typer.Argument(help="output folder of `kmfbench run`")]) -> None:
     """Rebuild report.md and its figures from the files of a run."""

@@ -2,8 +2,8 @@
 
 A name is one of
 
-- a preset (:data:`PRESETS`): a built-in controller class and the parameter values it
-  starts from;
+- a preset (:data:`PRESETS`, and :data:`TRAINED`: those that run a trained policy): a
+  built-in controller class and the parameter values it starts from;
 - ``package.module:Class``: a :class:`Controller` subclass in the user's own package
   (importable where the study runs);
 - the name of an entry point in the group ``kmfbench.controllers`` (:data:`ENTRY_POINTS`)
@@ -76,6 +76,15 @@ PRESETS: dict[str, Preset] = {
     "oracle-broyden": Preset("kmfbench.controllers.broyden:ModelBroyden", _p.BroydenParams, {}, needs_model=True),
 }
 
+#: presets that run a trained policy: each needs its policy's file (``params.policy``, or a
+#: study's ``trained:``) and an optional extra (``pip install 'kmfbench[rl]'``), so they are
+#: kept apart from :data:`PRESETS`, every one of which runs as it is (docs/rl.md)
+TRAINED: dict[str, Preset] = {
+    # a Stable-Baselines3 policy (PPO or SAC) trained by `kmfbench train` on the study's
+    # environment (kmfbench.controllers.sb3)
+    "sb3": Preset("kmfbench.controllers.sb3:Sb3", _p.Sb3Params, {}),
+}
+
 #: former names -> their preset (they work, with a warning, for one release)
 ALIASES = {"kmf-local": "kmf"}
 
@@ -138,12 +147,17 @@ def _canonical(name: str) -> str:
     return name
 
 
+def _preset(name: str) -> Preset | None:
+    """The preset of that name (of :data:`PRESETS` or :data:`TRAINED`), or None."""
+    return PRESETS.get(name) or TRAINED.get(name)
+
+
 def lookup(name: str, field: str | None = None) -> tuple[type[Controller], dict[str, Any]]:
     """A controller name (preset, ``package.module:Class`` or entry point) -> its class and
     the parameter values it starts from."""
     name = _canonical(name)
-    if name in PRESETS:
-        preset = PRESETS[name]
+    preset = _preset(name)
+    if preset is not None:
         module, _, attr = preset.target.partition(":")
         return getattr(importlib.import_module(module), attr), preset.values
     if ":" in name:
@@ -156,7 +170,7 @@ def lookup(name: str, field: str | None = None) -> tuple[type[Controller], dict[
             raise KmfbenchError(f"cannot load the entry point '{name}' ({eps[name].value}) of controller "
                                 f"'{name}' ({type(e).__name__}: {e})", field=field) from None
         return _checked(cls, name, field), {}
-    known = [*PRESETS, *eps]
+    known = [*PRESETS, *TRAINED, *eps]
     raise KmfbenchError(f"unknown controller '{name}' (known: {', '.join(known)}; or package.module:Class)"
                         + did_you_mean(name, known), field=field)
 
@@ -169,8 +183,8 @@ def spec(name: str, field: str | None = None) -> tuple[type[Params], dict[str, A
     ``check`` (None for a preset, whose class keeps the default, which finds nothing). A
     preset's class is not imported; a user's class is."""
     name = _canonical(name)
-    if name in PRESETS:
-        preset = PRESETS[name]
+    preset = _preset(name)
+    if preset is not None:
         return preset.params, preset.values, None
     cls, values = lookup(name, field)
     return cls.Params, values, cls.check
@@ -181,8 +195,9 @@ def search_space(name: str, field: str | None = None) -> dict[str, tuple[float, 
     (low, high, log scale); the preset's own, else its ``Params.search_space`` (empty: nothing
     to tune)."""
     name = _canonical(name)
-    if name in PRESETS and PRESETS[name].space is not None:
-        return dict(PRESETS[name].space)
+    preset = _preset(name)
+    if preset is not None and preset.space is not None:
+        return dict(preset.space)
     params, _, _ = spec(name, field)
     return dict(getattr(params, "search_space", {}) or {})
 
@@ -190,8 +205,9 @@ def search_space(name: str, field: str | None = None) -> dict[str, tuple[float, 
 def needs_model(name: str, field: str | None = None) -> bool:
     """Whether the controller ``name`` declares ``needs_model`` (a preset's class is not imported)."""
     name = _canonical(name)
-    if name in PRESETS:
-        return PRESETS[name].needs_model
+    preset = _preset(name)
+    if preset is not None:
+        return preset.needs_model
     return bool(lookup(name, field)[0].needs_model)
 
 
@@ -227,8 +243,8 @@ def make(name: str, overrides: dict[str, Any] | None = None) -> Controller:
 
 _LAZY = ("Context", "Controller", "Phase")  #: from kmfbench.controllers.base, on first use
 
-__all__ = ["ALIASES", "ENTRY_POINTS", "PRESETS", "Context", "Controller", "Params", "Phase", "Preset", "entry_points",
-           "lookup", "make", "merged", "params_for", "spec"]
+__all__ = ["ALIASES", "ENTRY_POINTS", "PRESETS", "TRAINED", "Context", "Controller", "Params", "Phase", "Preset",
+           "entry_points", "lookup", "make", "merged", "params_for", "spec"]
 
 
 def __getattr__(name: str) -> Any:

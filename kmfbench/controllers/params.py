@@ -91,3 +91,17 @@ class ScrewsParams(Servo):
                                          "false: damped least squares on the model's Jacobian at every step")
     reidentify: int = Field(1, ge=0, description="new moves where the model fails, at most this many times; then "
                                                  "kmf takes the episode over")
+
+
+class Sb3Params(Params):
+    """A trained Stable-Baselines3 policy (:mod:`kmfbench.controllers.sb3`, docs/rl.md)."""
+
+    policy: str | None = Field(None, description="the saved policy (the .zip of `kmfbench train` or of "
+                                                  "stable-baselines3's save); a study's `trained:` sets it per cell")
+    algo: Literal["ppo", "sac"] = Field("ppo", description="the algorithm that trained it (the class that loads it)")
+    max_action: float = Field(0.2, gt=0, description="the environment's action bound it was trained with: each "
+                                                     "increment clipped to +-this (the actuators' units)")
+    batched: bool = Field(False, description="one predict for the whole batch (faster; an episode's last bits then "
+                                             "depend on the batch) rather than one per episode")
+    trained_steps: int = Field(0, ge=0, description="the environment interactions its training spent (a record, "
+                                                    "set from trained.yaml; the report shows it)")

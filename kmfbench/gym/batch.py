@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import torch
 
 from kmfbench import dq, worlds
+from kmfbench.controllers.observation import flat_observation
 from kmfbench.worlds.episodes import Episodes
 
 Tensor = torch.Tensor
@@ -25,7 +26,7 @@ Tensor = torch.Tensor
 class Outcome:
     """Per episode (B,): what one step (or the start) gave."""
 
-    obs: Tensor  #: (B, 2 n 8) float32 on the CPU: the observed poses, then the targets as given
+    obs: Tensor  #: (B, 2 n 8) float32 on the CPU: the observed poses, then the targets as given (flat_observation)
     reward: Tensor  #: float64: the worst observed DQdist's decrease, plus the bonus where it succeeded now
     terminated: Tensor  #: bool: stopped (every observed point within sigma) or diverged
     truncated: Tensor  #: bool: every step of the budget spent, not stopped
@@ -96,9 +97,8 @@ class Cohort:
         true = self.world.poses()
         d = dq.dist(true, self.targets).amax(-1)
         pos, rot = dq.pose_error(true, self.targets)
-        obs = torch.cat([self.obs.flatten(1), self.seen.flatten(1)], dim=1)
         reward = reward + self.bonus * (self.success & stopped_now)
-        return Outcome(obs=obs.to(torch.float32).cpu(), reward=reward.cpu(), terminated=self.done.cpu(),
+        return Outcome(obs=flat_observation(self.obs, self.seen), reward=reward.cpu(), terminated=self.done.cpu(),
                        truncated=((self.steps >= self.budget) & ~self.done).cpu(), success=self.success.cpu(),
                        dist=d.cpu(), pos_err_mm=pos.amax(-1).cpu(), rot_err_deg=rot.amax(-1).cpu(),
                        steps=self.steps.cpu())

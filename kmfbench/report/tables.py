@@ -177,7 +177,9 @@ def controller_table(study: Study, meta: dict) -> pd.DataFrame:
     """Each controller of the study: its preset, the preset's values (where they differ from
     the class defaults) and the study's own (where they differ from the preset), from
     meta.json's record of each controller as it ran; a run recorded without one shows the
-    parameters the study lists."""
+    parameters the study lists. Where a controller ran a trained policy (``trained_steps``),
+    the environment interactions its training spent (every policy its cells ran), 0 for the
+    others."""
     record = {c["label"]: c for c in meta.get("controllers", []) if "preset" in c}
     rows = []
     for spec in study.controllers:
@@ -191,6 +193,11 @@ def controller_table(study: Study, meta: dict) -> pd.DataFrame:
             f"tuned per {c['per']} ({spec.tuned}: each value's own)"
         rows.append({"controller": label, "preset": name,
                      "the preset's values": _changed(c["preset"], c["defaults"]), "the study's values": own})
+    trained = {c["label"]: c["params"]["trained_steps"] for c in record.values()
+               if isinstance(c.get("params"), dict) and "trained_steps" in c["params"]}
+    if trained:  # a trained policy's interactions beside the others' 0 (a study without one: no column)
+        for row in rows:
+            row["training interactions"] = f"{int(trained.get(row['controller'], 0)):,}"
     return pd.DataFrame(rows)
 
 

@@ -27,7 +27,7 @@ from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import BUNDLED_STUDIES
 from kmfbench.robots import registry
 from kmfbench.robots.structure import Structure
-from kmfbench.studies import schema
+from kmfbench.studies import schema, trained
 from kmfbench.studies.fields import _at_sweep, set_path  # noqa: F401 (set_path: the planner's, re-exported)
 from kmfbench.studies.schema import DEVICE_PATTERN, ControllerSpec, Study, Task
 from kmfbench.studies.splits import split_raw, tuned_entry  # noqa: F401 (re-exported)
@@ -239,6 +239,8 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True, 
     params = [_check_controller(spec, ci, source, checked, part != "tune")[1]
               for ci, spec in enumerate(study.controllers)] \
         if controllers else []
+    if controllers:  # each cell of a controller with trained: its policy (not on the tuning split)
+        params = trained.resolve(study, cells, params, source, use_trained=part != "tune")
     return Plan(study=study, source=source, cells=cells, params=params)
 
 

@@ -10,7 +10,8 @@ episodes, ``episodes:``, is refused); the first trial of each is its preset's ow
 that the best is never worse than the preset on the tuning split. Its search space is the
 controller's (:func:`kmfbench.controllers.search_space`); one with none is evaluated once at
 its own values and says so. The model-based references are not tuned (they have the model),
-nor a controller that names a ``tuned:`` file already (the rows that run the result).
+nor a controller that names a ``tuned:`` file already (the rows that run the result) or a
+``trained:`` one (its policies are trained by ``kmfbench train``).
 
 The trials are kept in an Optuna storage (``--storage``; default SQLite in the output folder),
 so that a tune stopped (Ctrl-C) keeps the trials done and resumes where it stopped.
@@ -83,7 +84,7 @@ def tune(study: str | Path, out: Path, trials: int, seed: int = 0, storage: str 
                             source=p.source, field="--per")
     planning.check_kinematics(p)
     free = [(ci, spec) for ci, spec in enumerate(p.study.controllers)
-            if not controllers.needs_model(spec.name) and spec.tuned is None]
+            if not controllers.needs_model(spec.name) and spec.tuned is None and spec.trained is None]
     if only:
         unknown = [o for o in only if o not in {spec.display for _, spec in free}]
         if unknown:
