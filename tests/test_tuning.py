@@ -116,18 +116,33 @@ def test_tune_leaves_the_rows_that_run_a_tune_alone(tmp_path):
 
 
 def test_the_fair_study_runs_the_tuned_parameters_it_ships():
+    """fair.yaml: one set for every world, tuned on the union of the three worlds' tuning cells
+    (3 robots x 2 arrangements x 3 worlds x 8 targets = 144 episodes a trial); fair-per-world.yaml:
+    a set per world (48 episodes a trial in each); the same 40 trials for every controller."""
     from importlib import resources
 
-    shipped = yaml.safe_load((resources.files("kmfbench") / "data" / "tuned" / "fair.yaml").read_text())
+    def shipped(name):
+        return yaml.safe_load((resources.files("kmfbench") / "data" / "tuned" / f"{name}.yaml").read_text())
+
+    union, per = shipped("fair"), shipped("fair-per-world")
     p = planning.plan("fair")
-    labels = [c.display for c in p.study.controllers]
-    for name in ("kmf", "broyden", "screws", "kmf-paper"):
-        tuned, preset = p.params[labels.index(f"{name}-tuned")], p.params[labels.index(name)]
-        entry = shipped["controllers"][name]
-        assert entry["trials"] == shipped["trials_per_controller"] == 40
-        assert entry["episodes_per_trial"] == 120  # the same budget for each
-        assert tuned.step == entry["params"]["step"] != preset.step
-    assert shipped["split"] == p.study.split.tune.model_dump()
+    assert union["split"] == per["split"] == p.study.split.tune.model_dump()
+    assert per["per"] == "world" and union["per"] is None
+    assert set(union["controllers"]) == set(per["controllers"]) == {"kmf", "broyden", "kmf-paper"}
+    for name in ("kmf", "broyden", "kmf-paper"):
+        entry = union["controllers"][name]
+        assert entry["trials"] == union["trials_per_controller"] == 40
+        assert entry["episodes_per_trial"] == 144  # the same budget for each
+        values = per["controllers"][name]["values"]
+        assert set(values) == {"kinematic", "nuisances", "physics"}
+        assert {(v["trials"], v["episodes_per_trial"]) for v in values.values()} == {(40, 48)}
+        for c in p.cells:
+            if c.label == f"{name}-tuned":
+                assert c.params.step == entry["params"]["step"]
+            elif c.label == f"{name}-per-world":
+                assert c.params.step == values[c.sweep["world"]]["params"]["step"]
+            elif c.label == name:
+                assert c.params.step not in (entry["params"]["step"], values[c.sweep["world"]]["params"]["step"])
 
 
 def test_tune_per_sweep_axis_gives_each_value_its_own_parameters_and_a_study_runs_them(tmp_path):

@@ -1,4 +1,4 @@
-# kmfbench tune fair --trials 40 --seed 0 (docs/tuning.md): the tuned parameters of studies/fair.yaml
+# `kmfbench tune fair --trials 40` on studies/fair.yaml (kmf, broyden, kmf-paper; 40 trials each)
 study: fair
 split:
   robots:
@@ -6,7 +6,7 @@ split:
   - panda
   - tdcr2
   seed: 1
-  count: 20
+  count: 8
 objective: the mean over the tuning split's episodes of the steps to success, a failure
   counted as twice the budget
 budget: 150
@@ -14,27 +14,26 @@ sampler:
   name: TPESampler
   seed: 0
 trials_per_controller: 40
-storage: 'two SQLite storages, one per process: kmf and kmf-paper in one, broyden
-  and screws in the other (kmfbench tune fair --trials 40, the controllers split between
-  two runs of the same study, split and seed)'
-commit: 8731f0e1f1706c18b1cf1fa61b647456bbca6cb5
+per: null
+storage: SQLite (tune.db in the output folder of `kmfbench tune fair --trials 40`)
+commit: 8b38b549fe812366b5418d95aec58b639766e18b
 interrupted: false
 controllers:
   kmf:
     preset: kmf
     params:
-      step: 0.22516030206345222
+      step: 0.22034565166457726
       explore:
-        delta: 0.10401019507149661
+        delta: 0.10036287353896495
       fit:
-        proximal: 14.895411804951358
+        proximal: 1.1898820033170547
       damping:
-        action: 0.01437192868876163
-        posture: 0.005203052539993941
-    objective: 16.908333
-    objective_at_preset: 17.45
+        action: 0.020049571545648202
+        posture: 0.0033902352820465603
+    objective: 17.194444
+    objective_at_preset: 18.277778
     trials: 40
-    episodes_per_trial: 120
+    episodes_per_trial: 144
     space:
       step:
         low: 0.05
@@ -60,14 +59,14 @@ controllers:
   broyden:
     preset: broyden
     params:
-      step: 0.2688477467961658
-      damping: 0.12896635941458393
-      probe: 0.015715490437213212
-      alpha: 0.6853717748363568
-    objective: 34.608333
-    objective_at_preset: 40.691667
+      step: 0.3680196200665664
+      damping: 0.0926232445180097
+      probe: 0.09293517588961571
+      alpha: 0.9057250094478239
+    objective: 36.048611
+    objective_at_preset: 44.604167
     trials: 40
-    episodes_per_trial: 120
+    episodes_per_trial: 144
     space:
       step:
         low: 0.05
@@ -86,40 +85,16 @@ controllers:
         high: 1.0
         log: false
     note: null
-  screws:
-    preset: screws
-    params:
-      step: 0.16241248536127617
-      delta: 0.010651187503748367
-      max_action: 0.4909191963332944
-    objective: 11.041667
-    objective_at_preset: 15.616667
-    trials: 40
-    episodes_per_trial: 120
-    space:
-      step:
-        low: 0.05
-        high: 0.4
-        log: true
-      delta:
-        low: 0.01
-        high: 0.2
-        log: true
-      max_action:
-        low: 0.05
-        high: 0.5
-        log: true
-    note: null
   kmf-paper:
     preset: kmf-paper
     params:
-      step: 0.27070887286121453
+      step: 0.2980320682278205
       explore:
-        delta: 0.014700175623686628
-    objective: 130.1
-    objective_at_preset: 162.383333
+        delta: 0.026871388717614558
+    objective: 147.090278
+    objective_at_preset: 169.0625
     trials: 40
-    episodes_per_trial: 120
+    episodes_per_trial: 144
     space:
       step:
         low: 0.05
