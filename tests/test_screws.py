@@ -207,6 +207,46 @@ def test_the_moves_as_at_the_start_give_the_robots_fk_in_the_chains_order_and_on
         assert torch.equal(chain_orders(S)[0, 1], true_order[0])
 
 
+def test_the_moves_of_a_100_joint_chain_as_at_the_start_stay_unit_in_either_order_and_give_its_fk():
+    """snake100's end effector, its joints moved by 0.05 from the base out: in the chain's
+    order poe.at_start reproduces pytorch-kinematics' FK within 1e-9 at random offsets up to
+    0.1 rad; taken from the tip (the rival hypothesis, each screw conjugated by all those
+    found before it), every screw stays a unit dual quaternion within 1e-9, where the
+    rounding compounded along the chain used to overflow to NaN."""
+    robot = registry.load("snake100")
+    pts, m = [robot.end_link], 100
+    q = torch.zeros(1, m, dtype=F64)
+    start = robot.fk(q, pts)
+    raw = dq.identity((1, 1, m), F64)
+    for j in range(m):
+        before = robot.fk(q, pts)
+        q[0, j] += 0.05
+        raw[:, :, j] = dq.mul(dq.conj(before), robot.fk(q, pts))
+    amounts = torch.full((1, m), 0.05, dtype=F64)
+    inf = torch.full((1, m), torch.inf, dtype=F64)
+    chain = torch.arange(m).view(1, m)
+    x = 0.2 * torch.rand(1, 3, m, generator=torch.Generator().manual_seed(2), dtype=F64) - 0.1
+    model = poe.Model(start, poe.at_start(raw, chain), amounts, -inf, inf, chain)
+    assert float(dq.dist(model.fk_at(x)[0], robot.fk(x[0], pts)).max()) < 1e-9
+    rival = poe.at_start(raw, chain.flip(-1))
+    r, d = dq.split(rival)
+    assert torch.isfinite(rival).all()
+    assert float((r.norm(dim=-1) - 1).abs().max()) < 1e-9 and float((r * d).sum(-1).abs().max()) < 1e-9
+
+
+def test_unit_puts_a_drifted_dual_quaternion_back_and_leaves_a_unit_one_bit_for_bit():
+    g = torch.Generator().manual_seed(4)
+    unit = dq.from_pose(torch.randn(5, 3, generator=g, dtype=F64),
+                        dq.qnormalize(torch.randn(5, 4, generator=g, dtype=F64)))
+    drifted = unit * (1 + 1e-6) + 1e-6 * torch.randn(5, 8, generator=g, dtype=F64)
+    fixed = poe.unit(drifted, 1e-9)
+    r, d = dq.split(fixed)
+    assert torch.allclose(r.norm(dim=-1), torch.ones(5, dtype=F64), atol=1e-15)
+    assert float((r * d).sum(-1).abs().max()) < 1e-15
+    assert float(dq.dist(fixed, unit).max()) < 1e-5  # the same pose, near enough
+    assert torch.equal(poe.unit(unit, 1e-9), unit)
+
+
 @pytest.mark.slow  # 24 episodes; the chain's order from its moves, quicker: the test above
 def test_screws_finds_a_chain_listed_from_its_tip_within_a_step_of_from_its_base():
     """kmf9, three points, 12 random targets: listed tip to base, the median steps are at

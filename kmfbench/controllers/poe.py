@@ -27,11 +27,28 @@ from kmfbench import dq
 Tensor = torch.Tensor
 
 
+#: how far off unit length (|r| - 1, r . d) a screw may drift before it is put back
+UNIT_TOLERANCE = 1e-9
+
+
+def unit(x: Tensor, tol: float) -> Tensor:
+    """The dual quaternions ``x`` (..., 8) put back to unit length (``|r| = 1``, ``r . d = 0``)
+    where ``|r| - 1`` or ``r . d`` is off by more than ``tol``, the others bit for bit as they are."""
+    r, d = dq.split(x)
+    norm = dq.safe_norm(r, keepdim=True)
+    rn, dn = r / norm, d / norm
+    out = torch.cat((rn, dn - (rn * dn).sum(-1, keepdim=True) * rn), dim=-1)
+    return torch.where(((norm - 1).abs() > tol) | ((r * d).sum(-1, keepdim=True).abs() > tol), out, x)
+
+
 def at_start(screws: Tensor, order: Tensor) -> Tensor:
     """The moves' screws as at the start (R, n, m, 8), from the observed ones ``screws``
     (R, n, m, 8), made one after another in the order of their index, for a chain whose
     actuators from its base are ``order`` (R, m) long: a move's displacement conjugated by
-    the product, along the chain, of the moves made before it of the joints beyond it."""
+    the product, along the chain, of the moves made before it of the joints beyond it.
+    Each depends on those beyond it, so that the rounding compounds along the chain (a chain
+    of 100 joints listed from its tip overflows): a screw found more than ``UNIT_TOLERANCE``
+    off unit length is put back to it."""
     R, n, m, _ = screws.shape
     r = torch.arange(R)
     out = screws.clone()
@@ -43,7 +60,7 @@ def at_start(screws: Tensor, order: Tensor) -> Tensor:
             k = order[:, later]
             moved_before = (k < j).view(R, 1, 1)
             Q = dq.mul(Q, torch.where(moved_before, out[r, :, k], eye))
-        out[r, :, j] = dq.mul(dq.mul(Q, screws[r, :, j]), dq.conj(Q))
+        out[r, :, j] = unit(dq.mul(dq.mul(Q, screws[r, :, j]), dq.conj(Q)), UNIT_TOLERANCE)
     return out
 
 

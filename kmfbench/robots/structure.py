@@ -214,28 +214,42 @@ class UrdfStructure(Structure):
 
     def _default_end(self) -> EndEffector:
         kids, root = self._kids, self.root_link
-        height: dict[str, int] = {}
+        order = [root]  # every link below the root, each after its parent (no recursion: chains of any length)
+        for link in order:
+            order.extend(j.child for j in kids[link])
+        height: dict[str, int] = {}  # most movable joints on a way down from a link
+        for link in reversed(order):
+            height[link] = max((int(j.type != "fixed") + height[j.child] for j in kids[link]), default=0)
 
-        def h(link: str) -> int:  # most movable joints on a way down from link
-            if link not in height:
-                height[link] = max((int(j.type != "fixed") + h(j.child) for j in kids[link]), default=0)
+        def h(link: str) -> int:
             return height[link]
 
+        def below(link: str, keep) -> list[str]:  # depth first, in the file's order, the links where keep stops
+            out, stack = [], [link]
+            while stack:
+                x = stack.pop()
+                nxt = keep(x)
+                if nxt is None:
+                    out.append(x)
+                else:
+                    stack.extend(reversed(nxt))
+            return out
+
         def leaves(link: str) -> list[str]:
-            if not kids[link]:
-                return [link]
-            return [x for j in kids[link] for x in leaves(j.child)]
+            return below(link, lambda x: [j.child for j in kids[x]] or None)
 
         branch: list[str] = []
 
-        def ends(link: str) -> list[str]:  # the child links of the last movable joints
+        def tied(link: str) -> list[str] | None:  # the child links on a longest way down, None at its end
             if h(link) == 0:
-                return [link]
-            best = h(link)
-            tied = [j for j in kids[link] if int(j.type != "fixed") + h(j.child) == best]
-            if len(tied) > 1 and not branch:
+                return None
+            best = [j.child for j in kids[link] if int(j.type != "fixed") + h(j.child) == h(link)]
+            if len(best) > 1 and not branch:
                 branch.append(link)
-            return [e for j in tied for e in ends(j.child)]
+            return best
+
+        def ends(link: str) -> list[str]:  # the child links of the last movable joints
+            return below(link, tied)
 
         def tip(link: str) -> str:
             below = leaves(link)
