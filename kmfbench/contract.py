@@ -28,6 +28,7 @@ FIGURE_POSES = "poses.png"
 FIGURE_SUCCESS_SIGMA = "success_sigma.png"  #: where the study sweeps sigma
 FIGURE_FAILURES = "failures.png"  #: where episodes failed: their start and final distances
 FIGURE_PROFILES = "performance_profiles.png"  #: the share solved within k steps, per controller
+FIGURE_SCALING = "scaling.png"  #: median steps and success against the actuators (scaling: true)
 INDEX = "README.md"  #: ``kmfbench index``: one line per study folder
 MAX_FIGURE_BYTES = 300_000  #: no PNG larger
 #: the CSV files whose rows carry ``cell`` and ``seed`` (ordered, resumed by shard)

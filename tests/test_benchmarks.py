@@ -23,6 +23,7 @@ TINY: dict[str, list[str]] = {
     "bench_lbfgs.py": ["--problems", "8", "--iters", "5", "--repeat", "1"],
     "bench_model_error.py": ["--study", "paper-dof-sweep", "--cells", "1"],
     "bench_perturbation.py": ["--episodes", "2"],
+    "bench_redundancy.py": ["--robots", "snake20", "kmf9", "--episodes", "2", "--steps", "2"],
     "bench_rod.py": ["--batch", "3", "--commands", "2", "--threads", "1"],
     "bench_scale.py": ["--sizes", "6", "--devices", "cpu"],
     "bench_tune.py": ["--trials", "2", "--count", "1"],

@@ -430,3 +430,44 @@ def test_the_index_headline_gives_the_count_of_a_rate_short_of_all(tmp_path):
     assert rows == {"all": "model-free: kmf: 100 % [98, 100] of 200 episodes, median 12 steps",
                     "nearly": "model-free: kmf: 99.5 %, 199/200 [97, 99.9] of 200 episodes, median 12 steps",
                     "none": "model-free: kmf: 0 %, 0/50 [0, 7] of 50 episodes, median 40 steps"}
+
+
+SCALING = textwrap.dedent("""\
+    name: scaling
+    seed: 1
+    robots: [planar2, kmf9, snake20]
+    controllers:
+      - {name: oracle-servo}
+      - {name: kmf}
+    tasks:
+      - name: random
+        targets: {random: {count: 6, low: -0.5, high: 0.5}}
+    budget: 40
+    traces: none
+    scaling: true
+    """)
+
+
+def test_the_scaling_section_gives_each_controllers_slope_of_median_steps_against_the_actuators(tmp_path):
+    """The slope of each controller's median steps against m is the least-squares line
+    through its robots' medians from results.csv (numpy's, here), the figure is drawn, and a
+    study without `scaling: true` has neither."""
+    (tmp_path / "s.yaml").write_text(SCALING)
+    code, _, err = cli("run", tmp_path / "s.yaml", "--out", tmp_path / "s")
+    assert code == 0, err
+    text = (tmp_path / "s" / contract.REPORT).read_text()
+    assert "## Against the actuators" in text and (tmp_path / "s" / contract.FIGURE_SCALING).exists()
+    res = pd.read_csv(tmp_path / "s" / contract.RESULTS)
+    rows = {r["controller"]: r for r in table_rows(text.split("## Against the actuators")[1])}
+    assert set(rows) == {"oracle-servo", "kmf"}
+    for ctrl, g in res.groupby("controller"):
+        med = g.groupby("dof")["steps"].median()
+        assert sorted(med.index) == [2, 9, 20]
+        slope = np.polyfit(med.index.to_numpy(float), med.to_numpy(float), 1)[0]
+        assert rows[ctrl]["steps per actuator"] == f"{slope:+.3f}"
+        assert rows[ctrl]["m = 20"].startswith(f"{med[20]:g} (")
+    (tmp_path / "t.yaml").write_text(SCALING.replace("scaling: true\n", ""))
+    code, _, err = cli("run", tmp_path / "t.yaml", "--out", tmp_path / "t")
+    assert code == 0, err
+    assert "Against the actuators" not in (tmp_path / "t" / contract.REPORT).read_text()
+    assert not (tmp_path / "t" / contract.FIGURE_SCALING).exists()

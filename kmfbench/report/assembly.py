@@ -11,7 +11,7 @@ import pandas as pd
 from kmfbench import contract
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import portable_name
-from kmfbench.report import aggregate, crossover
+from kmfbench.report import aggregate, crossover, scaling
 from kmfbench.report.figures import (
     figure_distance,
     figure_failures,
@@ -145,6 +145,7 @@ def write_report(d: str | Path) -> Path:
                   "cells: the change of the success rate in percentage points with a 95 % interval (Newcombe), "
                   "and of the median steps.", "", md(against_first(cells, ident)), ""]
     lines += aggregate.section(run, run.dir / contract.FIGURE_PROFILES)
+    lines += scaling.section(run)
     if "robot" in ident:
         lines += ["## Ranking per robot", "", "Controllers ranked within each robot" +
                   (" and arrangement" if "arrangement" in ident else "") +

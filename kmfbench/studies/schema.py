@@ -311,6 +311,8 @@ class Study(Strict):
     split: Split | None = Field(None, description="a tuning and a test split (robots, seed, target count): "
                                                   "run runs the test split, tune tunes on the other")
     reference: list[Reference] = Field(default_factory=list)
+    scaling: bool = Field(False, description="the report's median steps and success against the robots' "
+                                             "actuators (scaling.png) and each controller's slope")
     device: str = Field("auto", pattern=DEVICE_PATTERN,
                         description="torch device: auto (CUDA where available, else the CPU), cpu, cuda, cuda:N")
     dtype: Literal["float64", "float32"] = Field("float64", description="floating point of every tensor")

@@ -1,0 +1,92 @@
+"""The per-step cost of a controller against the robot's actuators: snakes of the kmf9 pattern.
+
+    python benchmarks/bench_redundancy.py [--robots snake20 snake200] [--episodes 1000] [--steps 40]
+
+For each robot, ``--episodes`` episodes in one batch reach targets at joint vectors uniform
+in +-1 rad (far: no episode ends within ``--steps``), with the end effector alone and with
+three points along the chain; the batch runs ``--steps`` steps. Per step: the wall time of
+the whole step and of the controller's part (its act and observe; the rest is the world's
+forward kinematics and the runner), in ms, and each as a multiple of the first robot's. The
+last line is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from kmfbench import controllers, episode  # noqa: E402
+from kmfbench.robots import registry  # noqa: E402
+
+F64 = torch.float64
+
+
+def timed(ctrl):
+    """``ctrl`` with its act and observe timed into ``ctrl.spent`` (s)."""
+    ctrl.spent = 0.0
+    for name in ("act", "observe"):
+        f = getattr(ctrl, name)
+
+        def wrapped(*a, _f=f):
+            t0 = time.perf_counter()
+            out = _f(*a)
+            ctrl.spent += time.perf_counter() - t0
+            return out
+
+        setattr(ctrl, name, wrapped)
+    return ctrl
+
+
+def measure(robot_name: str, arrangement: str, B: int, steps: int, controller: str) -> dict:
+    robot = registry.load(robot_name)
+    m = robot.n_joints
+    pts = [robot.end_link] if arrangement == "ee" else [robot.chain_point(f) for f in (0.34, 0.67, 1.0)]
+    g = torch.Generator().manual_seed(0)
+    q_t = 2 * torch.rand(B, m, generator=g, dtype=F64) - 1
+    ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(B, m, dtype=F64), targets=robot.fk(q_t, pts),
+                          seeds=list(range(B)), budget=steps)
+    ctrl = timed(controllers.make(controller))
+    t0 = time.perf_counter()
+    res = episode.run(ep, ctrl)
+    wall = time.perf_counter() - t0
+    taken = int(res.steps.max())
+    return {"robot": robot_name, "actuators": m, "arrangement": arrangement, "episodes": B, "steps": taken,
+            "ended_early": int((res.steps < steps).sum()), "step_ms": round(1e3 * wall / taken, 2),
+            "controller_step_ms": round(1e3 * ctrl.spent / taken, 2)}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--robots", nargs="+", default=["snake20", "snake50", "snake100", "snake200"])
+    ap.add_argument("--episodes", type=int, default=1000)
+    ap.add_argument("--steps", type=int, default=40)
+    ap.add_argument("--controller", default="kmf")
+    args = ap.parse_args()
+    rows = [measure(r, a, args.episodes, args.steps, args.controller) for a in ("ee", "3-points") for r in args.robots]
+    for a in ("ee", "3-points"):
+        first = next(r for r in rows if r["arrangement"] == a)
+        for r in rows:
+            if r["arrangement"] == a:
+                r["step_vs_first"] = round(r["step_ms"] / first["step_ms"], 2)
+                r["controller_vs_first"] = round(r["controller_step_ms"] / first["controller_step_ms"], 2)
+    print(f"{'robot':>9} {'m':>4} {'points':>9} {'ms/step':>9} {'x first':>8} {'controller ms':>14} {'x first':>8}")
+    for r in rows:
+        print(f"{r['robot']:>9} {r['actuators']:>4} {r['arrangement']:>9} {r['step_ms']:>9} {r['step_vs_first']:>8} "
+              f"{r['controller_step_ms']:>14} {r['controller_vs_first']:>8}")
+    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    print(json.dumps({"benchmark": "redundancy", "controller": args.controller, "commit": commit,
+                      "cpus": torch.get_num_threads(), "machine": platform.machine(), "rows": rows}))
+
+
+if __name__ == "__main__":
+    main()
