@@ -471,3 +471,25 @@ def test_the_scaling_section_gives_each_controllers_slope_of_median_steps_agains
     assert code == 0, err
     assert "Against the actuators" not in (tmp_path / "t" / contract.REPORT).read_text()
     assert not (tmp_path / "t" / contract.FIGURE_SCALING).exists()
+
+
+def test_a_figure_is_written_in_256_colours_and_the_same_bytes_each_time(tmp_path):
+    from PIL import Image
+
+    from kmfbench.report.figures import plt, write_png
+
+    def draw(path):
+        fig, ax = plt.subplots(figsize=(4, 3))
+        x = np.linspace(0, 10, 200)
+        ax.plot(x, np.sin(x), label="sin")
+        ax.fill_between(x, np.sin(x) - 0.2, np.sin(x) + 0.2, alpha=0.2)
+        ax.legend()
+        write_png(fig, path, 100)
+        plt.close(fig)
+
+    draw(tmp_path / "a.png")
+    draw(tmp_path / "b.png")
+    assert (tmp_path / "a.png").read_bytes() == (tmp_path / "b.png").read_bytes()
+    image = Image.open(tmp_path / "a.png")
+    assert image.mode == "P" and image.size == (400, 300)
+    assert len(image.getcolors(256)) <= 256

@@ -219,6 +219,8 @@ def figure(profiles: dict, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from kmfbench.report.figures import write_png
+
     n = len(profiles["profile"])
     cols = 1 if n <= 12 else 2  # the legend beside the axes, never over the lines
     fig, ax = plt.subplots(figsize=(6.4 + 2.2 * cols, max(4.0, 0.19 * n / cols + 0.8)), layout="constrained")
@@ -232,5 +234,5 @@ def figure(profiles: dict, path: Path) -> None:
     ax.set_ylim(0, 1.02)
     ax.grid(alpha=0.3)
     fig.legend(fontsize="small", loc="outside right upper", ncol=cols)
-    fig.savefig(path, dpi=100, metadata={"Software": None})
+    write_png(fig, path, 100)
     plt.close(fig)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import math
 import textwrap
 from pathlib import Path
@@ -22,17 +23,29 @@ MAX_PIXELS = 2.5e6  #: a figure of many panels is drawn at a lower resolution
 MIN_DPI = 10
 
 
+def write_png(fig, path: Path, dpi: float) -> None:
+    """``fig`` at ``dpi`` as a PNG of 256 colours (a chart's flat colours and their
+    antialiasing; a third of the bytes of full colour), the same bytes for the same figure."""
+    from PIL import Image
+
+    buf = io.BytesIO()
+    fig.savefig(buf, dpi=dpi, format="png", metadata={"Software": None})
+    buf.seek(0)
+    image = Image.open(buf).convert("RGB").quantize(256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+    image.save(path, format="PNG", optimize=True)
+
+
 def save(fig, path: Path) -> None:
-    """Write ``fig`` as a PNG of at most :data:`contract.MAX_FIGURE_BYTES`: at :data:`DPI`,
-    or at a resolution that keeps it under :data:`MAX_PIXELS` and the cap (the size of a
-    PNG goes about with its pixels, so a figure that is too large is drawn again at the
-    resolution that scales it under the cap)."""
+    """Write ``fig`` as a PNG (:func:`write_png`) of at most :data:`contract.MAX_FIGURE_BYTES`:
+    at :data:`DPI`, or at a resolution that keeps it under :data:`MAX_PIXELS` and the cap (the
+    size of a PNG goes about with its pixels, so a figure that is too large is drawn again at
+    the resolution that scales it under the cap)."""
     w, h = fig.get_size_inches()
     dpi = min(DPI, math.sqrt(MAX_PIXELS / (w * h)))
-    fig.savefig(path, dpi=dpi)
+    write_png(fig, path, dpi)
     while path.stat().st_size > contract.MAX_FIGURE_BYTES and dpi > MIN_DPI:
         dpi = max(MIN_DPI, dpi * 0.9 * math.sqrt(contract.MAX_FIGURE_BYTES / path.stat().st_size))
-        fig.savefig(path, dpi=dpi)
+        write_png(fig, path, dpi)
     plt.close(fig)
 
 
