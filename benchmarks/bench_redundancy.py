@@ -6,8 +6,15 @@ For each robot, ``--episodes`` episodes in one batch reach targets at joint vect
 in +-1 rad (far: no episode ends within ``--steps``), with the end effector alone and with
 three points along the chain; the batch runs ``--steps`` steps. Per step: the wall time of
 the whole step and of the controller's part (its act and observe; the rest is the world's
-forward kinematics and the runner), in ms, and each as a multiple of the first robot's. The
-last line is one JSON object.
+forward kinematics and the runner), in ms, and each as a multiple of the first robot's.
+
+Then why the steps grow with m: kmf's actuation lies in the span of its k = 6 n + 3 latest
+primitives (n points), a k-dimensional subspace of the m actuators. On the true Jacobian J
+(6 n x m) at 20 configurations (joints uniform in +-0.5 rad), for a random task-space step e,
+the least-norm actuation within a random k-dimensional subspace P, ``P (J P)^+ e``, against
+the least-norm one over all m actuators, ``J^+ e`` (the oracle's): the median ratio of their
+norms over 20 subspaces each. The larger the joint motion for the same task step, the
+larger the local model's linearisation error. The last line is one JSON object.
 """
 
 from __future__ import annotations
@@ -65,6 +72,26 @@ def measure(robot_name: str, arrangement: str, B: int, steps: int, controller: s
             "controller_step_ms": round(1e3 * ctrl.spent / taken, 2)}
 
 
+def subspace_ratio(robot_name: str, arrangement: str, configs: int = 20, draws: int = 20) -> float:
+    """The median of |P (J P)^+ e| / |J^+ e| over configurations, subspaces P of dimension
+    6 n + 3 and task steps e (see the module docstring)."""
+    robot = registry.load(robot_name)
+    m = robot.n_joints
+    pts = [robot.end_link] if arrangement == "ee" else [robot.chain_point(f) for f in (0.34, 0.67, 1.0)]
+    k = min(m, 6 * len(pts) + 3)
+    g = torch.Generator().manual_seed(1)
+    q = torch.rand(configs, m, generator=g, dtype=F64) - 0.5
+    J = robot.jacobian(q, pts).reshape(configs, 6 * len(pts), m)
+    ratios = []
+    for c in range(configs):
+        e = torch.randn(J.shape[1], generator=g, dtype=F64)
+        best = torch.linalg.pinv(J[c]) @ e
+        for _ in range(draws):
+            P = torch.linalg.qr(torch.randn(m, k, generator=g, dtype=F64))[0]
+            ratios.append(float((P @ (torch.linalg.pinv(J[c] @ P) @ e)).norm() / best.norm()))
+    return float(torch.tensor(ratios).median())
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", nargs="+", default=["snake20", "snake50", "snake100", "snake200"])
@@ -83,6 +110,12 @@ def main() -> None:
     for r in rows:
         print(f"{r['robot']:>9} {r['actuators']:>4} {r['arrangement']:>9} {r['step_ms']:>9} {r['step_vs_first']:>8} "
               f"{r['controller_step_ms']:>14} {r['controller_vs_first']:>8}")
+    print(f"{'robot':>9} {'m':>4} {'points':>9} {'k':>4} {'|subspace step| / |least-norm step|':>38}")
+    for r in rows:
+        r["subspace_k"] = min(r["actuators"], 6 * (1 if r["arrangement"] == "ee" else 3) + 3)
+        r["subspace_step_ratio"] = round(subspace_ratio(r["robot"], r["arrangement"]), 2)
+        print(f"{r['robot']:>9} {r['actuators']:>4} {r['arrangement']:>9} {r['subspace_k']:>4} "
+              f"{r['subspace_step_ratio']:>38}")
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     print(json.dumps({"benchmark": "redundancy", "controller": args.controller, "commit": commit,
                       "cpus": torch.get_num_threads(), "machine": platform.machine(), "rows": rows}))

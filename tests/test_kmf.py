@@ -765,3 +765,25 @@ def test_the_posture_damping_keeps_a_snake_nearer_its_start_and_leaves_a_robot_w
                         controllers.make("kmf"))
     assert int(alone.steps[0]) == int(batch.steps[4])
     assert torch.allclose(alone.trace_q[0], batch.trace_q[4], atol=1e-9, equal_nan=True)
+
+
+@pytest.mark.parametrize("m, k, count", [(80, 9, 5), (80, 9, 30), (200, 21, 40), (100, 9, 0), (64, 21, 21)])
+def test_the_least_spanned_direction_from_the_primitives_span_is_the_eigendecompositions(m, k, count, monkeypatch):
+    """From SPAN_ROUTE_FROM actuators the least spanned direction comes from the k x k Gram
+    matrix: it agrees with the m x m eigendecomposition's within 1e-12, with fewer
+    primitives than k, a repeated one (a zero eigenvalue inside the span) and none at all."""
+    from kmfbench.controllers import memory
+
+    g = torch.Generator().manual_seed(m + k + count)
+    mem = memory.Memory(5, 60, 1, m, torch.float64)
+    mem.prim[:, :count] = torch.randn(5, count, m, generator=g, dtype=torch.float64)
+    if count > 3:
+        mem.prim[:, count - 1] = 2 * mem.prim[:, count - 2]
+    mem.count[:] = count
+    u = torch.randn(5, m, generator=g, dtype=torch.float64)
+    rows = torch.arange(5)
+    fast = mem.least_spanned(rows, k, u)
+    monkeypatch.setattr(memory, "SPAN_ROUTE_FROM", 10 ** 9)
+    full = mem.least_spanned(rows, k, u)
+    assert torch.allclose(fast, full, atol=1e-12, rtol=0)
+    assert torch.allclose(fast.norm(dim=-1), torch.ones(5, dtype=torch.float64))

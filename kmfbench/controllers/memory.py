@@ -19,6 +19,10 @@ Tensor = torch.Tensor
 #: eigenvalues of the primitives' Gram matrix within this fraction of the largest of the
 #: smallest one count as equal to it (its eigenspace is the "least spanned" subspace)
 LEAST_SPANNED_TOL = 1e-8
+#: from this many actuators the least spanned direction is found in the primitives' span
+#: (its cost k^2 m, against m^3 for the m x m eigendecomposition; the same direction up to
+#: rounding, so that the robots below keep their results bit for bit)
+SPAN_ROUTE_FROM = 64
 
 
 class Memory:
@@ -81,8 +85,15 @@ class Memory:
         The direction ``u`` (R, m) projected onto the eigenspace of the smallest
         eigenvalue of the primitives' Gram matrix ``A^T A`` (the eigenvalues within
         ``LEAST_SPANNED_TOL`` times the largest of it): the projector onto an eigenspace
-        is unique where its basis is not, so the direction depends on ``u`` alone.
+        is unique where its basis is not, so the direction depends on ``u`` alone. From
+        ``SPAN_ROUTE_FROM`` actuators on (and k < m), the same projection from the k x k
+        Gram matrix ``A A^T`` (:meth:`_least_spanned_in_span`): ``A^T A`` has the eigenvalue 0
+        there, so that the least eigenspace is all but the primitives' directions above the
+        tolerance, at a cost in k^2 m, not m^3.
         """
+        m = self.prim.shape[-1]
+        if m >= SPAN_ROUTE_FROM and k < m:
+            return self._least_spanned_in_span(rows, k, u)
         cap = self.prim.shape[1]
         recent = torch.arange(cap).unsqueeze(0) >= (self.count[rows] - k).unsqueeze(1)
         valid = recent & (torch.arange(cap).unsqueeze(0) < self.count[rows].unsqueeze(1))
@@ -91,4 +102,17 @@ class Memory:
         tol = LEAST_SPANNED_TOL * lam[:, -1:].clamp(min=0)
         V = V * (lam <= lam[:, :1] + tol).unsqueeze(1)  # the columns of the least eigenspace
         d = (V @ (V.transpose(1, 2) @ u.unsqueeze(-1))).squeeze(-1)
+        return d / d.norm(dim=-1, keepdim=True).clamp(min=1e-300)
+
+    def _least_spanned_in_span(self, rows: Tensor, k: int, u: Tensor) -> Tensor:
+        """:meth:`least_spanned` where k < m: ``u`` less its projection onto the eigenvectors
+        ``A^T w / sqrt(lambda)`` of ``A^T A`` whose eigenvalues (those of ``A A^T``, eigenvectors
+        w) are above ``LEAST_SPANNED_TOL`` times the largest."""
+        R = len(rows)
+        slot = self.count[rows].unsqueeze(1) - k + torch.arange(k).unsqueeze(0)  # (R, k): the last k slots
+        A = self.prim[rows.view(R, 1), slot.clamp(min=0)] * (slot >= 0).unsqueeze(-1)  # (R, k, m)
+        lam, W = torch.linalg.eigh(A @ A.transpose(1, 2))  # (R, k), (R, k, k)
+        above = lam > LEAST_SPANNED_TOL * lam[:, -1:].clamp(min=0)
+        V = (A.transpose(1, 2) @ W) / lam.clamp(min=1e-300).sqrt().unsqueeze(1) * above.unsqueeze(1)  # (R, m, k)
+        d = u - (V @ (V.transpose(1, 2) @ u.unsqueeze(-1))).squeeze(-1)
         return d / d.norm(dim=-1, keepdim=True).clamp(min=1e-300)

@@ -392,6 +392,7 @@ sweep:
       - 0.67
       - 1.0
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -296,6 +296,7 @@ sweep:
     - 0.03
     - 0.01
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -563,6 +563,7 @@ split:
     seed: 2
     count: 50
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

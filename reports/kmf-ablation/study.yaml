@@ -2043,6 +2043,7 @@ actuators: listed
 limits: auto
 sweep: {}
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

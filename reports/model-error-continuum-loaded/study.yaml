@@ -225,6 +225,7 @@ sweep:
       tendon_radius 0.4:
         model.tendon_radius: 0.4
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

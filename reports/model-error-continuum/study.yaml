@@ -249,6 +249,7 @@ sweep:
       base_deg 180:
         model.base_deg: 180
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -204,6 +204,7 @@ sweep:
       frictionloss 5:
         world.frictionloss: 5.0
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -230,6 +230,7 @@ sweep:
       payload 3:
         world.payload: 3.0
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -200,6 +200,7 @@ sweep:
       swapped 2:
         model.swapped: 2
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

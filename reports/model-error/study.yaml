@@ -304,6 +304,7 @@ sweep:
       base_mm 300:
         model.base_mm: 300
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -290,6 +290,7 @@ sweep:
       noise 3 mm:
         noise.mm: 3.0
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

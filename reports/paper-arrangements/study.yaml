@@ -348,6 +348,7 @@ reference:
       arrangement: '3'
       task: task3
     value: 92.0
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -316,6 +316,7 @@ reference:
   - match:
       dof: 9
     value: 150.0
+scaling: false
 device: auto
 dtype: float64
 traces: summary

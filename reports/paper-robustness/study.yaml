@@ -418,6 +418,7 @@ reference:
   values:
   - match: {}
     value: 0.82
+scaling: false
 device: auto
 dtype: float64
 traces: summary

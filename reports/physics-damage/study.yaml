@@ -349,6 +349,7 @@ sweep:
         robots:
         - kmf9
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -428,6 +428,7 @@ sweep:
           step: 10
           payload: 3.0
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

@@ -362,6 +362,7 @@ actuators: listed
 limits: auto
 sweep: {}
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary

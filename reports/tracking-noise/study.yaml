@@ -260,6 +260,7 @@ sweep:
         mm: 10.0
         deg: 0.573
 reference: []
+scaling: false
 device: auto
 dtype: float64
 traces: summary
