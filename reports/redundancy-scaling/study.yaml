@@ -101,25 +101,30 @@ notes: '**No model-free controller here takes steps that grow with the task rath
   snake within 6 n + 30 median steps) is not met here.
 
 
-  **Compute.** kmf''s controller costs, per step of 1,000 episodes in one batch, 94
-  to 124 ms
+  **Compute.** kmf''s controller costs, per step of 1,000 episodes in one batch, 141
+  and 147
 
-  on snake100 and snake200 with the end effector against 110 ms on snake20 (three
-  points: 231
+  ms on snake100 and snake200 with the end effector against 122 ms on snake20 (three
+  points:
 
-  and 220 against 136 ms); the whole step (with the forward kinematics of 200 joints)
-  2.1
+  292 and 289 against 232 ms); the whole step (with the forward kinematics of 200
+  joints)
 
-  times snake20''s with the end effector and 2.7 times with three points. From 64
-  actuators
+  2.84 times snake20''s with the end effector and 2.17 times with three points
 
-  kmf finds the least spanned direction of its primitives from their k x k Gram matrix
-  (k^2 m)
+  (`benchmarks/results/redundancy-cpu.json`; this machine''s timings vary by a third
+  from run
 
-  instead of the m x m eigendecomposition (m^3, 2.7 s a step on snake200 before);
-  below 64
+  to run). From 64 actuators kmf finds the least spanned direction of its primitives
+  from
 
-  (snake50: 333 ms, the slowest here) the robots keep their results bit for bit.
+  their k x k Gram matrix (k^2 m) instead of the m x m eigendecomposition (m^3: 2.9
+  s a step
+
+  on snake200 before); below 64 (snake50: 308 ms, the slowest here) the robots keep
+  their
+
+  results bit for bit.
 
   '
 seed: 0
