@@ -39,7 +39,7 @@ def _urdfs(tmp_path):
                          [_joint("h", "torso", "head", kind="fixed"), _joint("l1", "torso", "l1"),
                           _joint("l2", "l1", "l2"), _joint("r1", "torso", "r1"), _joint("r2", "r1", "r2")]))
     shipped = [p for p in registry.robot_files().values() if p.suffix == ".urdf"]
-    assert len(shipped) == 7
+    assert len(shipped) == 9  # with snake100 and snake200
     return [*shipped, arm, two]
 
 
