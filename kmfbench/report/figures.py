@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import math
 import textwrap
 from pathlib import Path
@@ -25,14 +24,15 @@ MIN_DPI = 10
 
 def write_png(fig, path: Path, dpi: float) -> None:
     """``fig`` at ``dpi`` as a PNG of 256 colours (a chart's flat colours and their
-    antialiasing; a third of the bytes of full colour), the same bytes for the same figure."""
+    antialiasing; a third of the bytes of full colour), the same bytes for the same figure:
+    its pixels as Agg draws them for ``savefig``, quantised without dithering."""
     from PIL import Image
 
-    buf = io.BytesIO()
-    fig.savefig(buf, dpi=dpi, format="png", metadata={"Software": None})
-    buf.seek(0)
-    image = Image.open(buf).convert("RGB").quantize(256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
-    image.save(path, format="PNG", optimize=True)
+    fig.set_dpi(dpi)
+    fig.canvas.draw()
+    rgb = Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3])
+    rgb.quantize(256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE).save(path, format="PNG",
+                                                                                       optimize=True)
 
 
 def save(fig, path: Path) -> None:
