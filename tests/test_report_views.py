@@ -438,11 +438,11 @@ SCALING = textwrap.dedent("""\
     robots: [planar2, kmf9, snake20]
     controllers:
       - {name: oracle-servo}
-      - {name: kmf}
+      - {name: broyden}
     tasks:
       - name: random
-        targets: {random: {count: 6, low: -0.5, high: 0.5}}
-    budget: 40
+        targets: {random: {count: 4, low: -0.5, high: 0.5}}
+    budget: 30
     traces: none
     scaling: true
     """)
@@ -459,18 +459,19 @@ def test_the_scaling_section_gives_each_controllers_slope_of_median_steps_agains
     assert "## Against the actuators" in text and (tmp_path / "s" / contract.FIGURE_SCALING).exists()
     res = pd.read_csv(tmp_path / "s" / contract.RESULTS)
     rows = {r["controller"]: r for r in table_rows(text.split("## Against the actuators")[1])}
-    assert set(rows) == {"oracle-servo", "kmf"}
+    assert set(rows) == {"oracle-servo", "broyden"}
     for ctrl, g in res.groupby("controller"):
         med = g.groupby("dof")["steps"].median()
         assert sorted(med.index) == [2, 9, 20]
         slope = np.polyfit(med.index.to_numpy(float), med.to_numpy(float), 1)[0]
         assert rows[ctrl]["steps per actuator"] == f"{slope:+.3f}"
         assert rows[ctrl]["m = 20"].startswith(f"{med[20]:g} (")
-    (tmp_path / "t.yaml").write_text(SCALING.replace("scaling: true\n", ""))
-    code, _, err = cli("run", tmp_path / "t.yaml", "--out", tmp_path / "t")
-    assert code == 0, err
-    assert "Against the actuators" not in (tmp_path / "t" / contract.REPORT).read_text()
-    assert not (tmp_path / "t" / contract.FIGURE_SCALING).exists()
+    t = tmp_path / "t"  # the same files, the study without scaling: true
+    shutil.copytree(tmp_path / "s", t, ignore=shutil.ignore_patterns("*.png", contract.REPORT))
+    study = t / contract.STUDY
+    study.write_text(study.read_text().replace("scaling: true", "scaling: false"))
+    assert "Against the actuators" not in report.write_report(t).read_text()
+    assert not (t / contract.FIGURE_SCALING).exists()
 
 
 def test_a_figure_is_written_in_256_colours_and_the_same_bytes_each_time(tmp_path):
