@@ -54,10 +54,15 @@ def timed(ctrl):
     return ctrl
 
 
+def control_points(robot, arrangement: str) -> list[str]:
+    """The end effector (``ee``), or the links ending a third, two thirds and all of the chain."""
+    return [robot.end_link] if arrangement == "ee" else [robot.chain_point(f) for f in (0.34, 0.67, 1.0)]
+
+
 def measure(robot_name: str, arrangement: str, B: int, steps: int, controller: str) -> dict:
     robot = registry.load(robot_name)
     m = robot.n_joints
-    pts = [robot.end_link] if arrangement == "ee" else [robot.chain_point(f) for f in (0.34, 0.67, 1.0)]
+    pts = control_points(robot, arrangement)
     g = torch.Generator().manual_seed(0)
     q_t = 2 * torch.rand(B, m, generator=g, dtype=F64) - 1
     ep = episode.Episodes(robot=robot, points=pts, q0=torch.zeros(B, m, dtype=F64), targets=robot.fk(q_t, pts),
@@ -72,12 +77,12 @@ def measure(robot_name: str, arrangement: str, B: int, steps: int, controller: s
             "controller_step_ms": round(1e3 * ctrl.spent / taken, 2)}
 
 
-def subspace_ratio(robot_name: str, arrangement: str, configs: int = 20, draws: int = 20) -> float:
-    """The median of |P (J P)^+ e| / |J^+ e| over configurations, subspaces P of dimension
-    6 n + 3 and task steps e (see the module docstring)."""
+def subspace_ratio(robot_name: str, arrangement: str, configs: int = 20, draws: int = 20) -> tuple[int, float]:
+    """k = min(m, 6 n + 3) and the median of |P (J P)^+ e| / |J^+ e| over configurations,
+    subspaces P of dimension k and task steps e (see the module docstring)."""
     robot = registry.load(robot_name)
     m = robot.n_joints
-    pts = [robot.end_link] if arrangement == "ee" else [robot.chain_point(f) for f in (0.34, 0.67, 1.0)]
+    pts = control_points(robot, arrangement)
     k = min(m, 6 * len(pts) + 3)
     g = torch.Generator().manual_seed(1)
     q = torch.rand(configs, m, generator=g, dtype=F64) - 0.5
@@ -89,7 +94,7 @@ def subspace_ratio(robot_name: str, arrangement: str, configs: int = 20, draws: 
         for _ in range(draws):
             P = torch.linalg.qr(torch.randn(m, k, generator=g, dtype=F64))[0]
             ratios.append(float((P @ (torch.linalg.pinv(J[c] @ P) @ e)).norm() / best.norm()))
-    return float(torch.tensor(ratios).median())
+    return k, float(torch.tensor(ratios).median())
 
 
 def main() -> None:
@@ -112,8 +117,8 @@ def main() -> None:
               f"{r['controller_step_ms']:>14} {r['controller_vs_first']:>8}")
     print(f"{'robot':>9} {'m':>4} {'points':>9} {'k':>4} {'|subspace step| / |least-norm step|':>38}")
     for r in rows:
-        r["subspace_k"] = min(r["actuators"], 6 * (1 if r["arrangement"] == "ee" else 3) + 3)
-        r["subspace_step_ratio"] = round(subspace_ratio(r["robot"], r["arrangement"]), 2)
+        r["subspace_k"], ratio = subspace_ratio(r["robot"], r["arrangement"])
+        r["subspace_step_ratio"] = round(ratio, 2)
         print(f"{r['robot']:>9} {r['actuators']:>4} {r['arrangement']:>9} {r['subspace_k']:>4} "
               f"{r['subspace_step_ratio']:>38}")
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()

@@ -25,7 +25,7 @@ def points(run: Run) -> tuple[pd.DataFrame, list[str]]:
     other = [c for c in run.identity if c not in ("controller", "robot", "dof")]
     keys = ["controller", *other, "robot", "dof"]
     out = (r.groupby(keys, sort=False)
-           .agg(median_steps=("steps", "median"), success=("success", "mean"), episodes=("success", "size"))
+           .agg(median_steps=("steps", "median"), success=("success", "mean"))
            .reset_index())
     return out, other
 

@@ -221,14 +221,11 @@ class UrdfStructure(Structure):
         for link in reversed(order):
             height[link] = max((int(j.type != "fixed") + height[j.child] for j in kids[link]), default=0)
 
-        def h(link: str) -> int:
-            return height[link]
-
-        def below(link: str, keep) -> list[str]:  # depth first, in the file's order, the links where keep stops
+        def below(link: str, expand) -> list[str]:  # depth first, in the file's order: the links expand stops at
             out, stack = [], [link]
             while stack:
                 x = stack.pop()
-                nxt = keep(x)
+                nxt = expand(x)
                 if nxt is None:
                     out.append(x)
                 else:
@@ -241,22 +238,19 @@ class UrdfStructure(Structure):
         branch: list[str] = []
 
         def tied(link: str) -> list[str] | None:  # the child links on a longest way down, None at its end
-            if h(link) == 0:
+            if height[link] == 0:
                 return None
-            best = [j.child for j in kids[link] if int(j.type != "fixed") + h(j.child) == h(link)]
+            best = [j.child for j in kids[link] if int(j.type != "fixed") + height[j.child] == height[link]]
             if len(best) > 1 and not branch:
                 branch.append(link)
             return best
 
-        def ends(link: str) -> list[str]:  # the child links of the last movable joints
-            return below(link, tied)
-
         def tip(link: str) -> str:
-            below = leaves(link)
-            return below[0] if len(below) == 1 else link
+            under = leaves(link)
+            return under[0] if len(under) == 1 else link
 
-        found = ends(root)
-        n = h(root)
+        found = below(root, tied)  # the child links of the last movable joints
+        n = height[root]
         if len(found) > 1:
             return EndEffector(None, f"{len(found)} chains of {n} movable joints each, parting at "
                                f"{branch[0]}", candidates=[tip(x) for x in found], branch=branch[0])
