@@ -141,6 +141,7 @@ def train(study: str | Path, out: Path, algo: str = "ppo", steps: int = 100_000,
         "split": {"part": "tune" if split is not None else "study", "robots": list(p.study.robots), "seed": base,
                   "first_episode_seed": TRAIN_SEED_OFFSET + base},
         "commit": _git("rev-parse", "HEAD"),
+        "torch_threads": _threads(),
         "wall_s": round(time.perf_counter() - start, 3),
         "interactions": sum(e["interactions"] for e in policies),
         "policies": policies,
@@ -149,6 +150,13 @@ def train(study: str | Path, out: Path, algo: str = "ppo", steps: int = 100_000,
     tmp_yaml.write_text(yaml.safe_dump(data, sort_keys=False, allow_unicode=True))
     tmp_yaml.replace(out / TRAINED_FILE)
     return data
+
+
+def _threads() -> int:
+    """torch's CPU threads: a policy is reproduced, float for float, with the same number."""
+    import torch
+
+    return torch.get_num_threads()
 
 
 def _train_one(cell: planning.Cell, algo: str, steps: int, seed: int, envs: int, first: int,
