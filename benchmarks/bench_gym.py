@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 import time
 from pathlib import Path
 
@@ -47,7 +48,10 @@ def main() -> None:
     ap.add_argument("--device", default="cpu", help="torch device of the worlds")
     ap.add_argument("--json", type=Path, help="also write the JSON object there")
     a = ap.parse_args()
-    result = {"device": a.device, "torch_threads": torch.get_num_threads(), "budget": KWARGS["budget"], "runs": []}
+    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parents[1],
+                            capture_output=True, text=True).stdout.strip()
+    result = {"commit": commit, "device": a.device, "torch_threads": torch.get_num_threads(),
+              "budget": KWARGS["budget"], "runs": []}
     for n in a.sizes:
         r = measure(n, a.seconds, a.device)
         result["runs"].append(r)

@@ -23,10 +23,11 @@ def run(study, out=None, executor: str = "local"):
     from pathlib import Path
 
     from kmfbench import report
-    from kmfbench.studies.plan import check_kinematics, plan
+    from kmfbench.studies.plan import check_kinematics, check_policies, plan
     from kmfbench.studies.run import execute
 
     p = plan(study)
+    check_policies(p)
     check_kinematics(p)
     folder = Path(out) if out is not None else Path("reports") / p.study.name
     execute(p, folder, executor=executor)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 # ------------------------------------------------------------------- the files
 
@@ -29,13 +30,34 @@ FIGURE_SUCCESS_SIGMA = "success_sigma.png"  #: where the study sweeps sigma
 FIGURE_FAILURES = "failures.png"  #: where episodes failed: their start and final distances
 FIGURE_PROFILES = "performance_profiles.png"  #: the share solved within k steps, per controller
 FIGURE_SCALING = "scaling.png"  #: median steps and success against the actuators (scaling: true)
+FIGURE_LEARNING = "learning.png"  #: success and steps against the training interactions (trained policies)
 INDEX = "README.md"  #: ``kmfbench index``: one line per study folder
 MAX_FIGURE_BYTES = 300_000  #: no PNG larger
 #: the CSV files whose rows carry ``cell`` and ``seed`` (ordered, resumed by shard)
 EPISODE_FILES = (RESULTS, STEPS, JOINTS, POSES)
-#: the traces: gzipped when a run ends (``NAME.gz``), as every report keeps them
+#: the traces: packed with xz (LZMA) when a run ends (``NAME.xz``), as every report keeps them
 TRACE_FILES = (STEPS, JOINTS, STEPS_SUMMARY, POSES)
-RESULTS_GZIP_ROWS = 5_000  #: results.csv is gzipped too where it holds more rows than this
+RESULTS_GZIP_ROWS = 5_000  #: results.csv is packed too where it holds more rows than this
+PACKED = ".xz"  #: the suffix of a packed CSV (xz, a third to a half of gzip's size on these files)
+#: the suffixes a packed CSV is read from: xz, and gzip (the runs of kmfbench 0.x before xz)
+PACKED_READ = (".xz", ".gz")
+
+
+def packed_names(name: str) -> tuple[str, ...]:
+    """``name`` and its packed copies, in the order a reader looks for them."""
+    return (name, *(name + s for s in PACKED_READ))
+
+
+def unpack(path: Path) -> str:
+    """The text of a CSV file, packed (``.xz``, ``.gz``) or not."""
+    import gzip
+    import lzma
+
+    if path.suffix == ".xz":
+        return lzma.decompress(path.read_bytes()).decode()
+    if path.suffix == ".gz":
+        return gzip.decompress(path.read_bytes()).decode()
+    return path.read_text()
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,6 @@
 """The pose figure, figures that scale, `kmfbench compare` and `kmfbench index`."""
 
+import json
 import shutil
 import textwrap
 
@@ -116,7 +117,7 @@ def test_the_pose_figure_draws_a_run_whose_controller_parameters_or_robot_this_c
     text = report.write_report(d).read_text()
     assert (d / contract.FIGURE_POSES).exists() and "No pose figure" not in text
     # a folder without it (a run of an earlier version) says so
-    (d / (contract.POSES + ".gz")).unlink()
+    (d / (contract.POSES + contract.PACKED)).unlink()
     (d / contract.FIGURE_POSES).unlink()
     text = report.write_report(d).read_text()
     assert not (d / contract.FIGURE_POSES).exists() and f"No pose figure: no {contract.POSES}" in text
@@ -494,3 +495,52 @@ def test_a_figure_is_written_in_256_colours_and_the_same_bytes_each_time(tmp_pat
     image = Image.open(tmp_path / "a.png")
     assert image.mode == "P" and image.size == (400, 300)
     assert len(image.getcolors(256)) <= 256
+
+
+LEARNING = textwrap.dedent("""\
+    name: learning
+    seed: 2
+    robots: [planar2]
+    controllers:
+      - {name: oracle-servo}
+      - {name: broyden, label: learner-a}
+      - {name: broyden, label: learner-b, params: {step: 0.1}}
+    tasks:
+      - name: random
+        targets: {random: {count: 6, low: -0.5, high: 0.5}}
+    budget: 25
+    traces: none
+    """)
+
+
+def test_the_learning_section_puts_each_cells_training_interactions_beside_its_success(tmp_path):
+    """Cells that ran policies of two training budgets (their interactions in meta.json's
+    cell_params, as a study with trained: records them; set here on two broyden rows, which
+    need no stable-baselines3) are one line per algorithm, the untrained controller a line at 0:
+    the table's success and median steps are those of results.csv, and a run with one budget
+    has no such section."""
+    (tmp_path / "s.yaml").write_text(LEARNING)
+    code, _, err = cli("run", tmp_path / "s.yaml", "--out", tmp_path / "s")
+    assert code == 0, err
+    assert "Against the training interactions" not in (tmp_path / "s" / contract.REPORT).read_text()
+    res = pd.read_csv(tmp_path / "s" / contract.RESULTS)
+    cells = res.groupby("controller")["cell"].first().to_dict()
+    meta_path = tmp_path / "s" / contract.META
+    meta = json.loads(meta_path.read_text())
+    meta["cell_params"] = {str(cells["learner-a"]): {"algo": "ppo", "trained_steps": 1_000},
+                           str(cells["learner-b"]): {"algo": "ppo", "trained_steps": 100_000}}
+    meta_path.write_text(json.dumps(meta))
+    text = report.write_report(tmp_path / "s").read_text()
+    assert "## Against the training interactions" in text and (tmp_path / "s" / contract.FIGURE_LEARNING).exists()
+    rows = {r["controller"]: r for r in table_rows(text.split("## Against the training interactions")[1])}
+    assert set(rows) == {"oracle-servo", "learner-a", "learner-b"}
+    spent = {"oracle-servo": "0", "learner-a": "1,000", "learner-b": "100,000"}
+    for ctrl, g in res.groupby("controller"):
+        assert rows[ctrl]["training interactions"] == spent[ctrl]
+        assert rows[ctrl]["success"].startswith(f"{100 * g['success'].mean():.1f} % [")
+        assert rows[ctrl]["median steps"] == f"{g['steps'].median():g}"
+    meta["cell_params"] = {k: {"algo": "ppo", "trained_steps": 1_000} for k in meta["cell_params"]}
+    meta_path.write_text(json.dumps(meta))
+    (tmp_path / "s" / contract.FIGURE_LEARNING).unlink()
+    assert "Against the training interactions" not in report.write_report(tmp_path / "s").read_text()
+    assert not (tmp_path / "s" / contract.FIGURE_LEARNING).exists()

@@ -149,7 +149,7 @@ def test_resume_refuses_files_with_other_columns(sweep_study, tmp_path):
     out = tmp_path / "old"
     shutil.copytree(ref, out)
     old = read_text(out, "joints.csv").splitlines()
-    (out / "joints.csv.gz").unlink(missing_ok=True)
+    (out / "joints.csv.xz").unlink(missing_ok=True)
     (out / "joints.csv").write_text("\n".join(["cell,seed,step,joint,value"] +
                                               [",".join(r.split(",")[:5]) for r in old[1:]]) + "\n")
     before = (out / "joints.csv").read_text()

@@ -259,3 +259,33 @@ def test_nothing_imports_stable_baselines3_until_a_policy_is_trained_or_run(tmp_
             "assert CliRunner().invoke(app, ['train', '--help']).exit_code == 0\n"
             f"assert CliRunner().invoke(app, ['validate', {str(study)!r}]).exit_code == 0\n")
     assert loaded_after(code, ("stable_baselines3",)) == []
+
+
+def test_a_policy_not_on_disk_is_listed_by_validate_and_refused_by_run(tmp_path):
+    """trained.yaml lists the policy, its file is gone (the policies of a committed report are not
+    committed): validate passes and names it, run exits 2 naming the field and writes nothing."""
+    _fake_trained(tmp_path / "trained")
+    (tmp_path / "trained" / "p.zip").unlink()
+    study = write(tmp_path / "s.yaml", STUDY)
+    code, out, err = cli("validate", study)
+    missing = str((tmp_path / "trained" / "p.zip").resolve())
+    assert code == 0 and "to train before it runs (1 policies not on disk" in out, out + err
+    assert f"controllers[1].trained: {missing}" in out
+    code, out, err = cli("run", study, "--out", tmp_path / "run")
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert "controllers[1].trained: " in err and f"no such policy file: {missing}" in err
+    assert not (tmp_path / "run").exists()
+
+
+def test_a_bundled_studys_trained_path_is_relative_to_the_current_folder(tmp_path, monkeypatch):
+    """A bundled study is a read-only template: its relative trained: paths are the current
+    folder's (where kmfbench train writes); any other study's are its own folder's."""
+    from kmfbench.inputs import BUNDLED_STUDIES
+    from kmfbench.studies.trained import trained_path
+
+    assert trained_path("r/t.yaml", str(BUNDLED_STUDIES / "rl-baselines.yaml")) == Path("r/t.yaml")
+    assert trained_path("r/t.yaml", str(tmp_path / "s.yaml")) == tmp_path / "r" / "t.yaml"
+    monkeypatch.chdir(tmp_path)  # no reports/rl-baselines-trained/ here
+    code, out, err = cli("validate", "rl-baselines")
+    assert code == 2 and "controllers[3].trained: no such file: reports/rl-baselines-trained/ppo-1e4/trained.yaml" \
+        in err, err

@@ -63,8 +63,10 @@ def test_a_tiny_study_writes_the_contract(tiny_run):
     for name in ("results.csv", "steps.csv", "joints.csv", "study.yaml", "meta.json", "report.md",
                  "distance.png", "success_budget.png", "joints.png"):
         assert found(out, name) is not None, name
-    for name in ("steps.csv", "joints.csv"):  # the traces, gzipped with no time stamp: the same bytes
-        assert (out / (name + ".gz")).exists() and not (out / name).exists(), name
+    for name in ("steps.csv", "joints.csv"):  # the traces, packed with xz (no time stamp: the same bytes)
+        assert (out / (name + ".xz")).exists() and not (out / name).exists(), name
+        packed = out / (name + ".xz")
+        assert packed.read_bytes()[:6] == b"\xfd7zXZ\x00" and len(pd.read_csv(packed)) > 0  # pandas reads it
     res = pd.read_csv(out / "results.csv")
     assert list(res.columns) == RESULT_COLUMNS + ["k"]
     meta = json.loads((out / "meta.json").read_text())  # every controller's parameters as it ran, complete
@@ -327,7 +329,7 @@ def test_a_rerun_into_a_git_tracked_folder_changes_nothing_but_the_times(tmp_pat
     git("add", "-A")
     git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "first run")
     first = json.loads((out / "meta.json").read_text())
-    assert (out / "steps_summary.csv.gz").exists() and not (out / "steps_summary.csv").exists()
+    assert (out / "steps_summary.csv.xz").exists() and not (out / "steps_summary.csv").exists()
     code, _, err = cli("run", study, "--out", out, "--executor", "processes", "--workers", 2)
     assert code == 0, err
     shutil.rmtree(out / ".previous")  # the first run's files, moved aside (kept out of a commit by .gitignore)

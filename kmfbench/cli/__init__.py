@@ -34,6 +34,10 @@ def validate(study: Annotated[Path, typer.Argument(help="study file (YAML)")]) -
     for r in resolved_points(p):
         where = f"  ({'; '.join(r['where'])})" if "where" in r else ""
         typer.echo(f"  {r['task']}, {r['robot']}: {', '.join(r['links'])}{where}")
+    if p.untrained:  # the study is sound; kmfbench run needs these trained first
+        typer.echo(f"to train before it runs ({len(p.untrained)} policies not on disk; kmfbench train, docs/rl.md):")
+        for m in p.untrained:
+            typer.echo(f"  {m.field}: {m.policy} (listed in {m.trained})")
 
 
 @app.command("run")
@@ -54,13 +58,14 @@ def run(
     import sys
 
     from kmfbench import report
-    from kmfbench.studies.plan import check_kinematics, plan
+    from kmfbench.studies.plan import check_kinematics, check_policies, plan
     from kmfbench.studies.run import execute
 
     if executor not in ("auto", "local", "processes", "ray"):
         raise KmfbenchError(f"unknown executor '{executor}' (auto, local, processes or ray)", field="--executor")
     p = plan(study, device=device)
-    check_kinematics(p)  # before anything is written
+    check_policies(p)  # before anything is written
+    check_kinematics(p)
     out = out or Path("reports") / p.study.name
     progress = None
     bar = None

@@ -1,7 +1,7 @@
 """Reports: tables (pandas, markdown) and figures (matplotlib) from a run's files alone.
 
 ``kmfbench report DIR`` rebuilds ``DIR/report.md`` and its PNG figures from
-``results.csv``, ``steps.csv`` (or ``steps.csv.gz``, as the committed reports keep it),
+``results.csv``, ``steps.csv`` (or ``steps.csv.xz``, as the committed reports keep it),
 ``steps_summary.csv`` (summary traces), ``joints.csv``, ``study.yaml`` and ``meta.json``.
 Success rates carry a Wilson 95 % interval; steps are medians with the interquartile
 range over all episodes (an episode that fails counts its whole budget).

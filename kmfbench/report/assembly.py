@@ -11,7 +11,7 @@ import pandas as pd
 from kmfbench import contract
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import portable_name
-from kmfbench.report import aggregate, crossover, scaling
+from kmfbench.report import aggregate, crossover, learning, scaling
 from kmfbench.report.figures import (
     figure_distance,
     figure_failures,
@@ -146,6 +146,7 @@ def write_report(d: str | Path) -> Path:
                   "and of the median steps.", "", md(against_first(cells, ident)), ""]
     lines += aggregate.section(run, run.dir / contract.FIGURE_PROFILES)
     lines += scaling.section(run)
+    lines += learning.section(run)
     if "robot" in ident:
         lines += ["## Ranking per robot", "", "Controllers ranked within each robot" +
                   (" and arrangement" if "arrangement" in ident else "") +

@@ -69,7 +69,7 @@ def write_index(reports: str | Path) -> Path:
         raise KmfbenchError("not a folder", source=str(reports))
     rows = []
     for d in sorted(p for p in reports.iterdir() if p.is_dir() and not p.name.startswith(".")):
-        if not any((d / n).exists() for n in (contract.RESULTS, contract.RESULTS + ".gz")):
+        if not any((d / n).exists() for n in contract.packed_names(contract.RESULTS)):
             continue
         rows.append(line(load_run(d), d.name))
     if not rows:

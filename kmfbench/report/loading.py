@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import gzip
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -49,17 +48,18 @@ class Run:
 
 
 def found(d: str | Path, name: str) -> Path | None:
-    """``d/name``, or its gzipped copy ``d/name.gz`` (as a finished run keeps its traces)."""
+    """``d/name``, or its packed copy ``d/name.xz`` (as a finished run keeps its traces; an
+    older run's ``d/name.gz``)."""
     d = Path(d)
-    return next((p for p in (d / name, d / (name + ".gz")) if p.exists()), None)
+    return next((d / n for n in contract.packed_names(name) if (d / n).exists()), None)
 
 
 def read_text(d: str | Path, name: str) -> str:
-    """The text of ``d/name`` or of ``d/name.gz``."""
+    """The text of ``d/name`` or of its packed copy."""
     path = found(d, name)
     if path is None:
         raise FileNotFoundError(Path(d) / name)
-    return gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz" else path.read_text()
+    return contract.unpack(path)
 
 
 def _csv(d: Path, name: str) -> pd.DataFrame | None:

@@ -136,6 +136,7 @@ class Plan:
     source: str
     cells: list[Cell]
     params: list[Params]  #: the validated parameters of each of the study's controllers
+    untrained: list[trained.Missing] = field(default_factory=list)  #: policies listed, not on disk
 
     @property
     def n_episodes(self) -> int:
@@ -239,9 +240,10 @@ def plan(path: str | Path, device: str | None = None, controllers: bool = True, 
     params = [_check_controller(spec, ci, source, checked, part != "tune")[1]
               for ci, spec in enumerate(study.controllers)] \
         if controllers else []
+    missing: list[trained.Missing] = []
     if controllers:  # each cell of a controller with trained: its policy (not on the tuning split)
-        params = trained.resolve(study, cells, params, source, use_trained=part != "tune")
-    return Plan(study=study, source=source, cells=cells, params=params)
+        params, missing = trained.resolve(study, cells, params, source, use_trained=part != "tune")
+    return Plan(study=study, source=source, cells=cells, params=params, untrained=missing)
 
 
 def _cells(variant: Study, labels: dict[str, str], robots: dict[str, Structure],
@@ -353,6 +355,16 @@ def check_kinematics(plan: Plan) -> None:
         except KmfbenchError as e:
             field = f"robots[{plan.study.robots.index(name)}]" if name in plan.study.robots else "robots"
             raise e.at(source=plan.source, field=field) from None
+
+
+def check_policies(plan: Plan) -> None:
+    """Every trained policy the cells run is on disk: else an error naming the controller,
+    before a run writes anything."""
+    if plan.untrained:
+        m = plan.untrained[0]
+        more = f" (and {len(plan.untrained) - 1} more)" if len(plan.untrained) > 1 else ""
+        raise KmfbenchError(f"{m.trained}: no such policy file: {m.policy}{more}; train it with kmfbench train "
+                            f"(docs/rl.md)", source=plan.source, field=m.field)
 
 
 def resolved_points(plan: Plan) -> list[dict]:

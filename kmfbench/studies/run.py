@@ -18,9 +18,9 @@ the cells not yet in ``results.csv``.
 from __future__ import annotations
 
 import csv
-import gzip
 import io
 import json
+import lzma
 import os
 import shutil
 import socket
@@ -206,29 +206,34 @@ def finalize(out: Path, plan: Plan) -> None:
 
 
 def uncompress(out: Path) -> None:
-    """The gzipped files of a finished run back to plain CSV, to resume into."""
+    """The packed files of a finished run (``.xz``, an older run's ``.gz``) back to plain CSV,
+    to resume into."""
     for name in (*contract.TRACE_FILES, contract.RESULTS):
-        packed = out / (name + ".gz")
-        if packed.exists() and not (out / name).exists():
-            write_atomic(out / name, gzip.decompress(packed.read_bytes()).decode())
-            packed.unlink()
+        for suffix in contract.PACKED_READ:
+            packed = out / (name + suffix)
+            if packed.exists() and not (out / name).exists():
+                write_atomic(out / name, contract.unpack(packed))
+            packed.unlink(missing_ok=True)
 
 
 def compress(out: Path) -> None:
-    """The traces (``steps.csv``, ``joints.csv``, ``steps_summary.csv``) gzipped, and
-    ``results.csv`` too where it holds more than :data:`contract.RESULTS_GZIP_ROWS` rows, each
-    the same bytes for the same rows (no time stamp in the gzip header): a run writes exactly
-    the files a committed report holds."""
+    """The traces (``steps.csv``, ``joints.csv``, ``steps_summary.csv``, ``poses.csv``) packed
+    with xz (LZMA, preset 6), and ``results.csv`` too where it holds more than
+    :data:`contract.RESULTS_GZIP_ROWS` rows, each the same bytes for the same rows (an xz
+    stream holds no time stamp): a run writes exactly the files a committed report holds."""
     for name in (*contract.TRACE_FILES, contract.RESULTS):
-        path, packed = out / name, out / (name + ".gz")
+        path, packed = out / name, out / (name + contract.PACKED)
         if not path.exists():
             continue
+        for suffix in contract.PACKED_READ:  # an older run's packing of the same file
+            if suffix != contract.PACKED:
+                (out / (name + suffix)).unlink(missing_ok=True)
         data = path.read_bytes()
         if name == contract.RESULTS and data.count(b"\n") - 1 <= contract.RESULTS_GZIP_ROWS:
             packed.unlink(missing_ok=True)
             continue
-        tmp = packed.with_suffix(".gz.tmp")
-        tmp.write_bytes(gzip.compress(data, compresslevel=9, mtime=0))
+        tmp = packed.with_suffix(contract.PACKED + ".tmp")
+        tmp.write_bytes(lzma.compress(data, preset=6))
         tmp.replace(packed)
         path.unlink()
 
@@ -268,7 +273,7 @@ def prepare(plan: Plan, out: Path, resume: bool) -> set[tuple[int, int]]:
         return finished_shards(out, plan)
     # a fresh run: earlier results are moved aside, not deleted
     old_files = [p for p in out.iterdir() if p.is_file() or p.name == SHARDS_DIR]
-    if any(p.name in (contract.RESULTS, contract.RESULTS + ".gz") for p in old_files):
+    if any(p.name in contract.packed_names(contract.RESULTS) for p in old_files):
         backup = out / ".previous"
         shutil.rmtree(backup, ignore_errors=True)
         backup.mkdir()

@@ -167,7 +167,8 @@ class ControllerSpec(Strict):
                                                 "a shipped one by name: fair): "
                                                 "the parameters it found for this controller (by label, else "
                                                 "name), under the study's own params")
-    trained: str | None = Field(None, description="a trained.yaml of `kmfbench train` (relative to the study file): "
+    trained: str | None = Field(None, description="a trained.yaml of `kmfbench train` (relative to the study file; "
+                                                  "a bundled study's to the current folder): "
                                                   "each cell runs the policy trained for its robot, task and sweep "
                                                   "values (sb3; docs/rl.md)")
 

@@ -6,17 +6,26 @@ robot, task and the values of the sweep axes that change the episodes. When a st
 planned, each cell of such a controller takes the policy of its robot, task, world and sweep
 values (``params.policy``, with the algorithm, the action bound and ``trained_steps``, the
 interactions its training spent); the study's own row records the interactions of every
-policy its cells run. A cell that the file has no policy for is an error naming the field.
+policy its cells run. A cell that the file has no policy for is an error naming the field; a
+policy the file lists but that is not on disk (trained elsewhere, or not yet: the policies of
+a committed report are not committed) is returned as missing, which ``kmfbench validate``
+reports and ``kmfbench run`` refuses (:func:`kmfbench.studies.plan.check_policies`).
+
+A relative ``trained:`` path is relative to the study file, but a bundled study's (one of
+``kmfbench/data/studies``, a read-only template) to the current folder, where ``kmfbench
+train`` writes (``reports/<study>-trained/`` by default).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from kmfbench import controllers, inputs
 from kmfbench.controllers.params import Params, Sb3Params
 from kmfbench.errors import KmfbenchError
+from kmfbench.inputs import BUNDLED_STUDIES
 from kmfbench.studies.schema import ControllerSpec, Study
 
 TRAINED_FILE = "trained.yaml"  #: what ``kmfbench train`` writes beside its policies
@@ -38,8 +47,21 @@ def episode_axes(study: Study) -> list[str]:
 
 
 def trained_path(trained: str, source: str) -> Path:
+    """Where ``trained:`` points: relative to the study file, a bundled study's to the current folder."""
     path = Path(trained)
-    return path if path.is_absolute() else Path(source).parent / path
+    if path.is_absolute():
+        return path
+    folder = Path(source).resolve().parent
+    return path if folder == BUNDLED_STUDIES.resolve() else Path(source).parent / path
+
+
+@dataclass
+class Missing:
+    """A policy that a trained controller's cells run and that is not on disk."""
+
+    field: str  #: ``controllers[i].trained``
+    trained: Path  #: the trained.yaml that lists it
+    policy: Path
 
 
 def load(spec: ControllerSpec, source: str, field: str) -> tuple[Path, dict[str, Any]]:
@@ -70,13 +92,15 @@ def _entry(data: dict, path: Path, cell: Any, axes: list[str], source: str, fiel
                         f"(train it with kmfbench train)", source=source, field=field)
 
 
-def resolve(study: Study, cells: list, params: list[Params], source: str, use_trained: bool = True) -> list[Params]:
+def resolve(study: Study, cells: list, params: list[Params], source: str,
+            use_trained: bool = True) -> tuple[list[Params], list[Missing]]:
     """Each cell of a controller with ``trained:`` given its policy (its ``params`` and
     ``controller.params``, which a sealed controller is made from); the study's rows'
-    parameters returned, a trained row's with the interactions of every policy its cells run.
-    An ``sb3`` row with neither a policy nor ``trained:`` is an error. ``use_trained`` false
-    (the tuning split, ``kmfbench train``): the ``trained:`` files are not read."""
-    out = list(params)
+    parameters returned, a trained row's with the interactions of every policy its cells run,
+    and the policies listed but not on disk. An ``sb3`` row with neither a policy nor
+    ``trained:`` is an error. ``use_trained`` false (the tuning split, ``kmfbench train``):
+    the ``trained:`` files are not read."""
+    out, missing = list(params), []
     for ci, spec in enumerate(study.controllers):
         field = f"controllers[{ci}].trained"
         own = params[ci]
@@ -103,8 +127,8 @@ def resolve(study: Study, cells: list, params: list[Params], source: str, use_tr
                 continue
             e = _entry(data, path, cell, axes, source, field)
             policy = (path.parent / str(e.get("policy"))).resolve()
-            if not policy.is_file():
-                raise KmfbenchError(f"{path}: no such policy file: {policy}", source=source, field=field)
+            if not policy.is_file() and all(m.policy != policy for m in missing):
+                missing.append(Missing(field=field, trained=path, policy=policy))
             spent[str(policy)] = int(e.get("interactions") or 0)
             values = controllers.merged({"algo": data.get("algorithm"), "max_action": data.get("max_action", 0.2),
                                          "policy": str(policy), "trained_steps": spent[str(policy)]},
@@ -114,4 +138,4 @@ def resolve(study: Study, cells: list, params: list[Params], source: str, use_tr
         row = controllers.merged({"algo": data.get("algorithm"), "max_action": data.get("max_action", 0.2),
                                   "trained_steps": sum(spent.values())}, spec.params)
         out[ci] = controllers.params_for(spec.name, row, field=f"controllers[{ci}].params")
-    return out
+    return out, missing

@@ -68,7 +68,7 @@ notes: '**screws plans on its screws.** screws makes the nine discovery moves, o
   rotation (medians 180 mm, 1.9 degrees), as a segment in its other solution leaves
   it, and
 
-  the traced failure (`joints.csv.gz`) ends with its third segment there. 155 of the
+  the traced failure (`joints.csv`) ends with its third segment there. 155 of the
   361
 
   targets whose worst point starts more than 165 degrees off fail, none of the 4,889

@@ -30,7 +30,7 @@ notes: |
   (97.59 % [97.27, 97.87], median 24 steps), every failure on the budget; 217 of them stall
   with the worst point 100 to 300 mm from its target's position but within 10 degrees of its
   rotation (medians 180 mm, 1.9 degrees), as a segment in its other solution leaves it, and
-  the traced failure (`joints.csv.gz`) ends with its third segment there. 155 of the 361
+  the traced failure (`joints.csv`) ends with its third segment there. 155 of the 361
   targets whose worst point starts more than 165 degrees off fail, none of the 4,889 that
   start within 90 degrees. kmf fits the translations alone, toward intermediate targets that
   keep the current rotations, until every point has come within 0.3 m of its target's
