@@ -240,8 +240,7 @@ def test_the_planner_gives_each_cell_its_policy_and_names_the_field_it_lacks(tmp
            ({**STUDY, "controllers": [{"name": "sb3"}]}, "controllers[0].params.policy", "give the policy"),
            ({**STUDY, "controllers": [{"name": "kmf", "trained": "trained/trained.yaml"}]}, "controllers[0].trained",
             "runs no trained policy"),
-           ({**STUDY, "controllers": [{"name": "sb3", "trained": "nope.yaml"}]}, "controllers[0].trained",
-            "no such file")]
+           ]
     for data, field, said in bad:
         code, out, err = cli("validate", write(tmp_path / "bad.yaml", data))
         assert code == 2 and f"{field}: " in err and said in err and len(err.strip().splitlines()) == 1, err
@@ -269,7 +268,7 @@ def test_a_policy_not_on_disk_is_listed_by_validate_and_refused_by_run(tmp_path)
     study = write(tmp_path / "s.yaml", STUDY)
     code, out, err = cli("validate", study)
     missing = str((tmp_path / "trained" / "p.zip").resolve())
-    assert code == 0 and "to train before it runs (1 policies not on disk" in out, out + err
+    assert code == 0 and "to train before it runs (1 files not on disk" in out, out + err
     assert f"controllers[1].trained: {missing}" in out
     code, out, err = cli("run", study, "--out", tmp_path / "run")
     assert code == 2 and len(err.strip().splitlines()) == 1, err
@@ -285,7 +284,11 @@ def test_a_bundled_studys_trained_path_is_relative_to_the_current_folder(tmp_pat
 
     assert trained_path("r/t.yaml", str(BUNDLED_STUDIES / "rl-baselines.yaml")) == Path("r/t.yaml")
     assert trained_path("r/t.yaml", str(tmp_path / "s.yaml")) == tmp_path / "r" / "t.yaml"
-    monkeypatch.chdir(tmp_path)  # no reports/rl-baselines-trained/ here
+    monkeypatch.chdir(tmp_path)  # no reports/rl-baselines-trained/ here: six trained.yaml to write
     code, out, err = cli("validate", "rl-baselines")
-    assert code == 2 and "controllers[3].trained: no such file: reports/rl-baselines-trained/ppo-1e4/trained.yaml" \
-        in err, err
+    assert code == 0 and "to train before it runs (6 files not on disk" in out, out + err
+    assert "controllers[3].trained: reports/rl-baselines-trained/ppo-1e4/trained.yaml (not written yet)" in out
+    code, out, err = cli("run", "rl-baselines", "--out", tmp_path / "run")
+    assert code == 2 and "controllers[3].trained: no such file: reports/rl-baselines-trained/ppo-1e4/trained.yaml " \
+        "(and 5 more); train it with kmfbench train" in err, err
+    assert not (tmp_path / "run").exists()

@@ -35,9 +35,10 @@ def validate(study: Annotated[Path, typer.Argument(help="study file (YAML)")]) -
         where = f"  ({'; '.join(r['where'])})" if "where" in r else ""
         typer.echo(f"  {r['task']}, {r['robot']}: {', '.join(r['links'])}{where}")
     if p.untrained:  # the study is sound; kmfbench run needs these trained first
-        typer.echo(f"to train before it runs ({len(p.untrained)} policies not on disk; kmfbench train, docs/rl.md):")
+        typer.echo(f"to train before it runs ({len(p.untrained)} files not on disk; kmfbench train, docs/rl.md):")
         for m in p.untrained:
-            typer.echo(f"  {m.field}: {m.policy} (listed in {m.trained})")
+            typer.echo(f"  {m.field}: {m.trained} (not written yet)" if m.policy is None else
+                       f"  {m.field}: {m.policy} (listed in {m.trained})")
 
 
 @app.command("run")

@@ -363,8 +363,8 @@ def check_policies(plan: Plan) -> None:
     if plan.untrained:
         m = plan.untrained[0]
         more = f" (and {len(plan.untrained) - 1} more)" if len(plan.untrained) > 1 else ""
-        raise KmfbenchError(f"{m.trained}: no such policy file: {m.policy}{more}; train it with kmfbench train "
-                            f"(docs/rl.md)", source=plan.source, field=m.field)
+        raise KmfbenchError(f"{m}{more}; train it with kmfbench train (docs/rl.md)", source=plan.source,
+                            field=m.field)
 
 
 def resolved_points(plan: Plan) -> list[dict]:

@@ -7,9 +7,10 @@ planned, each cell of such a controller takes the policy of its robot, task, wor
 values (``params.policy``, with the algorithm, the action bound and ``trained_steps``, the
 interactions its training spent); the study's own row records the interactions of every
 policy its cells run. A cell that the file has no policy for is an error naming the field; a
-policy the file lists but that is not on disk (trained elsewhere, or not yet: the policies of
-a committed report are not committed) is returned as missing, which ``kmfbench validate``
-reports and ``kmfbench run`` refuses (:func:`kmfbench.studies.plan.check_policies`).
+``trained.yaml`` not written yet, or a policy it lists that is not on disk (trained
+elsewhere, or not yet: the policies of a committed report are not committed), is returned as
+missing, which ``kmfbench validate`` reports and ``kmfbench run`` refuses
+(:func:`kmfbench.studies.plan.check_policies`).
 
 A relative ``trained:`` path is relative to the study file, but a bundled study's (one of
 ``kmfbench/data/studies``, a read-only template) to the current folder, where ``kmfbench
@@ -57,11 +58,17 @@ def trained_path(trained: str, source: str) -> Path:
 
 @dataclass
 class Missing:
-    """A policy that a trained controller's cells run and that is not on disk."""
+    """A policy that a trained controller's cells run and that is not on disk, or the
+    ``trained.yaml`` itself (``policy`` None: not written yet)."""
 
     field: str  #: ``controllers[i].trained``
     trained: Path  #: the trained.yaml that lists it
-    policy: Path
+    policy: Path | None
+
+    def __str__(self) -> str:
+        if self.policy is None:
+            return f"no such file: {self.trained}"
+        return f"{self.trained}: no such policy file: {self.policy}"
 
 
 def load(spec: ControllerSpec, source: str, field: str) -> tuple[Path, dict[str, Any]]:
@@ -119,6 +126,9 @@ def resolve(study: Study, cells: list, params: list[Params], source: str,
         if "policy" in spec.params:
             raise KmfbenchError("trained: gives each cell its policy: drop params.policy", source=source,
                                 field=f"controllers[{ci}].params.policy")
+        if not trained_path(spec.trained, source).is_file():  # not trained yet: run refuses, validate says so
+            missing.append(Missing(field=field, trained=trained_path(spec.trained, source), policy=None))
+            continue
         path, data = load(spec, source, field)
         axes = episode_axes(study)
         spent: dict[str, int] = {}
