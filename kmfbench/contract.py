@@ -37,7 +37,7 @@ MAX_FIGURE_BYTES = 300_000  #: no PNG larger
 EPISODE_FILES = (RESULTS, STEPS, JOINTS, POSES)
 #: the traces: packed with xz (LZMA) when a run ends (``NAME.xz``), as every report keeps them
 TRACE_FILES = (STEPS, JOINTS, STEPS_SUMMARY, POSES)
-RESULTS_GZIP_ROWS = 5_000  #: results.csv is packed too where it holds more rows than this
+RESULTS_PACK_ROWS = 5_000  #: results.csv is packed too where it holds more rows than this
 PACKED = ".xz"  #: the suffix of a packed CSV (xz, a third to a half of gzip's size on these files)
 #: the suffixes a packed CSV is read from: xz, and gzip (the runs of kmfbench 0.x before xz)
 PACKED_READ = (".xz", ".gz")

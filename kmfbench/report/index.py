@@ -10,7 +10,7 @@ import pandas as pd
 
 from kmfbench import contract
 from kmfbench.errors import KmfbenchError
-from kmfbench.report.loading import Run, load_run
+from kmfbench.report.loading import Run, found, load_run
 from kmfbench.report.statistics import episode_stats, percent, success_text
 from kmfbench.report.tables import md
 
@@ -69,7 +69,7 @@ def write_index(reports: str | Path) -> Path:
         raise KmfbenchError("not a folder", source=str(reports))
     rows = []
     for d in sorted(p for p in reports.iterdir() if p.is_dir() and not p.name.startswith(".")):
-        if not any((d / n).exists() for n in contract.packed_names(contract.RESULTS)):
+        if found(d, contract.RESULTS) is None:
             continue
         rows.append(line(load_run(d), d.name))
     if not rows:

@@ -39,12 +39,12 @@ def points(run: Run) -> tuple[pd.DataFrame, list[str]] | None:
         return (p.get("algo"), int(p["trained_steps"])) if "trained_steps" in p else (None, 0)
 
     keys = r[["cell", "controller"]].drop_duplicates()
-    found = {(c, k): trained(int(c), k) for c, k in keys.itertuples(index=False)}
-    if len({steps for algo, steps in found.values() if algo is not None}) < 2:
+    found = [trained(int(c), k) for c, k in keys.itertuples(index=False)]
+    if len({steps for algo, steps in found if algo is not None}) < 2:
         return None
     other = [c for c in run.identity if c != "controller"]
-    r = r.assign(algorithm=[found[(c, k)][0] or "" for c, k in zip(r["cell"], r["controller"])],
-                 interactions=[found[(c, k)][1] for c, k in zip(r["cell"], r["controller"])])
+    keys = keys.assign(algorithm=[algo or "" for algo, _ in found], interactions=[steps for _, steps in found])
+    r = r.merge(keys, on=["cell", "controller"], how="left")  # each row keeps its place
     out = (r.groupby([*other, "controller", "algorithm", "interactions"], sort=False)
            .agg(episodes=("success", "size"), successes=("success", "sum"), median_steps=("steps", "median"))
            .reset_index())

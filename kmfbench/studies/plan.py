@@ -136,7 +136,7 @@ class Plan:
     source: str
     cells: list[Cell]
     params: list[Params]  #: the validated parameters of each of the study's controllers
-    untrained: list[trained.Missing] = field(default_factory=list)  #: policies listed, not on disk
+    untrained: list[trained.Missing] = field(default_factory=list)  #: trained files not on disk
 
     @property
     def n_episodes(self) -> int:

@@ -219,7 +219,7 @@ def uncompress(out: Path) -> None:
 def compress(out: Path) -> None:
     """The traces (``steps.csv``, ``joints.csv``, ``steps_summary.csv``, ``poses.csv``) packed
     with xz (LZMA, preset 6), and ``results.csv`` too where it holds more than
-    :data:`contract.RESULTS_GZIP_ROWS` rows, each the same bytes for the same rows (an xz
+    :data:`contract.RESULTS_PACK_ROWS` rows, each the same bytes for the same rows (an xz
     stream holds no time stamp): a run writes exactly the files a committed report holds."""
     for name in (*contract.TRACE_FILES, contract.RESULTS):
         path, packed = out / name, out / (name + contract.PACKED)
@@ -229,7 +229,7 @@ def compress(out: Path) -> None:
             if suffix != contract.PACKED:
                 (out / (name + suffix)).unlink(missing_ok=True)
         data = path.read_bytes()
-        if name == contract.RESULTS and data.count(b"\n") - 1 <= contract.RESULTS_GZIP_ROWS:
+        if name == contract.RESULTS and data.count(b"\n") - 1 <= contract.RESULTS_PACK_ROWS:
             packed.unlink(missing_ok=True)
             continue
         tmp = packed.with_suffix(contract.PACKED + ".tmp")

@@ -27,7 +27,7 @@ from kmfbench import controllers, inputs
 from kmfbench.controllers.params import Params, Sb3Params
 from kmfbench.errors import KmfbenchError
 from kmfbench.inputs import BUNDLED_STUDIES
-from kmfbench.studies.schema import ControllerSpec, Study
+from kmfbench.studies.schema import Study
 
 TRAINED_FILE = "trained.yaml"  #: what ``kmfbench train`` writes beside its policies
 #: the parts of a study a sweep may set without changing the episodes a policy is trained on
@@ -71,16 +71,13 @@ class Missing:
         return f"{self.trained}: no such policy file: {self.policy}"
 
 
-def load(spec: ControllerSpec, source: str, field: str) -> tuple[Path, dict[str, Any]]:
-    """The ``trained.yaml`` a controller names, read and checked for its shape."""
-    path = trained_path(spec.trained, source)
-    if not path.is_file():
-        raise KmfbenchError(f"no such file: {path} (write it with kmfbench train)", source=source, field=field)
+def load(path: Path, source: str, field: str) -> dict[str, Any]:
+    """A ``trained.yaml`` (on disk), read and checked for its shape."""
     data = inputs.load_yaml(path)
     if not isinstance(data, dict) or not isinstance(data.get("policies"), list):
         raise KmfbenchError(f"{path} is no trained.yaml of kmfbench train (it has no policies)", source=source,
                             field=field)
-    return path, data
+    return data
 
 
 def _entry(data: dict, path: Path, cell: Any, axes: list[str], source: str, field: str) -> dict[str, Any]:
@@ -126,10 +123,11 @@ def resolve(study: Study, cells: list, params: list[Params], source: str,
         if "policy" in spec.params:
             raise KmfbenchError("trained: gives each cell its policy: drop params.policy", source=source,
                                 field=f"controllers[{ci}].params.policy")
-        if not trained_path(spec.trained, source).is_file():  # not trained yet: run refuses, validate says so
-            missing.append(Missing(field=field, trained=trained_path(spec.trained, source), policy=None))
+        path = trained_path(spec.trained, source)
+        if not path.is_file():  # not trained yet: run refuses, validate says so
+            missing.append(Missing(field=field, trained=path, policy=None))
             continue
-        path, data = load(spec, source, field)
+        data = load(path, source, field)
         axes = episode_axes(study)
         spent: dict[str, int] = {}
         for cell in cells:
