@@ -58,8 +58,9 @@ def held_out_observations(args: dict, seeds: list[int]) -> np.ndarray:
 
 def test_train_writes_each_policy_and_trained_yaml(trained):
     study, out, data = trained
-    assert {k: data[k] for k in ("study", "algorithm", "steps", "seed", "envs", "max_action")} == \
-        {"study": "rl-kmf9", "algorithm": "ppo", "steps": STEPS, "seed": 0, "envs": ENVS, "max_action": 0.2}
+    assert {k: data[k] for k in ("study", "algorithm", "steps", "seed", "envs", "max_action", "actions")} == \
+        {"study": "rl-kmf9", "algorithm": "ppo", "steps": STEPS, "seed": 0, "envs": ENVS, "max_action": 0.2,
+         "actions": "unit"}
     assert data["split"] == {"part": "study", "robots": ["kmf9"], "seed": 3,
                              "first_episode_seed": TRAIN_SEED_OFFSET + 3}
     assert data["wall_s"] > 0 and "commit" in data and "reward" in data and "objective" in data
@@ -114,13 +115,14 @@ class Recorder(controllers.Controller):
 def test_the_sb3_controller_acts_as_the_policy_on_the_environments_observation(trained):
     """A held-out seed: the environment stepped by ``policy.predict`` on its observations, and
     the sb3 controller in the episode runner on the same episode, command the same increments
-    step for step, and end alike."""
+    step for step, and end alike. The policy acts in [-1, 1] (``kmfbench train``'s ``unit``): its
+    action times the bound is the increment."""
     from kmfbench.gym.env import ReachEnv
     from kmfbench.rl.train import env_arguments
 
     study, out, _ = trained
     policy = out / "kmf9-ee.zip"
-    model = controllers.lookup("sb3")[0](controllers.params_for("sb3", {"policy": str(policy)}))
+    model = controllers.lookup("sb3")[0](controllers.params_for("sb3", {"policy": str(policy), "actions": "unit"}))
     args = env_arguments(planning.plan(study).cells[0])
     env = ReachEnv(**args)
     seed = 5
@@ -131,8 +133,8 @@ def test_the_sb3_controller_acts_as_the_policy_on_the_environments_observation(t
     env_actions, done = [], False
     while not done:
         a = sb3_model.predict(obs, deterministic=True)[0]
-        env_actions.append(np.clip(a.astype(np.float64), -0.2, 0.2))
-        obs, _, terminated, truncated, info = env.step(a)
+        env_actions.append(np.clip(a.astype(np.float64), -1.0, 1.0) * 0.2)
+        obs, _, terminated, truncated, info = env.step(env_actions[-1])
         done = terminated or truncated
     rec = Recorder(model)
     res = episode.run(env.study.episodes([seed]), rec)
@@ -170,6 +172,26 @@ def test_the_adapter_resets_an_ended_episode_in_the_same_step(sb3):
     assert dones.tolist() == [False, False] and infos == [{}, {}]
 
 
+def test_a_unit_adapter_scales_its_actions_by_the_bound(sb3):
+    """``unit=True``: the algorithm's space is [-1, 1] and its action a steps the world as a x
+    max_action (beyond 1, as the bound): the same observations and rewards as the box adapter
+    stepped by those increments."""
+    from kmfbench.gym.vector import ReachVectorEnv
+    from kmfbench.rl.vec_env import ReachSb3VecEnv
+
+    args = {"robot": "kmf9", "budget": 5, "control_points": ["link_9"], "max_action": 0.1}
+    unit, box = (ReachSb3VecEnv(ReachVectorEnv(2, **args), seed=7, unit=u) for u in (True, False))
+    assert (unit.action_space.low.min(), unit.action_space.high.max()) == (-1.0, 1.0)
+    assert box.action_space.high.max() == pytest.approx(0.1)
+    unit.reset(), box.reset()
+    a = np.random.default_rng(0).uniform(-1.5, 1.5, (2, 9)).astype(np.float32)
+    o1, r1, _, _ = unit.step(a)
+    o2, r2, _, _ = box.step(np.clip(a.astype(np.float64), -1, 1) * 0.1)
+    assert np.array_equal(o1, o2) and np.array_equal(r1, r2)
+    o3, _, _, _ = box.step(a)  # the unit action taken as an increment: clipped at 0.1, another pose
+    assert not np.array_equal(o1, o3)
+
+
 @pytest.mark.slow  # a run of three controllers, one sealed
 def test_a_study_with_trained_runs_and_records_the_training_interactions(trained, tmp_path):
     study, _, data = trained
@@ -191,7 +213,8 @@ def test_a_study_with_trained_runs_and_records_the_training_interactions(trained
 def test_train_refuses_bad_input_with_one_line(tmp_path):
     study = write(tmp_path / "s.yaml", STUDY)
     refs = write(tmp_path / "refs.yaml", {**STUDY, "controllers": [{"name": "oracle"}]})
-    for args, field in ((["--algo", "dqn"], "--algo"), (["--steps", "0"], "--steps"), (["--envs", "0"], "--envs")):
+    for args, field in ((["--algo", "dqn"], "--algo"), (["--steps", "0"], "--steps"), (["--envs", "0"], "--envs"),
+                        (["--actions", "tanh"], "--actions")):
         code, out, err = cli("train", study, *args, "--out", tmp_path / "out")
         assert code == 2 and err.startswith(f"error: {field}:") and len(err.strip().splitlines()) == 1, err
     code, out, err = cli("train", refs, "--out", tmp_path / "out")
@@ -205,7 +228,7 @@ def test_a_training_that_fails_leaves_no_trained_yaml_nor_policies(sb3, tmp_path
 
     calls = []
 
-    def fake(cell, algo, steps, seed, envs, first, path):
+    def fake(cell, algo, steps, seed, envs, first, path, unit):
         calls.append(cell.task.name)
         if len(calls) == 2:
             raise KeyboardInterrupt
@@ -233,6 +256,7 @@ def test_the_planner_gives_each_cell_its_policy_and_names_the_field_it_lacks(tmp
     cell = next(c for c in p.cells if c.label == "sb3")
     assert cell.params.policy == str((tmp_path / "trained" / "p.zip").resolve())
     assert (cell.params.algo, cell.params.max_action, cell.params.trained_steps) == ("sac", 0.1, 123)
+    assert cell.params.actions == "box"  # a trained.yaml that says nothing of its actions acted in the box
     assert cell.controller.params["policy"] == cell.params.policy  # what a sealed controller is made from
     assert p.params[1].policy is None and p.params[1].trained_steps == 123  # the study's row: the total
     assert planning.plan(tmp_path / "s.yaml", part="tune").cells[1].params.policy is None  # train plans so

@@ -145,6 +145,8 @@ def train(
     seed: Annotated[int, typer.Option(help="the algorithm's seed (its network and sampling)")] = 0,
     envs: Annotated[int, typer.Option(help="sub-environments stepped together (at least 1)")] = 16,
     out: Annotated[Path | None, typer.Option(help="output folder (default: reports/<study name>-trained)")] = None,
+    actions: Annotated[str, typer.Option(help="unit: the policy acts in [-1, 1], scaled by the action bound; box: "
+                                              "in the bound itself")] = "unit",
 ) -> None:
     """Train a Stable-Baselines3 policy per robot, task and world of a study on the episodes of its
     tuning split; writes the policies and trained.yaml, which a study's {name: sb3, trained: ...}
@@ -153,10 +155,10 @@ def train(
     from kmfbench.rl.train import train as run_train
     from kmfbench.studies import plan as planning
 
-    check_options(algo, steps, envs)
+    check_options(algo, steps, envs, actions)
     name = planning.load(planning.study_path(study))[0].name
     out = out or Path("reports") / f"{name}-trained"
-    data = run_train(study, out, algo=algo, steps=steps, seed=seed, envs=envs,
+    data = run_train(study, out, algo=algo, steps=steps, seed=seed, envs=envs, actions=actions,
                      echo=lambda line: typer.echo(line, err=True))
     typer.echo(f"{len(data['policies'])} {algo} policies, {data['interactions']} interactions in "
                f"{data['wall_s']:.1f} s; wrote {out / 'trained.yaml'}")

@@ -101,6 +101,9 @@ class Sb3Params(Params):
     algo: Literal["ppo", "sac"] = Field("ppo", description="the algorithm that trained it (the class that loads it)")
     max_action: float = Field(0.2, gt=0, description="the environment's action bound it was trained with: each "
                                                      "increment clipped to +-this (the actuators' units)")
+    actions: Literal["box", "unit"] = Field("box", description="what the policy's actions are: `box`, the increments "
+                                                                "themselves; `unit`, in [-1, 1], times max_action "
+                                                                "(`kmfbench train`'s)")
     batched: bool = Field(False, description="one predict for the whole batch (faster; an episode's last bits then "
                                              "depend on the batch) rather than one per episode")
     trained_steps: int = Field(0, ge=0, description="the environment interactions its training spent (a record, "

@@ -5,7 +5,9 @@ observed poses of the control points and their targets as the controller is give
 flattened by :func:`kmfbench.controllers.observation.flat_observation`, the function the
 environments build their observations with. At each step ``policy.predict(obs,
 deterministic=True)`` gives the actions, which, clipped to ``+-max_action``, are the
-increments (phase ``control``). Like every model-free controller it sees nothing of the plant.
+increments (phase ``control``); a policy that acts in [-1, 1] (``actions: unit``, as
+``kmfbench train`` trains them) has its actions clipped to [-1, 1] and scaled by
+``max_action``. Like every model-free controller it sees nothing of the plant.
 
 The policy is asked for one episode at a time by default: its float32 network gives a row
 other last bits in a batch of another size (4e-8 in the final distances of
@@ -93,7 +95,9 @@ class Sb3(Controller):
             actions = np.zeros((B, self.model.action_space.shape[0]), dtype=np.float32)
             for b in active.nonzero().flatten().tolist():
                 actions[b] = self.model.predict(x[b:b + 1], deterministic=True)[0][0]
-        cmd = torch.as_tensor(actions).to(torch.float64).clamp(-m, m).to(device=obs.device, dtype=obs.dtype)
+        a = torch.as_tensor(actions).to(torch.float64)
+        a = a.clamp(-1.0, 1.0) * m if self.params.actions == "unit" else a.clamp(-m, m)
+        cmd = a.to(device=obs.device, dtype=obs.dtype)
         return cmd, torch.full((B,), int(Phase.CONTROL), dtype=torch.long, device=obs.device)
 
     def observe(self, obs: Tensor, applied: Tensor, active: Tensor) -> None:

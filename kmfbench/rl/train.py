@@ -86,7 +86,12 @@ def environments(p: planning.Plan) -> list[dict[str, Any]]:
     return list(out.values())
 
 
-def check_options(algo: str, steps: int, envs: int) -> None:
+ACTIONS = ("unit", "box")  #: how a policy acts: in [-1, 1] scaled by max_action, or in the box itself
+
+
+def check_options(algo: str, steps: int, envs: int, actions: str = "unit") -> None:
+    if actions not in ACTIONS:
+        raise KmfbenchError(f"unknown actions '{actions}' (unit or box)", field="--actions")
     if algo not in ALGOS:
         raise KmfbenchError(f"unknown algorithm '{algo}' (ppo or sac)", field="--algo")
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
@@ -96,9 +101,11 @@ def check_options(algo: str, steps: int, envs: int) -> None:
 
 
 def train(study: str | Path, out: Path, algo: str = "ppo", steps: int = 100_000, seed: int = 0, envs: int = 16,
-          echo: Callable[[str], None] = print) -> dict[str, Any]:
-    """Train the study's policies; writes them and ``out/trained.yaml``, returns its data."""
-    check_options(algo, steps, envs)
+          actions: str = "unit", echo: Callable[[str], None] = print) -> dict[str, Any]:
+    """Train the study's policies; writes them and ``out/trained.yaml``, returns its data. ``actions``:
+    ``unit``, the policy acts in [-1, 1], scaled by the action bound (Stable-Baselines3's advice);
+    ``box``, in the bound itself (PPO's Gaussian is then clipped to it)."""
+    check_options(algo, steps, envs, actions)
     p = planning.plan(study, part="tune")
     todo = environments(p)
     if not todo:
@@ -119,7 +126,8 @@ def train(study: str | Path, out: Path, algo: str = "ppo", steps: int = 100_000,
     with tempfile.TemporaryDirectory(prefix=".training-", dir=out) as tmp:
         for t in todo:
             name = file_name(t["robot"], t["task"], list(t["sweep"].values()))
-            entry = _train_one(t["cell"], algo, steps, seed, envs, TRAIN_SEED_OFFSET + base, Path(tmp) / name)
+            entry = _train_one(t["cell"], algo, steps, seed, envs, TRAIN_SEED_OFFSET + base, Path(tmp) / name,
+                               unit=actions == "unit")
             policies.append({"robot": t["robot"], "task": t["task"], "world": t["world"], "sweep": t["sweep"],
                              "points": list(t["cell"].points), "policy": name, **entry})
             where = "".join(f", {k} = {v}" for k, v in t["sweep"].items())
@@ -136,6 +144,7 @@ def train(study: str | Path, out: Path, algo: str = "ppo", steps: int = 100_000,
         "envs": envs,
         "hyperparameters": HYPERPARAMETERS[algo],
         "max_action": DEFAULT_MAX_ACTION,
+        "actions": actions,
         "reward": REWARD,
         "objective": OBJECTIVE,
         "split": {"part": "tune" if split is not None else "study", "robots": list(p.study.robots), "seed": base,
@@ -160,7 +169,7 @@ def _threads() -> int:
 
 
 def _train_one(cell: planning.Cell, algo: str, steps: int, seed: int, envs: int, first: int,
-               path: Path) -> dict[str, Any]:
+               path: Path, unit: bool = True) -> dict[str, Any]:
     """One policy on a cell's episodes, saved at ``path``: what its training spent."""
     from stable_baselines3 import PPO, SAC
 
@@ -168,7 +177,8 @@ def _train_one(cell: planning.Cell, algo: str, steps: int, seed: int, envs: int,
     from kmfbench.rl.vec_env import ReachSb3VecEnv
 
     began = time.perf_counter()
-    venv = ReachSb3VecEnv(ReachVectorEnv(envs, **env_arguments(cell), max_action=DEFAULT_MAX_ACTION), seed=first)
+    venv = ReachSb3VecEnv(ReachVectorEnv(envs, **env_arguments(cell), max_action=DEFAULT_MAX_ACTION), seed=first,
+                          unit=unit)
     kwargs = dict(HYPERPARAMETERS[algo])
     if algo == "sac":
         kwargs["buffer_size"] = min(kwargs["buffer_size"], steps + envs)

@@ -7,6 +7,11 @@ is then the next episode's first, the last one in ``infos[i]["terminal_observati
 a divergence). ReachVectorEnv resets at the next step (gymnasium's ``NEXT_STEP``); the adapter
 resets the ended sub-environments at once (``reset_mask``), each on the next seed of its
 sequence, so that no step is lost to an autoreset.
+
+With ``unit=True`` the algorithm acts in [-1, 1] (its action space), each action scaled by the
+environment's ``max_action`` before the step: Stable-Baselines3's advice for a bounded action
+space, without which PPO's Gaussian (a standard deviation of 1 at the start) is clipped to the
+bound and its exploration saturates. SAC squashes into any box and is the same either way.
 """
 
 from __future__ import annotations
@@ -14,6 +19,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from gymnasium import spaces
 from stable_baselines3.common.vec_env import VecEnv
 
 from kmfbench.gym.vector import ReachVectorEnv
@@ -23,13 +29,17 @@ class ReachSb3VecEnv(VecEnv):
     """``env``'s sub-environments for SB3, started on seeds ``seed``, ``seed + 1``, ... (sub-environment
     i on ``seed + i``, then ``seed + i + N``, ...); the algorithm's own seed does not change them."""
 
-    def __init__(self, env: ReachVectorEnv, seed: int = 0):
+    def __init__(self, env: ReachVectorEnv, seed: int = 0, unit: bool = False):
         self.env, self.first_seed = env, int(seed)
+        self.unit = unit  #: the algorithm's action in [-1, 1], times env.max_action the environment's
         self.started = False
         self.interactions = 0  #: environment steps taken (each sub-environment's step counts one)
         self.episodes = 0  #: episodes ended
         self.successes = 0  #: of them, reached (the runner's success)
-        super().__init__(env.num_envs, env.single_observation_space, env.single_action_space)
+        box = env.single_action_space
+        if unit:
+            box = spaces.Box(-1.0, 1.0, box.shape, dtype=box.dtype)
+        super().__init__(env.num_envs, env.single_observation_space, box)
 
     def seed(self, seed: int | None = None) -> list[int | None]:
         """The episodes are the study's (``seed`` of the constructor): the algorithm's seed sets its own
@@ -46,7 +56,10 @@ class ReachSb3VecEnv(VecEnv):
         self._actions = actions
 
     def step_wait(self):
-        obs, rewards, terminated, truncated, info = self.env.step(self._actions)
+        actions = self._actions
+        if self.unit:
+            actions = np.clip(np.asarray(actions, dtype=np.float64), -1.0, 1.0) * self.env.max_action
+        obs, rewards, terminated, truncated, info = self.env.step(actions)
         dones = terminated | truncated
         infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
         self.interactions += self.num_envs

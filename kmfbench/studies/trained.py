@@ -4,7 +4,7 @@
 ``trained.yaml`` is written by ``kmfbench train`` (:mod:`kmfbench.rl.train`): one policy per
 robot, task and the values of the sweep axes that change the episodes. When a study is
 planned, each cell of such a controller takes the policy of its robot, task, world and sweep
-values (``params.policy``, with the algorithm, the action bound and ``trained_steps``, the
+values (``params.policy``, with the algorithm, the action bound, how its actions scale and ``trained_steps``, the
 interactions its training spent); the study's own row records the interactions of every
 policy its cells run. A cell that the file has no policy for is an error naming the field; a
 ``trained.yaml`` not written yet, or a policy it lists that is not on disk (trained
@@ -129,6 +129,9 @@ def resolve(study: Study, cells: list, params: list[Params], source: str,
             continue
         data = load(path, source, field)
         axes = episode_axes(study)
+        # how its policies act: a trained.yaml written before `actions` was recorded acted in the box
+        how = {"algo": data.get("algorithm"), "max_action": data.get("max_action", 0.2),
+               "actions": data.get("actions", "box")}
         spent: dict[str, int] = {}
         for cell in cells:
             if cell.label != spec.display:
@@ -138,12 +141,10 @@ def resolve(study: Study, cells: list, params: list[Params], source: str,
             if not policy.is_file() and all(m.policy != policy for m in missing):
                 missing.append(Missing(field=field, trained=path, policy=policy))
             spent[str(policy)] = int(e.get("interactions") or 0)
-            values = controllers.merged({"algo": data.get("algorithm"), "max_action": data.get("max_action", 0.2),
-                                         "policy": str(policy), "trained_steps": spent[str(policy)]},
+            values = controllers.merged({**how, "policy": str(policy), "trained_steps": spent[str(policy)]},
                                         cell.controller.params)  # the cell's own: a sweep may set some
             cell.params = controllers.params_for(spec.name, values, field=f"controllers[{ci}].params")
             cell.controller = cell.controller.model_copy(update={"params": values})
-        row = controllers.merged({"algo": data.get("algorithm"), "max_action": data.get("max_action", 0.2),
-                                  "trained_steps": sum(spent.values())}, spec.params)
+        row = controllers.merged({**how, "trained_steps": sum(spent.values())}, spec.params)
         out[ci] = controllers.params_for(spec.name, row, field=f"controllers[{ci}].params")
     return out, missing
