@@ -51,52 +51,37 @@ def test_a_committed_report_ran_the_study_the_code_resolves_now(study):
         f"reports/{study} is not the current study: run it again (kmfbench run {study})")
 
 
-@pytest.mark.slow  # every figure of a committed report drawn again
-def test_a_committed_report_comes_back_byte_for_byte_from_its_folder_alone(tmp_path, monkeypatch):
-    """paper-dof-sweep's report.md and figures, rebuilt from a copy of its run files only
-    (results, traces, study.yaml, meta.json): the committed bytes (the figures where this
-    matplotlib is the one that drew them, as meta.json records)."""
+@pytest.mark.slow  # every figure of a committed report drawn again, in a fresh interpreter
+def test_a_committed_report_comes_back_byte_for_byte_from_its_folder_alone(tmp_path):
+    """adaptation's report.md and figures (the pose figure included: from poses.csv; a robot
+    that changes during its episodes), rebuilt from a copy of its run files only (results,
+    traces, study.yaml, meta.json) in a fresh interpreter, from a working folder beside the copy:
+    the committed bytes (the figures where this matplotlib is the one that drew them, as
+    meta.json records), and the report imports neither the study's planning, nor the robot
+    registry, nor any controller, nor torch."""
     import json
     import shutil
     from importlib import metadata
 
-    from kmfbench import contract, report
+    from kmfbench import contract
 
-    folder = ROOT / "reports" / "paper-dof-sweep"
+    folder = ROOT / "reports" / "adaptation"
     inputs = [p for p in folder.iterdir() if p.is_file() and p.suffix not in (".md", ".png")]
     outputs = sorted(p.name for p in folder.iterdir() if p.suffix in (".md", ".png"))
-    assert contract.REPORT in outputs and any(n.endswith(".png") for n in outputs)
-    copy = tmp_path / "reports" / "paper-dof-sweep"  # the same path from a working folder beside it
+    assert contract.REPORT in outputs and contract.FIGURE_POSES in outputs
+    copy = tmp_path / "reports" / "adaptation"  # the same relative path from tmp_path
     copy.mkdir(parents=True)
     for p in inputs:
         shutil.copy(p, copy / p.name)
-    monkeypatch.chdir(tmp_path)
-    report.write_report(Path("reports") / "paper-dof-sweep")
+    code = f"import os\nos.chdir({str(tmp_path)!r})\nfrom kmfbench import report\nreport.write_report('reports/adaptation')"
+    assert loaded_after(code, ("kmfbench.studies.plan", "kmfbench.studies.build", "kmfbench.controllers",
+                               "kmfbench.robots", "pytorch_kinematics", "mujoco", "torch")) == []
     assert sorted(p.name for p in copy.iterdir() if p.suffix in (".md", ".png")) == outputs
     assert (copy / contract.REPORT).read_bytes() == (folder / contract.REPORT).read_bytes()
     drew = json.loads((folder / contract.META).read_text())["versions"].get("matplotlib")
     if drew == metadata.version("matplotlib"):
         for name in outputs:
             assert (copy / name).read_bytes() == (folder / name).read_bytes(), name
-
-
-def test_a_report_is_drawn_from_its_folder_without_the_planner_the_robots_or_the_controllers(tmp_path):
-    """The report (the pose figure included: from poses.csv) needs the run's files only: it
-    imports neither the study's planning, nor the robot registry, nor any controller, nor torch."""
-    import shutil
-
-    folder = ROOT / "reports" / "adaptation"  # a robot that changes during its episodes
-    copy = tmp_path / "adaptation"
-    copy.mkdir()
-    for p in folder.iterdir():
-        if p.is_file() and p.suffix not in (".md", ".png"):
-            shutil.copy(p, copy / p.name)
-    code = f"from kmfbench import report\nreport.write_report({str(copy)!r})"
-    assert loaded_after(code, ("kmfbench.studies.plan", "kmfbench.studies.build", "kmfbench.controllers",
-                               "kmfbench.robots", "pytorch_kinematics", "mujoco", "torch")) == []
-    assert (copy / "poses.png").exists()
-    assert (copy / "report.md").read_text() == (folder / "report.md").read_text().replace(
-        "reports/adaptation", str(copy))
 
 
 def test_the_reports_rotation_matrices_are_the_kinematics_own():
