@@ -13,11 +13,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import time
 from pathlib import Path
 
-import torch
+from _stamp import stamp
 
 from kmfbench.gym import ReachVectorEnv
 
@@ -48,9 +47,7 @@ def main() -> None:
     ap.add_argument("--device", default="cpu", help="torch device of the worlds")
     ap.add_argument("--json", type=Path, help="also write the JSON object there")
     a = ap.parse_args()
-    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parents[1],
-                            capture_output=True, text=True).stdout.strip()
-    result = {"commit": commit, "device": a.device, "torch_threads": torch.get_num_threads(),
+    result = {**stamp(), "device": a.device,
               "budget": KWARGS["budget"], "runs": []}
     for n in a.sizes:
         r = measure(n, a.seconds, a.device)

@@ -15,6 +15,8 @@ import json
 import time
 from pathlib import Path
 
+from _stamp import stamp
+
 from kmfbench.studies import plan as planning
 from kmfbench.studies.cells import run_shard
 
@@ -44,7 +46,7 @@ def main() -> None:
         print(json.dumps(row), flush=True)
     print(f"largest cell: {max(r['wall_s'] for r in out):.1f} s (goal: under 120 s on 2 cores)")
     if a.json:
-        a.json.write_text(json.dumps(out, indent=2) + "\n")
+        a.json.write_text(json.dumps({**stamp(), "cells": out}, indent=2) + "\n")
 
 
 if __name__ == "__main__":

@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import platform
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -31,6 +30,8 @@ import torch
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+
+from _stamp import stamp  # noqa: E402
 
 from kmfbench import controllers, episode  # noqa: E402
 from kmfbench.robots import registry  # noqa: E402
@@ -121,8 +122,7 @@ def main() -> None:
         r["subspace_step_ratio"] = round(ratio, 2)
         print(f"{r['robot']:>9} {r['actuators']:>4} {r['arrangement']:>9} {r['subspace_k']:>4} "
               f"{r['subspace_step_ratio']:>38}")
-    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    print(json.dumps({"benchmark": "redundancy", "controller": args.controller, "commit": commit,
+    print(json.dumps({"benchmark": "redundancy", "controller": args.controller, **stamp(),
                       "cpus": torch.get_num_threads(), "machine": platform.machine(), "rows": rows}))
 
 

@@ -21,6 +21,7 @@ import time
 from pathlib import Path
 
 import torch
+from _stamp import stamp
 
 from kmfbench.robots import registry
 from kmfbench.worlds.physics_settings import PhysicsSettings
@@ -65,7 +66,7 @@ def main() -> None:
            "machine": platform.processor() or platform.machine(), "torch": torch.__version__}
     print(json.dumps(out, indent=2))
     if a.json:
-        a.json.write_text(json.dumps(out, indent=2) + "\n")
+        a.json.write_text(json.dumps({**stamp(), **out}, indent=2) + "\n")
 
 
 if __name__ == "__main__":

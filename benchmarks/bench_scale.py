@@ -32,6 +32,7 @@ import time
 from pathlib import Path
 
 import torch
+from _stamp import stamp
 
 from kmfbench.studies.schema import Study
 
@@ -164,7 +165,7 @@ def main() -> None:
             print(json.dumps(line), flush=True)
             if args.out:
                 with open(args.out, "a") as f:
-                    f.write(json.dumps(line) + "\n")
+                    f.write(json.dumps({**line, **stamp()}) + "\n")
 
 
 if __name__ == "__main__":

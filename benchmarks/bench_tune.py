@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 import yaml
+from _stamp import stamp
 
 from kmfbench.studies import plan as planning
 from kmfbench.studies.tuning import tune
@@ -55,7 +56,7 @@ def main() -> None:
               "objective": entry["objective"], "objective_at_preset": entry["objective_at_preset"]}
     print(json.dumps(result, indent=2))
     if a.json:
-        a.json.write_text(json.dumps(result, indent=2) + "\n")
+        a.json.write_text(json.dumps({**stamp(), **result}, indent=2) + "\n")
 
 
 if __name__ == "__main__":

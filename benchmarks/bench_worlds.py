@@ -31,6 +31,7 @@ from pathlib import Path
 import mujoco
 import pandas as pd
 import torch
+from _stamp import stamp
 
 from kmfbench import controllers, episode, seeding, worlds
 from kmfbench.robots import registry
@@ -201,6 +202,7 @@ def finish(out: dict, args) -> None:
         old = json.loads(args.json.read_text()) if args.json.exists() else {}
         old.setdefault("worlds", {}).update(out.pop("worlds"))
         old.update(out)
+        old.update(stamp())
         args.json.write_text(json.dumps(old, indent=1))
 
 

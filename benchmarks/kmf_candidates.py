@@ -49,6 +49,7 @@ from pathlib import Path
 
 import pandas as pd
 import yaml
+from _stamp import stamp
 
 import kmfbench
 from kmfbench.report.loading import found
@@ -223,7 +224,7 @@ def main() -> None:
     line = json.dumps(record, default=str)
     print(line)
     if a.json:
-        Path(a.json).write_text(json.dumps(record, indent=1, default=str) + "\n")
+        Path(a.json).write_text(json.dumps({**stamp(), **record}, indent=1, default=str) + "\n")
 
 
 if __name__ == "__main__":

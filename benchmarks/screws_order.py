@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 import torch
+from _stamp import stamp
 
 from kmfbench import controllers, episode, seeding
 from kmfbench.robots import registry
@@ -61,7 +62,7 @@ def main() -> None:
     print(f"screws' compute over kmf's (base to tip, same episodes): {ratio:.2f}x")
     out["compute_ratio"] = round(ratio, 2)
     if args.json:
-        args.json.write_text(json.dumps(out, indent=1))
+        args.json.write_text(json.dumps({**stamp(), **out}, indent=1))
 
 
 if __name__ == "__main__":

@@ -73,7 +73,8 @@ def test_a_committed_report_comes_back_byte_for_byte_from_its_folder_alone(tmp_p
     copy.mkdir(parents=True)
     for p in inputs:
         shutil.copy(p, copy / p.name)
-    code = f"import os\nos.chdir({str(tmp_path)!r})\nfrom kmfbench import report\nreport.write_report('reports/adaptation')"
+    code = (f"import os\nos.chdir({str(tmp_path)!r})\n"
+            "from kmfbench import report\nreport.write_report('reports/adaptation')")
     assert loaded_after(code, ("kmfbench.studies.plan", "kmfbench.studies.build", "kmfbench.controllers",
                                "kmfbench.robots", "pytorch_kinematics", "mujoco", "torch")) == []
     assert sorted(p.name for p in copy.iterdir() if p.suffix in (".md", ".png")) == outputs
