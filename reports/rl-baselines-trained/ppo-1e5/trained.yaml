@@ -1,5 +1,5 @@
 study: rl-baselines
-source: studies/rl-baselines.yaml
+source: rl-baselines
 algorithm: ppo
 steps: 100000
 seed: 0
@@ -9,6 +9,7 @@ hyperparameters:
   n_steps: 128
   batch_size: 256
 max_action: 0.2
+actions: unit
 reward: the decrease of the worst control point's observed DQdist to its target at
   each step, plus 1 at the step where an episode succeeds (kmfbench/Reach-v0)
 objective: the expected discounted return of that reward (gamma 0.99), as the algorithm
@@ -20,9 +21,9 @@ split:
   - tdcr3
   seed: 0
   first_episode_seed: 1000000000
-commit: 95289c4769997ae56ff97526b91a69e888d73084
+commit: 864fa56c975f78d115d402d80f1f8cf4a74ab006
 torch_threads: 1
-wall_s: 149.941
+wall_s: 552.524
 interactions: 200704
 policies:
 - robot: kmf9
@@ -38,7 +39,7 @@ policies:
   interactions: 100352
   episodes: 656
   successes: 0
-  wall_s: 42.661
+  wall_s: 136.951
 - robot: tdcr3
   task: random-targets
   world: kinematic
@@ -48,6 +49,6 @@ policies:
   - seg_3
   policy: tdcr3-random-targets-tdcr3_end_effector.zip
   interactions: 100352
-  episodes: 666
-  successes: 15
-  wall_s: 107.271
+  episodes: 680
+  successes: 36
+  wall_s: 415.56

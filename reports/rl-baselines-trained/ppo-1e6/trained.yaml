@@ -1,5 +1,5 @@
 study: rl-baselines
-source: studies/rl-baselines.yaml
+source: rl-baselines
 algorithm: ppo
 steps: 1000000
 seed: 0
@@ -9,6 +9,7 @@ hyperparameters:
   n_steps: 128
   batch_size: 256
 max_action: 0.2
+actions: unit
 reward: the decrease of the worst control point's observed DQdist to its target at
   each step, plus 1 at the step where an episode succeeds (kmfbench/Reach-v0)
 objective: the expected discounted return of that reward (gamma 0.99), as the algorithm
@@ -20,9 +21,9 @@ split:
   - tdcr3
   seed: 0
   first_episode_seed: 1000000000
-commit: 95289c4769997ae56ff97526b91a69e888d73084
+commit: 16a880c73242d725f42648776c742bbde9e569b2
 torch_threads: 1
-wall_s: 3422.159
+wall_s: 3362.495
 interactions: 2002944
 policies:
 - robot: kmf9
@@ -38,7 +39,7 @@ policies:
   interactions: 1001472
   episodes: 6672
   successes: 0
-  wall_s: 575.408
+  wall_s: 774.494
 - robot: tdcr3
   task: random-targets
   world: kinematic
@@ -48,6 +49,6 @@ policies:
   - seg_3
   policy: tdcr3-random-targets-tdcr3_end_effector.zip
   interactions: 1001472
-  episodes: 7700
-  successes: 1691
-  wall_s: 2846.733
+  episodes: 9236
+  successes: 3235
+  wall_s: 2587.98
