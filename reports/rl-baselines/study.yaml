@@ -1,21 +1,25 @@
 name: rl-baselines
 description: 'Reinforcement learning beside KMF: PPO and SAC (Stable-Baselines3 2.x,
-  its defaults but PPO''s rollouts of 128 steps and minibatches of 256, docs/rl.md),
-  each trained by `kmfbench train` for 10^4, 10^5 and 10^6 environment interactions
-  (16 sub-environments, seed 0) on the episodes of seeds 10^9 and up, then run on
-  500 held-out random targets (seeds 0 to 499, none of them met in training) beside
-  kmf, broyden and oracle, which train on nothing: kmf9 with three points (joints
-  uniform in +-1 rad) and tdcr3 with the end effector (pulls uniform in +-70 % of
-  their limits), the kinematic world, sigma 0.03, budget 150.
+  its defaults but PPO''s rollouts of 128 steps and minibatches of 256 and actions
+  in [-1, 1] scaled by the bound, docs/rl.md), each trained by `kmfbench train` for
+  10^4, 10^5 and 10^6 environment interactions (16 sub-environments, seed 0) on the
+  episodes of seeds 10^9 and up, then run on 500 held-out random targets (seeds 0
+  to 499, none of them met in training) beside kmf, broyden and oracle, which train
+  on nothing: kmf9 with three points (joints uniform in +-1 rad) and tdcr3 with the
+  end effector (pulls uniform in +-70 % of their limits), the kinematic world, sigma
+  0.03, budget 150.
 
   '
-notes: '**Trained for a million interactions, PPO and SAC reach next to none of the
-  held-out targets
+notes: '**Trained for a million interactions, PPO reaches about half of the held-out
+  targets of
 
-  that kmf, which trains on nothing, reaches all of.** 500 held-out targets per case,
-  success
+  tdcr3''s end effector and none of kmf9''s three points; kmf, which trains on nothing,
+  reaches
 
-  with its Wilson 95 % interval (median steps 150, the budget, for every trained policy):
+  all of both.** 500 held-out targets per case, success with its Wilson 95 % interval
+  and the
+
+  median steps of the successes:
 
 
   | controller | training interactions | kmf9, three points | tdcr3, end effector
@@ -25,12 +29,12 @@ notes: '**Trained for a million interactions, PPO and SAC reach next to none of 
 
   | kmf | 0 | 100 % [99.2, 100], 24 steps | 100 % [99.2, 100], 15 steps |
 
-  | broyden | 0 | 90.0 % [87.1, 92.3], 26 | 61.8 % [57.5, 66.0], 59.5 |
+  | broyden | 0 | 90.0 % [87.1, 92.3], 25 | 61.8 % [57.5, 66.0], 14 |
 
   | oracle (the model) | 0 | 100 %, 5 | 100 %, 5 |
 
-  | PPO | 10^4 / 10^5 / 10^6 | 0 / 0 / 0 % [0, 0.8] | 0.4 / 2.0 / 10.6 % [8.2, 13.6]
-  |
+  | PPO | 10^4 / 10^5 / 10^6 | 0 / 0 / 0 % [0, 0.8] | 0.8 / 24.0 / 46.8 % [42.5, 51.2],
+  5 |
 
   | SAC | 10^4 / 10^5 / 10^6 | 0 / 0 / 0 % [0, 0.8] | 0.8 / 0.4 / 1.0 % [0.4, 2.3]
   |
@@ -39,49 +43,56 @@ notes: '**Trained for a million interactions, PPO and SAC reach next to none of 
   (Interactions per policy; PPO''s are whole rollouts of 2,048: 10,240, 100,352 and
   1,001,472.)
 
-  Only PPO on tdcr3 learns with more interactions; its training episodes (its stochastic
+  PPO acts in [-1, 1], scaled by the bound of 0.2 (`kmfbench train`''s `--actions
+  unit`, as
 
-  policy, all of training) reached 1,691 of 7,700, the deterministic policy 53 of
-  the 500
+  Stable-Baselines3 advises); with its actions clipped to the bound instead, as this
+  study
 
-  held-out targets. The failures, from the traces (Where the failures are): on kmf9
-  every
+  first trained it, it reached 0.4 / 2.0 / 10.6 % of tdcr3''s targets. Where PPO''s
+  policy
 
-  policy ends farther from its targets than it started, the worst point at a DQdist
-  of 1.20
+  reaches, it does so in a median 5 steps, as the oracle does: it has learned a map
+  from the
 
-  to 1.34 (146 to 167 degrees off) against 0.80 at the start; on tdcr3 PPO''s 10^6
-  policy stalls
+  observation to the increment where kmf spends 6 to 10 exploratory steps of each
+  episode.
 
-  at 0.097 (70 mm, 10 degrees), SAC''s at 0.22. kmf learns its local model within
-  each
+  Its failures start farther (the worst point at a DQdist of 0.36 against 0.30 for
+  its
 
-  episode, from the episode''s own 6 to 10 exploratory steps; a policy must learn
-  the map from
+  successes) and stall at 0.068 (105 mm, 4.6 degrees). Its training episodes (its
+  stochastic
 
-  every observation and target to an increment, for the whole workspace at once.
+  policy, all of training) reached 3,235 of 9,236. On kmf9 every policy ends farther
+  from its
+
+  targets than it started, the worst point at a DQdist of 1.20 to 1.31 (146 to 163
+  degrees
+
+  off) against 0.80 at the start: a policy must learn the map for the whole workspace
+  at once,
+
+  three 6-dimensional poses from nine joints, and a million interactions do not buy
+  it.
 
 
-  What a practitioner would add and these baselines do not: PPO''s Gaussian (a standard
+  What a practitioner would still add: observation normalisation, goal relabelling
+  (HER), a
 
-  deviation of 1 at the start) is clipped to the action box of +-0.2, not rescaled
-  from
+  hyperparameter search, more than one training seed. Beyond the action scaling these
+  are
 
-  [-1, 1] as Stable-Baselines3 advises, so that its early exploration is saturated
-  (SAC
+  Stable-Baselines3''s defaults, as `kmfbench train` runs them (docs/rl.md); a stronger
+  agent
 
-  squashes into the box and is not affected); no observation normalisation, no goal
-
-  relabelling (HER), no hyperparameter search, one training seed. They are Stable-Baselines3''s
-
-  defaults, as `kmfbench train` runs them (docs/rl.md); a stronger agent is a study
-  of its own.
+  is a study of its own.
 
 
   Training cost, one torch thread each (two trainings at once on 2 cores): PPO 10^6,
   both
 
-  cases, 3,422 s; SAC 10^6, 5,477 s; SAC makes a gradient step per step of the 16
+  cases, 3,362 s; SAC 10^6, 5,477 s; SAC makes a gradient step per step of the 16
 
   sub-environments. The policies are not committed (SAC''s are 3.3 to 3.6 MB each);
   each
@@ -89,18 +100,23 @@ notes: '**Trained for a million interactions, PPO and SAC reach next to none of 
   `trained.yaml` under `reports/rl-baselines-trained/` records the commit, the seeds,
   torch''s
 
-  threads and the interactions. Regenerate, from the repository''s folder, with one
-  torch thread
+  threads, how the actions scale and the interactions (SAC''s, trained before `actions`
+  was
 
-  as they were trained (`export OMP_NUM_THREADS=1`; about 2.5 hours on 2 cores, two
-  at once):
+  recorded, acted in the box: for SAC the same, it squashes into either). Regenerate,
+  from the
 
-  `for a in ppo sac; do for n in 4 5 6; do kmfbench train rl-baselines --algo $a --steps
+  repository''s folder, with one torch thread as they were trained (`export
 
-  $((10**n)) --out reports/rl-baselines-trained/$a-1e$n; done; done`, then `kmfbench
-  run
+  OMP_NUM_THREADS=1`; about 2.5 hours on 2 cores, two at once): `for a in ppo sac;
+  do for n in
 
-  rl-baselines` (9,000 episodes, 2 minutes).
+  4 5 6; do kmfbench train rl-baselines --algo $a --steps $((10**n)) --out
+
+  reports/rl-baselines-trained/$a-1e$n; done; done`, then `kmfbench run rl-baselines`
+  (9,000
+
+  episodes, 2 minutes).
 
   '
 seed: 0
@@ -179,6 +195,7 @@ controllers:
     policy: null
     algo: ppo
     max_action: 0.2
+    actions: unit
     batched: false
     trained_steps: 20480
   sealed: false
@@ -189,6 +206,7 @@ controllers:
     policy: null
     algo: ppo
     max_action: 0.2
+    actions: unit
     batched: false
     trained_steps: 200704
   sealed: false
@@ -199,6 +217,7 @@ controllers:
     policy: null
     algo: ppo
     max_action: 0.2
+    actions: unit
     batched: false
     trained_steps: 2002944
   sealed: false
@@ -209,6 +228,7 @@ controllers:
     policy: null
     algo: sac
     max_action: 0.2
+    actions: box
     batched: false
     trained_steps: 20000
   sealed: false
@@ -219,6 +239,7 @@ controllers:
     policy: null
     algo: sac
     max_action: 0.2
+    actions: box
     batched: false
     trained_steps: 200000
   sealed: false
@@ -229,6 +250,7 @@ controllers:
     policy: null
     algo: sac
     max_action: 0.2
+    actions: box
     batched: false
     trained_steps: 2000000
   sealed: false
