@@ -38,7 +38,8 @@ TINY: dict[str, list[str]] = {
 
 
 def test_every_benchmark_script_is_listed():
-    assert sorted(TINY) == sorted(p.name for p in (ROOT / "benchmarks").glob("*.py"))
+    scripts = (p.name for p in (ROOT / "benchmarks").glob("*.py") if not p.name.startswith("_"))  # _: helpers
+    assert sorted(TINY) == sorted(scripts)
 
 
 @pytest.mark.bench
