@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import sys
 import time
 from pathlib import Path
@@ -123,7 +122,7 @@ def main() -> None:
         print(f"{r['robot']:>9} {r['actuators']:>4} {r['arrangement']:>9} {r['subspace_k']:>4} "
               f"{r['subspace_step_ratio']:>38}")
     print(json.dumps({"benchmark": "redundancy", "controller": args.controller, **stamp(),
-                      "cpus": torch.get_num_threads(), "machine": platform.machine(), "rows": rows}))
+                      "rows": rows}))
 
 
 if __name__ == "__main__":

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import time
 from pathlib import Path
 
@@ -62,8 +61,7 @@ def main() -> None:
     out = {"robot": "tdcr3", "batch": a.batch, "commands": a.commands, "threads": a.threads,
            "settled_commands_per_s": round(a.batch * a.commands / wall, 1), "cold_start_s": round(cold, 3),
            "newton_steps_per_command": round(newton[0] / a.commands, 2),
-           "tip_sag_mm_mean": round(float(sag.mean()) * 1e3, 2), "tip_sag_mm_max": round(float(sag.max()) * 1e3, 2),
-           "machine": platform.processor() or platform.machine(), "torch": torch.__version__}
+           "tip_sag_mm_mean": round(float(sag.mean()) * 1e3, 2), "tip_sag_mm_max": round(float(sag.max()) * 1e3, 2)}
     print(json.dumps(out, indent=2))
     if a.json:
         a.json.write_text(json.dumps({**stamp(), **out}, indent=2) + "\n")

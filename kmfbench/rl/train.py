@@ -25,11 +25,12 @@ import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, get_args
 
 import yaml
 
 from kmfbench import controllers
+from kmfbench.controllers.params import Sb3Params
 from kmfbench.errors import KmfbenchError
 from kmfbench.gym.env import DEFAULT_MAX_ACTION, DEFAULT_SUCCESS_BONUS
 from kmfbench.gym.study import STUDY_KEYS
@@ -86,7 +87,8 @@ def environments(p: planning.Plan) -> list[dict[str, Any]]:
     return list(out.values())
 
 
-ACTIONS = ("unit", "box")  #: how a policy acts: in [-1, 1] scaled by max_action, or in the box itself
+#: how a policy acts: in [-1, 1] scaled by max_action, or in the box itself (the sb3 controller's values)
+ACTIONS = get_args(Sb3Params.model_fields["actions"].annotation)
 
 
 def check_options(algo: str, steps: int, envs: int, actions: str = "unit") -> None:
